@@ -1,0 +1,9 @@
+# The VTK module SonicVolume::Filters: thin vtkAlgorithm adapters over SonicVolume::Core.
+set(classes
+  vtkMIDIField)
+
+vtk_module_add_module(SonicVolume::Filters
+  CLASSES ${classes})
+
+# The core is linked privately: no VTK consumer sees its headers through this module.
+vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Core)

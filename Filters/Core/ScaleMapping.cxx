@@ -1,0 +1,240 @@
+#include "ScaleMapping.h"
+
+#include <cctype>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+namespace sonicvolume
+{
+
+std::vector<int> ScaleSteps(Scale scale)
+{
+  switch (scale)
+  {
+    case Scale::Major:
+      return { 2, 2, 1, 2, 2, 2, 1 };
+    case Scale::NaturalMinor:
+      return { 2, 1, 2, 2, 1, 2, 2 };
+    case Scale::HarmonicMinor:
+      return { 2, 1, 2, 2, 1, 3, 1 };
+    case Scale::MajorPentatonic:
+      return { 2, 2, 3, 2, 3 };
+    case Scale::MinorPentatonic:
+      return { 3, 2, 2, 3, 2 };
+    case Scale::Chromatic:
+      return std::vector<int>(12, 1);
+    case Scale::WholeTone:
+      return std::vector<int>(6, 2);
+    case Scale::Custom:
+      break;
+  }
+  return {};
+}
+
+const char* ScaleName(Scale scale)
+{
+  switch (scale)
+  {
+    case Scale::Major:
+      return "Major";
+    case Scale::NaturalMinor:
+      return "NaturalMinor";
+    case Scale::HarmonicMinor:
+      return "HarmonicMinor";
+    case Scale::MajorPentatonic:
+      return "MajorPentatonic";
+    case Scale::MinorPentatonic:
+      return "MinorPentatonic";
+    case Scale::Chromatic:
+      return "Chromatic";
+    case Scale::WholeTone:
+      return "WholeTone";
+    case Scale::Custom:
+      return "Custom";
+  }
+  return "Unknown";
+}
+
+const char* OutsideRangeName(OutsideRange policy)
+{
+  switch (policy)
+  {
+    case OutsideRange::Tonic:
+      return "Tonic";
+    case OutsideRange::Clamp:
+      return "Clamp";
+    case OutsideRange::Silent:
+      return "Silent";
+  }
+  return "Unknown";
+}
+
+bool ParseSteps(const std::string& text, std::vector<int>& steps, std::string& error)
+{
+  steps.clear();
+  std::string normalized = text;
+  for (char& c : normalized)
+  {
+    if (c == ',' || c == ';')
+    {
+      c = ' ';
+    }
+  }
+  std::istringstream in(normalized);
+  std::string token;
+  int position = 0;
+  while (in >> token)
+  {
+    ++position;
+    char* end = nullptr;
+    const long value = std::strtol(token.c_str(), &end, 10);
+    if (end == token.c_str() || *end != '\0' || value < 1 || value > 12)
+    {
+      error = "custom scale step '" + token + "' at position " + std::to_string(position) +
+        " is not a whole number of semitones from 1 to 12";
+      return false;
+    }
+    steps.push_back(static_cast<int>(value));
+  }
+  if (steps.empty())
+  {
+    error = "custom scale has no steps; give semitone steps such as \"2 2 1 2 2 2 1\"";
+    return false;
+  }
+  return true;
+}
+
+std::string KeyName(int key)
+{
+  static const char* const names[12] = { "C", "C#", "D", "D#", "E", "F", "F#", "G", "G#", "A",
+    "A#", "B" };
+  if (key < 0 || key > 127)
+  {
+    return "-";
+  }
+  // MIDI 60 is C4, so MIDI 0 is C-1.
+  return std::string(names[key % 12]) + std::to_string(key / 12 - 1);
+}
+
+bool ScaleMapping::Configure(const MappingParameters& params, std::string& error)
+{
+  this->StepPattern = params.scale == Scale::Custom ? params.customSteps : ScaleSteps(params.scale);
+  if (static_cast<int>(params.scale) < 0 || static_cast<int>(params.scale) > 7)
+  {
+    error = "unknown scale " + std::to_string(static_cast<int>(params.scale));
+    return false;
+  }
+  if (this->StepPattern.empty())
+  {
+    error = "custom scale has no steps; give semitone steps such as \"2 2 1 2 2 2 1\"";
+    return false;
+  }
+  for (int step : this->StepPattern)
+  {
+    if (step < 1)
+    {
+      error = "scale steps must be at least one semitone, got " + std::to_string(step);
+      return false;
+    }
+  }
+  if (params.octaves < 1)
+  {
+    error = "Octaves must be at least 1, got " + std::to_string(params.octaves);
+    return false;
+  }
+  if (params.tonicKey < 0 || params.tonicKey > 127)
+  {
+    error = "TonicKey must be a MIDI key from 0 to 127, got " + std::to_string(params.tonicKey);
+    return false;
+  }
+  if (!(params.a4Hz > 0.0) || !std::isfinite(params.a4Hz))
+  {
+    error = "A4 frequency must be a positive number of Hz";
+    return false;
+  }
+  if (!std::isfinite(params.rangeMin) || !std::isfinite(params.rangeMax))
+  {
+    error = "value range must be finite";
+    return false;
+  }
+  if (params.rangeMax < params.rangeMin)
+  {
+    error = "value range is inverted: max " + std::to_string(params.rangeMax) + " < min " +
+      std::to_string(params.rangeMin);
+    return false;
+  }
+  if (params.outside != OutsideRange::Tonic && params.outside != OutsideRange::Clamp &&
+    params.outside != OutsideRange::Silent)
+  {
+    error = "unknown OutsideRange policy " + std::to_string(static_cast<int>(params.outside));
+    return false;
+  }
+
+  const int perOctave = static_cast<int>(this->StepPattern.size());
+  const long long degrees = static_cast<long long>(perOctave) * params.octaves;
+  // The top degree is N-1: one step below the closing octave note.
+  long long key = params.tonicKey;
+  std::vector<int> keys;
+  for (long long n = 0; n < degrees; ++n)
+  {
+    if (key > 127)
+    {
+      error = "the scale runs past MIDI key 127: degree " + std::to_string(n) + " of " +
+        std::to_string(degrees) + " would be key " + std::to_string(key) +
+        "; lower Octaves or TonicKey";
+      return false;
+    }
+    keys.push_back(static_cast<int>(key));
+    key += this->StepPattern[n % perOctave];
+  }
+
+  this->Params = params;
+  this->DegreeKeys = std::move(keys);
+  this->DegreeFrequencies.resize(this->DegreeKeys.size());
+  for (size_t n = 0; n < this->DegreeKeys.size(); ++n)
+  {
+    this->DegreeFrequencies[n] = KeyToFrequency(this->DegreeKeys[n], params.a4Hz);
+  }
+  this->LastDegree = static_cast<int>(degrees) - 1;
+  this->Degenerate = !(params.rangeMax > params.rangeMin);
+  const double span = params.rangeMax - params.rangeMin;
+  this->DegreesPerUnit = this->Degenerate ? 0.0 : static_cast<double>(degrees) / span;
+  this->Thresholds.resize(degrees + 1);
+  for (long long n = 0; n <= degrees; ++n)
+  {
+    this->Thresholds[n] = params.rangeMin + span * static_cast<double>(n) / static_cast<double>(degrees);
+  }
+  this->Thresholds[degrees] = params.rangeMax;
+  return true;
+}
+
+double ScaleMapping::Threshold(int n) const
+{
+  if (n <= 0)
+  {
+    return this->Params.rangeMin;
+  }
+  if (n >= static_cast<int>(this->Thresholds.size()))
+  {
+    return this->Params.rangeMax;
+  }
+  return this->Thresholds[n];
+}
+
+int ScaleMapping::OutsideDegree(double f) const
+{
+  switch (this->Params.outside)
+  {
+    case OutsideRange::Tonic:
+      return 0;
+    case OutsideRange::Silent:
+      return SilentDegree;
+    case OutsideRange::Clamp:
+      // NaN compares false both ways and lands on the tonic.
+      return f > this->Params.rangeMax ? this->LastDegree : 0;
+  }
+  return 0;
+}
+
+} // namespace sonicvolume

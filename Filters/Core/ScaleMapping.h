@@ -1,0 +1,163 @@
+// SonicVolume core: the auditory transfer function of the paper, section 3.4.1.
+//
+//   value f  ->  scale degree n  ->  MIDI key  ->  frequency in Hz
+//
+// Plain C++17 with no VTK: the filters in Filters/ adapt it, and the ray sonification and
+// pattern-query code reuse it so that every part of the plugin maps values to notes alike.
+#ifndef SonicVolume_ScaleMapping_h
+#define SonicVolume_ScaleMapping_h
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sonicvolume
+{
+
+/// Scales with a built-in interval pattern; Custom takes the steps from the user.
+enum class Scale : int
+{
+  Major = 0,          // T T S T T T S (the paper's Cmaj)
+  NaturalMinor = 1,   // T S T T S T T
+  HarmonicMinor = 2,  // T S T T S 3 S
+  MajorPentatonic = 3,
+  MinorPentatonic = 4,
+  Chromatic = 5,
+  WholeTone = 6,
+  Custom = 7
+};
+
+/// What a value outside [f_min, f_max], or a NaN/Inf, becomes.
+enum class OutsideRange : int
+{
+  Tonic = 0,  // degree 0: the paper's choice, the listener's reference pitch
+  Clamp = 1,  // nearest end of the scale (NaN has no nearest end and goes to the tonic)
+  Silent = 2  // degree -1, key -1, frequency 0: no sound
+};
+
+/// Sentinels written for Silent values.
+constexpr int SilentDegree = -1;
+constexpr int SilentKey = -1;
+
+/// Interval pattern (semitone steps between successive degrees) of a built-in scale.
+/// Returns an empty vector for Scale::Custom.
+std::vector<int> ScaleSteps(Scale scale);
+
+/// Human-readable scale name, e.g. "Major".
+const char* ScaleName(Scale scale);
+const char* OutsideRangeName(OutsideRange policy);
+
+/// Parses a custom step list such as "2 2 1 2 2 2 1" or "2,2,1". On failure returns false and
+/// sets `error` to a message naming the offending token.
+bool ParseSteps(const std::string& text, std::vector<int>& steps, std::string& error);
+
+/// Equal-temperament frequency of a MIDI key: a4 * 2^((key - 69) / 12).
+inline double KeyToFrequency(double key, double a4Hz = 440.0)
+{
+  return a4Hz * std::exp2((key - 69.0) / 12.0);
+}
+
+/// Note name with octave in scientific pitch notation (60 -> "C4", 61 -> "C#4").
+std::string KeyName(int key);
+
+/// Parameters of one mapping; validated by ScaleMapping::Configure.
+struct MappingParameters
+{
+  Scale scale = Scale::Major;
+  std::vector<int> customSteps; // used when scale == Custom
+  int octaves = 2;
+  int tonicKey = 60;            // C4
+  double rangeMin = 0.0;
+  double rangeMax = 1.0;
+  double a4Hz = 440.0;
+  OutsideRange outside = OutsideRange::Tonic;
+};
+
+/// One mapped value.
+struct Note
+{
+  int degree;       // 0 .. N-1, or SilentDegree
+  int key;          // MIDI key, or SilentKey
+  double frequency; // Hz, or 0 for silence
+};
+
+/// The value -> degree -> key -> Hz mapping.
+///
+/// Degrees: N = steps-per-octave * octaves. Degree n covers [f_min + n*dd, f_min + (n+1)*dd)
+/// with dd = (f_max - f_min)/N, so every degree has the same width. The top degree N-1 is
+/// closed on the right: f = f_max maps to degree N-1, not to an extra degree N that only the
+/// single value f_max could reach.
+///
+/// A range with f_max == f_min (a constant field) is accepted as degenerate: every finite
+/// value maps to the tonic and IsDegenerate() is true so the caller can warn.
+class ScaleMapping
+{
+public:
+  /// Validates and precomputes. Returns false with a message in `error` for: unknown or empty
+  /// scale, non-positive steps, octaves < 1, keys outside 0..127, a non-finite or inverted
+  /// range, or a non-positive A4.
+  bool Configure(const MappingParameters& params, std::string& error);
+
+  const MappingParameters& Parameters() const { return this->Params; }
+  const std::vector<int>& Steps() const { return this->StepPattern; }
+  int NumberOfDegrees() const { return static_cast<int>(this->DegreeKeys.size()); }
+  bool IsDegenerate() const { return this->Degenerate; }
+
+  /// MIDI key and frequency of each degree, 0 .. N-1.
+  const std::vector<int>& Keys() const { return this->DegreeKeys; }
+  const std::vector<double>& Frequencies() const { return this->DegreeFrequencies; }
+
+  /// Degree of a value; follows the OutsideRange policy for values out of range or non-finite.
+  /// Inline and branch-light: it is the inner loop of every filter.
+  int Degree(double f) const
+  {
+    if (f >= this->Params.rangeMin && f <= this->Params.rangeMax) // false for NaN
+    {
+      if (this->Degenerate)
+      {
+        return 0;
+      }
+      // First guess from the scaled offset, then one correction step against the stored
+      // thresholds, so that Degree(f) == n exactly when Threshold(n) <= f < Threshold(n+1)
+      // (the ray marcher solves for crossings of the same thresholds). f == max gives N,
+      // which the top degree absorbs (closed on the right).
+      int n = static_cast<int>((f - this->Params.rangeMin) * this->DegreesPerUnit);
+      n = n < this->LastDegree ? n : this->LastDegree;
+      n -= (f < this->Thresholds[n]);
+      n += (n < this->LastDegree && f >= this->Thresholds[n + 1]);
+      return n;
+    }
+    return this->OutsideDegree(f);
+  }
+
+  Note Map(double f) const
+  {
+    const int n = this->Degree(f);
+    if (n < 0)
+    {
+      return Note{ SilentDegree, SilentKey, 0.0 };
+    }
+    return Note{ n, this->DegreeKeys[n], this->DegreeFrequencies[n] };
+  }
+
+  /// Lower threshold of degree n: f_min + n * dd (n = N gives f_max). Used by the ray marcher
+  /// to solve for the exact crossings.
+  double Threshold(int n) const;
+
+private:
+  int OutsideDegree(double f) const;
+
+  MappingParameters Params;
+  std::vector<int> StepPattern;
+  std::vector<int> DegreeKeys;
+  std::vector<double> DegreeFrequencies;
+  std::vector<double> Thresholds; // N + 1 values, Thresholds[N] == f_max
+  double DegreesPerUnit = 0.0;
+  int LastDegree = 0;
+  bool Degenerate = false;
+};
+
+} // namespace sonicvolume
+
+#endif

@@ -1,0 +1,10 @@
+# Tests mirror the layers: Core (GoogleTest, no VTK), Filters (VTK-level), Python (pvpython),
+# GUI (the real ParaView client under Xvfb). Benchmarks build here but are not tests.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(Core)
+add_subdirectory(Filters)
+add_subdirectory(Python)
+add_subdirectory(GUI)
+add_subdirectory(Benchmarks)

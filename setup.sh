@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# SonicVolume set-up: installs every Debian package the build, the demo and the tests need.
+# This is the only place the project installs anything; .ci/run and the README call it.
+set -euo pipefail
+
+PACKAGES=(
+  # Build tools and test frameworks
+  build-essential cmake git pkg-config libgtest-dev libgmock-dev libbenchmark-dev
+  # ParaView 5.11 and the development packages its CMake config insists on
+  paraview paraview-dev python3-paraview python3-numpy
+  qtbase5-dev qttools5-dev qtxmlpatterns5-dev-tools libqt5svg5-dev libqt5opengl5-dev
+  libboost-dev libexpat1-dev libavformat-dev libavcodec-dev libavutil-dev libswscale-dev
+  libswresample-dev libfreetype-dev libgdal-dev libgl2ps-dev libglew-dev libhdf5-dev libjpeg-dev
+  liblz4-dev liblzma-dev libxml2-dev mpi-default-dev libnetcdf-dev libgl-dev libpng-dev
+  libtheora-dev libtiff-dev libx11-dev zlib1g-dev libutfcpp-dev libdouble-conversion-dev
+  libpugixml-dev libjsoncpp-dev libfmt-dev libogg-dev libproj-dev libsqlite3-dev libprotobuf-dev
+  libcgns-dev libtbb-dev libcli11-dev nlohmann-json3-dev libxt-dev python3-dev
+  # Audio: HRTF and playback
+  libopenal-dev libmysofa-dev
+  # Headless rendering for screenshots and GUI tests
+  xvfb xauth
+  # Independent readers of exported audio and MIDI files (used by tests)
+  sox ffmpeg python3-mido
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "setup.sh: installing ${#missing[@]} packages: ${missing[*]}"
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y "${missing[@]}"
+else
+  echo "setup.sh: all packages present"
+fi

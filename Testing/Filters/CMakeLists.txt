@@ -1,1 +1,10 @@
-# Filters
+# VTK-level tests of the filters (GoogleTest linked with the SonicVolume::Filters module).
+add_executable(SonicVolumeFilterTests
+  TestMIDIField.cxx)
+target_link_libraries(SonicVolumeFilterTests PRIVATE
+  SonicVolume::Filters
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  GTest::gtest_main)
+gtest_discover_tests(SonicVolumeFilterTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 30)

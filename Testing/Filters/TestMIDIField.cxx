@@ -1,0 +1,465 @@
+// VTK-level tests of vtkMIDIField on vtkImageData and vtkUnstructuredGrid, with point and cell
+// data, typed arrays, vectors, and the bad inputs that must give a clear error or warning.
+#include "vtkMIDIField.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkShortArray.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace
+{
+const std::vector<int> CMajor2 = { 60, 62, 64, 65, 67, 69, 71, 72, 74, 76, 77, 79, 81, 83 };
+
+// Collects the error and warning messages a filter emits.
+class MessageLog : public vtkCommand
+{
+public:
+  static MessageLog* New() { return new MessageLog; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    const std::string text = data ? static_cast<const char*>(data) : "";
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings).push_back(text);
+  }
+  bool HasError(const std::string& part) const { return Contains(this->Errors, part); }
+  bool HasWarning(const std::string& part) const { return Contains(this->Warnings, part); }
+  std::vector<std::string> Errors, Warnings;
+
+private:
+  static bool Contains(const std::vector<std::string>& all, const std::string& part)
+  {
+    for (const auto& s : all)
+    {
+      if (s.find(part) != std::string::npos)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+struct FilterRun
+{
+  vtkNew<vtkMIDIField> Filter;
+  vtkNew<MessageLog> Log;
+  FilterRun()
+  {
+    this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Log);
+    this->Filter->AddObserver(vtkCommand::WarningEvent, this->Log);
+  }
+  vtkDataSet* Execute(vtkDataObject* input, const char* array, int association)
+  {
+    this->Filter->SetInputData(input);
+    this->Filter->SetInputArrayToProcess(0, 0, 0, association, array);
+    this->Filter->Update();
+    return vtkDataSet::SafeDownCast(this->Filter->GetOutputDataObject(0));
+  }
+};
+
+// 15 x 1 x 1 image whose point values 0, 1, ..., 14 span a 2-octave major scale of 14
+// degrees with thresholds at every integer: value n maps to degree min(n, 13).
+vtkSmartPointer<vtkImageData> RampImage(vtkDataArray* values)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(static_cast<int>(values->GetNumberOfTuples()), 1, 1);
+  image->GetPointData()->AddArray(values);
+  return image;
+}
+
+template <typename ArrayT>
+vtkSmartPointer<ArrayT> Ramp(const char* name, int n)
+{
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  for (int i = 0; i < n; ++i)
+  {
+    a->InsertNextValue(i);
+  }
+  return a;
+}
+
+std::vector<int> Keys(vtkDataSetAttributes* attributes)
+{
+  std::vector<int> keys;
+  vtkIntArray* a = vtkIntArray::SafeDownCast(attributes->GetArray("MIDIKey"));
+  EXPECT_NE(a, nullptr);
+  for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+  {
+    keys.push_back(a->GetValue(i));
+  }
+  return keys;
+}
+
+std::vector<int> ExpectedRampKeys(int n)
+{
+  std::vector<int> keys;
+  for (int i = 0; i < n; ++i)
+  {
+    keys.push_back(CMajor2[std::min(i, 13)]);
+  }
+  return keys;
+}
+
+// A 3 x 1 x 1 chain of hexahedra as an unstructured grid (16 points, 3 cells), with a point
+// array equal to 14/3 * x (0..14 over x = 0..3) and a cell array of the cell index * 5.
+vtkSmartPointer<vtkUnstructuredGrid> HexChain()
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkFloatArray> px;
+  px->SetName("px");
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 4; ++i)
+      {
+        points->InsertNextPoint(i, j, k);
+        px->InsertNextValue(14.0f / 3.0f * i);
+      }
+  grid->SetPoints(points);
+  auto id = [](int i, int j, int k) { return static_cast<vtkIdType>(i + 4 * (j + 2 * k)); };
+  vtkNew<vtkDoubleArray> cx;
+  cx->SetName("cx");
+  for (int i = 0; i < 3; ++i)
+  {
+    const vtkIdType hex[8] = { id(i, 0, 0), id(i + 1, 0, 0), id(i + 1, 1, 0), id(i, 1, 0),
+      id(i, 0, 1), id(i + 1, 0, 1), id(i + 1, 1, 1), id(i, 1, 1) };
+    grid->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
+    cx->InsertNextValue(5.0 * i);
+  }
+  grid->GetPointData()->AddArray(px);
+  grid->GetCellData()->AddArray(cx);
+  return grid;
+}
+} // namespace
+
+TEST(MIDIField, ImagePointDataRampGivesTheScaleTable)
+{
+  FilterRun run;
+  auto image = RampImage(Ramp<vtkFloatArray>("f", 15));
+  vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  ASSERT_NE(out, nullptr);
+  EXPECT_TRUE(run.Log->Errors.empty());
+  EXPECT_EQ(Keys(out->GetPointData()), ExpectedRampKeys(15));
+  // f = f_max (14) is in the top degree 13.
+  auto* degrees = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("ScaleDegree"));
+  ASSERT_NE(degrees, nullptr);
+  EXPECT_EQ(degrees->GetValue(14), 13);
+  auto* hz = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("Frequency"));
+  ASSERT_NE(hz, nullptr);
+  EXPECT_NEAR(hz->GetValue(0), 261.6255653005986, 1e-9);
+  EXPECT_NEAR(hz->GetValue(5), 440.0, 1e-9);
+  // MIDIKey is the active scalar, so ParaView colours by note.
+  ASSERT_NE(out->GetPointData()->GetScalars(), nullptr);
+  EXPECT_STREQ(out->GetPointData()->GetScalars()->GetName(), "MIDIKey");
+  // The input array is passed through untouched.
+  EXPECT_NE(out->GetPointData()->GetArray("f"), nullptr);
+}
+
+TEST(MIDIField, TypedDispatchCoversIntegerAndDoubleArrays)
+{
+  for (int type = 0; type < 3; ++type)
+  {
+    FilterRun run;
+    vtkSmartPointer<vtkDataArray> values;
+    if (type == 0)
+      values = Ramp<vtkDoubleArray>("f", 15);
+    else if (type == 1)
+      values = Ramp<vtkIntArray>("f", 15);
+    else
+      values = Ramp<vtkShortArray>("f", 15);
+    vtkDataSet* out =
+      run.Execute(RampImage(values), "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    EXPECT_EQ(Keys(out->GetPointData()), ExpectedRampKeys(15)) << values->GetClassName();
+  }
+}
+
+TEST(MIDIField, ImageCellData)
+{
+  FilterRun run;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(16, 2, 2); // 15 x 1 x 1 cells
+  image->GetCellData()->AddArray(Ramp<vtkFloatArray>("c", 15));
+  vtkDataSet* out = run.Execute(image, "c", vtkDataObject::FIELD_ASSOCIATION_CELLS);
+  EXPECT_EQ(Keys(out->GetCellData()), ExpectedRampKeys(15));
+  EXPECT_EQ(out->GetPointData()->GetArray("MIDIKey"), nullptr) << "cell input, cell output";
+}
+
+TEST(MIDIField, UnstructuredGridPointAndCellData)
+{
+  {
+    FilterRun run;
+    vtkDataSet* out =
+      run.Execute(HexChain(), "px", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    ASSERT_TRUE(out && out->IsA("vtkUnstructuredGrid"));
+    // px = 0, 14/3, 28/3, 14 on x = 0..3 -> degrees 0, 4, 9, 13 (14/3 = 4.67, 28/3 = 9.33).
+    std::vector<int> expected;
+    for (int p = 0; p < 16; ++p)
+    {
+      const int i = p % 4;
+      expected.push_back(CMajor2[i == 0 ? 0 : i == 1 ? 4 : i == 2 ? 9 : 13]);
+    }
+    EXPECT_EQ(Keys(out->GetPointData()), expected);
+  }
+  {
+    FilterRun run;
+    vtkDataSet* out = run.Execute(HexChain(), "cx", vtkDataObject::FIELD_ASSOCIATION_CELLS);
+    // cx = 0, 5, 10 over range [0, 10] with 14 degrees: 0, 7, 13 (the top closes the range).
+    EXPECT_EQ(Keys(out->GetCellData()), (std::vector<int>{ 60, 72, 83 }));
+  }
+}
+
+TEST(MIDIField, VectorsUseMagnitudeOrAChosenComponent)
+{
+  vtkNew<vtkDoubleArray> v;
+  v->SetName("v");
+  v->SetNumberOfComponents(3);
+  // Magnitudes 0, 5, 10 (3-4-0 and 6-8-0 triangles); component 2 is 14, 7, 0.
+  v->InsertNextTuple3(0, 0, 14);
+  v->InsertNextTuple3(3, 4, 7);
+  v->InsertNextTuple3(6, 8, 0);
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(3, 1, 1);
+  image->GetPointData()->AddArray(v);
+  {
+    FilterRun run;
+    run.Filter->SetVectorMode(vtkMIDIField::MAGNITUDE);
+    vtkDataSet* out = run.Execute(image, "v", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    // Magnitudes 14, 8.06, 10 over [8.06, 14]: the first is f_max, the second f_min.
+    EXPECT_EQ(Keys(out->GetPointData())[0], 83);
+    EXPECT_EQ(Keys(out->GetPointData())[1], 60);
+  }
+  {
+    FilterRun run;
+    run.Filter->SetVectorMode(vtkMIDIField::COMPONENT);
+    run.Filter->SetComponent(2);
+    vtkDataSet* out = run.Execute(image, "v", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    EXPECT_EQ(Keys(out->GetPointData()), (std::vector<int>{ 83, 72, 60 }));
+  }
+  {
+    FilterRun run;
+    run.Filter->SetVectorMode(vtkMIDIField::COMPONENT);
+    run.Filter->SetComponent(3);
+    run.Execute(image, "v", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    EXPECT_TRUE(run.Log->HasError("Component 3 does not exist")) << "out-of-range component";
+  }
+}
+
+TEST(MIDIField, FieldDataRecordsTheMappingAndLeavesTheInputAlone)
+{
+  FilterRun run;
+  auto image = RampImage(Ramp<vtkFloatArray>("f", 15));
+  vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  vtkFieldData* fd = out->GetFieldData();
+  auto* scale = vtkStringArray::SafeDownCast(fd->GetAbstractArray("MIDI_Scale"));
+  ASSERT_NE(scale, nullptr);
+  EXPECT_EQ(scale->GetValue(0), "Major");
+  auto* range = vtkDoubleArray::SafeDownCast(fd->GetArray("MIDI_Range"));
+  ASSERT_NE(range, nullptr);
+  EXPECT_EQ(range->GetValue(0), 0.0);
+  EXPECT_EQ(range->GetValue(1), 14.0);
+  auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("MIDI_NoteNames"));
+  ASSERT_NE(names, nullptr);
+  ASSERT_EQ(names->GetNumberOfValues(), 14);
+  EXPECT_EQ(names->GetValue(0), "C4");
+  EXPECT_EQ(names->GetValue(13), "B5");
+  auto* thresholds = vtkDoubleArray::SafeDownCast(fd->GetArray("MIDI_Thresholds"));
+  ASSERT_NE(thresholds, nullptr);
+  EXPECT_EQ(thresholds->GetNumberOfTuples(), 15);
+  EXPECT_EQ(image->GetFieldData()->GetAbstractArray("MIDI_Scale"), nullptr)
+    << "the input's field data must not receive the mapping record";
+  EXPECT_STREQ(run.Filter->GetLegendAnnotations(),
+    "60;C4;62;D4;64;E4;65;F4;67;G4;69;A4;71;B4;72;C5;74;D5;76;E5;77;F5;79;G5;81;A5;83;B5");
+}
+
+TEST(MIDIField, CustomRangeAndPolicies)
+{
+  auto image = RampImage(Ramp<vtkFloatArray>("f", 15));
+  const int policies[] = { vtkMIDIField::TONIC, vtkMIDIField::CLAMP, vtkMIDIField::SILENT };
+  // Range [4, 10] with 14 degrees of width 3/7: values 0..3 below, 11..14 above.
+  const int below[] = { 60, 60, -1 };
+  const int above[] = { 60, 83, -1 };
+  for (int i = 0; i < 3; ++i)
+  {
+    FilterRun run;
+    run.Filter->SetUseCustomRange(true);
+    run.Filter->SetCustomRange(4.0, 10.0);
+    run.Filter->SetOutsideRange(policies[i]);
+    vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    const std::vector<int> keys = Keys(out->GetPointData());
+    ASSERT_EQ(keys.size(), 15u);
+    EXPECT_EQ(keys[0], below[i]);
+    EXPECT_EQ(keys[3], below[i]);
+    EXPECT_EQ(keys[4], 60);
+    EXPECT_EQ(keys[7], CMajor2[7]); // (7-4)/(6/14) = 7
+    EXPECT_EQ(keys[10], 83);
+    EXPECT_EQ(keys[11], above[i]);
+    EXPECT_EQ(keys[14], above[i]);
+  }
+}
+
+TEST(MIDIField, NoScalarsIsAnError)
+{
+  FilterRun run;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 4, 1);
+  run.Execute(image, "missing", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  EXPECT_TRUE(run.Log->HasError("no scalar array")) << "errors: " << run.Log->Errors.size();
+}
+
+TEST(MIDIField, EmptyDataWarnsAndPassesThrough)
+{
+  FilterRun run;
+  vtkNew<vtkUnstructuredGrid> empty;
+  vtkDataSet* out = run.Execute(empty, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  EXPECT_TRUE(run.Log->HasWarning("empty"));
+  EXPECT_TRUE(run.Log->Errors.empty());
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(out->GetNumberOfPoints(), 0);
+}
+
+TEST(MIDIField, ConstantFieldIsAllTonicWithAWarning)
+{
+  FilterRun run;
+  vtkNew<vtkFloatArray> c;
+  c->SetName("c");
+  for (int i = 0; i < 8; ++i)
+  {
+    c->InsertNextValue(3.25f);
+  }
+  vtkDataSet* out = run.Execute(RampImage(c), "c", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  EXPECT_TRUE(run.Log->HasWarning("constant"));
+  EXPECT_EQ(Keys(out->GetPointData()), std::vector<int>(8, 60));
+}
+
+TEST(MIDIField, NaNAndInfFollowThePolicyWithAWarning)
+{
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  vtkNew<vtkFloatArray> f;
+  f->SetName("f");
+  for (float v : { 0.0f, nan, 7.0f, inf, 14.0f, -inf })
+  {
+    f->InsertNextValue(v);
+  }
+  auto image = RampImage(f);
+  {
+    FilterRun run; // Tonic: the data range ignores the non-finite values and they map to C4.
+    vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    EXPECT_TRUE(run.Log->HasWarning("3 NaN or Inf"));
+    EXPECT_EQ(Keys(out->GetPointData()), (std::vector<int>{ 60, 60, 72, 60, 83, 60 }));
+  }
+  {
+    FilterRun run;
+    run.Filter->SetOutsideRange(vtkMIDIField::CLAMP);
+    vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    EXPECT_EQ(Keys(out->GetPointData()), (std::vector<int>{ 60, 60, 72, 83, 83, 60 }));
+  }
+  {
+    FilterRun run;
+    run.Filter->SetOutsideRange(vtkMIDIField::SILENT);
+    vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    EXPECT_EQ(Keys(out->GetPointData()), (std::vector<int>{ 60, -1, 72, -1, 83, -1 }));
+    auto* hz = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("Frequency"));
+    EXPECT_EQ(hz->GetValue(1), 0.0);
+  }
+}
+
+TEST(MIDIField, AllNonFiniteWarnsAndMapsByPolicy)
+{
+  FilterRun run;
+  vtkNew<vtkFloatArray> f;
+  f->SetName("f");
+  f->InsertNextValue(std::numeric_limits<float>::quiet_NaN());
+  f->InsertNextValue(std::numeric_limits<float>::infinity());
+  vtkDataSet* out = run.Execute(RampImage(f), "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  EXPECT_TRUE(run.Log->HasWarning("no finite value"));
+  EXPECT_EQ(Keys(out->GetPointData()), (std::vector<int>{ 60, 60 }));
+}
+
+TEST(MIDIField, InvertedOrEmptyCustomRangeIsAnError)
+{
+  for (double hi : { 1.0, 0.5 })
+  {
+    FilterRun run;
+    run.Filter->SetUseCustomRange(true);
+    run.Filter->SetCustomRange(1.0, hi);
+    run.Execute(RampImage(Ramp<vtkFloatArray>("f", 15)), "f",
+      vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    EXPECT_TRUE(run.Log->HasError("min < max")) << hi;
+  }
+}
+
+TEST(MIDIField, OctavesPastKey127AreAnError)
+{
+  FilterRun run;
+  run.Filter->SetOctaves(6); // major from C4: the top degree would be B9 = 131
+  run.Execute(RampImage(Ramp<vtkFloatArray>("f", 15)), "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  EXPECT_TRUE(run.Log->HasError("past MIDI key 127"));
+  EXPECT_STREQ(run.Filter->GetLegendAnnotations(), "") << "no legend for invalid settings";
+}
+
+TEST(MIDIField, MalformedCustomStepsAreAnError)
+{
+  FilterRun run;
+  run.Filter->SetScale(vtkMIDIField::CUSTOM);
+  run.Filter->SetCustomSteps("2 2 H 2");
+  run.Execute(RampImage(Ramp<vtkFloatArray>("f", 15)), "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  EXPECT_TRUE(run.Log->HasError("'H' at position 3"));
+}
+
+TEST(MIDIField, LargeImageMatchesTheCoreMappingEverywhere)
+{
+  // Enough values to run the chunked, threaded path (> 2^22 tuples) and to compare every
+  // value with an independent per-value evaluation of the documented formula.
+  const int nx = 256, ny = 128, nz = 130;
+  vtkNew<vtkFloatArray> f;
+  f->SetName("f");
+  f->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny * nz);
+  for (vtkIdType i = 0; i < f->GetNumberOfTuples(); ++i)
+  {
+    f->SetValue(i, static_cast<float>(std::sin(0.001 * i) * std::cos(0.0007 * i)));
+  }
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(nx, ny, nz);
+  image->GetPointData()->AddArray(f);
+  FilterRun run;
+  vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  auto* keys = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("MIDIKey"));
+  ASSERT_NE(keys, nullptr);
+  double range[2];
+  run.Filter->GetMappedRange(range);
+  vtkIdType mismatches = 0;
+  for (vtkIdType i = 0; i < f->GetNumberOfTuples(); ++i)
+  {
+    const double v = f->GetValue(i);
+    int n = static_cast<int>(std::floor((v - range[0]) / ((range[1] - range[0]) / 14.0)));
+    n = std::min(std::max(n, 0), 13);
+    // Values within 1e-12 of a threshold may round either way in the two evaluations.
+    const double t = (v - range[0]) / (range[1] - range[0]) * 14.0;
+    if (std::abs(t - std::round(t)) < 1e-9)
+    {
+      continue;
+    }
+    mismatches += keys->GetValue(i) != CMajor2[n];
+  }
+  EXPECT_EQ(mismatches, 0);
+}

@@ -1,7 +1,21 @@
 #!/usr/bin/env bash
-# SonicVolume set-up: installs every Debian package the build, the demo and the tests need.
-# This is the only place the project installs anything; .ci/run and the README call it.
+# SonicVolume set-up, the one script that installs anything. On a fresh Debian bookworm:
+#   bash setup.sh demo   install packages, build, run the demo (out/: .vti files, screenshot)
+#   bash setup.sh test   install packages, build, run the whole test suite with ctest
+#   bash setup.sh build  install packages and build only
+#   bash setup.sh deps   install packages only
+# Environment: BUILD_DIR (default ./build), OUT_DIR (default ./out), JOBS (default nproc).
 set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")"
+ACTION="${1:-build}"
+case "$ACTION" in
+  deps|build|demo|test) ;;
+  *) echo "usage: bash setup.sh [deps|build|demo|test]" >&2; exit 2 ;;
+esac
+BUILD_DIR="${BUILD_DIR:-$PWD/build}"
+OUT_DIR="${OUT_DIR:-$PWD/out}"
+JOBS="${JOBS:-$(nproc)}"
 
 PACKAGES=(
   # Build tools and test frameworks
@@ -37,3 +51,20 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
   echo "setup.sh: all packages present"
 fi
+
+[ "$ACTION" = deps ] && exit 0
+
+echo "setup.sh: configuring and building in $BUILD_DIR"
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$BUILD_DIR" -j "$JOBS"
+PLUGIN="$BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so"
+
+case "$ACTION" in
+  demo)
+    # Rendering needs an X server: Debian's VTK cannot render offscreen without one.
+    xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Data/demo.py "$OUT_DIR" --plugin "$PLUGIN"
+    ;;
+  test)
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    ;;
+esac

@@ -350,7 +350,10 @@ int vtkMIDIField::RequestData(
     : static_cast<vtkDataSetAttributes*>(output->GetCellData());
   attributes->AddArray(degrees);
   attributes->AddArray(hz);
-  attributes->SetScalars(keys); // colour by note by default
+  attributes->AddArray(keys);
+  // Colour by note by default. SetScalars() would replace the input's active scalars array;
+  // SetActiveScalars keeps it and only moves the flag.
+  attributes->SetActiveScalars("MIDIKey");
 
   // The mapping record, read by downstream filters and the legend.
   AddFieldValue<std::string, vtkStringArray>(

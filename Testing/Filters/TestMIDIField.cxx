@@ -174,6 +174,17 @@ TEST(MIDIField, ImagePointDataRampGivesTheScaleTable)
   EXPECT_NE(out->GetPointData()->GetArray("f"), nullptr);
 }
 
+TEST(MIDIField, ActiveInputScalarsArePassedThrough)
+{
+  FilterRun run;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(15, 1, 1);
+  image->GetPointData()->SetScalars(Ramp<vtkFloatArray>("f", 15));
+  vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  ASSERT_NE(out->GetPointData()->GetArray("f"), nullptr) << "the mapped array must survive";
+  EXPECT_STREQ(out->GetPointData()->GetScalars()->GetName(), "MIDIKey");
+}
+
 TEST(MIDIField, TypedDispatchCoversIntegerAndDoubleArrays)
 {
   for (int type = 0; type < 3; ++type)

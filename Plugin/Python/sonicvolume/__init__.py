@@ -1,0 +1,103 @@
+"""pvpython helpers for the SonicVolume plugin.
+
+    from paraview.simple import *
+    import sonicvolume
+    sonicvolume.load_plugin()                  # finds the built or installed plugin
+    midi = MIDIField(Input=source, Scalars=['POINTS', 'f'])
+    sonicvolume.apply_piano_legend(midi)       # MIDIKey as a piano-scale legend with note names
+"""
+import colorsys
+import os
+
+__all__ = ["load_plugin", "piano_annotations", "piano_colors", "apply_piano_legend"]
+
+_NOTE_NAMES = ["C", "C#", "D", "D#", "E", "F", "F#", "G", "G#", "A", "A#", "B"]
+
+
+def key_name(key):
+    """Scientific pitch name of a MIDI key (60 -> 'C4'), as the C++ core writes it."""
+    key = int(key)
+    if key < 0 or key > 127:
+        return "-"
+    return "%s%d" % (_NOTE_NAMES[key % 12], key // 12 - 1)
+
+
+def load_plugin(path=None, ns=None):
+    """Loads the SonicVolume plugin into the client (and the server of a builtin session).
+
+    path defaults to $SONICVOLUME_PLUGIN; ns receives the new proxy constructors
+    (MIDIField, ...) and defaults to paraview.simple's namespace."""
+    from paraview import simple
+    path = path or os.environ.get("SONICVOLUME_PLUGIN")
+    if not path or not os.path.exists(path):
+        raise RuntimeError(
+            "SonicVolume plugin not found: pass its path or set SONICVOLUME_PLUGIN "
+            "(got %r)" % (path,))
+    simple.LoadPlugin(path, remote=False, ns=ns if ns is not None else vars(simple))
+    return path
+
+
+def piano_annotations(midi_source):
+    """[(key, name), ...] of every note of a MIDI Field's current mapping, low to high.
+
+    Read from the filter's LegendAnnotations information property, so it needs no data
+    transfer and is valid before the filter has run."""
+    midi_source.UpdatePropertyInformation()
+    text = midi_source.GetPropertyValue("LegendAnnotations")
+    if not text:
+        raise ValueError("the MIDI Field settings are invalid: no notes to show in a legend")
+    items = text.split(";")
+    return [(int(items[i]), items[i + 1]) for i in range(0, len(items), 2)]
+
+
+def piano_colors(keys):
+    """One RGB colour per key, low to high: a hue ramp from blue to red over the scale, with
+    black-key notes (sharps) drawn darker, so the legend reads like a coloured keyboard."""
+    keys = list(keys)
+    colors = []
+    for i, key in enumerate(keys):
+        t = i / max(1, len(keys) - 1)
+        hue = (2.0 / 3.0) * (1.0 - t)  # blue -> cyan -> green -> yellow -> red
+        value = 0.65 if "#" in key_name(key) else 0.95
+        colors.append(colorsys.hsv_to_rgb(hue, 0.85, value))
+    return colors
+
+
+def apply_piano_legend(midi_source, view=None, array="MIDIKey", show_bar=True):
+    """Colours `array` of a MIDI Field output with one colour per note and shows a legend
+    labelled with note names (paper Fig. 6a). Works for surface and volume representations:
+    the lookup table is discretised so that each key is one flat band, and annotated."""
+    from paraview import simple
+    notes = piano_annotations(midi_source)
+    keys = [k for k, _ in notes]
+    if view is None:
+        view = simple.GetActiveViewOrCreate("RenderView")
+    display = simple.GetDisplayProperties(midi_source, view)
+    association = "POINTS" if midi_source.PointData.GetArray(array) is not None else "CELLS"
+    simple.ColorBy(display, (association, array))
+    lut = simple.GetColorTransferFunction(array)
+    lut.InterpretValuesAsCategories = 0
+    lut.AutomaticRescaleRangeMode = "Never"
+    # Near-constant bands: key k is flat over [k - 0.25, k + 0.25] (wider flat parts would make
+    # the volume mapper ask for a huge colour texture), one colour per note, so volume
+    # rendering (which samples the function continuously) shows the same colours as surfaces.
+    lo, hi = keys[0] - 0.5, keys[-1] + 0.5
+    points = []
+    for key, rgb in zip(keys, piano_colors(keys)):
+        for x in (key - 0.25, key + 0.25):
+            points.extend([min(max(x, lo), hi)] + list(rgb))
+    points[0], points[-4] = lo, hi
+    lut.ColorSpace = "RGB"
+    lut.RGBPoints = points
+    lut.Annotations = [str(v) for kv in notes for v in kv]
+    if show_bar:
+        display.SetScalarBarVisibility(view, True)
+        bar = simple.GetScalarBar(lut, view)
+        bar.Title = "Note"
+        bar.ComponentTitle = ""
+        bar.DrawTickLabels = 0
+        bar.DrawTickMarks = 0
+        bar.AddRangeLabels = 0
+        bar.DrawAnnotations = 1
+    return lut
+

@@ -2,6 +2,12 @@
 # without any VTK include directory (so a VTK include fails to compile), and the
 # Core.NoVTKIncludes test greps the sources as a second guard.
 add_library(SonicVolumeCore STATIC
+  AudioFormats.cxx
+  AudioFormats.h
+  ModalSynth.cxx
+  ModalSynth.h
+  RayMarch.cxx
+  RayMarch.h
   ScaleMapping.cxx
   ScaleMapping.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)

@@ -1,5 +1,8 @@
 # Core tests: GoogleTest against the plain C++ core, no VTK.
 add_executable(SonicVolumeCoreTests
+  TestAudioFormats.cxx
+  TestModalSynth.cxx
+  TestRayMarch.cxx
   TestScaleMapping.cxx)
 target_link_libraries(SonicVolumeCoreTests PRIVATE SonicVolume::Core GTest::gtest_main)
 gtest_discover_tests(SonicVolumeCoreTests TEST_PREFIX "Core.")

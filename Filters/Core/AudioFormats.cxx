@@ -1,0 +1,3 @@
+#include "AudioFormats.h"
+
+// Implementation pending (being written now).

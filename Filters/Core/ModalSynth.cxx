@@ -1,0 +1,3 @@
+#include "ModalSynth.h"
+
+// Implementation pending (being written now).

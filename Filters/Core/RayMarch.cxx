@@ -1,0 +1,3 @@
+#include "RayMarch.h"
+
+// Implementation pending (being written now).

@@ -1,0 +1,2 @@
+// Tests pending (being written now).
+#include <gtest/gtest.h>

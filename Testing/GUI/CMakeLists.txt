@@ -1,1 +1,55 @@
-# GUI
+# GUI: the real ParaView client (not pvpython) under Xvfb. It loads the SonicVolume plugin,
+# plays the recorded script MIDIFieldFromMenu.xml (Wavelet from Sources > Alphabetical, MIDI
+# Field from Filters > Sonification, Apply, surface coloured by MIDIKey) and compares the
+# active render view, captured at ParaView's fixed test size of 300x300, with the committed
+# baseline. The client exits non-zero if an event cannot be played (e.g. the menu entry is
+# missing because the plugin did not load) or if the image differs.
+#
+# To regenerate the baseline: move Baseline/MIDIFieldFromMenu.png away, run
+# `ctest -R GUI`; the client then writes the captured view to
+# <build>/Testing/Temporary/MIDIFieldFromMenu.png. Look at it before committing it.
+find_program(XVFB_RUN xvfb-run)
+if (NOT XVFB_RUN)
+  message(WARNING "xvfb-run not found: GUI test GUI.MIDIFieldFromMenu is not added.")
+  return ()
+endif ()
+if (NOT TARGET ParaView::paraview)
+  message(WARNING "ParaView::paraview (the Qt client) not found: GUI test not added.")
+  return ()
+endif ()
+
+get_filename_component(_sonicvolume_plugin_dir "${SONICVOLUME_PLUGIN_FILE}" DIRECTORY)
+set(_sonicvolume_gui_test_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${_sonicvolume_gui_test_dir}")
+
+# Threshold: ParaView's image metric (vtkImageDifference: per-pixel tolerance, 2-pixel shift
+# allowed, then summed) gave 0 for every rerun on this machine, 127.6 when the view shows only
+# the Wavelet (surface coloured by RTData, i.e. MIDI Field not applied) and 130.7 for MIDI
+# Field with its default range instead of the scripted custom range.
+# 10 (a little stricter than ParaView's default 12) leaves room for small rasterisation or
+# font differences of another Mesa/FreeType while staying an order of magnitude below the
+# "filter not applied" error. Do not raise it to make a failing run pass: regenerate the
+# baseline instead, after checking the new image.
+set(MIDIFieldFromMenu_THRESHOLD 10)
+
+add_test(NAME GUI.MIDIFieldFromMenu
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh" "${XVFB_RUN}"
+    "$<TARGET_FILE:ParaView::paraview>"
+      --dr
+      --enable-bt
+      "--plugin-search-paths=${_sonicvolume_plugin_dir}"
+      --plugins=SonicVolume
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/MIDIFieldFromMenu.xml"
+      "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baseline/MIDIFieldFromMenu.png"
+      "--test-threshold=${MIDIFieldFromMenu_THRESHOLD}"
+      "--test-directory=${_sonicvolume_gui_test_dir}"
+      --exit)
+set_tests_properties(GUI.MIDIFieldFromMenu PROPERTIES
+  LABELS "GUI"
+  # About 5 s here; a hung client must not block the suite.
+  TIMEOUT 60
+  # QtTesting reports a missing widget and may then wait forever; stop 5 s after that.
+  TIMEOUT_AFTER_MATCH "5;Couldn't find object"
+  # xvfb-run -a picks a free display by probing lock files, which races when several
+  # Xvfb-based tests start at once under ctest -j; tests using Xvfb share this lock.
+  RESOURCE_LOCK xvfb)

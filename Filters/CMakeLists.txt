@@ -1,9 +1,12 @@
 # The VTK module SonicVolume::Filters: thin vtkAlgorithm adapters over SonicVolume::Core.
 set(classes
-  vtkMIDIField)
+  vtkMIDIField
+  vtkMIDIMapping)
 
 vtk_module_add_module(SonicVolume::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES SonicMappingAdapter.cxx
+  PRIVATE_HEADERS SonicMappingAdapter.h)
 
 # The core is linked privately: no VTK consumer sees its headers through this module.
 vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Core)

@@ -4,4 +4,5 @@ paraview_add_plugin(SonicVolume
   MODULES SonicVolume::Filters
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIField.xml")

@@ -44,123 +44,21 @@
         </Documentation>
       </StringVectorProperty>
 
-      <IntVectorProperty name="VectorMode" label="Vector Mode" command="SetVectorMode"
-                         number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="Magnitude"/>
-          <Entry value="1" text="Component"/>
-        </EnumerationDomain>
-        <Documentation>
-          For arrays with more than one component: map the Euclidean magnitude, or the
-          component chosen below. Ignored for one-component arrays.
-        </Documentation>
-      </IntVectorProperty>
-
-      <IntVectorProperty name="Component" command="SetComponent"
-                         number_of_elements="1" default_values="0">
-        <IntRangeDomain name="range" min="0"/>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="VectorMode" value="1"/>
-        </Hints>
-        <Documentation>
-          Zero-based component to map when Vector Mode is Component. A component the array
-          does not have is an error.
-        </Documentation>
-      </IntVectorProperty>
-
-      <IntVectorProperty name="Scale" command="SetScale" number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="Major"/>
-          <Entry value="1" text="Natural Minor"/>
-          <Entry value="2" text="Harmonic Minor"/>
-          <Entry value="3" text="Major Pentatonic"/>
-          <Entry value="4" text="Minor Pentatonic"/>
-          <Entry value="5" text="Chromatic"/>
-          <Entry value="6" text="Whole Tone"/>
-          <Entry value="7" text="Custom"/>
-        </EnumerationDomain>
-        <Documentation>
-          The musical scale of the degrees, as semitone steps from the tonic: Major 2 2 1 2 2 2 1
-          (the paper's TTSTTTS), Natural Minor 2 1 2 2 1 2 2, Harmonic Minor 2 1 2 2 1 3 1,
-          Major Pentatonic 2 2 3 2 3, Minor Pentatonic 3 2 2 3 2, Chromatic twelve 1s,
-          Whole Tone six 2s, or Custom Steps.
-        </Documentation>
-      </IntVectorProperty>
-
-      <StringVectorProperty name="CustomSteps" label="Custom Steps" command="SetCustomSteps"
-                            number_of_elements="1" default_values="2 2 1 2 2 2 1">
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Scale" value="7"/>
-        </Hints>
-        <Documentation>
-          Semitone steps of the Custom scale, separated by spaces or commas, each from 1 to 12;
-          one octave of the scale is one pass through the list. Malformed steps are an error
-          naming the token.
-        </Documentation>
-      </StringVectorProperty>
-
-      <IntVectorProperty name="Octaves" command="SetOctaves" number_of_elements="1" default_values="2">
-        <IntRangeDomain name="range" min="1" max="10"/>
-        <Documentation>
-          How many octaves of the scale the value range spans (the paper uses 1 to 3). Any
-          count is accepted as long as every key stays within MIDI 0 to 127; more is an error.
-        </Documentation>
-      </IntVectorProperty>
-
-      <IntVectorProperty name="TonicKey" label="Tonic Key" command="SetTonicKey"
-                         number_of_elements="1" default_values="60">
-        <IntRangeDomain name="range" min="0" max="127"/>
-        <Documentation>
-          MIDI key of scale degree 0, the tonic (60 = C4, middle C).
-        </Documentation>
-      </IntVectorProperty>
-
-      <DoubleVectorProperty name="A4Frequency" label="A4 Frequency" command="SetA4Frequency"
-                            number_of_elements="1" default_values="440">
-        <DoubleRangeDomain name="range" min="1"/>
-        <Documentation>
-          Tuning reference: the frequency of A4 (MIDI 69) for equal temperament.
-        </Documentation>
-        <Hints><PanelVisibility mode="advanced"/></Hints>
-      </DoubleVectorProperty>
-
-      <IntVectorProperty name="UseCustomRange" label="Use Custom Range" command="SetUseCustomRange"
-                         number_of_elements="1" default_values="0">
-        <BooleanDomain name="bool"/>
-        <Documentation>
-          Off: the range [f_min, f_max] is the finite range of the chosen array (NaN and Inf
-          excluded). On: use Custom Range.
-        </Documentation>
-      </IntVectorProperty>
-
-      <DoubleVectorProperty name="CustomRange" label="Custom Range" command="SetCustomRange"
-                            number_of_elements="2" default_values="0 1">
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="UseCustomRange" value="1"/>
-        </Hints>
-        <Documentation>
-          The value range [f_min, f_max] mapped onto the scale when Use Custom Range is on.
-          f_max must be greater than f_min.
-        </Documentation>
-      </DoubleVectorProperty>
-
-      <IntVectorProperty name="OutsideRange" label="Outside Range" command="SetOutsideRange"
-                         number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="Tonic"/>
-          <Entry value="1" text="Clamp"/>
-          <Entry value="2" text="Silent"/>
-        </EnumerationDomain>
-        <Documentation>
-          What values outside the range, NaN and Inf become. Tonic (the paper's choice): degree
-          0, so the listener keeps the reference pitch. Clamp: the nearest end of the scale
-          (NaN, which has no nearest end, goes to the tonic). Silent: ScaleDegree -1,
-          MIDIKey -1 and Frequency 0.
-        </Documentation>
-      </IntVectorProperty>
+      <SubProxy command="SetMapping">
+        <Proxy name="Mapping" proxygroup="sonicvolume_mapping" proxyname="MIDIMapping"/>
+        <ExposedProperties>
+          <Property name="VectorMode"/>
+          <Property name="Component"/>
+          <Property name="Scale"/>
+          <Property name="CustomSteps"/>
+          <Property name="Octaves"/>
+          <Property name="TonicKey"/>
+          <Property name="A4Frequency"/>
+          <Property name="UseCustomRange"/>
+          <Property name="CustomRange"/>
+          <Property name="OutsideRange"/>
+        </ExposedProperties>
+      </SubProxy>
 
       <StringVectorProperty name="LegendAnnotations" command="GetLegendAnnotations"
                             information_only="1" number_of_elements="1">

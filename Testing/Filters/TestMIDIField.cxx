@@ -1,6 +1,7 @@
 // VTK-level tests of vtkMIDIField on vtkImageData and vtkUnstructuredGrid, with point and cell
 // data, typed arrays, vectors, and the bad inputs that must give a clear error or warning.
 #include "vtkMIDIField.h"
+#include "vtkMIDIMapping.h"
 
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -252,7 +253,7 @@ TEST(MIDIField, VectorsUseMagnitudeOrAChosenComponent)
   image->GetPointData()->AddArray(v);
   {
     FilterRun run;
-    run.Filter->SetVectorMode(vtkMIDIField::MAGNITUDE);
+    run.Filter->GetMapping()->SetVectorMode(vtkMIDIMapping::MAGNITUDE);
     vtkDataSet* out = run.Execute(image, "v", vtkDataObject::FIELD_ASSOCIATION_POINTS);
     // Magnitudes 14, 8.06, 10 over [8.06, 14]: the first is f_max, the second f_min.
     EXPECT_EQ(Keys(out->GetPointData())[0], 83);
@@ -260,15 +261,15 @@ TEST(MIDIField, VectorsUseMagnitudeOrAChosenComponent)
   }
   {
     FilterRun run;
-    run.Filter->SetVectorMode(vtkMIDIField::COMPONENT);
-    run.Filter->SetComponent(2);
+    run.Filter->GetMapping()->SetVectorMode(vtkMIDIMapping::COMPONENT);
+    run.Filter->GetMapping()->SetComponent(2);
     vtkDataSet* out = run.Execute(image, "v", vtkDataObject::FIELD_ASSOCIATION_POINTS);
     EXPECT_EQ(Keys(out->GetPointData()), (std::vector<int>{ 83, 72, 60 }));
   }
   {
     FilterRun run;
-    run.Filter->SetVectorMode(vtkMIDIField::COMPONENT);
-    run.Filter->SetComponent(3);
+    run.Filter->GetMapping()->SetVectorMode(vtkMIDIMapping::COMPONENT);
+    run.Filter->GetMapping()->SetComponent(3);
     run.Execute(image, "v", vtkDataObject::FIELD_ASSOCIATION_POINTS);
     EXPECT_TRUE(run.Log->HasError("Component 3 does not exist")) << "out-of-range component";
   }
@@ -304,16 +305,16 @@ TEST(MIDIField, FieldDataRecordsTheMappingAndLeavesTheInputAlone)
 TEST(MIDIField, CustomRangeAndPolicies)
 {
   auto image = RampImage(Ramp<vtkFloatArray>("f", 15));
-  const int policies[] = { vtkMIDIField::TONIC, vtkMIDIField::CLAMP, vtkMIDIField::SILENT };
+  const int policies[] = { vtkMIDIMapping::TONIC, vtkMIDIMapping::CLAMP, vtkMIDIMapping::SILENT };
   // Range [4, 10] with 14 degrees of width 3/7: values 0..3 below, 11..14 above.
   const int below[] = { 60, 60, -1 };
   const int above[] = { 60, 83, -1 };
   for (int i = 0; i < 3; ++i)
   {
     FilterRun run;
-    run.Filter->SetUseCustomRange(true);
-    run.Filter->SetCustomRange(4.0, 10.0);
-    run.Filter->SetOutsideRange(policies[i]);
+    run.Filter->GetMapping()->SetUseCustomRange(true);
+    run.Filter->GetMapping()->SetCustomRange(4.0, 10.0);
+    run.Filter->GetMapping()->SetOutsideRange(policies[i]);
     vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
     const std::vector<int> keys = Keys(out->GetPointData());
     ASSERT_EQ(keys.size(), 15u);
@@ -380,13 +381,13 @@ TEST(MIDIField, NaNAndInfFollowThePolicyWithAWarning)
   }
   {
     FilterRun run;
-    run.Filter->SetOutsideRange(vtkMIDIField::CLAMP);
+    run.Filter->GetMapping()->SetOutsideRange(vtkMIDIMapping::CLAMP);
     vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
     EXPECT_EQ(Keys(out->GetPointData()), (std::vector<int>{ 60, 60, 72, 83, 83, 60 }));
   }
   {
     FilterRun run;
-    run.Filter->SetOutsideRange(vtkMIDIField::SILENT);
+    run.Filter->GetMapping()->SetOutsideRange(vtkMIDIMapping::SILENT);
     vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
     EXPECT_EQ(Keys(out->GetPointData()), (std::vector<int>{ 60, -1, 72, -1, 83, -1 }));
     auto* hz = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("Frequency"));
@@ -411,8 +412,8 @@ TEST(MIDIField, InvertedOrEmptyCustomRangeIsAnError)
   for (double hi : { 1.0, 0.5 })
   {
     FilterRun run;
-    run.Filter->SetUseCustomRange(true);
-    run.Filter->SetCustomRange(1.0, hi);
+    run.Filter->GetMapping()->SetUseCustomRange(true);
+    run.Filter->GetMapping()->SetCustomRange(1.0, hi);
     run.Execute(RampImage(Ramp<vtkFloatArray>("f", 15)), "f",
       vtkDataObject::FIELD_ASSOCIATION_POINTS);
     EXPECT_TRUE(run.Log->HasError("min < max")) << hi;
@@ -422,7 +423,7 @@ TEST(MIDIField, InvertedOrEmptyCustomRangeIsAnError)
 TEST(MIDIField, OctavesPastKey127AreAnError)
 {
   FilterRun run;
-  run.Filter->SetOctaves(6); // major from C4: the top degree would be B9 = 131
+  run.Filter->GetMapping()->SetOctaves(6); // major from C4: the top degree would be B9 = 131
   run.Execute(RampImage(Ramp<vtkFloatArray>("f", 15)), "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
   EXPECT_TRUE(run.Log->HasError("past MIDI key 127"));
   EXPECT_STREQ(run.Filter->GetLegendAnnotations(), "") << "no legend for invalid settings";
@@ -431,8 +432,8 @@ TEST(MIDIField, OctavesPastKey127AreAnError)
 TEST(MIDIField, MalformedCustomStepsAreAnError)
 {
   FilterRun run;
-  run.Filter->SetScale(vtkMIDIField::CUSTOM);
-  run.Filter->SetCustomSteps("2 2 H 2");
+  run.Filter->GetMapping()->SetScale(vtkMIDIMapping::CUSTOM);
+  run.Filter->GetMapping()->SetCustomSteps("2 2 H 2");
   run.Execute(RampImage(Ramp<vtkFloatArray>("f", 15)), "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
   EXPECT_TRUE(run.Log->HasError("'H' at position 3"));
 }

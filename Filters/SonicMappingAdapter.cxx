@@ -1,0 +1,184 @@
+#include "SonicMappingAdapter.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkMIDIMapping.h"
+#include "vtkNew.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace sonicvolume
+{
+namespace adapter
+{
+
+bool Configure(vtkMIDIMapping* settings, double lo, double hi, ScaleMapping& mapping,
+  std::string& error)
+{
+  MappingParameters p;
+  p.scale = static_cast<Scale>(settings->GetScale());
+  if (p.scale == Scale::Custom &&
+    !ParseSteps(settings->GetCustomSteps() ? settings->GetCustomSteps() : "", p.customSteps, error))
+  {
+    return false;
+  }
+  p.octaves = settings->GetOctaves();
+  p.tonicKey = settings->GetTonicKey();
+  p.a4Hz = settings->GetA4Frequency();
+  p.rangeMin = lo;
+  p.rangeMax = hi;
+  p.outside = static_cast<OutsideRange>(settings->GetOutsideRange());
+  return mapping.Configure(p, error);
+}
+
+bool SelectComponent(vtkMIDIMapping* settings, vtkDataArray* array, int& component,
+  std::string& error)
+{
+  const int numComps = array->GetNumberOfComponents();
+  component = -1;
+  if (numComps == 1)
+  {
+    component = 0;
+  }
+  else if (settings->GetVectorMode() == vtkMIDIMapping::COMPONENT)
+  {
+    component = settings->GetComponent();
+    if (component < 0 || component >= numComps)
+    {
+      error = "Component " + std::to_string(component) + " does not exist; '" +
+        std::string(array->GetName() ? array->GetName() : "") + "' has " +
+        std::to_string(numComps) + " components";
+      return false;
+    }
+  }
+  return true;
+}
+
+double ValueOf(vtkDataArray* array, vtkIdType t, int component)
+{
+  if (component >= 0)
+  {
+    return array->GetComponent(t, component);
+  }
+  double sum = 0.0;
+  for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+  {
+    const double v = array->GetComponent(t, c);
+    sum += v * v;
+  }
+  return std::sqrt(sum);
+}
+
+namespace
+{
+struct FiniteRangeWorker
+{
+  double Range[2] = { std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity() };
+
+  template <typename ArrayT>
+  void operator()(ArrayT* array, int component)
+  {
+    const auto tuples = vtk::DataArrayTupleRange(array);
+    struct MinMax
+    {
+      double Min = std::numeric_limits<double>::infinity();
+      double Max = -std::numeric_limits<double>::infinity();
+    };
+    vtkSMPThreadLocal<MinMax> local;
+    vtkSMPTools::For(0, tuples.size(), [&](vtkIdType begin, vtkIdType end) {
+      MinMax& mm = local.Local();
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const double f = ScalarOf(tuples, t, component);
+        if (std::isfinite(f))
+        {
+          mm.Min = std::min(mm.Min, f);
+          mm.Max = std::max(mm.Max, f);
+        }
+      }
+    });
+    for (const MinMax& mm : local)
+    {
+      this->Range[0] = std::min(this->Range[0], mm.Min);
+      this->Range[1] = std::max(this->Range[1], mm.Max);
+    }
+  }
+};
+} // namespace
+
+bool FiniteRange(vtkDataArray* array, int component, double range[2])
+{
+  FiniteRangeWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(array, worker, component))
+  {
+    worker(array, component); // an unusual array type: the generic vtkDataArray path
+  }
+  range[0] = worker.Range[0];
+  range[1] = worker.Range[1];
+  return range[0] <= range[1];
+}
+
+namespace
+{
+template <typename T, typename ArrayT>
+void AddValue(vtkFieldData* fd, const char* name, const T& value)
+{
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+} // namespace
+
+void RecordMapping(const ScaleMapping& mapping, const char* sourceArray, int component,
+  vtkFieldData* fd)
+{
+  const MappingParameters& p = mapping.Parameters();
+  AddValue<std::string, vtkStringArray>(fd, "MIDI_Scale", ScaleName(p.scale));
+  AddValue<std::string, vtkStringArray>(fd, "MIDI_OutsideRange", OutsideRangeName(p.outside));
+  AddValue<std::string, vtkStringArray>(fd, "MIDI_SourceArray", sourceArray ? sourceArray : "");
+  AddValue<int, vtkIntArray>(fd, "MIDI_TonicKey", p.tonicKey);
+  AddValue<int, vtkIntArray>(fd, "MIDI_Octaves", p.octaves);
+  AddValue<int, vtkIntArray>(fd, "MIDI_Component", component);
+  AddValue<double, vtkDoubleArray>(fd, "MIDI_A4Frequency", p.a4Hz);
+  vtkNew<vtkDoubleArray> range;
+  range->SetName("MIDI_Range");
+  range->InsertNextValue(p.rangeMin);
+  range->InsertNextValue(p.rangeMax);
+  fd->AddArray(range);
+  vtkNew<vtkIntArray> steps;
+  steps->SetName("MIDI_ScaleSteps");
+  for (int s : mapping.Steps())
+  {
+    steps->InsertNextValue(s);
+  }
+  fd->AddArray(steps);
+  vtkNew<vtkIntArray> keys;
+  keys->SetName("MIDI_Keys");
+  vtkNew<vtkStringArray> names;
+  names->SetName("MIDI_NoteNames");
+  vtkNew<vtkDoubleArray> thresholds;
+  thresholds->SetName("MIDI_Thresholds");
+  for (int n = 0; n < mapping.NumberOfDegrees(); ++n)
+  {
+    keys->InsertNextValue(mapping.Keys()[n]);
+    names->InsertNextValue(KeyName(mapping.Keys()[n]));
+    thresholds->InsertNextValue(mapping.Threshold(n));
+  }
+  thresholds->InsertNextValue(mapping.Threshold(mapping.NumberOfDegrees()));
+  fd->AddArray(keys);
+  fd->AddArray(names);
+  fd->AddArray(thresholds);
+}
+
+} // namespace adapter
+} // namespace sonicvolume

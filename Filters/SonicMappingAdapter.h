@@ -1,0 +1,67 @@
+// Private to the SonicVolume::Filters module: the glue between vtkMIDIMapping / VTK arrays
+// and the core's ScaleMapping, shared by every filter that maps values to notes.
+#ifndef SonicMappingAdapter_h
+#define SonicMappingAdapter_h
+
+#include "ScaleMapping.h"
+
+#include "vtkType.h"
+
+#include <cmath>
+#include <string>
+
+class vtkDataArray;
+class vtkFieldData;
+class vtkMIDIMapping;
+
+namespace sonicvolume
+{
+namespace adapter
+{
+
+/// The value of tuple t of a typed tuple range (vtk::DataArrayTupleRange) that is mapped:
+/// one component, or the Euclidean magnitude when component < 0. Templated so that array
+/// loops dispatched by vtkArrayDispatch make no virtual call per value.
+template <typename TupleRangeT>
+inline double ScalarOf(const TupleRangeT& tuples, vtkIdType t, int component)
+{
+  const auto tuple = tuples[t];
+  if (component >= 0)
+  {
+    return static_cast<double>(tuple[component]);
+  }
+  double sum = 0.0;
+  for (const auto v : tuple)
+  {
+    const double d = static_cast<double>(v);
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+/// Core parameters from the settings for the value range [lo, hi]. False with a message
+/// when the settings are invalid (malformed custom steps, keys past 127, ...).
+bool Configure(vtkMIDIMapping* settings, double lo, double hi, ScaleMapping& mapping,
+  std::string& error);
+
+/// Which component of `array` the settings map: 0..n-1, or -1 for the magnitude. False with
+/// a message when the chosen component does not exist. One-component arrays always give 0.
+bool SelectComponent(vtkMIDIMapping* settings, vtkDataArray* array, int& component,
+  std::string& error);
+
+/// The value of tuple t that is mapped (one component or the magnitude), through the
+/// generic vtkDataArray API: for the few values a ray needs, not for whole-array loops.
+double ValueOf(vtkDataArray* array, vtkIdType t, int component);
+
+/// Finite [min, max] of the mapped value over tuples [0, n) (typed dispatch, vtkSMPTools).
+/// Returns false when there is no finite value.
+bool FiniteRange(vtkDataArray* array, int component, double range[2]);
+
+/// Adds the MIDI_* arrays that record the mapping to `fieldData`.
+void RecordMapping(const ScaleMapping& mapping, const char* sourceArray, int component,
+  vtkFieldData* fieldData);
+
+} // namespace adapter
+} // namespace sonicvolume
+
+#endif

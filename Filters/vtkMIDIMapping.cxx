@@ -1,0 +1,42 @@
+#include "vtkMIDIMapping.h"
+
+#include "SonicMappingAdapter.h"
+
+#include "vtkObjectFactory.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkMIDIMapping);
+
+const char* vtkMIDIMapping::GetLegendAnnotations()
+{
+  // The keys depend on the scale settings only, so a nominal range serves.
+  sonicvolume::ScaleMapping mapping;
+  std::string error;
+  this->LegendAnnotations.clear();
+  if (sonicvolume::adapter::Configure(this, 0.0, 1.0, mapping, error))
+  {
+    std::ostringstream out;
+    for (size_t n = 0; n < mapping.Keys().size(); ++n)
+    {
+      out << (n ? ";" : "") << mapping.Keys()[n] << ";" << sonicvolume::KeyName(mapping.Keys()[n]);
+    }
+    this->LegendAnnotations = out.str();
+  }
+  return this->LegendAnnotations.c_str();
+}
+
+void vtkMIDIMapping::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "CustomSteps: " << this->CustomSteps << "\n";
+  os << indent << "Octaves: " << this->Octaves << "\n";
+  os << indent << "TonicKey: " << this->TonicKey << "\n";
+  os << indent << "A4Frequency: " << this->A4Frequency << "\n";
+  os << indent << "UseCustomRange: " << this->UseCustomRange << "\n";
+  os << indent << "CustomRange: " << this->CustomRange[0] << " " << this->CustomRange[1] << "\n";
+  os << indent << "OutsideRange: " << this->OutsideRange << "\n";
+  os << indent << "VectorMode: " << this->VectorMode << "\n";
+  os << indent << "Component: " << this->Component << "\n";
+}

@@ -1,0 +1,128 @@
+/**
+ * @class   vtkMIDIMapping
+ * @brief   The settings of the auditory transfer function, shared by every SonicVolume filter.
+ *
+ * Value -> scale degree -> MIDI key -> Hz (paper section 3.4.1). MIDI Field, Ray Sonification
+ * and the pattern queries all hold one of these (in ParaView as the "Mapping" sub-proxy whose
+ * properties they expose), so a field sounds the same whichever filter maps it. The mapping
+ * itself is computed by sonicvolume::ScaleMapping in Filters/Core.
+ */
+#ifndef vtkMIDIMapping_h
+#define vtkMIDIMapping_h
+
+#include "SonicVolumeFiltersModule.h" // for export macro
+#include "vtkObject.h"
+
+#include <string> // for std::string
+
+class SONICVOLUMEFILTERS_EXPORT vtkMIDIMapping : public vtkObject
+{
+public:
+  static vtkMIDIMapping* New();
+  vtkTypeMacro(vtkMIDIMapping, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ScaleType
+  {
+    MAJOR = 0,
+    NATURAL_MINOR,
+    HARMONIC_MINOR,
+    MAJOR_PENTATONIC,
+    MINOR_PENTATONIC,
+    CHROMATIC,
+    WHOLE_TONE,
+    CUSTOM
+  };
+  enum OutsideRangePolicy
+  {
+    TONIC = 0,
+    CLAMP,
+    SILENT
+  };
+  enum VectorModeType
+  {
+    MAGNITUDE = 0,
+    COMPONENT
+  };
+
+  ///@{
+  /// Musical scale of the degrees (default MAJOR, the paper's TTSTTTS).
+  vtkSetClampMacro(Scale, int, MAJOR, CUSTOM);
+  vtkGetMacro(Scale, int);
+  ///@}
+
+  ///@{
+  /// Semitone steps of the CUSTOM scale, e.g. "2 2 1 2 2 2 1".
+  vtkSetStdStringFromCharMacro(CustomSteps);
+  vtkGetCharFromStdStringMacro(CustomSteps);
+  ///@}
+
+  ///@{
+  /// Number of octaves the value range spans (default 2). Any count whose keys stay within
+  /// MIDI 0-127 is accepted; more is an error.
+  vtkSetMacro(Octaves, int);
+  vtkGetMacro(Octaves, int);
+  ///@}
+
+  ///@{
+  /// MIDI key of degree 0, the tonic (default 60 = C4).
+  vtkSetMacro(TonicKey, int);
+  vtkGetMacro(TonicKey, int);
+  ///@}
+
+  ///@{
+  /// Frequency of A4 (MIDI 69) in Hz for equal temperament (default 440).
+  vtkSetMacro(A4Frequency, double);
+  vtkGetMacro(A4Frequency, double);
+  ///@}
+
+  ///@{
+  /// Use CustomRange instead of the finite range of the data (default off).
+  vtkSetMacro(UseCustomRange, bool);
+  vtkGetMacro(UseCustomRange, bool);
+  vtkBooleanMacro(UseCustomRange, bool);
+  vtkSetVector2Macro(CustomRange, double);
+  vtkGetVector2Macro(CustomRange, double);
+  ///@}
+
+  ///@{
+  /// What values outside the range, NaN and Inf become (default TONIC).
+  vtkSetClampMacro(OutsideRange, int, TONIC, SILENT);
+  vtkGetMacro(OutsideRange, int);
+  ///@}
+
+  ///@{
+  /// For arrays with several components: map the MAGNITUDE (default) or one COMPONENT.
+  vtkSetClampMacro(VectorMode, int, MAGNITUDE, COMPONENT);
+  vtkGetMacro(VectorMode, int);
+  vtkSetMacro(Component, int);
+  vtkGetMacro(Component, int);
+  ///@}
+
+  /// "key;name;key;name;..." for every degree of the current settings, for a categorical
+  /// colour legend (ParaView's Annotations). The keys do not depend on the data. Empty when
+  /// the settings are invalid.
+  const char* GetLegendAnnotations();
+
+protected:
+  vtkMIDIMapping() = default;
+  ~vtkMIDIMapping() override = default;
+
+private:
+  vtkMIDIMapping(const vtkMIDIMapping&) = delete;
+  void operator=(const vtkMIDIMapping&) = delete;
+
+  int Scale = MAJOR;
+  std::string CustomSteps = "2 2 1 2 2 2 1";
+  int Octaves = 2;
+  int TonicKey = 60;
+  double A4Frequency = 440.0;
+  bool UseCustomRange = false;
+  double CustomRange[2] = { 0.0, 1.0 };
+  int OutsideRange = TONIC;
+  int VectorMode = MAGNITUDE;
+  int Component = 0;
+  std::string LegendAnnotations;
+};
+
+#endif

@@ -11,3 +11,13 @@ endforeach ()
 add_test(NAME Core.NoVTKIncludes
   COMMAND "${CMAKE_COMMAND}" -DCORE_DIR=${PROJECT_SOURCE_DIR}/Filters/Core
           -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckNoVTKIncludes.cmake")
+
+# Exported files read back by independent tools: the helper writes known WAV and MIDI files
+# with SonicVolume::Core, the script checks them with soxi, ffprobe, sox and mido (installed
+# by setup.sh; a missing tool fails the test rather than skipping it).
+add_executable(SonicVolumeWriteSampleFiles WriteSampleFiles.cxx)
+target_link_libraries(SonicVolumeWriteSampleFiles PRIVATE SonicVolume::Core)
+add_test(NAME Core.ExportedFilesReadBack
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_exported_files.py"
+          "$<TARGET_FILE:SonicVolumeWriteSampleFiles>" "${CMAKE_CURRENT_BINARY_DIR}/exported-files")
+set_tests_properties(Core.ExportedFilesReadBack PROPERTIES TIMEOUT 120)

@@ -1,3 +1,702 @@
+// SonicVolume core: ray marching into modal areas (see RayMarch.h).
+//
+// Design notes
+//  - MarchExact works in index space: a point x maps to g = (x - origin) / spacing, so the
+//    grid is the box [0, dims-1] on every axis and cell (i, j, k) is [i, i+1] x [j, j+1] x
+//    [k, k+1]. The ray is g(t) = a + t b with t in [0, 1] along p1 -> p2.
+//  - Cells are walked with the Amanatides-Woo 3D-DDA. The crossing parameter of each cell
+//    face is recomputed from a and b (never accumulated), so long rays do not drift.
+//  - Inside a cell the field is expanded in local coordinates (u, v, w) in [0, 1] and a local
+//    ray parameter s in [0, 1] from the cell's entry to its exit. The coefficients of the cubic
+//    in s are then of the size of the corner differences whatever the ray length or the
+//    world coordinates, and the crossings keep full relative precision.
+//  - The degree of each piece between crossings is mapping.Degree() of the field at the
+//    piece's midpoint, so the half-open thresholds and the OutsideRange policy are honoured
+//    exactly as ScaleMapping defines them.
+//  - On abort (progress returned false) the areas found so far are returned; the last one
+//    ends where the march stopped, and report.aborted is true.
 #include "RayMarch.h"
 
-// Implementation pending (being written now).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace sonicvolume
+{
+
+namespace
+{
+
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+constexpr std::int64_t ProgressInterval = 4096;
+
+// k[0] + k[1] t + k[2] t^2 + k[3] t^3 (Horner).
+inline double Evaluate(const double k[4], double t)
+{
+  return ((k[3] * t + k[2]) * t + k[1]) * t + k[0];
+}
+
+inline double EvaluateDerivative(const double k[4], double t)
+{
+  return (3.0 * k[3] * t + 2.0 * k[2]) * t + k[1];
+}
+
+// The root of a polynomial that is monotonic on [lo, hi] with f(lo) and f(hi) non-zero and
+// of opposite signs. Safeguarded Newton: a Newton step is taken when it stays strictly inside
+// the bracket and at least halves the previous step, otherwise the bracket is bisected. Every
+// evaluation shrinks the bracket; the loop stops when the bracket is two adjacent doubles (it
+// cannot shrink any more) or an evaluation gives exactly zero.
+double SolveMonotonic(const double k[4], double lo, double hi, double flo, double fhi)
+{
+  const bool loNegative = flo < 0.0;
+  // Start from the secant (regula falsi) point: exact for a linear polynomial.
+  double x = lo - flo * ((hi - lo) / (fhi - flo));
+  if (!(x > lo && x < hi))
+  {
+    x = lo + 0.5 * (hi - lo);
+  }
+  double previousStep = hi - lo;
+  // Bisection alone needs at most ~2100 halvings to reach adjacent doubles from any bracket.
+  for (int iteration = 0; iteration < 4000; ++iteration)
+  {
+    const double fx = Evaluate(k, x);
+    if (fx == 0.0)
+    {
+      return x;
+    }
+    if (!std::isfinite(fx))
+    {
+      break; // overflow in the evaluation: keep the best bracket end
+    }
+    if ((fx < 0.0) == loNegative)
+    {
+      lo = x;
+      flo = fx;
+    }
+    else
+    {
+      hi = x;
+      fhi = fx;
+    }
+    const double mid = lo + 0.5 * (hi - lo);
+    if (!(mid > lo && mid < hi))
+    {
+      break; // lo and hi are adjacent doubles
+    }
+    const double dfx = EvaluateDerivative(k, x);
+    const double step = fx / dfx; // inf or NaN when dfx == 0: rejected below
+    double next = mid;
+    if (std::isfinite(step) && 2.0 * std::fabs(step) <= previousStep)
+    {
+      double candidate = x - step;
+      if (candidate == x)
+      {
+        // The Newton step is below half an ulp: test the neighbouring double towards the
+        // inside of the bracket (x is one of the bracket ends).
+        candidate = std::nextafter(x, x == lo ? hi : lo);
+      }
+      if (candidate > lo && candidate < hi)
+      {
+        next = candidate;
+      }
+    }
+    previousStep = std::fabs(next - x);
+    x = next;
+  }
+  return std::fabs(flo) <= std::fabs(fhi) ? lo : hi;
+}
+
+// Critical points (roots of 3a t^2 + 2b t + c) of the cubic k, unsorted. Returns how many.
+int CriticalPoints(const double k[4], double out[2])
+{
+  double qa = 3.0 * k[3];
+  double qb = 2.0 * k[2];
+  double qc = k[1];
+  const double largest = std::max({ std::fabs(qa), std::fabs(qb), std::fabs(qc) });
+  if (!(largest > 0.0))
+  {
+    return 0;
+  }
+  // Exact power-of-two scaling so that the discriminant neither overflows nor underflows.
+  const int e = std::ilogb(largest);
+  qa = std::ldexp(qa, -e);
+  qb = std::ldexp(qb, -e);
+  qc = std::ldexp(qc, -e);
+  if (qa == 0.0)
+  {
+    if (qb == 0.0)
+    {
+      return 0;
+    }
+    out[0] = -qc / qb;
+    return 1;
+  }
+  // b^2 - 4ac with the rounding errors of both products compensated (fma), which keeps the
+  // sign of a nearly zero discriminant right.
+  const double bb = qb * qb;
+  const double bbError = std::fma(qb, qb, -bb);
+  const double ac4 = 4.0 * qa * qc;
+  const double ac4Error = std::fma(4.0 * qa, qc, -ac4);
+  const double disc = (bb - ac4) + (bbError - ac4Error);
+  if (disc < 0.0)
+  {
+    return 0;
+  }
+  if (disc == 0.0)
+  {
+    out[0] = -qb / (2.0 * qa);
+    return 1;
+  }
+  // Citardauq form: no cancellation between qb and the square root.
+  const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+  out[0] = q / qa;
+  if (q != 0.0)
+  {
+    out[1] = qc / q;
+    return 2;
+  }
+  return 1;
+}
+
+// Roots of the cubic k (value already subtracted) in [lo, hi], appended in ascending order.
+void RootsOfCubic(const double k[4], double lo, double hi, std::vector<double>& roots)
+{
+  double points[4];
+  int count = 0;
+  points[count++] = lo;
+  double critical[2];
+  const int nc = CriticalPoints(k, critical);
+  if (nc == 2 && critical[1] < critical[0])
+  {
+    std::swap(critical[0], critical[1]);
+  }
+  for (int i = 0; i < nc; ++i)
+  {
+    if (critical[i] > points[count - 1] && critical[i] < hi)
+    {
+      points[count++] = critical[i];
+    }
+  }
+  if (hi > lo)
+  {
+    points[count++] = hi;
+  }
+
+  const std::size_t first = roots.size();
+  double fPrevious = Evaluate(k, points[0]);
+  if (fPrevious == 0.0)
+  {
+    roots.push_back(points[0]);
+  }
+  for (int i = 1; i < count; ++i)
+  {
+    const double f = Evaluate(k, points[i]);
+    if (fPrevious != 0.0 && f != 0.0 && ((fPrevious < 0.0) != (f < 0.0)))
+    {
+      roots.push_back(SolveMonotonic(k, points[i - 1], points[i], fPrevious, f));
+    }
+    if (f == 0.0)
+    {
+      roots.push_back(points[i]);
+    }
+    fPrevious = f;
+  }
+  // Each piece gives at most one root, in order; a solver result can only coincide with a
+  // piece end, so removing equal neighbours is enough to de-duplicate.
+  roots.erase(std::unique(roots.begin() + static_cast<std::ptrdiff_t>(first), roots.end()),
+    roots.end());
+}
+
+inline bool SameNote(const ModalArea& area, const Note& note)
+{
+  return area.key == note.key && area.degree == note.degree;
+}
+
+// Collects runs into modal areas: merges a run into the previous area when the note is the
+// same, and drops areas that would have zero length, so that starts strictly increase and
+// each area's end is the next one's start.
+class AreaBuilder
+{
+public:
+  explicit AreaBuilder(std::vector<ModalArea>& areas)
+    : Areas(areas)
+  {
+  }
+
+  void Begin(double distance, const Note& note)
+  {
+    if (!this->Areas.empty())
+    {
+      ModalArea& last = this->Areas.back();
+      if (SameNote(last, note))
+      {
+        return;
+      }
+      if (!(distance > last.start))
+      {
+        // The last area would be empty: replace it.
+        this->Areas.pop_back();
+        if (!this->Areas.empty())
+        {
+          ModalArea& previous = this->Areas.back();
+          if (SameNote(previous, note))
+          {
+            return; // the previous area simply goes on
+          }
+          previous.end = distance;
+        }
+      }
+      else
+      {
+        last.end = distance;
+      }
+    }
+    this->Areas.push_back(ModalArea{ distance, distance, note.degree, note.key, note.frequency });
+  }
+
+  void Finish(double distance)
+  {
+    while (this->Areas.size() > 1 && !(distance > this->Areas.back().start))
+    {
+      this->Areas.pop_back();
+    }
+    if (!this->Areas.empty())
+    {
+      this->Areas.back().end = distance;
+    }
+  }
+
+private:
+  std::vector<ModalArea>& Areas;
+};
+
+bool Finite3(const double p[3])
+{
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+
+std::string FormatNumber(double x)
+{
+  std::ostringstream out;
+  out.precision(6);
+  out << x;
+  return out.str();
+}
+
+std::string FormatCount(double n)
+{
+  if (n < 9.0e18)
+  {
+    return std::to_string(static_cast<std::int64_t>(n));
+  }
+  std::ostringstream out;
+  out.precision(3);
+  out << n;
+  return out.str();
+}
+
+} // namespace
+
+void CubicRootsInInterval(double a, double b, double c, double d, double value, double lo,
+  double hi, std::vector<double>& roots)
+{
+  roots.clear();
+  if (!(std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && std::isfinite(d) &&
+        std::isfinite(value) && std::isfinite(lo) && std::isfinite(hi)) ||
+    !(lo <= hi))
+  {
+    return;
+  }
+  if (a == 0.0 && b == 0.0 && c == 0.0)
+  {
+    // Constant: no isolated root, even when it equals the value.
+    return;
+  }
+  // Exact power-of-two scaling of the whole equation: huge or tiny coefficients neither
+  // overflow nor underflow in the evaluations, and the roots do not change.
+  const double largest =
+    std::max({ std::fabs(a), std::fabs(b), std::fabs(c), std::fabs(d), std::fabs(value) });
+  const int e = std::ilogb(largest);
+  const double k[4] = { std::ldexp(d, -e) - std::ldexp(value, -e), std::ldexp(c, -e),
+    std::ldexp(b, -e), std::ldexp(a, -e) };
+  RootsOfCubic(k, lo, hi, roots);
+}
+
+bool ClipSegmentToBox(const double p1[3], const double p2[3], const double bounds[6], double& t0,
+  double& t1)
+{
+  if (!Finite3(p1) || !Finite3(p2))
+  {
+    return false;
+  }
+  if (p1[0] == p2[0] && p1[1] == p2[1] && p1[2] == p2[2])
+  {
+    return false; // a point, not a segment: at most one point in the box
+  }
+  double lo = 0.0;
+  double hi = 1.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double bmin = bounds[2 * axis];
+    const double bmax = bounds[2 * axis + 1];
+    if (!(bmin <= bmax)) // inverted or NaN bounds
+    {
+      return false;
+    }
+    const double origin = p1[axis];
+    const double direction = p2[axis] - p1[axis];
+    if (direction == 0.0)
+    {
+      // Parallel to this slab: inside it (faces included) or a miss.
+      if (origin < bmin || origin > bmax)
+      {
+        return false;
+      }
+      continue;
+    }
+    double ta = (bmin - origin) / direction;
+    double tb = (bmax - origin) / direction;
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
+    lo = std::max(lo, ta);
+    hi = std::min(hi, tb);
+    if (!(lo < hi))
+    {
+      return false; // empty, or a single point
+    }
+  }
+  t0 = lo;
+  t1 = hi;
+  return true;
+}
+
+std::vector<ModalArea> MarchExact(const RegularGrid& grid, const ScaleMapping& mapping,
+  const double p1[3], const double p2[3], MarchReport& report, const ProgressCallback& progress)
+{
+  report = MarchReport{};
+  std::vector<ModalArea> areas;
+  if (!grid.value || mapping.NumberOfDegrees() < 1)
+  {
+    return areas;
+  }
+
+  double bounds[6];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double o = grid.origin[axis];
+    const double s = grid.spacing[axis];
+    const int n = grid.dims[axis];
+    if (n < 1 || !std::isfinite(o) || (n > 1 && (!std::isfinite(s) || s == 0.0)))
+    {
+      return areas;
+    }
+    const double end = n > 1 ? o + (n - 1) * s : o;
+    bounds[2 * axis] = std::min(o, end);
+    bounds[2 * axis + 1] = std::max(o, end);
+  }
+  double t0 = 0.0;
+  double t1 = 0.0;
+  if (!ClipSegmentToBox(p1, p2, bounds, t0, t1))
+  {
+    return areas;
+  }
+  const double length = std::hypot(p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]);
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    return areas;
+  }
+  report.hit = true;
+  report.entry = t0 * length;
+  report.exit = t1 * length;
+
+  // Index space: g(t) = a + t b.
+  double a[3];
+  double b[3];
+  int cell[3];
+  int direction[3];
+  int lastCell[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int n = grid.dims[axis];
+    if (n == 1)
+    {
+      // Flat axis: the clip guarantees the ray lies in the plane of the data.
+      a[axis] = 0.0;
+      b[axis] = 0.0;
+      cell[axis] = 0;
+      direction[axis] = 0;
+      lastCell[axis] = 0;
+      continue;
+    }
+    const double s = grid.spacing[axis];
+    a[axis] = (p1[axis] - grid.origin[axis]) / s;
+    b[axis] = (p2[axis] - p1[axis]) / s;
+    direction[axis] = b[axis] > 0.0 ? 1 : (b[axis] < 0.0 ? -1 : 0);
+    lastCell[axis] = n - 2;
+    const double g = std::fma(t0, b[axis], a[axis]);
+    const double start = std::floor(g);
+    cell[axis] = start < 0.0 ? 0 : (start > lastCell[axis] ? lastCell[axis] : static_cast<int>(start));
+  }
+
+  // The distinct thresholds, ascending.
+  std::vector<double> thresholds;
+  const int degrees = mapping.NumberOfDegrees();
+  thresholds.reserve(static_cast<std::size_t>(degrees) + 1);
+  for (int n = 0; n <= degrees; ++n)
+  {
+    const double threshold = mapping.Threshold(n);
+    if (thresholds.empty() || threshold > thresholds.back())
+    {
+      thresholds.push_back(threshold);
+    }
+  }
+
+  AreaBuilder builder(areas);
+  const Note nonFinite = mapping.Map(std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> crossings;
+  std::vector<double> roots;
+  const double span = t1 - t0;
+  double tCurrent = t0;
+  double tReached = t0;
+
+  while (true)
+  {
+    // The face where the ray leaves the current cell.
+    double tNext = t1;
+    int exitAxis = -1;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (direction[axis] == 0)
+      {
+        continue;
+      }
+      const double face = direction[axis] > 0 ? cell[axis] + 1.0 : static_cast<double>(cell[axis]);
+      const double tFace = (face - a[axis]) / b[axis];
+      if (tFace < tNext)
+      {
+        tNext = tFace;
+        exitAxis = axis;
+      }
+    }
+    const double tA = tCurrent;
+    const double tB = std::max(tNext, tCurrent);
+
+    if (tB > tA)
+    {
+      ++report.cellsVisited;
+      const double dt = tB - tA;
+      // Corner values c[di][dj][dk]; a flat axis repeats its single layer.
+      double c[2][2][2];
+      bool finite = true;
+      double cmin = Infinity;
+      double cmax = -Infinity;
+      for (int di = 0; di < 2; ++di)
+      {
+        for (int dj = 0; dj < 2; ++dj)
+        {
+          for (int dk = 0; dk < 2; ++dk)
+          {
+            const int i = cell[0] + (grid.dims[0] > 1 ? di : 0);
+            const int j = cell[1] + (grid.dims[1] > 1 ? dj : 0);
+            const int kk = cell[2] + (grid.dims[2] > 1 ? dk : 0);
+            const double value = grid.value(i, j, kk);
+            c[di][dj][dk] = value;
+            if (!std::isfinite(value))
+            {
+              finite = false;
+            }
+            cmin = std::min(cmin, value);
+            cmax = std::max(cmax, value);
+          }
+        }
+      }
+
+      if (!finite)
+      {
+        ++report.nonFiniteCells;
+        builder.Begin(tA * length, nonFinite);
+      }
+      else
+      {
+        // Local coordinates at the cell entry and their change over the cell.
+        double u0[3];
+        double du[3];
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          if (grid.dims[axis] == 1)
+          {
+            u0[axis] = 0.0;
+            du[axis] = 0.0;
+          }
+          else
+          {
+            u0[axis] = std::fma(tA, b[axis], a[axis]) - cell[axis];
+            du[axis] = b[axis] * dt;
+          }
+        }
+        // Along x: e_jk(s) = A + B s.
+        double ea[2][2];
+        double eb[2][2];
+        for (int dj = 0; dj < 2; ++dj)
+        {
+          for (int dk = 0; dk < 2; ++dk)
+          {
+            const double diff = c[1][dj][dk] - c[0][dj][dk];
+            ea[dj][dk] = c[0][dj][dk] + u0[0] * diff;
+            eb[dj][dk] = du[0] * diff;
+          }
+        }
+        // Along y: q_k(s) = e_0k + v(s) (e_1k - e_0k), a quadratic.
+        double q[2][3];
+        for (int dk = 0; dk < 2; ++dk)
+        {
+          const double da = ea[1][dk] - ea[0][dk];
+          const double db = eb[1][dk] - eb[0][dk];
+          q[dk][0] = ea[0][dk] + u0[1] * da;
+          q[dk][1] = eb[0][dk] + u0[1] * db + du[1] * da;
+          q[dk][2] = du[1] * db;
+        }
+        // Along z: p(s) = q_0 + w(s) (q_1 - q_0), the cubic.
+        const double r0 = q[1][0] - q[0][0];
+        const double r1 = q[1][1] - q[0][1];
+        const double r2 = q[1][2] - q[0][2];
+        const double p[4] = { q[0][0] + u0[2] * r0, q[0][1] + u0[2] * r1 + du[2] * r0,
+          q[0][2] + u0[2] * r2 + du[2] * r1, du[2] * r2 };
+
+        crossings.clear();
+        auto first = std::lower_bound(thresholds.begin(), thresholds.end(), cmin);
+        for (auto it = first; it != thresholds.end() && *it <= cmax; ++it)
+        {
+          CubicRootsInInterval(p[3], p[2], p[1], p[0], *it, 0.0, 1.0, roots);
+          crossings.insert(crossings.end(), roots.begin(), roots.end());
+        }
+        std::sort(crossings.begin(), crossings.end());
+
+        double sA = 0.0;
+        const std::size_t pieces = crossings.size() + 1;
+        for (std::size_t piece = 0; piece < pieces; ++piece)
+        {
+          const double sB = piece < crossings.size() ? crossings[piece] : 1.0;
+          if (sB > sA)
+          {
+            const Note note = mapping.Map(Evaluate(p, 0.5 * (sA + sB)));
+            const double t = std::min(tB, tA + sA * dt);
+            builder.Begin(t * length, note);
+            sA = sB;
+          }
+        }
+      }
+      tReached = tB;
+
+      if (progress && report.cellsVisited % ProgressInterval == 0)
+      {
+        if (!progress(span > 0.0 ? (tB - t0) / span : 1.0))
+        {
+          report.aborted = true;
+          break;
+        }
+      }
+    }
+
+    if (exitAxis < 0)
+    {
+      break; // reached t1
+    }
+    cell[exitAxis] += direction[exitAxis];
+    if (cell[exitAxis] < 0 || cell[exitAxis] > lastCell[exitAxis])
+    {
+      break; // left the grid
+    }
+    tCurrent = tB;
+  }
+
+  if (areas.empty())
+  {
+    // Only possible when every cell interval rounded to zero length (a ray that grazes the
+    // box for a few ulps): give it the value of the nearest cell's first corner.
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      cell[axis] = std::min(std::max(cell[axis], 0), lastCell[axis]);
+    }
+    builder.Begin(report.entry, mapping.Map(grid.value(cell[0], cell[1], cell[2])));
+  }
+  builder.Finish(report.aborted ? tReached * length : report.exit);
+  return areas;
+}
+
+std::vector<ModalArea> MarchFixedStep(const std::function<double(double)>& sample,
+  const ScaleMapping& mapping, double entry, double exit, double step, std::int64_t maxSamples,
+  MarchReport& report, std::string& error, const ProgressCallback& progress)
+{
+  report = MarchReport{};
+  error.clear();
+  std::vector<ModalArea> areas;
+  if (!sample)
+  {
+    error = "no sampling function was given to the fixed-step march";
+    return areas;
+  }
+  if (mapping.NumberOfDegrees() < 1)
+  {
+    error = "the scale mapping is not configured";
+    return areas;
+  }
+  if (!(step > 0.0) || !std::isfinite(step))
+  {
+    error = "the fixed step must be a positive finite distance, got " + FormatNumber(step);
+    return areas;
+  }
+  if (!std::isfinite(entry) || !std::isfinite(exit))
+  {
+    error = "the ray's entry and exit distances must be finite";
+    return areas;
+  }
+  if (!(exit > entry))
+  {
+    return areas; // the ray does not cross the data
+  }
+  const double length = exit - entry;
+  const double needed = std::max(1.0, std::ceil(length / step));
+  if (!(needed <= static_cast<double>(maxSamples)))
+  {
+    error = "the fixed step " + FormatNumber(step) + " would need " + FormatCount(needed) +
+      " samples, more than the limit " + std::to_string(maxSamples) + "; use a larger step";
+    return areas;
+  }
+  const std::int64_t samples = static_cast<std::int64_t>(needed);
+  report.hit = true;
+  report.entry = entry;
+  report.exit = exit;
+
+  AreaBuilder builder(areas);
+  double previous = entry;
+  for (std::int64_t k = 0; k < samples; ++k)
+  {
+    double distance = entry + (static_cast<double>(k) + 0.5) * step;
+    distance = std::min(distance, exit);
+    const double value = sample(distance);
+    if (!std::isfinite(value))
+    {
+      ++report.nonFiniteCells;
+    }
+    const Note note = mapping.Map(value);
+    builder.Begin(k == 0 ? entry : 0.5 * (previous + distance), note);
+    previous = distance;
+    ++report.cellsVisited; // samples taken
+    if (progress && (k + 1) % ProgressInterval == 0 && k + 1 < samples)
+    {
+      if (!progress(static_cast<double>(k + 1) / static_cast<double>(samples)))
+      {
+        report.aborted = true;
+        break;
+      }
+    }
+  }
+  builder.Finish(report.aborted ? previous : exit);
+  return areas;
+}
+
+} // namespace sonicvolume

@@ -5,7 +5,10 @@ triangular lattice of Clem vortex cores, with a slow modulation along z), maps i
 with MIDI Field, and writes into OUTDIR (default ./out):
   demo_field.vti       the field
   demo_midi.vti        the field with ScaleDegree, MIDIKey and Frequency
-  demo_volume.png      a volume rendering coloured by note, with the piano legend
+  demo_volume.png      a volume rendering coloured by note, with the piano legend and the
+                       scan ray
+  demo_ray.wav         the scan ray through the vortex row, sonified (16-bit PCM, 48 kHz)
+  demo_ray.mid         the same scan's modes as a Standard MIDI File
 
 Run:  xvfb-run -a pvpython Data/demo.py [OUTDIR]   (with SONICVOLUME_PLUGIN set, or
       --plugin PATH).  setup.sh demo does all of this.
@@ -78,6 +81,17 @@ def main():
     midi.UpdatePipeline()
     SaveData(os.path.join(args.outdir, "demo_midi.vti"), proxy=midi)
 
+    # A scan ray along the front row of vortex cores (y = 0), at mid height: each core is heard as
+    # a dip to the low notes, the superconducting bulk between them as the high ones.
+    ray = RaySonification(registrationName="ScanRay", Input=field)
+    ray.Scalars = ["POINTS", "psi2"]
+    ray.Point1 = [0.0, 0.0, 5.0]
+    ray.Point2 = [23.75, 0.0, 5.0]
+    ray.TotalDuration = 6.0
+    ray.Absorption = 0.02
+    SaveData(os.path.join(args.outdir, "demo_ray.wav"), proxy=OutputPort(ray, 0))
+    SaveData(os.path.join(args.outdir, "demo_ray.mid"), proxy=OutputPort(ray, 2))
+
     view = CreateView("RenderView")
     view.ViewSize = [1024, 768]
     view.OrientationAxesVisibility = 0
@@ -95,6 +109,12 @@ def main():
     opacity.Points = [keys[0] - 0.5, 0.9, 0.5, 0.0,
                       keys[3] + 0.5, 0.25, 0.5, 0.0,
                       keys[-1] + 0.5, 0.01, 0.5, 0.0]
+    # The scan ray, drawn as a white tube (its modal segments carry MIDIKey for colouring too).
+    ray_display = Show(OutputPort(ray, 1), view)
+    ColorBy(ray_display, None)
+    ray_display.AmbientColor = ray_display.DiffuseColor = [1.0, 1.0, 1.0]
+    ray_display.LineWidth = 5.0
+    ray_display.RenderLinesAsTubes = 1
     view.CameraPosition = [12.0, -26.0, 30.0]
     view.CameraFocalPoint = [12.0, 12.0, 5.0]
     view.CameraViewUp = [0.0, 0.5, 0.85]
@@ -103,7 +123,8 @@ def main():
     png = os.path.join(args.outdir, "demo_volume.png")
     SaveScreenshot(png, view, ImageResolution=[1024, 768])
     print("SonicVolume demo wrote:")
-    for name in ("demo_field.vti", "demo_midi.vti", "demo_volume.png"):
+    for name in ("demo_field.vti", "demo_midi.vti", "demo_volume.png", "demo_ray.wav",
+                 "demo_ray.mid"):
         path = os.path.join(args.outdir, name)
         print("  %s (%d bytes)" % (path, os.path.getsize(path)))
 

@@ -1,7 +1,10 @@
 # The VTK module SonicVolume::Filters: thin vtkAlgorithm adapters over SonicVolume::Core.
 set(classes
   vtkMIDIField
-  vtkMIDIMapping)
+  vtkMIDIFileWriter
+  vtkMIDIMapping
+  vtkRaySonification
+  vtkWAVWriter)
 
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}

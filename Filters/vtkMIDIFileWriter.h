@@ -1,0 +1,54 @@
+/**
+ * @class   vtkMIDIFileWriter
+ * @brief   Writes a mode table (Ray Sonification output 2) as a Standard MIDI File.
+ *
+ * One note per sounding mode of ray RayIndex (default 0): note on at Onset, off after
+ * Duration (seconds, exact at the chosen tempo and resolution to one tick), velocity from
+ * Amplitude relative to the loudest mode. Format 0, written atomically.
+ */
+#ifndef vtkMIDIFileWriter_h
+#define vtkMIDIFileWriter_h
+
+#include "SonicVolumeFiltersModule.h" // for export macro
+#include "vtkWriter.h"
+
+#include <string> // for std::string
+
+class SONICVOLUMEFILTERS_EXPORT vtkMIDIFileWriter : public vtkWriter
+{
+public:
+  static vtkMIDIFileWriter* New();
+  vtkTypeMacro(vtkMIDIFileWriter, vtkWriter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+
+  /// Which ray of a multi-ray mode table to write (default 0).
+  vtkSetMacro(RayIndex, int);
+  vtkGetMacro(RayIndex, int);
+
+  /// General MIDI program (default 0, acoustic grand piano) and tempo (default 120 BPM).
+  vtkSetClampMacro(Program, int, 0, 127);
+  vtkGetMacro(Program, int);
+  vtkSetMacro(TempoBPM, double);
+  vtkGetMacro(TempoBPM, double);
+
+protected:
+  vtkMIDIFileWriter() = default;
+  ~vtkMIDIFileWriter() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  void WriteData() override;
+
+private:
+  vtkMIDIFileWriter(const vtkMIDIFileWriter&) = delete;
+  void operator=(const vtkMIDIFileWriter&) = delete;
+
+  std::string FileName;
+  int RayIndex = 0;
+  int Program = 0;
+  double TempoBPM = 120.0;
+};
+
+#endif

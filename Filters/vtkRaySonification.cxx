@@ -1,0 +1,974 @@
+#include "vtkRaySonification.h"
+
+#include "ModalSynth.h"
+#include "RayMarch.h"
+#include "ScaleMapping.h"
+#include "SonicMappingAdapter.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommunicator.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMIDIMapping.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkRaySonification);
+
+namespace
+{
+using sonicvolume::ModalArea;
+
+// One marched ray: its end points and its modal areas (distances from its Point1).
+struct MarchedRay
+{
+  double P1[3];
+  double P2[3];
+  double Length = 0.0;
+  bool Hit = false;
+  double Entry = 0.0;
+  double Exit = 0.0;
+  std::vector<ModalArea> Areas;
+};
+
+double Distance(const double a[3], const double b[3])
+{
+  return std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+    (b[2] - a[2]) * (b[2] - a[2]));
+}
+
+// Samples a dataset's array at world positions: the dataset's own cell interpolation for point
+// data, the containing cell's value for cell data. vtkImageData finds its cells analytically;
+// other datasets go through a static cell locator.
+class FieldSampler
+{
+public:
+  FieldSampler(vtkDataSet* data, vtkDataArray* array, bool pointData, int component)
+    : Data(data)
+    , Array(array)
+    , PointData(pointData)
+    , Component(component)
+  {
+    this->Weights.resize(std::max(8, data->GetMaxCellSize()));
+    if (!vtkImageData::SafeDownCast(data))
+    {
+      this->Locator->SetDataSet(data);
+      this->Locator->BuildLocator();
+    }
+  }
+
+  // The value at x, or false when x is outside every cell of this dataset.
+  bool Sample(const double x[3], double& value)
+  {
+    double pcoords[3];
+    int subId = 0;
+    double p[3] = { x[0], x[1], x[2] };
+    vtkIdType cellId = -1;
+    if (vtkImageData::SafeDownCast(this->Data))
+    {
+      cellId = this->Data->FindCell(p, nullptr, -1, 1e-12, subId, pcoords, this->Weights.data());
+    }
+    else
+    {
+      cellId = this->Locator->FindCell(p, 1e-12, this->Cell, subId, pcoords, this->Weights.data());
+    }
+    if (cellId < 0)
+    {
+      return false;
+    }
+    if (!this->PointData)
+    {
+      value = sonicvolume::adapter::ValueOf(this->Array, cellId, this->Component);
+      return true;
+    }
+    this->Data->GetCellPoints(cellId, this->Ids);
+    value = 0.0;
+    for (vtkIdType i = 0; i < this->Ids->GetNumberOfIds(); ++i)
+    {
+      value += this->Weights[i] *
+        sonicvolume::adapter::ValueOf(this->Array, this->Ids->GetId(i), this->Component);
+    }
+    return true;
+  }
+
+private:
+  vtkDataSet* Data;
+  vtkDataArray* Array;
+  bool PointData;
+  int Component;
+  vtkNew<vtkStaticCellLocator> Locator;
+  vtkNew<vtkGenericCell> Cell;
+  vtkNew<vtkIdList> Ids;
+  std::vector<double> Weights;
+};
+
+// A view of image point data for the exact march (no copy of the volume).
+sonicvolume::RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component)
+{
+  sonicvolume::RegularGrid grid;
+  int extent[6];
+  image->GetExtent(extent);
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+    grid.spacing[a] = spacing[a];
+    grid.origin[a] = origin[a] + extent[2 * a] * spacing[a];
+  }
+  const vtkIdType nx = grid.dims[0];
+  const vtkIdType nxy = nx * grid.dims[1];
+  // Fast paths for the common single-component float and double arrays.
+  if (component == 0 && array->GetNumberOfComponents() == 1)
+  {
+    if (auto* f = vtkFloatArray::SafeDownCast(array))
+    {
+      const float* v = f->GetPointer(0);
+      grid.value = [v, nx, nxy](int i, int j, int k) { return static_cast<double>(v[i + j * nx + k * nxy]); };
+      return grid;
+    }
+    if (auto* d = vtkDoubleArray::SafeDownCast(array))
+    {
+      const double* v = d->GetPointer(0);
+      grid.value = [v, nx, nxy](int i, int j, int k) { return v[i + j * nx + k * nxy]; };
+      return grid;
+    }
+  }
+  grid.value = [array, component, nx, nxy](int i, int j, int k) {
+    return sonicvolume::adapter::ValueOf(array, i + j * nx + k * nxy, component);
+  };
+  return grid;
+}
+
+// Sorts areas gathered from several pieces and joins neighbours of the same key.
+void MergeAreas(std::vector<ModalArea>& areas, double tolerance)
+{
+  std::sort(areas.begin(), areas.end(),
+    [](const ModalArea& a, const ModalArea& b) { return a.start < b.start; });
+  std::vector<ModalArea> merged;
+  for (const ModalArea& a : areas)
+  {
+    if (!merged.empty() && merged.back().key == a.key && merged.back().degree == a.degree &&
+      a.start - merged.back().end <= tolerance)
+    {
+      merged.back().end = std::max(merged.back().end, a.end);
+    }
+    else
+    {
+      merged.push_back(a);
+    }
+  }
+  areas.swap(merged);
+}
+
+vtkMultiProcessController* ParallelController()
+{
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  return (c && c->GetNumberOfProcesses() > 1) ? c : nullptr;
+}
+} // namespace
+
+struct vtkRaySonification::Internals
+{
+  std::vector<MarchedRay> Rays;
+  sonicvolume::ScaleMapping Mapping;
+  std::string ArrayName;
+  bool Valid = false;
+};
+
+vtkRaySonification::vtkRaySonification()
+  : Mapping(vtkSmartPointer<vtkMIDIMapping>::New())
+  , Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(4);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  this->MarchParametersTime.Modified();
+}
+
+vtkRaySonification::~vtkRaySonification() = default;
+
+void vtkRaySonification::SetMapping(vtkMIDIMapping* mapping)
+{
+  if (mapping && mapping != this->Mapping)
+  {
+    this->Mapping = mapping;
+    this->MarchModified();
+  }
+}
+
+vtkMIDIMapping* vtkRaySonification::GetMapping()
+{
+  return this->Mapping;
+}
+
+const char* vtkRaySonification::GetLegendAnnotations()
+{
+  return this->Mapping->GetLegendAnnotations();
+}
+
+void vtkRaySonification::SetScalarOpacityFunction(vtkPiecewiseFunction* function)
+{
+  if (function != this->ScalarOpacityFunction)
+  {
+    this->ScalarOpacityFunction = function;
+    this->Modified();
+  }
+}
+
+vtkPiecewiseFunction* vtkRaySonification::GetScalarOpacityFunction()
+{
+  return this->ScalarOpacityFunction;
+}
+
+vtkMTimeType vtkRaySonification::GetMTime()
+{
+  vtkMTimeType t = std::max(this->Superclass::GetMTime(), this->Mapping->GetMTime());
+  if (this->ScalarOpacityFunction)
+  {
+    t = std::max(t, this->ScalarOpacityFunction->GetMTime());
+  }
+  return t;
+}
+
+void vtkRaySonification::MarchModified()
+{
+  this->MarchParametersTime.Modified();
+  this->Modified();
+}
+
+// Setters of the march parameters also stamp MarchParametersTime, so RequestData can tell a
+// change that needs a new march from one that only needs new audio.
+#define SONIC_MARCH_SET3(name)                                                                     \
+  void vtkRaySonification::Set##name(double x, double y, double z)                                \
+  {                                                                                                \
+    if (this->name[0] != x || this->name[1] != y || this->name[2] != z)                           \
+    {                                                                                              \
+      this->name[0] = x;                                                                           \
+      this->name[1] = y;                                                                           \
+      this->name[2] = z;                                                                           \
+      this->MarchModified();                                                                       \
+    }                                                                                              \
+  }
+#define SONIC_MARCH_SET(name, type)                                                                \
+  void vtkRaySonification::Set##name(type value)                                                   \
+  {                                                                                                \
+    if (this->name != value)                                                                       \
+    {                                                                                              \
+      this->name = value;                                                                          \
+      this->MarchModified();                                                                       \
+    }                                                                                              \
+  }
+SONIC_MARCH_SET3(Point1)
+SONIC_MARCH_SET3(Point2)
+SONIC_MARCH_SET3(SweepVector)
+SONIC_MARCH_SET(MarchMethod, int)
+SONIC_MARCH_SET(StepSize, double)
+SONIC_MARCH_SET(NumberOfRays, int)
+SONIC_MARCH_SET(MatrixColumns, int)
+#undef SONIC_MARCH_SET
+#undef SONIC_MARCH_SET3
+
+int vtkRaySonification::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+int vtkRaySonification::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  static const char* const types[4] = { "vtkTable", "vtkPolyData", "vtkTable", "vtkImageData" };
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), types[port]);
+  return 1;
+}
+
+vtkTypeBool vtkRaySonification::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
+  {
+    return this->RequestInformation(request, inputVector, outputVector);
+  }
+  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
+  {
+    return this->RequestUpdateExtent(request, inputVector, outputVector);
+  }
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  {
+    return this->RequestData(request, inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+int vtkRaySonification::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // The sound matrix: MatrixColumns x NumberOfRays, produced whole.
+  vtkInformation* matrixInfo = outputVector->GetInformationObject(3);
+  const int extent[6] = { 0, std::max(1, this->MatrixColumns) - 1, 0,
+    std::max(1, this->NumberOfRays) - 1, 0, 0 };
+  matrixInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  for (int port = 0; port < 4; ++port)
+  {
+    outputVector->GetInformationObject(port)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  }
+  return 1;
+}
+
+int vtkRaySonification::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // With the data's own range the whole extent must be read to know that range; with a custom
+  // range and a single piece, ask only for the sub-extent the rays cross.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (!this->Mapping->GetUseCustomRange() ||
+    !inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()) ||
+    !inInfo->Has(vtkDataObject::SPACING()) || !inInfo->Has(vtkDataObject::ORIGIN()) ||
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+  {
+    return 1;
+  }
+  int whole[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  double origin[3], spacing[3];
+  inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  inInfo->Get(vtkDataObject::SPACING(), spacing);
+  double bounds[6];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = origin[a] + whole[2 * a] * spacing[a];
+    const double hi = origin[a] + whole[2 * a + 1] * spacing[a];
+    bounds[2 * a] = std::min(lo, hi);
+    bounds[2 * a + 1] = std::max(lo, hi);
+  }
+  int extent[6] = { VTK_INT_MAX, VTK_INT_MIN, VTK_INT_MAX, VTK_INT_MIN, VTK_INT_MAX, VTK_INT_MIN };
+  bool any = false;
+  const int rays = std::max(1, this->NumberOfRays);
+  for (int j = 0; j < rays; ++j)
+  {
+    const double f = rays > 1 ? static_cast<double>(j) / (rays - 1) : 0.0;
+    double p1[3], p2[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      p1[a] = this->Point1[a] + f * this->SweepVector[a];
+      p2[a] = this->Point2[a] + f * this->SweepVector[a];
+    }
+    double t0, t1;
+    if (!sonicvolume::ClipSegmentToBox(p1, p2, bounds, t0, t1))
+    {
+      continue;
+    }
+    any = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (spacing[a] == 0.0)
+      {
+        extent[2 * a] = whole[2 * a];
+        extent[2 * a + 1] = whole[2 * a + 1];
+        continue;
+      }
+      const double i0 = (p1[a] + t0 * (p2[a] - p1[a]) - origin[a]) / spacing[a];
+      const double i1 = (p1[a] + t1 * (p2[a] - p1[a]) - origin[a]) / spacing[a];
+      // One point of margin each side: the cells on the ray need all their corners.
+      extent[2 * a] = std::min(extent[2 * a], static_cast<int>(std::floor(std::min(i0, i1))) - 1);
+      extent[2 * a + 1] =
+        std::max(extent[2 * a + 1], static_cast<int>(std::ceil(std::max(i0, i1))) + 1);
+    }
+  }
+  if (!any)
+  {
+    return 1; // nothing crossed: the whole extent, and RequestData warns about the miss
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    extent[2 * a] = std::max(extent[2 * a], whole[2 * a]);
+    extent[2 * a + 1] = std::min(extent[2 * a + 1], whole[2 * a + 1]);
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  return 1;
+}
+
+bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVector)
+{
+  Internals& internal = *this->Internal;
+  internal.Valid = false;
+  internal.Rays.clear();
+  vtkMultiProcessController* controller = ParallelController();
+
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
+  const bool localEmpty = input->GetNumberOfPoints() == 0;
+  if (!array && !(localEmpty && controller))
+  {
+    vtkErrorMacro("Ray Sonification: no scalar array to sonify. Choose a point or cell array "
+                  "in 'Scalars'.");
+    return false;
+  }
+  if (array && association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
+    association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
+  {
+    vtkErrorMacro("Ray Sonification samples point or cell arrays only.");
+    return false;
+  }
+  std::string error;
+  int component = 0;
+  if (array && !sonicvolume::adapter::SelectComponent(this->Mapping, array, component, error))
+  {
+    vtkErrorMacro("Ray Sonification: " << error << ".");
+    return false;
+  }
+  internal.ArrayName = array && array->GetName() ? array->GetName() : "";
+
+  // The value range: custom, or the data's finite range over every piece.
+  double range[2] = { std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity() };
+  if (this->Mapping->GetUseCustomRange())
+  {
+    this->Mapping->GetCustomRange(range);
+    if (!(std::isfinite(range[0]) && std::isfinite(range[1]) && range[1] > range[0]))
+    {
+      vtkErrorMacro("Ray Sonification: the custom range must satisfy min < max with finite "
+                    "values; got ["
+        << range[0] << ", " << range[1] << "].");
+      return false;
+    }
+  }
+  else
+  {
+    if (array)
+    {
+      sonicvolume::adapter::FiniteRange(array, component, range);
+    }
+    if (controller)
+    {
+      double local[2] = { range[0], -range[1] }, global[2];
+      controller->AllReduce(local, global, 2, vtkCommunicator::MIN_OP);
+      range[0] = global[0];
+      range[1] = -global[1];
+    }
+    if (!(range[0] <= range[1]))
+    {
+      vtkWarningMacro("Ray Sonification: '" << internal.ArrayName
+                                            << "' has no finite value; the whole ray follows "
+                                               "the OutsideRange policy.");
+      range[0] = range[1] = 0.0;
+    }
+  }
+  if (!sonicvolume::adapter::Configure(this->Mapping, range[0], range[1], internal.Mapping, error))
+  {
+    vtkErrorMacro("Ray Sonification: " << error << ".");
+    return false;
+  }
+  if (this->NumberOfRays < 1)
+  {
+    vtkErrorMacro("Ray Sonification: NumberOfRays must be at least 1.");
+    return false;
+  }
+  if (this->MarchMethod == FIXED_STEP && !(this->StepSize > 0.0 && std::isfinite(this->StepSize)))
+  {
+    vtkErrorMacro("Ray Sonification: StepSize must be a positive length, got " << this->StepSize);
+    return false;
+  }
+
+  vtkImageData* image = vtkImageData::SafeDownCast(input);
+  const bool exact = this->MarchMethod == EXACT && image &&
+    association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  if (this->MarchMethod == EXACT && !exact && array)
+  {
+    vtkWarningMacro("Ray Sonification: exact crossings need image point data; marching "
+                    "this input at the fixed StepSize of "
+      << this->StepSize << " instead (boundaries within half a step).");
+  }
+  std::unique_ptr<FieldSampler> sampler;
+  if (!exact && array && !localEmpty)
+  {
+    sampler.reset(new FieldSampler(
+      input, array, association == vtkDataObject::FIELD_ASSOCIATION_POINTS, component));
+  }
+  double bounds[6];
+  input->GetBounds(bounds);
+
+  const int rays = this->NumberOfRays;
+  internal.Rays.resize(rays);
+  const std::int64_t maxSamples = static_cast<std::int64_t>(1) << 31;
+  for (int j = 0; j < rays; ++j)
+  {
+    MarchedRay& ray = internal.Rays[j];
+    const double f = rays > 1 ? static_cast<double>(j) / (rays - 1) : 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      ray.P1[a] = this->Point1[a] + f * this->SweepVector[a];
+      ray.P2[a] = this->Point2[a] + f * this->SweepVector[a];
+    }
+    ray.Length = Distance(ray.P1, ray.P2);
+    if (!(ray.Length > 0.0) || !std::isfinite(ray.Length))
+    {
+      vtkErrorMacro("Ray Sonification: Point1 and Point2 must be distinct finite points.");
+      return false;
+    }
+    auto progress = [this, j, rays](double done) {
+      this->UpdateProgress(0.8 * (j + done) / rays);
+      return !this->GetAbortExecute();
+    };
+
+    sonicvolume::MarchReport report;
+    if (exact && !localEmpty)
+    {
+      ray.Areas = sonicvolume::MarchExact(
+        GridOf(image, array, component), internal.Mapping, ray.P1, ray.P2, report, progress);
+    }
+    else if (!exact)
+    {
+      // Entry and exit over every piece, so that all ranks sample the same distances.
+      double t0 = 0.0, t1 = 0.0;
+      const bool localHit = !localEmpty && sonicvolume::ClipSegmentToBox(ray.P1, ray.P2, bounds, t0, t1);
+      double span[2] = { localHit ? t0 * ray.Length : std::numeric_limits<double>::infinity(),
+        localHit ? -t1 * ray.Length : std::numeric_limits<double>::infinity() };
+      if (controller)
+      {
+        double global[2];
+        controller->AllReduce(span, global, 2, vtkCommunicator::MIN_OP);
+        span[0] = global[0];
+        span[1] = global[1];
+      }
+      const double entry = span[0], exit = -span[1];
+      if (entry < exit)
+      {
+        // Record the samples this piece can give, then (in parallel) let rank 0 combine them.
+        std::vector<double> values;
+        std::vector<char> valid;
+        auto local = [&](double distance) {
+          double x[3], v = std::numeric_limits<double>::quiet_NaN();
+          for (int a = 0; a < 3; ++a)
+          {
+            x[a] = ray.P1[a] + (ray.P2[a] - ray.P1[a]) * (distance / ray.Length);
+          }
+          const bool ok = sampler && sampler->Sample(x, v);
+          values.push_back(ok ? v : std::numeric_limits<double>::quiet_NaN());
+          valid.push_back(ok ? 1 : 0);
+          return values.back();
+        };
+        ray.Areas = sonicvolume::MarchFixedStep(local, internal.Mapping, entry, exit,
+          this->StepSize, maxSamples, report, error, progress);
+        if (!error.empty())
+        {
+          vtkErrorMacro("Ray Sonification: " << error << ".");
+          return false;
+        }
+        if (controller)
+        {
+          vtkNew<vtkDoubleArray> send, recv;
+          send->SetNumberOfComponents(2);
+          for (size_t k = 0; k < values.size(); ++k)
+          {
+            send->InsertNextTuple2(valid[k] ? values[k] : 0.0, valid[k]);
+          }
+          controller->Gather(send, recv, 0);
+          if (controller->GetLocalProcessId() == 0)
+          {
+            const vtkIdType n = static_cast<vtkIdType>(values.size());
+            for (vtkIdType k = 0; k < n; ++k)
+            {
+              for (int r = 0; r < controller->GetNumberOfProcesses(); ++r)
+              {
+                if (recv->GetComponent(r * n + k, 1) > 0.5)
+                {
+                  values[k] = recv->GetComponent(r * n + k, 0);
+                  break;
+                }
+              }
+            }
+            size_t next = 0;
+            auto replay = [&](double) { return values[next++]; };
+            ray.Areas = sonicvolume::MarchFixedStep(replay, internal.Mapping, entry, exit,
+              this->StepSize, maxSamples, report, error, nullptr);
+          }
+        }
+        report.hit = true;
+        report.entry = entry;
+        report.exit = exit;
+      }
+    }
+    if (report.aborted)
+    {
+      return false;
+    }
+    ray.Hit = report.hit;
+    ray.Entry = report.entry;
+    ray.Exit = report.exit;
+
+    if (controller && exact)
+    {
+      // Gather every piece's areas on rank 0 and join them across piece boundaries.
+      vtkNew<vtkDoubleArray> send, recv;
+      send->SetNumberOfComponents(5);
+      for (const ModalArea& a : ray.Areas)
+      {
+        const double t[5] = { a.start, a.end, double(a.degree), double(a.key), a.frequency };
+        send->InsertNextTuple(t);
+      }
+      controller->GatherV(send, recv, 0);
+      double span[2] = { ray.Hit ? ray.Entry : std::numeric_limits<double>::infinity(),
+        ray.Hit ? -ray.Exit : std::numeric_limits<double>::infinity() };
+      double global[2];
+      controller->AllReduce(span, global, 2, vtkCommunicator::MIN_OP);
+      ray.Hit = global[0] < -global[1];
+      ray.Entry = global[0];
+      ray.Exit = -global[1];
+      ray.Areas.clear();
+      if (controller->GetLocalProcessId() == 0)
+      {
+        for (vtkIdType t = 0; t < recv->GetNumberOfTuples(); ++t)
+        {
+          ModalArea a;
+          a.start = recv->GetComponent(t, 0);
+          a.end = recv->GetComponent(t, 1);
+          a.degree = static_cast<int>(recv->GetComponent(t, 2));
+          a.key = static_cast<int>(recv->GetComponent(t, 3));
+          a.frequency = recv->GetComponent(t, 4);
+          ray.Areas.push_back(a);
+        }
+        MergeAreas(ray.Areas, 1e-9 * ray.Length);
+      }
+    }
+  }
+  ++this->NumberOfMarches;
+  internal.Valid = true;
+  return true;
+}
+
+int vtkRaySonification::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkTable* audio = vtkTable::GetData(outputVector, 0);
+  vtkPolyData* segments = vtkPolyData::GetData(outputVector, 1);
+  vtkTable* modeTable = vtkTable::GetData(outputVector, 2);
+  vtkImageData* matrix = vtkImageData::GetData(outputVector, 3);
+  if (!input || !audio || !segments || !modeTable || !matrix)
+  {
+    vtkErrorMacro("Ray Sonification needs a vtkDataSet input.");
+    return 0;
+  }
+  vtkMultiProcessController* controller = ParallelController();
+  if (input->GetNumberOfPoints() == 0 && !controller)
+  {
+    vtkErrorMacro("Ray Sonification: the input is empty; there is nothing to sonify.");
+    return 0;
+  }
+
+  // Re-march only when the data, the mapping or a march parameter changed.
+  Internals& internal = *this->Internal;
+  const bool needMarch = !internal.Valid || input->GetMTime() != this->LastInputMTime ||
+    this->Mapping->GetMTime() > this->LastMarchTime ||
+    this->MarchParametersTime > this->LastMarchTime;
+  if (needMarch)
+  {
+    if (!this->March(input, inputVector))
+    {
+      return 0;
+    }
+    this->LastInputMTime = input->GetMTime();
+    this->LastMarchTime.Modified();
+  }
+  if (controller && controller->GetLocalProcessId() != 0)
+  {
+    return 1; // rank 0 holds the gathered result; the other ranks' outputs stay empty
+  }
+
+  // Audio settings -> core parameters.
+  sonicvolume::TimeMapping time;
+  time.mode = this->TimeMode == SCAN_SPEED ? sonicvolume::TimeMapping::ScanSpeed
+                                           : sonicvolume::TimeMapping::TotalDuration;
+  time.speed = this->ScanSpeed;
+  time.totalDuration = this->TotalDuration;
+  sonicvolume::AmplitudeModel amplitude;
+  amplitude.mode = this->AmplitudeMode == COMPOSITING ? sonicvolume::AmplitudeModel::Compositing
+                                                      : sonicvolume::AmplitudeModel::Absorption;
+  amplitude.initialAmplitude = this->InitialAmplitude;
+  amplitude.absorption = this->Absorption;
+  if (this->AmplitudeMode == COMPOSITING)
+  {
+    if (!this->ScalarOpacityFunction || this->ScalarOpacityFunction->GetSize() == 0)
+    {
+      vtkErrorMacro("Ray Sonification: Compositing needs a ScalarOpacityFunction with points.");
+      return 0;
+    }
+    for (int i = 0; i < this->ScalarOpacityFunction->GetSize(); ++i)
+    {
+      double node[4];
+      this->ScalarOpacityFunction->GetNodeValue(i, node);
+      amplitude.opacity.x.push_back(node[0]);
+      amplitude.opacity.alpha.push_back(node[1]);
+    }
+    amplitude.opacity.unitDistance = this->OpacityUnitDistance;
+  }
+  sonicvolume::SynthParameters synth;
+  synth.sampleRate = this->SampleRate;
+  synth.envelope = this->Envelope == PAPER ? sonicvolume::SynthParameters::Paper
+                                           : sonicvolume::SynthParameters::NonOverlapping;
+  synth.decayLevel = this->DecayLevel;
+  synth.attack = this->Attack;
+  synth.release = this->Release;
+  synth.normalization = this->Normalization == PEAK ? sonicvolume::SynthParameters::Peak
+                                                    : sonicvolume::SynthParameters::Limit;
+  synth.peakLevel = this->PeakLevel;
+  if (!(this->MaximumDuration > 0.0) || !(this->SampleRate > 0.0))
+  {
+    vtkErrorMacro("Ray Sonification: SampleRate and MaximumDuration must be positive.");
+    return 0;
+  }
+  synth.maxSamples = static_cast<std::int64_t>(std::ceil(this->MaximumDuration * this->SampleRate));
+
+  // Modes of every ray.
+  std::vector<std::vector<sonicvolume::Mode>> modes(internal.Rays.size());
+  std::vector<double> durations(internal.Rays.size(), 0.0);
+  std::string error;
+  for (size_t j = 0; j < internal.Rays.size(); ++j)
+  {
+    const MarchedRay& ray = internal.Rays[j];
+    if (!ray.Hit)
+    {
+      // Silence as long as the scan would last.
+      durations[j] = this->TimeMode == SCAN_SPEED ? ray.Length / this->ScanSpeed : this->TotalDuration;
+      if (!(durations[j] > 0.0) || !std::isfinite(durations[j]))
+      {
+        vtkErrorMacro("Ray Sonification: ScanSpeed and TotalDuration must be positive.");
+        return 0;
+      }
+      continue;
+    }
+    if (!sonicvolume::BuildModes(
+          ray.Areas, internal.Mapping, ray.Entry, ray.Exit, time, amplitude, modes[j], error))
+    {
+      vtkErrorMacro("Ray Sonification: " << error << ".");
+      return 0;
+    }
+    durations[j] = this->TimeMode == SCAN_SPEED ? (ray.Exit - ray.Entry) / this->ScanSpeed
+                                                : this->TotalDuration;
+  }
+  if (!internal.Rays[0].Hit)
+  {
+    vtkWarningMacro("Ray Sonification: the ray from (" << this->Point1[0] << ", " << this->Point1[1]
+                                                       << ", " << this->Point1[2] << ") to ("
+                                                       << this->Point2[0] << ", " << this->Point2[1]
+                                                       << ", " << this->Point2[2]
+                                                       << ") misses the data; the audio is silent.");
+  }
+
+  // Output 0: the audio.
+  std::vector<std::vector<float>> channels;
+  const size_t audioRays = this->AudioForEachRay ? internal.Rays.size() : 1;
+  for (size_t j = 0; j < audioRays; ++j)
+  {
+    std::vector<float> samples;
+    sonicvolume::SynthReport report;
+    auto progress = [this, j, audioRays](double done) {
+      this->UpdateProgress(0.8 + 0.2 * (j + done) / audioRays);
+      return !this->GetAbortExecute();
+    };
+    if (!sonicvolume::Synthesize(modes[j], durations[j], synth, samples, report, error, progress))
+    {
+      vtkErrorMacro("Ray Sonification: " << error << ".");
+      return 0;
+    }
+    channels.push_back(std::move(samples));
+  }
+  size_t length = 0;
+  for (const auto& c : channels)
+  {
+    length = std::max(length, c.size());
+  }
+  vtkNew<vtkDoubleArray> timeColumn;
+  timeColumn->SetName("Time");
+  timeColumn->SetNumberOfTuples(static_cast<vtkIdType>(length));
+  for (size_t n = 0; n < length; ++n)
+  {
+    timeColumn->SetValue(static_cast<vtkIdType>(n), static_cast<double>(n) / this->SampleRate);
+  }
+  audio->AddColumn(timeColumn);
+  for (size_t j = 0; j < channels.size() + (this->AudioForEachRay ? 1 : 0); ++j)
+  {
+    // Mono is ray 0; with AudioForEachRay, Ray0, Ray1, ... follow.
+    const std::vector<float>& source = channels[j == 0 ? 0 : j - 1];
+    vtkNew<vtkFloatArray> column;
+    column->SetName(j == 0 ? "Mono" : ("Ray" + std::to_string(j - 1)).c_str());
+    column->SetNumberOfTuples(static_cast<vtkIdType>(length));
+    for (size_t n = 0; n < length; ++n)
+    {
+      column->SetValue(static_cast<vtkIdType>(n), n < source.size() ? source[n] : 0.0f);
+    }
+    audio->AddColumn(column);
+    if (!this->AudioForEachRay)
+    {
+      break;
+    }
+  }
+  vtkNew<vtkDoubleArray> rate;
+  rate->SetName("SampleRate");
+  rate->InsertNextValue(this->SampleRate);
+  audio->GetFieldData()->AddArray(rate);
+
+  // Outputs 1 and 2: the modal segments and the mode list.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  struct Column
+  {
+    const char* name;
+    vtkSmartPointer<vtkDataArray> cells, table;
+  };
+  auto makeInt = [](const char* name) {
+    auto a = vtkSmartPointer<vtkIntArray>::New();
+    a->SetName(name);
+    return vtkSmartPointer<vtkDataArray>(a);
+  };
+  auto makeDouble = [](const char* name) {
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    a->SetName(name);
+    return vtkSmartPointer<vtkDataArray>(a);
+  };
+  vtkSmartPointer<vtkDataArray> cellKey = makeInt("MIDIKey"), cellDegree = makeInt("ScaleDegree"),
+                                cellRay = makeInt("RayIndex"), cellHz = makeDouble("Frequency"),
+                                cellOnset = makeDouble("Onset"), cellDur = makeDouble("Duration"),
+                                cellAmp = makeDouble("Amplitude");
+  vtkSmartPointer<vtkDataArray> tRay = makeInt("RayIndex"), tDist = makeDouble("Distance"),
+                                tLen = makeDouble("Length"), tOnset = makeDouble("Onset"),
+                                tDur = makeDouble("Duration"), tDegree = makeInt("ScaleDegree"),
+                                tKey = makeInt("MIDIKey"), tHz = makeDouble("Frequency"),
+                                tAmp = makeDouble("Amplitude");
+  vtkNew<vtkStringArray> tNote;
+  tNote->SetName("Note");
+  for (size_t j = 0; j < internal.Rays.size(); ++j)
+  {
+    const MarchedRay& ray = internal.Rays[j];
+    for (const sonicvolume::Mode& m : modes[j])
+    {
+      double a[3], b[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        const double dir = (ray.P2[c] - ray.P1[c]) / ray.Length;
+        a[c] = ray.P1[c] + dir * m.distance;
+        b[c] = ray.P1[c] + dir * (m.distance + m.length);
+      }
+      const vtkIdType ids[2] = { points->InsertNextPoint(a), points->InsertNextPoint(b) };
+      lines->InsertNextCell(2, ids);
+      cellKey->InsertNextTuple1(m.key);
+      cellDegree->InsertNextTuple1(m.degree);
+      cellRay->InsertNextTuple1(static_cast<double>(j));
+      cellHz->InsertNextTuple1(m.frequency);
+      cellOnset->InsertNextTuple1(m.onset);
+      cellDur->InsertNextTuple1(m.duration);
+      cellAmp->InsertNextTuple1(m.amplitude);
+      tRay->InsertNextTuple1(static_cast<double>(j));
+      tDist->InsertNextTuple1(m.distance);
+      tLen->InsertNextTuple1(m.length);
+      tOnset->InsertNextTuple1(m.onset);
+      tDur->InsertNextTuple1(m.duration);
+      tDegree->InsertNextTuple1(m.degree);
+      tKey->InsertNextTuple1(m.key);
+      tHz->InsertNextTuple1(m.frequency);
+      tAmp->InsertNextTuple1(m.amplitude);
+      tNote->InsertNextValue(sonicvolume::KeyName(m.key));
+    }
+  }
+  segments->SetPoints(points);
+  segments->SetLines(lines);
+  for (vtkDataArray* a : { cellKey.Get(), cellDegree.Get(), cellHz.Get(), cellOnset.Get(),
+         cellDur.Get(), cellAmp.Get(), cellRay.Get() })
+  {
+    segments->GetCellData()->AddArray(a);
+  }
+  segments->GetCellData()->SetActiveScalars("MIDIKey");
+  sonicvolume::adapter::RecordMapping(
+    internal.Mapping, internal.ArrayName.c_str(), 0, segments->GetFieldData());
+  for (vtkAbstractArray* a : { static_cast<vtkAbstractArray*>(tRay.Get()), static_cast<vtkAbstractArray*>(tDist.Get()),
+         static_cast<vtkAbstractArray*>(tLen.Get()), static_cast<vtkAbstractArray*>(tOnset.Get()),
+         static_cast<vtkAbstractArray*>(tDur.Get()), static_cast<vtkAbstractArray*>(tDegree.Get()),
+         static_cast<vtkAbstractArray*>(tKey.Get()), static_cast<vtkAbstractArray*>(tHz.Get()),
+         static_cast<vtkAbstractArray*>(tAmp.Get()), static_cast<vtkAbstractArray*>(tNote.Get()) })
+  {
+    modeTable->AddColumn(a);
+  }
+
+  // Output 3: the sound matrix, one row per ray, one column per time step.
+  const int columns = std::max(1, this->MatrixColumns);
+  const int rows = static_cast<int>(internal.Rays.size());
+  matrix->SetExtent(0, columns - 1, 0, rows - 1, 0, 0);
+  const double rowSpacing =
+    rows > 1 ? std::sqrt(this->SweepVector[0] * this->SweepVector[0] +
+                 this->SweepVector[1] * this->SweepVector[1] +
+                 this->SweepVector[2] * this->SweepVector[2]) / (rows - 1)
+             : 1.0;
+  matrix->SetSpacing(internal.Rays[0].Length / columns, rowSpacing > 0 ? rowSpacing : 1.0, 1.0);
+  matrix->SetOrigin(0.5 * internal.Rays[0].Length / columns, 0.0, 0.0);
+  vtkNew<vtkIntArray> matrixKeys;
+  matrixKeys->SetName("MIDIKey");
+  matrixKeys->SetNumberOfTuples(static_cast<vtkIdType>(columns) * rows);
+  for (int j = 0; j < rows; ++j)
+  {
+    const MarchedRay& ray = internal.Rays[j];
+    size_t area = 0;
+    for (int c = 0; c < columns; ++c)
+    {
+      const double d = (c + 0.5) / columns * ray.Length;
+      while (area < ray.Areas.size() && ray.Areas[area].end <= d)
+      {
+        ++area;
+      }
+      const bool inside = area < ray.Areas.size() && ray.Areas[area].start <= d;
+      matrixKeys->SetValue(static_cast<vtkIdType>(j) * columns + c,
+        inside ? ray.Areas[area].key : sonicvolume::SilentKey);
+    }
+  }
+  matrix->GetPointData()->SetScalars(matrixKeys);
+  sonicvolume::adapter::RecordMapping(
+    internal.Mapping, internal.ArrayName.c_str(), 0, matrix->GetFieldData());
+  return 1;
+}
+
+void vtkRaySonification::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Point1: " << this->Point1[0] << " " << this->Point1[1] << " " << this->Point1[2] << "\n";
+  os << indent << "Point2: " << this->Point2[0] << " " << this->Point2[1] << " " << this->Point2[2] << "\n";
+  os << indent << "MarchMethod: " << this->MarchMethod << "\n";
+  os << indent << "StepSize: " << this->StepSize << "\n";
+  os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";
+  os << indent << "TimeMode: " << this->TimeMode << "\n";
+  os << indent << "TotalDuration: " << this->TotalDuration << "\n";
+  os << indent << "ScanSpeed: " << this->ScanSpeed << "\n";
+  os << indent << "SampleRate: " << this->SampleRate << "\n";
+  os << indent << "AmplitudeMode: " << this->AmplitudeMode << "\n";
+  os << indent << "Envelope: " << this->Envelope << "\n";
+  os << indent << "NumberOfMarches: " << this->NumberOfMarches << "\n";
+  os << indent << "Mapping:\n";
+  this->Mapping->PrintSelf(os, indent.GetNextIndent());
+}

@@ -1,0 +1,256 @@
+/**
+ * @class   vtkRaySonification
+ * @brief   Marches scan rays through a field and renders the paper's modal model to sound.
+ *
+ * Paper section 3.4.2 and Fig. 4. The scalar field is mapped to notes along the ray (the same
+ * vtkMIDIMapping as MIDI Field; only the values the ray needs are mapped), the ray is cut into
+ * modal areas (runs of constant key) and each area becomes a decaying sine mode:
+ *
+ *   I(t) = sum_i A_i sin(w_i (t - t_i)) env_i(t)
+ *
+ * Modal areas: on vtkImageData point data, exactly (MarchMethod EXACT: the crossings of the
+ * degree thresholds by the trilinear interpolant, a cubic along the ray, cell by cell); or at
+ * a fixed step (FIXED_STEP, boundaries within StepSize/2), which is also how other dataset
+ * types and cell data are sampled (a cell locator; the dataset's own interpolation).
+ *
+ * Rays: Point1 -> Point2 (ParaView's line widget), clipped to the data bounds; time 0 of the
+ * audio is where the ray enters the data. With NumberOfRays > 1, ray j is offset by
+ * j/(N-1) * SweepVector (the paper's "sound matrix", Fig. 6b/6d).
+ *
+ * Outputs:
+ *  0  audio, vtkTable: Time (double, s) and float channel columns (Mono = ray 0; Ray<j> per
+ *     ray with AudioForEachRay); field data SampleRate.
+ *  1  the rays as polydata, one line per modal area, cell data MIDIKey, ScaleDegree,
+ *     Frequency, Onset, Duration, Amplitude, RayIndex; field data MIDI_* (the mapping).
+ *  2  the modes, vtkTable: RayIndex, Distance, Length, Onset, Duration, ScaleDegree, MIDIKey,
+ *     Frequency, Amplitude, Note.
+ *  3  the sound matrix, vtkImageData MatrixColumns x NumberOfRays, point data MIDIKey (-1
+ *     outside the data): column c is the key at distance (c + 1/2)/C * |Point2 - Point1|.
+ *
+ * Skipping work: with a custom value range and one piece, only the sub-extent of image data
+ * that the rays cross is requested upstream (with the data's own range the whole extent is
+ * needed to know that range). Changing only audio settings (time, amplitude, envelope,
+ * sample rate, normalisation) re-synthesises from the cached modal areas without re-marching.
+ *
+ * Distributed (pvbatch under MPI): each rank marches its piece; the modal areas are gathered
+ * on rank 0 through the global vtkMultiProcessController, merged, and synthesised there.
+ */
+#ifndef vtkRaySonification_h
+#define vtkRaySonification_h
+
+#include "SonicVolumeFiltersModule.h" // for export macro
+#include "vtkAlgorithm.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
+#include <memory> // for std::unique_ptr
+
+class vtkDataSet;
+class vtkMIDIMapping;
+class vtkPiecewiseFunction;
+
+class SONICVOLUMEFILTERS_EXPORT vtkRaySonification : public vtkAlgorithm
+{
+public:
+  static vtkRaySonification* New();
+  vtkTypeMacro(vtkRaySonification, vtkAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MarchMethods
+  {
+    EXACT = 0,
+    FIXED_STEP = 1
+  };
+  enum TimeModes
+  {
+    SCAN_SPEED = 0,
+    TOTAL_DURATION = 1
+  };
+  enum AmplitudeModes
+  {
+    ABSORPTION = 0,
+    COMPOSITING = 1
+  };
+  enum Envelopes
+  {
+    PAPER = 0,
+    NON_OVERLAPPING = 1
+  };
+  enum Normalizations
+  {
+    PEAK = 0,
+    LIMIT = 1
+  };
+
+  ///@{
+  /// The mapping settings, shared with MIDI Field. Never null.
+  void SetMapping(vtkMIDIMapping* mapping);
+  vtkMIDIMapping* GetMapping();
+  ///@}
+
+  /// Sets the input dataset directly (without a pipeline connection).
+  void SetInputData(vtkDataObject* input) { this->SetInputDataInternal(0, input); }
+
+  /// "key;name;..." of the current mapping's notes, for the legend (forwards to the mapping).
+  const char* GetLegendAnnotations();
+
+  // ---- the march (changing these re-marches the rays) ----
+  ///@{
+  /// The scan ray, in world coordinates.
+  void SetPoint1(double x, double y, double z);
+  void SetPoint1(const double p[3]) { this->SetPoint1(p[0], p[1], p[2]); }
+  vtkGetVector3Macro(Point1, double);
+  void SetPoint2(double x, double y, double z);
+  void SetPoint2(const double p[3]) { this->SetPoint2(p[0], p[1], p[2]); }
+  vtkGetVector3Macro(Point2, double);
+  ///@}
+
+  ///@{
+  /// EXACT (default; image point data) or FIXED_STEP with StepSize in world units.
+  void SetMarchMethod(int method);
+  vtkGetMacro(MarchMethod, int);
+  void SetStepSize(double step);
+  vtkGetMacro(StepSize, double);
+  ///@}
+
+  ///@{
+  /// Parallel rays: NumberOfRays (default 1) spread over SweepVector; MatrixColumns time steps
+  /// of the sound matrix (default 256).
+  void SetNumberOfRays(int n);
+  vtkGetMacro(NumberOfRays, int);
+  void SetSweepVector(double x, double y, double z);
+  vtkGetVector3Macro(SweepVector, double);
+  void SetMatrixColumns(int n);
+  vtkGetMacro(MatrixColumns, int);
+  ///@}
+
+  // ---- the audio (changing these re-synthesises only) ----
+  ///@{
+  /// SCAN_SPEED: seconds = distance / ScanSpeed (world units per second); TOTAL_DURATION
+  /// (default): the part of the ray inside the data lasts TotalDuration seconds.
+  vtkSetClampMacro(TimeMode, int, SCAN_SPEED, TOTAL_DURATION);
+  vtkGetMacro(TimeMode, int);
+  vtkSetMacro(ScanSpeed, double);
+  vtkGetMacro(ScanSpeed, double);
+  vtkSetMacro(TotalDuration, double);
+  vtkGetMacro(TotalDuration, double);
+  ///@}
+
+  ///@{
+  /// Output sample rate in Hz (44100 or 48000; default 48000).
+  vtkSetMacro(SampleRate, double);
+  vtkGetMacro(SampleRate, double);
+  ///@}
+
+  ///@{
+  /// ABSORPTION (default): A_i = InitialAmplitude * exp(-Absorption * D_i), D_i from the entry.
+  /// COMPOSITING: front-to-back compositing of ScalarOpacityFunction (the kind of function
+  /// ParaView's volume rendering uses; share it to make sound and image agree) per
+  /// OpacityUnitDistance.
+  vtkSetClampMacro(AmplitudeMode, int, ABSORPTION, COMPOSITING);
+  vtkGetMacro(AmplitudeMode, int);
+  vtkSetMacro(InitialAmplitude, double);
+  vtkGetMacro(InitialAmplitude, double);
+  vtkSetMacro(Absorption, double);
+  vtkGetMacro(Absorption, double);
+  void SetScalarOpacityFunction(vtkPiecewiseFunction* function);
+  vtkPiecewiseFunction* GetScalarOpacityFunction();
+  vtkSetMacro(OpacityUnitDistance, double);
+  vtkGetMacro(OpacityUnitDistance, double);
+  ///@}
+
+  ///@{
+  /// Envelope: PAPER exp(-dur_i (t - t_i)), or NON_OVERLAPPING (default): each mode has decayed
+  /// to DecayLevel by the next onset. Attack and Release ramps in seconds.
+  vtkSetClampMacro(Envelope, int, PAPER, NON_OVERLAPPING);
+  vtkGetMacro(Envelope, int);
+  vtkSetMacro(DecayLevel, double);
+  vtkGetMacro(DecayLevel, double);
+  vtkSetMacro(Attack, double);
+  vtkGetMacro(Attack, double);
+  vtkSetMacro(Release, double);
+  vtkGetMacro(Release, double);
+  ///@}
+
+  ///@{
+  /// LIMIT (default): scale down only if the peak would exceed PeakLevel; PEAK: scale so the
+  /// peak is PeakLevel. Default PeakLevel 0.891 (-1 dBFS).
+  vtkSetClampMacro(Normalization, int, PEAK, LIMIT);
+  vtkGetMacro(Normalization, int);
+  vtkSetMacro(PeakLevel, double);
+  vtkGetMacro(PeakLevel, double);
+  ///@}
+
+  ///@{
+  /// Memory bound of the audio, in seconds (default 1200): a longer scan is a clear error.
+  vtkSetMacro(MaximumDuration, double);
+  vtkGetMacro(MaximumDuration, double);
+  ///@}
+
+  ///@{
+  /// One audio column per ray (Ray0, Ray1, ...) besides Mono (default off).
+  vtkSetMacro(AudioForEachRay, bool);
+  vtkGetMacro(AudioForEachRay, bool);
+  vtkBooleanMacro(AudioForEachRay, bool);
+  ///@}
+
+  /// How many times the rays were marched (a test hook: audio-only changes must not march).
+  vtkGetMacro(NumberOfMarches, int);
+
+  vtkMTimeType GetMTime() override;
+
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+protected:
+  vtkRaySonification();
+  ~vtkRaySonification() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+
+private:
+  vtkRaySonification(const vtkRaySonification&) = delete;
+  void operator=(const vtkRaySonification&) = delete;
+
+  void MarchModified();
+  bool March(vtkDataSet* input, vtkInformationVector** inputVector);
+
+  vtkSmartPointer<vtkMIDIMapping> Mapping;
+  double Point1[3] = { 0.0, 0.0, 0.0 };
+  double Point2[3] = { 1.0, 0.0, 0.0 };
+  int MarchMethod = EXACT;
+  double StepSize = 0.1;
+  int NumberOfRays = 1;
+  double SweepVector[3] = { 0.0, 1.0, 0.0 };
+  int MatrixColumns = 256;
+
+  int TimeMode = TOTAL_DURATION;
+  double ScanSpeed = 1.0;
+  double TotalDuration = 5.0;
+  double SampleRate = 48000.0;
+  int AmplitudeMode = ABSORPTION;
+  double InitialAmplitude = 1.0;
+  double Absorption = 0.0;
+  vtkSmartPointer<vtkPiecewiseFunction> ScalarOpacityFunction;
+  double OpacityUnitDistance = 1.0;
+  int Envelope = NON_OVERLAPPING;
+  double DecayLevel = 1e-3;
+  double Attack = 0.005;
+  double Release = 0.005;
+  int Normalization = LIMIT;
+  double PeakLevel = 0.891;
+  double MaximumDuration = 1200.0;
+  bool AudioForEachRay = false;
+
+  int NumberOfMarches = 0;
+  vtkTimeStamp MarchParametersTime;
+  vtkTimeStamp LastMarchTime;
+  vtkMTimeType LastInputMTime = 0;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

@@ -6,6 +6,8 @@ add_library(SonicVolumeCore STATIC
   AudioFormats.h
   ModalSynth.cxx
   ModalSynth.h
+  NotePattern.cxx
+  NotePattern.h
   RayMarch.cxx
   RayMarch.h
   ScaleMapping.cxx

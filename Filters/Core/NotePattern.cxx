@@ -1,0 +1,990 @@
+#include "NotePattern.h"
+
+#include "ScaleMapping.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <limits>
+
+namespace sonicvolume
+{
+
+namespace
+{
+
+// A token for a message: printable ASCII kept, other bytes as \xNN, long tokens cut.
+std::string Quote(const std::string& token)
+{
+  const std::size_t maxShown = 32;
+  std::string out = "'";
+  for (std::size_t i = 0; i < token.size() && i < maxShown; ++i)
+  {
+    const auto c = static_cast<unsigned char>(token[i]);
+    if (c >= 0x20 && c < 0x7F)
+    {
+      out += static_cast<char>(c);
+    }
+    else
+    {
+      char buf[8];
+      std::snprintf(buf, sizeof(buf), "\\x%02X", c);
+      out += buf;
+    }
+  }
+  if (token.size() > maxShown)
+  {
+    out += "...";
+  }
+  return out + "'";
+}
+
+std::string Hex(unsigned value)
+{
+  char buf[8];
+  std::snprintf(buf, sizeof(buf), "0x%02X", value & 0xFFu);
+  return buf;
+}
+
+bool IsSeparator(char c)
+{
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f' || c == ',' ||
+    c == ';';
+}
+
+enum class NameError
+{
+  None,
+  Unknown,
+  NoOctave,
+  Octave,
+  MixedAccidentals,
+  TooManyAccidentals,
+  Range
+};
+
+// The note-name grammar: letter, accidentals, octave. On failure `detail` holds the octave or
+// key for the message.
+NameError ParseName(const std::string& t, int& key, long& detail)
+{
+  if (t.empty())
+  {
+    return NameError::Unknown;
+  }
+  static const int pitchClass[7] = { 9, 11, 0, 2, 4, 5, 7 }; // A B C D E F G
+  const char letter = static_cast<char>(t[0] >= 'a' && t[0] <= 'z' ? t[0] - 'a' + 'A' : t[0]);
+  if (letter < 'A' || letter > 'G')
+  {
+    return NameError::Unknown;
+  }
+  const int pc = pitchClass[letter - 'A'];
+  std::size_t i = 1;
+  int sharps = 0;
+  int flats = 0;
+  for (;;)
+  {
+    if (i < t.size() && t[i] == '#')
+    {
+      ++sharps;
+      ++i;
+    }
+    else if (i < t.size() && t[i] == 'x')
+    {
+      sharps += 2;
+      ++i;
+    }
+    else if (i < t.size() && t[i] == 'b')
+    {
+      ++flats;
+      ++i;
+    }
+    else if (t.compare(i, 3, "\xE2\x99\xAF") == 0) // U+266F MUSIC SHARP SIGN
+    {
+      ++sharps;
+      i += 3;
+    }
+    else if (t.compare(i, 3, "\xE2\x99\xAD") == 0) // U+266D MUSIC FLAT SIGN
+    {
+      ++flats;
+      i += 3;
+    }
+    else
+    {
+      break;
+    }
+    if (sharps > 4 || flats > 4)
+    {
+      return NameError::TooManyAccidentals;
+    }
+  }
+  if (sharps > 0 && flats > 0)
+  {
+    return NameError::MixedAccidentals;
+  }
+  if (i == t.size())
+  {
+    return NameError::NoOctave;
+  }
+  bool negative = false;
+  if (t[i] == '-')
+  {
+    negative = true;
+    ++i;
+  }
+  if (i == t.size())
+  {
+    return NameError::Unknown;
+  }
+  long octave = 0;
+  for (; i < t.size(); ++i)
+  {
+    if (t[i] < '0' || t[i] > '9')
+    {
+      return NameError::Unknown;
+    }
+    octave = std::min(octave * 10 + (t[i] - '0'), 1000000L); // saturate: no overflow
+  }
+  if (negative)
+  {
+    octave = -octave;
+  }
+  if (octave < -1 || octave > 9)
+  {
+    detail = octave;
+    return NameError::Octave;
+  }
+  const long k = 12 * (octave + 1) + pc + sharps - flats;
+  if (k < 0 || k > 127)
+  {
+    detail = k;
+    return NameError::Range;
+  }
+  key = static_cast<int>(k);
+  return NameError::None;
+}
+
+// "-?[0-9]+": a MIDI key number (saturated, so a huge number stays out of range).
+bool ParseNumber(const std::string& t, long& value)
+{
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < t.size() && t[i] == '-')
+  {
+    negative = true;
+    ++i;
+  }
+  if (i == t.size())
+  {
+    return false;
+  }
+  value = 0;
+  for (; i < t.size(); ++i)
+  {
+    if (t[i] < '0' || t[i] > '9')
+    {
+      return false;
+    }
+    value = std::min(value * 10 + (t[i] - '0'), 1000000000L);
+  }
+  if (negative)
+  {
+    value = -value;
+  }
+  return true;
+}
+
+const char* const PatternHint =
+  "expected a note name in scientific pitch notation such as C4, Bb3 or F#2, or a MIDI key 0..127";
+
+} // namespace
+
+bool ParseNoteName(const std::string& token, int& key, std::string& reason)
+{
+  long detail = 0;
+  switch (ParseName(token, key, detail))
+  {
+    case NameError::None:
+      return true;
+    case NameError::Unknown:
+      reason = "unknown note " + Quote(token);
+      return false;
+    case NameError::NoOctave:
+      reason = "note " + Quote(token) + " has no octave";
+      return false;
+    case NameError::Octave:
+      reason = "note " + Quote(token) + " has octave " + std::to_string(detail) +
+        ", outside -1..9";
+      return false;
+    case NameError::MixedAccidentals:
+      reason = "note " + Quote(token) + " mixes sharps and flats";
+      return false;
+    case NameError::TooManyAccidentals:
+      reason = "note " + Quote(token) + " has more than 4 accidentals";
+      return false;
+    case NameError::Range:
+      reason = "note " + Quote(token) + " is MIDI key " + std::to_string(detail) +
+        ", outside 0..127";
+      return false;
+  }
+  reason = "unknown note " + Quote(token);
+  return false;
+}
+
+bool ParseNotePattern(const std::string& text, std::vector<int>& keys, std::string& error)
+{
+  keys.clear();
+  std::size_t tokenIndex = 0;
+  std::size_t characters = 0; // code points before position i (for the message)
+  std::size_t i = 0;
+  const auto advance = [&](std::size_t to) {
+    for (; i < to; ++i)
+    {
+      if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) // not a UTF-8 continuation
+      {
+        ++characters;
+      }
+    }
+  };
+  while (i < text.size())
+  {
+    if (IsSeparator(text[i]))
+    {
+      advance(i + 1);
+      continue;
+    }
+    std::size_t end = i;
+    while (end < text.size() && !IsSeparator(text[end]))
+    {
+      ++end;
+    }
+    const std::string token = text.substr(i, end - i);
+    ++tokenIndex;
+    const std::string where =
+      " at token " + std::to_string(tokenIndex) + " (character " + std::to_string(characters + 1) + ")";
+    long number = 0;
+    int key = 0;
+    long detail = 0;
+    if (ParseNumber(token, number))
+    {
+      if (number < 0 || number > 127)
+      {
+        error = "MIDI key " + std::to_string(number) + where + " is outside 0..127";
+        keys.clear();
+        return false;
+      }
+      keys.push_back(static_cast<int>(number));
+    }
+    else
+    {
+      const NameError result = ParseName(token, key, detail);
+      switch (result)
+      {
+        case NameError::None:
+          keys.push_back(key);
+          break;
+        case NameError::Unknown:
+          error = "unknown note " + Quote(token) + where + " (" + PatternHint + ")";
+          break;
+        case NameError::NoOctave:
+          error = "note " + Quote(token) + where +
+            " has no octave: write it in scientific pitch notation, e.g. '" + token.substr(0, 8) +
+            "4' (C4 is middle C, MIDI key 60)";
+          break;
+        case NameError::Octave:
+          error = "note " + Quote(token) + where + " has octave " + std::to_string(detail) +
+            ", outside -1..9";
+          break;
+        case NameError::MixedAccidentals:
+          error = "note " + Quote(token) + where + " mixes sharps and flats";
+          break;
+        case NameError::TooManyAccidentals:
+          error = "note " + Quote(token) + where + " has more than 4 accidentals";
+          break;
+        case NameError::Range:
+          error = "note " + Quote(token) + where + " is MIDI key " + std::to_string(detail) +
+            ", outside 0..127";
+          break;
+      }
+      if (result != NameError::None)
+      {
+        keys.clear();
+        return false;
+      }
+    }
+    advance(end);
+  }
+  if (keys.empty())
+  {
+    error = "the pattern is empty: give note names such as 'C4 E4 G4' or MIDI keys such as "
+            "'60 64 67'";
+    return false;
+  }
+  return true;
+}
+
+std::string KeysToString(const std::vector<int>& keys)
+{
+  std::string out;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    if (i > 0)
+    {
+      out += ' ';
+    }
+    out += std::to_string(keys[i]);
+  }
+  return out;
+}
+
+std::string KeysToNoteNames(const std::vector<int>& keys)
+{
+  std::string out;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    if (i > 0)
+    {
+      out += ' ';
+    }
+    out += KeyName(keys[i]);
+  }
+  return out;
+}
+
+std::size_t CollapseRepeatedKeys(std::vector<int>& keys)
+{
+  const std::size_t before = keys.size();
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return before - keys.size();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Standard MIDI Files
+
+namespace
+{
+
+std::uint32_t U32BE(const unsigned char* p)
+{
+  return (static_cast<std::uint32_t>(p[0]) << 24) | (static_cast<std::uint32_t>(p[1]) << 16) |
+    (static_cast<std::uint32_t>(p[2]) << 8) | static_cast<std::uint32_t>(p[3]);
+}
+
+unsigned U16BE(const unsigned char* p)
+{
+  return (static_cast<unsigned>(p[0]) << 8) | static_cast<unsigned>(p[1]);
+}
+
+struct TimedKey
+{
+  std::uint64_t tick;
+  int key;
+};
+
+// One MTrk chunk: data[0..size), which starts at byte `offset` of the file.
+class TrackParser
+{
+public:
+  TrackParser(const unsigned char* data, std::size_t size, std::size_t offset, unsigned track)
+    : Data(data)
+    , Size(size)
+    , Offset(offset)
+    , Track(track)
+  {
+  }
+
+  bool Parse(std::vector<TimedKey>& notes, std::size_t& events, std::string& error)
+  {
+    std::uint64_t tick = 0;
+    unsigned running = 0;
+    while (this->Pos < this->Size)
+    {
+      std::uint32_t delta = 0;
+      if (!this->Vlq(delta, "delta time", error))
+      {
+        return false;
+      }
+      tick += delta;
+      if (this->Pos >= this->Size)
+      {
+        error = this->Where() + "ends after a delta time, without an event (truncated track)";
+        return false;
+      }
+      const std::size_t eventPos = this->Pos;
+      unsigned status = this->Data[this->Pos];
+      if (status >= 0x80)
+      {
+        ++this->Pos;
+        if (status < 0xF0)
+        {
+          running = status;
+        }
+      }
+      else if (running == 0)
+      {
+        error = this->Where(eventPos) + "data byte " + Hex(status) +
+          " without a running status (no channel message before it)";
+        return false;
+      }
+      else
+      {
+        status = running;
+      }
+      ++events;
+
+      if (status == 0xFF)
+      {
+        // Meta event: type, length, data. End of track stops the track; the standard
+        // cancels running status after meta and sysex events.
+        if (this->Pos >= this->Size)
+        {
+          error = this->Where(eventPos) + "meta event without a type (truncated track)";
+          return false;
+        }
+        const unsigned type = this->Data[this->Pos++];
+        std::uint32_t length = 0;
+        if (!this->Vlq(length, "meta event length", error) || !this->Skip(length, "meta event", eventPos, error))
+        {
+          return false;
+        }
+        running = 0;
+        if (type == 0x2F)
+        {
+          return true; // bytes after End of Track are not events
+        }
+      }
+      else if (status == 0xF0 || status == 0xF7)
+      {
+        std::uint32_t length = 0;
+        if (!this->Vlq(length, "sysex length", error) || !this->Skip(length, "sysex event", eventPos, error))
+        {
+          return false;
+        }
+        running = 0;
+      }
+      else if (status >= 0xF0)
+      {
+        error = this->Where(eventPos) + "status byte " + Hex(status) +
+          " is not allowed in a MIDI file (only channel messages, sysex F0/F7 and meta FF)";
+        return false;
+      }
+      else
+      {
+        const unsigned high = status & 0xF0;
+        const std::size_t count = (high == 0xC0 || high == 0xD0) ? 1 : 2;
+        if (this->Size - this->Pos < count)
+        {
+          error = this->Where(eventPos) + "channel message " + Hex(status) + " needs " +
+            std::to_string(count) + " data byte(s), the track ends first (truncated track)";
+          return false;
+        }
+        for (std::size_t b = 0; b < count; ++b)
+        {
+          if (this->Data[this->Pos + b] >= 0x80)
+          {
+            error = this->Where(this->Pos + b) + "data byte " + Hex(this->Data[this->Pos + b]) +
+              " of channel message " + Hex(status) + " is >= 0x80 (corrupt file)";
+            return false;
+          }
+        }
+        if (high == 0x90 && this->Data[this->Pos + 1] > 0) // velocity 0 is a note-off
+        {
+          notes.push_back(TimedKey{ tick, this->Data[this->Pos] });
+        }
+        this->Pos += count;
+      }
+    }
+    return true; // a track without End of Track: accepted, its events are all read
+  }
+
+private:
+  std::string Where(std::size_t pos) const
+  {
+    return "track " + std::to_string(this->Track + 1) + ", byte " +
+      std::to_string(this->Offset + pos) + ": ";
+  }
+  std::string Where() const { return this->Where(this->Pos); }
+
+  // A variable-length quantity: at most 4 bytes of 7 bits (0 .. 0x0FFFFFFF).
+  bool Vlq(std::uint32_t& value, const char* what, std::string& error)
+  {
+    value = 0;
+    const std::size_t start = this->Pos;
+    for (int n = 0; n < 4; ++n)
+    {
+      if (this->Pos >= this->Size)
+      {
+        error = this->Where(start) + what + " runs past the end of the track (truncated track)";
+        return false;
+      }
+      const unsigned b = this->Data[this->Pos++];
+      value = (value << 7) | (b & 0x7F);
+      if ((b & 0x80) == 0)
+      {
+        return true;
+      }
+    }
+    error = this->Where(start) + "malformed variable-length " + what +
+      " (more than 4 bytes; corrupt file)";
+    return false;
+  }
+
+  bool Skip(std::uint32_t length, const char* what, std::size_t eventPos, std::string& error)
+  {
+    if (this->Size - this->Pos < length)
+    {
+      error = this->Where(eventPos) + what + " of " + std::to_string(length) + " bytes runs " +
+        "past the end of the track (truncated track)";
+      return false;
+    }
+    this->Pos += length;
+    return true;
+  }
+
+  const unsigned char* Data;
+  std::size_t Size;
+  std::size_t Offset;
+  unsigned Track;
+  std::size_t Pos = 0;
+};
+
+} // namespace
+
+bool ReadMidiNoteKeys(const unsigned char* bytes, std::size_t size, std::vector<int>& keys,
+  std::string& error)
+{
+  keys.clear();
+  if (size < 4 || std::memcmp(bytes, "MThd", 4) != 0)
+  {
+    if (size >= 12 && std::memcmp(bytes, "RIFF", 4) == 0 && std::memcmp(bytes + 8, "RMID", 4) == 0)
+    {
+      error = "a RIFF MIDI (.rmi) file is not supported; save it as a Standard MIDI File";
+    }
+    else
+    {
+      error = "not a Standard MIDI File: it does not start with 'MThd'";
+    }
+    return false;
+  }
+  if (size < 14)
+  {
+    error = "truncated MIDI file: " + std::to_string(size) + " bytes, a header needs 14";
+    return false;
+  }
+  const std::uint32_t headerLength = U32BE(bytes + 4);
+  if (headerLength < 6)
+  {
+    error = "corrupt MIDI header: length " + std::to_string(headerLength) + ", at least 6 expected";
+    return false;
+  }
+  if (headerLength > size - 8)
+  {
+    error = "truncated MIDI file: the header announces " + std::to_string(headerLength) +
+      " bytes, " + std::to_string(size - 8) + " remain";
+    return false;
+  }
+  const unsigned format = U16BE(bytes + 8);
+  const unsigned tracks = U16BE(bytes + 10);
+  if (format > 2)
+  {
+    error = "unknown MIDI file format " + std::to_string(format) + " (0, 1 or 2 expected)";
+    return false;
+  }
+  if (tracks == 0)
+  {
+    error = "the MIDI file has no track (the header announces 0)";
+    return false;
+  }
+
+  std::vector<TimedKey> notes;
+  std::size_t events = 0;
+  std::size_t pos = 8 + static_cast<std::size_t>(headerLength);
+  unsigned found = 0;
+  while (found < tracks && pos < size)
+  {
+    if (size - pos < 8)
+    {
+      error = "truncated MIDI file: a chunk header at byte " + std::to_string(pos) +
+        " needs 8 bytes, " + std::to_string(size - pos) + " remain";
+      return false;
+    }
+    const std::uint32_t length = U32BE(bytes + pos + 4);
+    if (length > size - pos - 8)
+    {
+      error = "truncated MIDI file: the chunk at byte " + std::to_string(pos) + " announces " +
+        std::to_string(length) + " bytes, " + std::to_string(size - pos - 8) + " remain";
+      return false;
+    }
+    if (std::memcmp(bytes + pos, "MTrk", 4) == 0)
+    {
+      std::vector<TimedKey> trackNotes;
+      TrackParser parser(bytes + pos + 8, length, pos + 8, found);
+      if (!parser.Parse(trackNotes, events, error))
+      {
+        error = "corrupt MIDI file: " + error;
+        return false;
+      }
+      if (format == 2)
+      {
+        // Independent sequences, one after the other: later tracks start after earlier ones.
+        const std::uint64_t base = notes.empty() ? 0 : notes.back().tick;
+        for (TimedKey& n : trackNotes)
+        {
+          n.tick += base;
+        }
+      }
+      notes.insert(notes.end(), trackNotes.begin(), trackNotes.end());
+      ++found;
+    }
+    // Any other chunk type is skipped, as the standard asks of readers.
+    pos += 8 + static_cast<std::size_t>(length);
+  }
+  if (found < tracks)
+  {
+    error = "truncated MIDI file: the header announces " + std::to_string(tracks) +
+      " track(s), the file holds " + std::to_string(found);
+    return false;
+  }
+  if (notes.empty())
+  {
+    error = "the MIDI file has no note-on event (" + std::to_string(tracks) + " track(s), " +
+      std::to_string(events) + " event(s)): nothing to search for";
+    return false;
+  }
+  // Formats 0 and 1 share one time line: merge by tick; ties keep track order, then file
+  // order (stable). Format 2 ticks were made monotonic above, so the sort keeps its order.
+  std::stable_sort(notes.begin(), notes.end(),
+    [](const TimedKey& a, const TimedKey& b) { return a.tick < b.tick; });
+  keys.reserve(notes.size());
+  for (const TimedKey& n : notes)
+  {
+    keys.push_back(n.key);
+  }
+  return true;
+}
+
+bool ReadMidiNoteKeys(const std::vector<unsigned char>& bytes, std::vector<int>& keys,
+  std::string& error)
+{
+  return ReadMidiNoteKeys(bytes.data(), bytes.size(), keys, error);
+}
+
+bool ReadMidiFileNoteKeys(const std::string& path, std::vector<int>& keys, std::string& error)
+{
+  keys.clear();
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    error = "cannot open the MIDI file '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  const std::streamoff maxSize = std::streamoff(256) << 20;
+  if (size < 0)
+  {
+    error = "cannot read the MIDI file '" + path + "'";
+    return false;
+  }
+  if (size > maxSize)
+  {
+    error = "the MIDI file '" + path + "' is " + std::to_string(size) +
+      " bytes; a pattern file is at most 256 MiB";
+    return false;
+  }
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
+  {
+    error = "cannot read the MIDI file '" + path + "'";
+    return false;
+  }
+  if (!ReadMidiNoteKeys(bytes, keys, error))
+  {
+    error = "'" + path + "': " + error;
+    return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Run-length encoding
+
+void RunLengthEncode(const int* keys, std::size_t n, std::size_t minRun, std::vector<KeyRun>& runs)
+{
+  runs.clear();
+  std::size_t begin = 0;
+  while (begin < n)
+  {
+    const int key = keys[begin];
+    std::size_t end = begin + 1;
+    while (end < n && keys[end] == key)
+    {
+      ++end;
+    }
+    if (end - begin >= minRun)
+    {
+      if (!runs.empty() && runs.back().key == key)
+      {
+        runs.back().end = end; // merged across dropped short runs
+      }
+      else
+      {
+        runs.push_back(KeyRun{ key, begin, end });
+      }
+    }
+    begin = end;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Matching
+
+const char* MatchModeName(MatchMode mode)
+{
+  switch (mode)
+  {
+    case MatchMode::Exact:
+      return "Exact";
+    case MatchMode::Transposed:
+      return "Transposed";
+  }
+  return "Unknown";
+}
+
+bool NotePatternMatcher::Configure(
+  const std::vector<int>& pattern, MatchMode mode, int tolerance, std::string& error)
+{
+  this->Configured = false;
+  if (pattern.empty())
+  {
+    error = "the pattern is empty";
+    return false;
+  }
+  for (std::size_t i = 0; i < pattern.size(); ++i)
+  {
+    if (!IsNoteKey(pattern[i]))
+    {
+      error = "pattern key " + std::to_string(pattern[i]) + " at position " +
+        std::to_string(i + 1) + " is outside 0..127";
+      return false;
+    }
+  }
+  if (mode != MatchMode::Exact && mode != MatchMode::Transposed)
+  {
+    error = "unknown match mode " + std::to_string(static_cast<int>(mode));
+    return false;
+  }
+  if (tolerance < 0 || tolerance > 127)
+  {
+    error = "tolerance " + std::to_string(tolerance) + " semitones is outside 0..127";
+    return false;
+  }
+  this->Keys = pattern;
+  this->ModeValue = mode;
+  this->Tol = tolerance;
+  this->Symbols.clear();
+  if (mode == MatchMode::Exact)
+  {
+    this->Symbols = pattern;
+  }
+  else
+  {
+    for (std::size_t i = 1; i < pattern.size(); ++i)
+    {
+      this->Symbols.push_back(pattern[i] - pattern[i - 1]);
+    }
+  }
+  const std::size_t s = this->Symbols.size();
+  this->UseShiftAnd = tolerance > 0;
+  this->Failure.assign(s, 0);
+  this->Masks.clear();
+  this->Words = 0;
+  this->MaskLow = 0;
+  this->MaskCount = 0;
+  if (s > 0 && !this->UseShiftAnd)
+  {
+    // Prefix function: Failure[q] = length of the longest proper border of Symbols[0..q].
+    std::size_t k = 0;
+    for (std::size_t q = 1; q < s; ++q)
+    {
+      while (k > 0 && this->Symbols[q] != this->Symbols[k])
+      {
+        k = this->Failure[k - 1];
+      }
+      if (this->Symbols[q] == this->Symbols[k])
+      {
+        ++k;
+      }
+      this->Failure[q] = k;
+    }
+  }
+  else if (s > 0)
+  {
+    const auto [lo, hi] = std::minmax_element(this->Symbols.begin(), this->Symbols.end());
+    this->MaskLow = *lo - tolerance;
+    this->MaskCount = *hi + tolerance - this->MaskLow + 1;
+    this->Words = (s + 63) / 64;
+    this->Masks.assign(static_cast<std::size_t>(this->MaskCount) * this->Words, 0);
+    for (int c = 0; c < this->MaskCount; ++c)
+    {
+      const int symbol = this->MaskLow + c;
+      std::uint64_t* mask = &this->Masks[static_cast<std::size_t>(c) * this->Words];
+      for (std::size_t j = 0; j < s; ++j)
+      {
+        const int d = symbol - this->Symbols[j];
+        if (d >= -tolerance && d <= tolerance)
+        {
+          mask[j / 64] |= std::uint64_t(1) << (j % 64);
+        }
+      }
+    }
+  }
+  this->Configured = true;
+  return true;
+}
+
+namespace
+{
+// The text the matcher sees: run keys (exact) or the intervals between neighbouring runs
+// (transposed). Symbol i of a transposed text is run i+1 - run i. A symbol touching a "no
+// note" run is a barrier: no match spans it.
+struct SymbolText
+{
+  const int* Keys;
+  std::size_t N;
+  bool Intervals;
+
+  std::size_t Size() const { return this->Intervals ? (this->N > 0 ? this->N - 1 : 0) : this->N; }
+  bool Barrier(std::size_t i) const
+  {
+    return this->Intervals ? !(IsNoteKey(this->Keys[i]) && IsNoteKey(this->Keys[i + 1]))
+                           : !IsNoteKey(this->Keys[i]);
+  }
+  int Symbol(std::size_t i) const
+  {
+    return this->Intervals ? this->Keys[i + 1] - this->Keys[i] : this->Keys[i];
+  }
+  // The runs [begin, end) of the match whose last symbol is symbol i, for s symbols.
+  RunMatch Runs(std::size_t i, std::size_t s) const
+  {
+    const std::size_t first = i + 1 - s;
+    return RunMatch{ first, i + 1 + (this->Intervals ? 1 : 0) };
+  }
+};
+} // namespace
+
+void NotePatternMatcher::Find(const int* keys, std::size_t n, std::vector<RunMatch>& matches) const
+{
+  if (!this->Configured || n == 0)
+  {
+    return;
+  }
+  if (this->Symbols.empty())
+  {
+    // A one-note transposed pattern: any note is that note transposed.
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (IsNoteKey(keys[i]))
+      {
+        matches.push_back(RunMatch{ i, i + 1 });
+      }
+    }
+    return;
+  }
+  if (this->UseShiftAnd)
+  {
+    this->FindShiftAnd(keys, n, matches);
+  }
+  else
+  {
+    this->FindKmp(keys, n, matches);
+  }
+}
+
+void NotePatternMatcher::FindKmp(const int* keys, std::size_t n, std::vector<RunMatch>& matches) const
+{
+  const SymbolText text{ keys, n, this->ModeValue == MatchMode::Transposed };
+  const std::size_t s = this->Symbols.size();
+  const std::size_t size = text.Size();
+  std::size_t q = 0; // symbols of the pattern matched so far
+  for (std::size_t i = 0; i < size; ++i)
+  {
+    if (text.Barrier(i))
+    {
+      q = 0;
+      continue;
+    }
+    const int c = text.Symbol(i);
+    while (q > 0 && this->Symbols[q] != c)
+    {
+      q = this->Failure[q - 1];
+    }
+    if (this->Symbols[q] == c)
+    {
+      ++q;
+    }
+    if (q == s)
+    {
+      matches.push_back(text.Runs(i, s));
+      q = this->Failure[q - 1];
+    }
+  }
+}
+
+void NotePatternMatcher::FindShiftAnd(
+  const int* keys, std::size_t n, std::vector<RunMatch>& matches) const
+{
+  const SymbolText text{ keys, n, this->ModeValue == MatchMode::Transposed };
+  const std::size_t s = this->Symbols.size();
+  const std::size_t size = text.Size();
+  const std::size_t words = this->Words;
+  const std::size_t lastWord = (s - 1) / 64;
+  const std::uint64_t lastBit = std::uint64_t(1) << ((s - 1) % 64);
+  const auto maskOf = [&](int c) -> const std::uint64_t* {
+    const long index = static_cast<long>(c) - this->MaskLow;
+    if (index < 0 || index >= this->MaskCount)
+    {
+      return nullptr;
+    }
+    return &this->Masks[static_cast<std::size_t>(index) * words];
+  };
+  if (words == 1)
+  {
+    std::uint64_t state = 0; // bit j: pattern symbols 0..j match ending at the current symbol
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      const std::uint64_t* mask = text.Barrier(i) ? nullptr : maskOf(text.Symbol(i));
+      state = mask ? (((state << 1) | 1u) & mask[0]) : 0;
+      if (state & lastBit)
+      {
+        matches.push_back(text.Runs(i, s));
+      }
+    }
+    return;
+  }
+  std::vector<std::uint64_t> state(words, 0);
+  for (std::size_t i = 0; i < size; ++i)
+  {
+    const std::uint64_t* mask = text.Barrier(i) ? nullptr : maskOf(text.Symbol(i));
+    if (!mask)
+    {
+      std::fill(state.begin(), state.end(), 0);
+      continue;
+    }
+    std::uint64_t carry = 1;
+    for (std::size_t w = 0; w < words; ++w)
+    {
+      const std::uint64_t next = state[w] >> 63;
+      state[w] = ((state[w] << 1) | carry) & mask[w];
+      carry = next;
+    }
+    if (state[lastWord] & lastBit)
+    {
+      matches.push_back(text.Runs(i, s));
+    }
+  }
+}
+
+} // namespace sonicvolume

@@ -1,0 +1,808 @@
+// Core tests of the musical queries (NotePattern): the pattern parser (every error), the
+// Standard MIDI File reader (files from the core's WriteMidiFile and bytes built by hand with
+// running status, every corruption it reports), run-length encoding with the minimum run
+// length, and the matchers (KMP and Shift-And) against planted patterns and against a naive
+// reference matcher written here from the definitions. Plain C++17 and GoogleTest; no VTK.
+#include "AudioFormats.h"
+#include "NotePattern.h"
+#include "ScaleMapping.h"
+
+#include <gtest/gtest.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+using namespace sonicvolume;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+std::vector<int> Parse(const std::string& text)
+{
+  std::vector<int> keys;
+  std::string error;
+  EXPECT_TRUE(ParseNotePattern(text, keys, error)) << text << ": " << error;
+  return keys;
+}
+
+std::string ParseError(const std::string& text)
+{
+  std::vector<int> keys = { 1, 2, 3 };
+  std::string error;
+  EXPECT_FALSE(ParseNotePattern(text, keys, error)) << text;
+  EXPECT_TRUE(keys.empty()) << "keys must be cleared on error: " << text;
+  return error;
+}
+
+bool Contains(const std::string& s, const std::string& part)
+{
+  return s.find(part) != std::string::npos;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Parser
+
+TEST(NotePatternParse, EveryKeyNameRoundTrips)
+{
+  // KeyName (ScaleMapping) writes sharps with octaves in scientific pitch notation; it is an
+  // independent writer of the same notation, so parsing its output must give the key back.
+  for (int key = 0; key <= 127; ++key)
+  {
+    int parsed = -5;
+    std::string reason;
+    ASSERT_TRUE(ParseNoteName(KeyName(key), parsed, reason)) << KeyName(key) << ": " << reason;
+    EXPECT_EQ(parsed, key) << KeyName(key);
+  }
+}
+
+TEST(NotePatternParse, AccidentalsAndEnharmonics)
+{
+  // Hand-derived values: C4 = 60 (middle C), each semitone one key.
+  const struct
+  {
+    const char* name;
+    int key;
+  } cases[] = {
+    { "C4", 60 }, { "c4", 60 }, { "A4", 69 }, { "Bb3", 58 }, { "bb3", 58 }, { "A#3", 58 },
+    { "D#4", 63 }, { "Eb4", 63 }, { "Cb4", 59 }, { "B3", 59 }, { "E#4", 65 }, { "F4", 65 },
+    { "Fb4", 64 }, { "B#3", 60 }, { "Cx4", 62 }, { "C##4", 62 }, { "Dbb4", 60 },
+    { "C#x4", 63 }, { "Gbbbb4", 63 }, { "C-1", 0 }, { "C#-1", 1 }, { "G9", 127 },
+    { "A0", 21 }, { "C\xE2\x99\xAF" "4", 61 }, { "B\xE2\x99\xAD" "3", 58 }, { "C04", 60 },
+  };
+  for (const auto& c : cases)
+  {
+    int key = -5;
+    std::string reason;
+    ASSERT_TRUE(ParseNoteName(c.name, key, reason)) << c.name << ": " << reason;
+    EXPECT_EQ(key, c.key) << c.name;
+  }
+}
+
+TEST(NotePatternParse, NameErrors)
+{
+  const struct
+  {
+    const char* name;
+    const char* reason;
+  } cases[] = {
+    { "H4", "unknown note 'H4'" }, { "", "unknown note ''" }, { "C", "has no octave" },
+    { "Bb", "has no octave" }, { "C10", "octave 10, outside -1..9" },
+    { "C-2", "octave -2, outside -1..9" }, { "G#9", "MIDI key 128, outside 0..127" }, { "B#9", "MIDI key 132, outside 0..127" },
+    { "Cb-1", "MIDI key -1, outside 0..127" }, { "C#b4", "mixes sharps and flats" },
+    { "C#####4", "more than 4 accidentals" }, { "C4.5", "unknown note" }, { "C-", "unknown note" },
+    { "4C", "unknown note" }, { "Cy4", "unknown note" },
+  };
+  for (const auto& c : cases)
+  {
+    int key = 0;
+    std::string reason;
+    EXPECT_FALSE(ParseNoteName(c.name, key, reason)) << c.name;
+    EXPECT_TRUE(Contains(reason, c.reason)) << c.name << ": " << reason;
+  }
+}
+
+TEST(NotePatternParse, NamesNumbersAndSeparators)
+{
+  EXPECT_EQ(Parse("C4 E4 G4"), (std::vector<int>{ 60, 64, 67 }));
+  EXPECT_EQ(Parse("60 64 67"), (std::vector<int>{ 60, 64, 67 }));
+  EXPECT_EQ(Parse("Bb3 D#4"), (std::vector<int>{ 58, 63 }));
+  EXPECT_EQ(Parse("C4, 64;G4"), (std::vector<int>{ 60, 64, 67 }));
+  EXPECT_EQ(Parse("  C4,,E4\n\tG4 ;"), (std::vector<int>{ 60, 64, 67 }));
+  EXPECT_EQ(Parse("0 127 060"), (std::vector<int>{ 0, 127, 60 }));
+  EXPECT_EQ(Parse("C4"), (std::vector<int>{ 60 }));
+}
+
+TEST(NotePatternParse, ErrorsNameTheTokenAndItsPosition)
+{
+  // The message of the issue, word for word, then the character where the token starts.
+  std::string e = ParseError("C4 H4 G4");
+  EXPECT_TRUE(Contains(e, "unknown note 'H4' at token 2 (character 4)")) << e;
+  e = ParseError("C4,E4,,X9");
+  EXPECT_TRUE(Contains(e, "unknown note 'X9' at token 3 (character 8)")) << e;
+  // Characters count code points: the sharp sign is one character of three bytes.
+  e = ParseError("C\xE2\x99\xAF" "4 H4");
+  EXPECT_TRUE(Contains(e, "at token 2 (character 5)")) << e;
+  e = ParseError("C");
+  EXPECT_TRUE(Contains(e, "note 'C' at token 1 (character 1) has no octave")) << e;
+  EXPECT_TRUE(Contains(e, "'C4'")) << e; // the suggested spelling
+  e = ParseError("60 64 200");
+  EXPECT_TRUE(Contains(e, "MIDI key 200 at token 3 (character 7) is outside 0..127")) << e;
+  e = ParseError("128");
+  EXPECT_TRUE(Contains(e, "MIDI key 128 at token 1")) << e;
+  e = ParseError("-1 60");
+  EXPECT_TRUE(Contains(e, "MIDI key -1 at token 1")) << e;
+  e = ParseError("99999999999999999999");
+  EXPECT_TRUE(Contains(e, "is outside 0..127")) << e;
+  e = ParseError("E4 G#9");
+  EXPECT_TRUE(Contains(e, "note 'G#9' at token 2 (character 4) is MIDI key 128")) << e;
+  e = ParseError("C12");
+  EXPECT_TRUE(Contains(e, "octave 12, outside -1..9")) << e;
+  e = ParseError("C#b4");
+  EXPECT_TRUE(Contains(e, "mixes sharps and flats")) << e;
+  e = ParseError("Cbbbbb4");
+  EXPECT_TRUE(Contains(e, "more than 4 accidentals")) << e;
+  e = ParseError("60a");
+  EXPECT_TRUE(Contains(e, "unknown note '60a' at token 1")) << e;
+  e = ParseError("C4 E4 4.5");
+  EXPECT_TRUE(Contains(e, "unknown note '4.5' at token 3")) << e;
+  // Control bytes are escaped and long tokens cut, so a message stays readable.
+  e = ParseError(std::string("C4 \x01Q"));
+  EXPECT_TRUE(Contains(e, "'\\x01Q'")) << e;
+  e = ParseError(std::string(100, 'Q'));
+  EXPECT_TRUE(Contains(e, "'" + std::string(32, 'Q') + "...'")) << e;
+  EXPECT_LT(e.size(), 200u);
+}
+
+TEST(NotePatternParse, EmptyPattern)
+{
+  for (const char* text : { "", " ", " , ;\n\t" })
+  {
+    const std::string e = ParseError(text);
+    EXPECT_TRUE(Contains(e, "the pattern is empty")) << e;
+    EXPECT_TRUE(Contains(e, "C4 E4 G4")) << e; // says what to write
+  }
+}
+
+TEST(NotePatternParse, KeysToTextAndCollapse)
+{
+  EXPECT_EQ(KeysToString({ 60, 64, 67 }), "60 64 67");
+  EXPECT_EQ(KeysToNoteNames({ 60, 63, 67 }), "C4 D#4 G4");
+  EXPECT_EQ(KeysToNoteNames({ -1 }), "-");
+  EXPECT_EQ(KeysToString({}), "");
+  std::vector<int> keys = { 60, 60, 64, 64, 64, 60, 67 };
+  EXPECT_EQ(CollapseRepeatedKeys(keys), 3u);
+  EXPECT_EQ(keys, (std::vector<int>{ 60, 64, 60, 67 }));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Standard MIDI Files
+
+namespace
+{
+class MidiFiles : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    std::string tmpl = (fs::path(::testing::TempDir()) / "sv-pattern-XXXXXX").string();
+    std::vector<char> buf(tmpl.begin(), tmpl.end());
+    buf.push_back('\0');
+    ASSERT_NE(::mkdtemp(buf.data()), nullptr) << std::strerror(errno);
+    this->Dir = buf.data();
+  }
+  void TearDown() override
+  {
+    std::error_code ec;
+    fs::remove_all(this->Dir, ec);
+  }
+  fs::path Dir;
+};
+
+Mode MakeMode(int key, double onset, double duration)
+{
+  Mode m;
+  m.key = key;
+  m.onset = onset;
+  m.duration = duration;
+  m.amplitude = 1.0;
+  return m;
+}
+
+void Put32(std::vector<unsigned char>& b, std::uint32_t v)
+{
+  for (int s = 24; s >= 0; s -= 8)
+  {
+    b.push_back(static_cast<unsigned char>(v >> s));
+  }
+}
+
+void Put16(std::vector<unsigned char>& b, unsigned v)
+{
+  b.push_back(static_cast<unsigned char>(v >> 8));
+  b.push_back(static_cast<unsigned char>(v));
+}
+
+std::vector<unsigned char> Header(unsigned format, unsigned tracks, std::uint32_t length = 6)
+{
+  std::vector<unsigned char> b = { 'M', 'T', 'h', 'd' };
+  Put32(b, length);
+  Put16(b, format);
+  Put16(b, tracks);
+  Put16(b, 96);
+  for (std::uint32_t i = 6; i < length; ++i)
+  {
+    b.push_back(0xAB); // extra header bytes a reader must skip
+  }
+  return b;
+}
+
+void AddChunk(std::vector<unsigned char>& file, const char* tag, const std::vector<unsigned char>& data)
+{
+  file.insert(file.end(), tag, tag + 4);
+  Put32(file, static_cast<std::uint32_t>(data.size()));
+  file.insert(file.end(), data.begin(), data.end());
+}
+
+std::vector<unsigned char> SingleTrack(const std::vector<unsigned char>& track)
+{
+  std::vector<unsigned char> file = Header(0, 1);
+  AddChunk(file, "MTrk", track);
+  return file;
+}
+
+std::string ReadError(const std::vector<unsigned char>& bytes)
+{
+  std::vector<int> keys = { 7 };
+  std::string error;
+  EXPECT_FALSE(ReadMidiNoteKeys(bytes, keys, error));
+  EXPECT_TRUE(keys.empty());
+  EXPECT_FALSE(error.empty());
+  return error;
+}
+
+// Running status throughout: note-ons and a velocity-0 note-off share one status byte; a
+// meta and a sysex event in between cancel the running status, so the next channel message
+// carries its status again. Delta times of one and two bytes.
+const std::vector<unsigned char> RunningStatusTrack = {
+  0x00, 0x90, 0x3C, 0x40,             // t=0    note on C4 (status 0x90)
+  0x60, 0x3E, 0x40,                   // t=96   note on D4, running status
+  0x00, 0x3C, 0x00,                   // t=96   note on C4 velocity 0 = note off (skipped)
+  0x81, 0x00, 0x40, 0x50,             // t=224  note on E4 (delta 128 as a two-byte VLQ)
+  0x00, 0xFF, 0x01, 0x02, 'h', 'i',   //        text meta event, cancels running status
+  0x00, 0xF0, 0x03, 0x7E, 0x7F, 0xF7, //        sysex event
+  0x10, 0x80, 0x40, 0x40,             //        note off E4 (explicit status 0x80)
+  0x00, 0xB0, 0x07, 0x64,             //        control change: not a note
+  0x00, 0xC0, 0x05,                   //        program change: one data byte
+  0x00, 0x90, 0x43, 0x50,             //        note on G4
+  0x05, 0x48, 0x01,                   //        note on C5, running status
+  0x00, 0xFF, 0x2F, 0x00,             // end of track
+  0x00, 0x90, 0x30, 0x40,             // after End of Track: not an event of the track
+};
+} // namespace
+
+TEST_F(MidiFiles, ReadsWhatWriteMidiFileWrites)
+{
+  // Modes as the ray sonification makes them; the silent one is not written. Two modes with
+  // the same onset (a chord) keep their order (WriteMidiFile orders ties by mode index).
+  const std::vector<Mode> modes = { MakeMode(60, 0.0, 0.5), MakeMode(SilentKey, 0.5, 0.25),
+    MakeMode(64, 0.75, 0.5), MakeMode(67, 1.25, 0.25), MakeMode(72, 1.25, 0.25),
+    MakeMode(60, 1.5, 1.0), MakeMode(55, 2.5, 0.1) };
+  const std::string path = (this->Dir / "pattern.mid").string();
+  std::string error;
+  ASSERT_TRUE(WriteMidiFile(path, modes, MidiFileParameters(), error)) << error;
+  std::vector<int> keys;
+  ASSERT_TRUE(ReadMidiFileNoteKeys(path, keys, error)) << error;
+  EXPECT_EQ(keys, (std::vector<int>{ 60, 64, 67, 72, 60, 55 }));
+}
+
+TEST_F(MidiFiles, FileErrorsNameThePath)
+{
+  std::vector<int> keys;
+  std::string error;
+  const std::string missing = (this->Dir / "missing.mid").string();
+  EXPECT_FALSE(ReadMidiFileNoteKeys(missing, keys, error));
+  EXPECT_TRUE(Contains(error, "cannot open the MIDI file '" + missing + "'")) << error;
+  const std::string text = (this->Dir / "notes.txt").string();
+  {
+    std::FILE* f = std::fopen(text.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    std::fputs("C4 E4 G4", f);
+    std::fclose(f);
+  }
+  EXPECT_FALSE(ReadMidiFileNoteKeys(text, keys, error));
+  EXPECT_TRUE(Contains(error, text) && Contains(error, "does not start with 'MThd'")) << error;
+}
+
+TEST(MidiBytes, RunningStatusMetaSysexAndVelocityZero)
+{
+  std::vector<int> keys;
+  std::string error;
+  ASSERT_TRUE(ReadMidiNoteKeys(SingleTrack(RunningStatusTrack), keys, error)) << error;
+  EXPECT_EQ(keys, (std::vector<int>{ 60, 62, 64, 67, 72 }));
+}
+
+TEST(MidiBytes, Format1MergesTracksByTime)
+{
+  std::vector<unsigned char> file = Header(1, 3);
+  AddChunk(file, "MTrk", { 0x00, 0xFF, 0x51, 0x03, 0x07, 0xA1, 0x20, 0x00, 0xFF, 0x2F, 0x00 });
+  // Track 2: C4 at 0, E4 at 100. Track 3: G4 at 50, B4 at 100 (ties go to the lower track).
+  AddChunk(file, "MTrk", { 0x00, 0x90, 60, 64, 0x64, 0x90, 64, 64, 0x00, 0xFF, 0x2F, 0x00 });
+  AddChunk(file, "XFIH", { 1, 2, 3 }); // an unknown chunk between tracks is skipped
+  AddChunk(file, "MTrk", { 0x32, 0x91, 67, 64, 0x32, 71, 64, 0x00, 0xFF, 0x2F, 0x00 });
+  std::vector<int> keys;
+  std::string error;
+  ASSERT_TRUE(ReadMidiNoteKeys(file, keys, error)) << error;
+  EXPECT_EQ(keys, (std::vector<int>{ 60, 67, 64, 71 }));
+}
+
+TEST(MidiBytes, Format2PlaysTracksOneAfterTheOther)
+{
+  std::vector<unsigned char> file = Header(2, 2);
+  AddChunk(file, "MTrk", { 0x00, 0x90, 60, 64, 0x7F, 0x90, 64, 64 }); // no End of Track: fine
+  AddChunk(file, "MTrk", { 0x00, 0x90, 50, 64, 0x01, 0x90, 52, 64, 0x00, 0xFF, 0x2F, 0x00 });
+  std::vector<int> keys;
+  std::string error;
+  ASSERT_TRUE(ReadMidiNoteKeys(file, keys, error)) << error;
+  EXPECT_EQ(keys, (std::vector<int>{ 60, 64, 50, 52 }));
+}
+
+TEST(MidiBytes, LongerHeaderIsSkipped)
+{
+  std::vector<unsigned char> file = Header(0, 1, 10);
+  AddChunk(file, "MTrk", { 0x00, 0x90, 61, 64 });
+  std::vector<int> keys;
+  std::string error;
+  ASSERT_TRUE(ReadMidiNoteKeys(file, keys, error)) << error;
+  EXPECT_EQ(keys, (std::vector<int>{ 61 }));
+}
+
+TEST(MidiBytes, EveryCorruptionHasAClearError)
+{
+  EXPECT_TRUE(Contains(ReadError({}), "does not start with 'MThd'"));
+  EXPECT_TRUE(Contains(ReadError({ 'R', 'I', 'F', 'F', 0, 0, 0, 0, 'R', 'M', 'I', 'D' }), "RIFF MIDI"));
+  EXPECT_TRUE(Contains(ReadError({ 'M', 'T', 'h', 'd', 0, 0, 0, 6, 0, 0 }), "a header needs 14"));
+  {
+    std::vector<unsigned char> f = Header(0, 1);
+    f[7] = 5;
+    EXPECT_TRUE(Contains(ReadError(f), "corrupt MIDI header: length 5"));
+    f[7] = 200;
+    EXPECT_TRUE(Contains(ReadError(f), "the header announces 200 bytes"));
+  }
+  EXPECT_TRUE(Contains(ReadError(Header(3, 1)), "unknown MIDI file format 3"));
+  EXPECT_TRUE(Contains(ReadError(Header(1, 0)), "has no track"));
+  {
+    std::vector<unsigned char> f = Header(1, 2);
+    AddChunk(f, "MTrk", { 0x00, 0x90, 60, 64 });
+    EXPECT_TRUE(Contains(ReadError(f), "announces 2 track(s), the file holds 1"));
+  }
+  {
+    std::vector<unsigned char> f = SingleTrack({ 0x00, 0x90, 60, 64 });
+    f.resize(f.size() - 2); // the chunk announces 4 bytes, 2 remain
+    EXPECT_TRUE(Contains(ReadError(f), "announces 4 bytes, 2 remain"));
+    std::vector<unsigned char> g = Header(0, 1);
+    g.insert(g.end(), { 'M', 'T', 'r' });
+    EXPECT_TRUE(Contains(ReadError(g), "a chunk header at byte 14 needs 8 bytes"));
+  }
+  // Track-level corruption; byte offsets count from the start of the file (the track data
+  // starts at byte 22).
+  const struct
+  {
+    std::vector<unsigned char> track;
+    const char* message;
+  } cases[] = {
+    { { 0x00, 0x3C, 0x40 }, "track 1, byte 23: data byte 0x3C without a running status" },
+    { { 0x00, 0x90, 0x3C, 0x40, 0x00, 0xFF, 0x01, 0x00, 0x00, 0x3E, 0x40 },
+      "byte 31: data byte 0x3E without a running status" }, // the meta event cancelled it
+    { { 0x80, 0x80, 0x80, 0x80, 0x00 }, "malformed variable-length delta time" },
+    { { 0x81 }, "delta time runs past the end of the track" },
+    { { 0x00 }, "ends after a delta time, without an event" },
+    { { 0x00, 0x90, 0x3C }, "needs 2 data byte(s), the track ends first" },
+    { { 0x00, 0xC0 }, "needs 1 data byte(s)" },
+    { { 0x00, 0x90, 0x3C, 0x90 }, "data byte 0x90 of channel message 0x90 is >= 0x80" },
+    { { 0x00, 0xF2, 0x00, 0x00 }, "status byte 0xF2 is not allowed" },
+    { { 0x00, 0xFF }, "meta event without a type" },
+    { { 0x00, 0xFF, 0x01, 0x05, 'a' }, "meta event of 5 bytes runs past the end" },
+    { { 0x00, 0xFF, 0x01, 0xFF, 0xFF, 0xFF, 0xFF, 0x7F }, "malformed variable-length meta event length" },
+    { { 0x00, 0xF0, 0x09, 0x01 }, "sysex event of 9 bytes runs past the end" },
+    { { 0x00, 0xFF, 0x2F, 0x00 }, "no note-on event" },
+    { { 0x00, 0x90, 0x3C, 0x00, 0x00, 0x80, 0x3C, 0x40 }, "no note-on event" }, // velocity 0 only
+  };
+  for (const auto& c : cases)
+  {
+    const std::string e = ReadError(SingleTrack(c.track));
+    EXPECT_TRUE(Contains(e, c.message)) << "expected '" << c.message << "' in: " << e;
+  }
+}
+
+TEST(MidiBytes, EveryTruncationIsReportedAsTruncated)
+{
+  // Every proper prefix of a valid file cut inside a chunk: the chunk length no longer fits.
+  const std::vector<unsigned char> file = SingleTrack(RunningStatusTrack);
+  for (std::size_t n = 0; n < file.size(); ++n)
+  {
+    const std::vector<unsigned char> prefix(file.begin(), file.begin() + static_cast<long>(n));
+    const std::string e = ReadError(prefix);
+    if (n >= 4)
+    {
+      EXPECT_TRUE(Contains(e, "truncated")) << n << ": " << e;
+    }
+  }
+}
+
+TEST(MidiBytes, CorruptBytesNeverCrash)
+{
+  // Every byte of a valid file replaced by each of a few values: the reader either succeeds
+  // with keys 0..127 or fails with a message (the fuzzer explores far more; this runs in
+  // every build).
+  const std::vector<unsigned char> file = SingleTrack(RunningStatusTrack);
+  int failures = 0;
+  for (std::size_t i = 0; i < file.size(); ++i)
+  {
+    for (unsigned char v : { 0x00, 0x2F, 0x7F, 0x80, 0x90, 0xF0, 0xFF })
+    {
+      std::vector<unsigned char> bad = file;
+      bad[i] = v;
+      std::vector<int> keys;
+      std::string error;
+      if (ReadMidiNoteKeys(bad, keys, error))
+      {
+        EXPECT_FALSE(keys.empty());
+        for (int k : keys)
+        {
+          EXPECT_TRUE(IsNoteKey(k)) << k;
+        }
+      }
+      else
+      {
+        EXPECT_FALSE(error.empty());
+        ++failures;
+      }
+    }
+  }
+  EXPECT_GT(failures, 0); // the corruption is detected at least sometimes (a negative control)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Run-length encoding
+
+namespace
+{
+std::vector<KeyRun> Rle(const std::vector<int>& keys, std::size_t minRun)
+{
+  std::vector<KeyRun> runs = { KeyRun{ 99, 9, 9 } };
+  RunLengthEncode(keys.data(), keys.size(), minRun, runs);
+  return runs;
+}
+
+::testing::AssertionResult RunsAre(
+  const std::vector<KeyRun>& runs, const std::vector<KeyRun>& expected)
+{
+  if (runs.size() != expected.size())
+  {
+    return ::testing::AssertionFailure() << runs.size() << " runs, expected " << expected.size();
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i)
+  {
+    if (runs[i].key != expected[i].key || runs[i].begin != expected[i].begin ||
+      runs[i].end != expected[i].end)
+    {
+      return ::testing::AssertionFailure()
+        << "run " << i << " is (" << runs[i].key << ", " << runs[i].begin << ", " << runs[i].end
+        << "), expected (" << expected[i].key << ", " << expected[i].begin << ", "
+        << expected[i].end << ")";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+} // namespace
+
+TEST(RunLength, PlainRuns)
+{
+  EXPECT_TRUE(RunsAre(Rle({}, 1), {}));
+  EXPECT_TRUE(RunsAre(Rle({ 60 }, 1), { { 60, 0, 1 } }));
+  EXPECT_TRUE(RunsAre(Rle({ 60, 60, 62, 62, 62, 64 }, 1), { { 60, 0, 2 }, { 62, 2, 5 }, { 64, 5, 6 } }));
+  EXPECT_TRUE(RunsAre(Rle({ 60, 60, 62, 62, 62, 64 }, 0), { { 60, 0, 2 }, { 62, 2, 5 }, { 64, 5, 6 } }));
+  EXPECT_TRUE(RunsAre(Rle({ -1, -1, 60, -1 }, 1), { { -1, 0, 2 }, { 60, 2, 3 }, { -1, 3, 4 } }));
+}
+
+TEST(RunLength, MinimumRunDropsFlickersAndMergesNeighbours)
+{
+  // A one-sample flicker inside an area: the area is one run over all five samples.
+  EXPECT_TRUE(RunsAre(Rle({ 60, 60, 62, 60, 60 }, 2), { { 60, 0, 5 } }));
+  // A flicker between two different areas belongs to neither.
+  EXPECT_TRUE(RunsAre(Rle({ 60, 60, 62, 64, 64 }, 2), { { 60, 0, 2 }, { 64, 3, 5 } }));
+  // Leading and trailing flickers are dropped.
+  EXPECT_TRUE(RunsAre(Rle({ 62, 60, 60, 65 }, 2), { { 60, 1, 3 } }));
+  // Several flickers in a row, then the same key again: merged across all of them.
+  EXPECT_TRUE(RunsAre(Rle({ 60, 60, 60, 61, 62, 61, 60, 60, 60, 64, 64 }, 3),
+    { { 60, 0, 9 } }));
+  EXPECT_TRUE(RunsAre(Rle({ 60, 60, 60, 61, 62, 61, 60, 60, 60, 64, 64, 64 }, 3),
+    { { 60, 0, 9 }, { 64, 9, 12 } }));
+  // Everything shorter than the minimum: no run at all.
+  EXPECT_TRUE(RunsAre(Rle({ 60, 62, 60, 62 }, 2), {}));
+  // A short "no note" run is a flicker too.
+  EXPECT_TRUE(RunsAre(Rle({ 60, 60, -1, 60, 60 }, 2), { { 60, 0, 5 } }));
+}
+
+TEST(RunLength, RandomSequencesAgainstTheDefinition)
+{
+  // The three steps of the definition done literally, one after the other, on random data.
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 500; ++trial)
+  {
+    const std::size_t n = rng() % 60;
+    const std::size_t minRun = rng() % 4;
+    std::vector<int> keys(n);
+    for (auto& k : keys)
+    {
+      k = 60 + static_cast<int>(rng() % 3) - (rng() % 10 == 0 ? 61 : 0);
+    }
+    std::vector<KeyRun> plain;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (plain.empty() || plain.back().key != keys[i])
+        plain.push_back(KeyRun{ keys[i], i, i + 1 });
+      else
+        plain.back().end = i + 1;
+    }
+    std::vector<KeyRun> kept;
+    for (const KeyRun& r : plain)
+      if (r.Length() >= minRun)
+        kept.push_back(r);
+    std::vector<KeyRun> merged;
+    for (const KeyRun& r : kept)
+    {
+      if (!merged.empty() && merged.back().key == r.key)
+        merged.back().end = r.end;
+      else
+        merged.push_back(r);
+    }
+    ASSERT_TRUE(RunsAre(Rle(keys, minRun), merged)) << "trial " << trial;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Matching
+
+namespace
+{
+// The definition, checked at every start position: O(n m), no cleverness.
+std::vector<RunMatch> NaiveMatches(
+  const std::vector<int>& text, const std::vector<int>& pattern, MatchMode mode, int tolerance)
+{
+  std::vector<RunMatch> out;
+  const std::size_t m = pattern.size();
+  for (std::size_t b = 0; b + m <= text.size(); ++b)
+  {
+    bool ok = true;
+    for (std::size_t j = 0; j < m && ok; ++j)
+    {
+      ok = IsNoteKey(text[b + j]);
+      if (ok && mode == MatchMode::Exact)
+      {
+        ok = std::abs(text[b + j] - pattern[j]) <= tolerance;
+      }
+      if (ok && mode == MatchMode::Transposed && j > 0)
+      {
+        const int interval = text[b + j] - text[b + j - 1];
+        ok = std::abs(interval - (pattern[j] - pattern[j - 1])) <= tolerance;
+      }
+    }
+    if (ok)
+    {
+      out.push_back(RunMatch{ b, b + m });
+    }
+  }
+  return out;
+}
+
+std::vector<RunMatch> Find(
+  const std::vector<int>& text, const std::vector<int>& pattern, MatchMode mode, int tolerance)
+{
+  NotePatternMatcher matcher;
+  std::string error;
+  EXPECT_TRUE(matcher.Configure(pattern, mode, tolerance, error)) << error;
+  std::vector<RunMatch> out;
+  matcher.Find(text, out);
+  return out;
+}
+
+std::vector<std::size_t> Begins(const std::vector<RunMatch>& matches, std::size_t m)
+{
+  std::vector<std::size_t> b;
+  for (const RunMatch& r : matches)
+  {
+    EXPECT_EQ(r.endRun - r.beginRun, m);
+    b.push_back(r.beginRun);
+  }
+  return b;
+}
+
+// A background that can hold no occurrence of the test pattern C4 E4 G4 (60 64 67, intervals
+// +4 +3) in any mode used below: keys 40 and 41 alternate (intervals +-1), far below it.
+std::vector<int> Background(std::size_t n)
+{
+  std::vector<int> t(n);
+  for (std::size_t i = 0; i < n; ++i)
+    t[i] = 40 + static_cast<int>(i % 2);
+  return t;
+}
+
+void Plant(std::vector<int>& text, std::size_t at, const std::vector<int>& keys)
+{
+  for (std::size_t j = 0; j < keys.size(); ++j)
+    text[at + j] = keys[j];
+}
+} // namespace
+
+TEST(NotePatternMatch, ExactFindsPlantedPatternsOnlyThere)
+{
+  const std::vector<int> pattern = { 60, 64, 67 };
+  std::vector<int> text = Background(100);
+  Plant(text, 10, pattern);
+  Plant(text, 50, pattern);
+  Plant(text, 97, pattern); // at the very end
+  Plant(text, 30, { 62, 66, 69 }); // transposed: not an exact match
+  Plant(text, 70, { 60, 64, 68 }); // one semitone off
+  EXPECT_EQ(Begins(Find(text, pattern, MatchMode::Exact, 0), 3), (std::vector<std::size_t>{ 10, 50, 97 }));
+  // Negative control: the same text without the planted copies has no match.
+  EXPECT_TRUE(Find(Background(100), pattern, MatchMode::Exact, 0).empty());
+}
+
+TEST(NotePatternMatch, TransposedFindsAnyStartKey)
+{
+  const std::vector<int> pattern = { 60, 64, 67 };
+  std::vector<int> text = Background(100);
+  Plant(text, 0, pattern);
+  Plant(text, 20, { 62, 66, 69 });   // up a tone
+  Plant(text, 40, { 48, 52, 55 });   // down an octave
+  Plant(text, 60, { 120, 124, 127 }); // at the top of the key range
+  Plant(text, 80, { 60, 63, 67 });   // minor triad: other intervals
+  EXPECT_EQ(Begins(Find(text, pattern, MatchMode::Transposed, 0), 3),
+    (std::vector<std::size_t>{ 0, 20, 40, 60 }));
+  EXPECT_EQ(Begins(Find(text, pattern, MatchMode::Exact, 0), 3), (std::vector<std::size_t>{ 0 }));
+}
+
+TEST(NotePatternMatch, ToleranceAcceptsDeviationsUpToK)
+{
+  const std::vector<int> pattern = { 60, 64, 67 };
+  std::vector<int> text = Background(100);
+  Plant(text, 5, { 61, 63, 67 });  // deviations +1 -1 0: within 1
+  Plant(text, 25, { 60, 64, 67 }); // exact
+  Plant(text, 45, { 59, 65, 68 }); // within 1
+  Plant(text, 65, { 62, 64, 67 }); // first note 2 off
+  Plant(text, 85, { 60, 64, 69 }); // last note 2 off
+  EXPECT_EQ(Begins(Find(text, pattern, MatchMode::Exact, 1), 3), (std::vector<std::size_t>{ 5, 25, 45 }));
+  EXPECT_EQ(Begins(Find(text, pattern, MatchMode::Exact, 2), 3),
+    (std::vector<std::size_t>{ 5, 25, 45, 65, 85 }));
+}
+
+TEST(NotePatternMatch, TransposedWithToleranceComparesIntervals)
+{
+  const std::vector<int> pattern = { 60, 64, 67 }; // intervals +4 +3
+  std::vector<int> text = Background(100);
+  Plant(text, 10, { 70, 75, 78 }); // +5 +3: within 1
+  Plant(text, 30, { 50, 53, 57 }); // +3 +4: within 1
+  Plant(text, 50, { 50, 56, 59 }); // +6 +3: 2 off
+  EXPECT_EQ(Begins(Find(text, pattern, MatchMode::Transposed, 1), 3), (std::vector<std::size_t>{ 10, 30 }));
+  EXPECT_EQ(Begins(Find(text, pattern, MatchMode::Transposed, 2), 3),
+    (std::vector<std::size_t>{ 10, 30, 50 }));
+}
+
+TEST(NotePatternMatch, OverlappingOccurrencesAndKmpBorders)
+{
+  EXPECT_EQ(Begins(Find({ 60, 62, 60, 62, 60 }, { 60, 62, 60 }, MatchMode::Exact, 0), 3),
+    (std::vector<std::size_t>{ 0, 2 }));
+  // A, A, B in A, A, A, B: the classic case where the failure function must fall back.
+  EXPECT_EQ(Begins(Find({ 1, 1, 1, 2 }, { 1, 1, 2 }, MatchMode::Exact, 0), 3), (std::vector<std::size_t>{ 1 }));
+  EXPECT_EQ(Begins(Find({ 1, 2, 1, 2, 1, 2, 3 }, { 1, 2, 1, 2, 3 }, MatchMode::Exact, 0), 5),
+    (std::vector<std::size_t>{ 2 }));
+  // Transposed overlap: the interval sequence +2 -2 +2 -2.
+  EXPECT_EQ(Begins(Find({ 60, 62, 60, 62, 60, 70, 72, 70 }, { 50, 52, 50 }, MatchMode::Transposed, 0), 3),
+    (std::vector<std::size_t>{ 0, 2, 5 }));
+}
+
+TEST(NotePatternMatch, NoNoteRunsBreakMatches)
+{
+  const std::vector<int> p = { 60, 64 };
+  EXPECT_TRUE(Find({ 60, -1, 64 }, p, MatchMode::Exact, 0).empty());
+  EXPECT_EQ(Begins(Find({ 60, 64, -1, 60, 64 }, p, MatchMode::Exact, 0), 2), (std::vector<std::size_t>{ 0, 3 }));
+  // Transposed: -1 -> 3 is an interval of +4 numerically, but -1 is no note.
+  EXPECT_TRUE(Find({ -1, 3 }, p, MatchMode::Transposed, 0).empty());
+  EXPECT_TRUE(Find({ 124, 128 }, p, MatchMode::Transposed, 0).empty()); // 128 is no note either
+  // Tolerance: |-1 - 0| <= 1, but -1 is still no note.
+  EXPECT_TRUE(Find({ -1, 1 }, { 0, 1 }, MatchMode::Exact, 1).empty());
+  EXPECT_EQ(Begins(Find({ 0, 1 }, { 0, 1 }, MatchMode::Exact, 1), 2), (std::vector<std::size_t>{ 0 }));
+  EXPECT_TRUE(Find({ 61, -1, 65 }, p, MatchMode::Transposed, 1).empty());
+}
+
+TEST(NotePatternMatch, OneNotePatterns)
+{
+  EXPECT_EQ(Begins(Find({ 60, 62, 60, -1, 60 }, { 60 }, MatchMode::Exact, 0), 1),
+    (std::vector<std::size_t>{ 0, 2, 4 }));
+  // Transposed: any note is the one-note pattern transposed; "no note" is not.
+  EXPECT_EQ(Begins(Find({ 60, 62, -1, 10 }, { 60 }, MatchMode::Transposed, 0), 1),
+    (std::vector<std::size_t>{ 0, 1, 3 }));
+  // Pattern longer than the text.
+  EXPECT_TRUE(Find({ 60, 64 }, { 60, 64, 67 }, MatchMode::Exact, 0).empty());
+  EXPECT_TRUE(Find({ 60, 64 }, { 60, 64, 67 }, MatchMode::Transposed, 1).empty());
+  EXPECT_TRUE(Find({}, { 60 }, MatchMode::Exact, 0).empty());
+}
+
+TEST(NotePatternMatch, AlgorithmsAgreeWithTheDefinitionOnRandomData)
+{
+  // Small alphabets make many (overlapping) matches, the hard case for KMP borders and for
+  // the Shift-And state; patterns of 65..150 notes exercise the multi-word Shift-And.
+  std::mt19937 rng(12345);
+  std::size_t total = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+  {
+    const MatchMode mode = (trial % 2) ? MatchMode::Transposed : MatchMode::Exact;
+    const int tolerance = static_cast<int>(rng() % 3);
+    const bool longPattern = trial % 10 == 0;
+    const std::size_t m = longPattern ? 65 + rng() % 86 : 1 + rng() % 6;
+    std::vector<int> pattern(m);
+    for (auto& k : pattern)
+      k = 60 + static_cast<int>(rng() % 4);
+    std::vector<int> text;
+    const std::size_t n = longPattern ? 600 : 1 + rng() % 80;
+    while (text.size() < n)
+    {
+      if (rng() % 4 == 0)
+      {
+        // A (possibly transposed, possibly perturbed) copy of the pattern.
+        const int shift = mode == MatchMode::Transposed ? static_cast<int>(rng() % 9) - 4 : 0;
+        for (int k : pattern)
+          text.push_back(k + shift + (rng() % 8 == 0 ? static_cast<int>(rng() % 3) - 1 : 0));
+      }
+      else
+      {
+        const unsigned r = rng() % 20;
+        text.push_back(r == 0 ? -1 : (r == 1 ? 200 : 60 + static_cast<int>(rng() % 4)));
+      }
+    }
+    const auto expected = NaiveMatches(text, pattern, mode, tolerance);
+    const auto got = Find(text, pattern, mode, tolerance);
+    ASSERT_EQ(got, expected) << "trial " << trial << " mode " << MatchModeName(mode)
+                             << " tolerance " << tolerance << " m " << m;
+    total += expected.size();
+  }
+  EXPECT_GT(total, 1000u); // the random texts really contain matches
+}
+
+TEST(NotePatternMatch, ConfigureErrorsAndAlgorithmChoice)
+{
+  NotePatternMatcher matcher;
+  std::string error;
+  EXPECT_FALSE(matcher.Configure({}, MatchMode::Exact, 0, error));
+  EXPECT_TRUE(Contains(error, "the pattern is empty")) << error;
+  EXPECT_FALSE(matcher.Configure({ 60, 128 }, MatchMode::Exact, 0, error));
+  EXPECT_TRUE(Contains(error, "pattern key 128 at position 2 is outside 0..127")) << error;
+  EXPECT_FALSE(matcher.Configure({ 60 }, MatchMode::Exact, -1, error));
+  EXPECT_TRUE(Contains(error, "tolerance -1")) << error;
+  EXPECT_FALSE(matcher.Configure({ 60 }, MatchMode::Exact, 128, error));
+  EXPECT_FALSE(matcher.Configure({ 60 }, static_cast<MatchMode>(5), 0, error));
+  EXPECT_TRUE(Contains(error, "unknown match mode 5")) << error;
+  std::vector<RunMatch> none;
+  matcher.Find({ 60, 60 }, none); // after a failed Configure: no match, no crash
+  EXPECT_TRUE(none.empty());
+
+  ASSERT_TRUE(matcher.Configure({ 60, 64 }, MatchMode::Exact, 0, error));
+  EXPECT_STREQ(matcher.Algorithm(), "KMP");
+  ASSERT_TRUE(matcher.Configure({ 60, 64 }, MatchMode::Transposed, 2, error));
+  EXPECT_STREQ(matcher.Algorithm(), "Shift-And");
+  EXPECT_EQ(matcher.Pattern(), (std::vector<int>{ 60, 64 }));
+  EXPECT_EQ(matcher.Tolerance(), 2);
+  EXPECT_EQ(matcher.Mode(), MatchMode::Transposed);
+}

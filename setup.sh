@@ -30,7 +30,7 @@ PACKAGES=(
   libpugixml-dev libjsoncpp-dev libfmt-dev libogg-dev libproj-dev libsqlite3-dev libprotobuf-dev
   libcgns-dev libtbb-dev libcli11-dev nlohmann-json3-dev libxt-dev python3-dev
   # Audio: HRTF and playback
-  libopenal-dev libmysofa-dev
+  libopenal-dev libmysofa-dev libfftw3-dev
   # Headless rendering for screenshots and GUI tests
   xvfb xauth
   # Independent readers of exported audio and MIDI files (used by tests)

@@ -1,10 +1,36 @@
-# The ParaView plugin SonicVolume: the SonicVolume::Filters module and its proxies.
+# The ParaView plugin SonicVolume: the SonicVolume::Filters module, its proxies, and the
+# "Sonification" dock (Qt) that drives them.
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
+set(CMAKE_AUTOMOC ON)
+
+paraview_plugin_add_dock_window(
+  CLASS_NAME pqSonificationDock
+  DOCK_AREA Right
+  INTERFACES dock_interfaces
+  SOURCES dock_sources)
+
 paraview_add_plugin(SonicVolume
   VERSION "0.1"
   MODULES SonicVolume::Filters
+  UI_INTERFACES ${dock_interfaces}
+  SOURCES
+    ${dock_sources}
+    pqPianoKeyboardWidget.cxx
+    pqPianoKeyboardWidget.h
+    pqSonificationDock.cxx
+    pqSonificationDock.h
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIField.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/RaySonification.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml")
+
+target_link_libraries(SonicVolume
+  PRIVATE
+    ParaView::pqApplicationComponents
+    ParaView::pqComponents
+    ParaView::pqCore
+    ParaView::RemotingServerManager
+    ParaView::RemotingViews
+    Qt5::Widgets)

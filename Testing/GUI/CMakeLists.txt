@@ -32,24 +32,38 @@ file(MAKE_DIRECTORY "${_sonicvolume_gui_test_dir}")
 # baseline instead, after checking the new image.
 set(MIDIFieldFromMenu_THRESHOLD 10)
 
-add_test(NAME GUI.MIDIFieldFromMenu
-  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh" "${XVFB_RUN}"
-    "$<TARGET_FILE:ParaView::paraview>"
-      --dr
-      --enable-bt
-      "--plugin-search-paths=${_sonicvolume_plugin_dir}"
-      --plugins=SonicVolume
-      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/MIDIFieldFromMenu.xml"
-      "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baseline/MIDIFieldFromMenu.png"
-      "--test-threshold=${MIDIFieldFromMenu_THRESHOLD}"
-      "--test-directory=${_sonicvolume_gui_test_dir}"
-      --exit)
-set_tests_properties(GUI.MIDIFieldFromMenu PROPERTIES
-  LABELS "GUI"
-  # About 5 s here; a hung client must not block the suite.
-  TIMEOUT 60
-  # QtTesting reports a missing widget and may then wait forever; stop 5 s after that.
-  TIMEOUT_AFTER_MATCH "5;Couldn't find object"
-  # xvfb-run -a picks a free display by probing lock files, which races when several
-  # Xvfb-based tests start at once under ctest -j; tests using Xvfb share this lock.
-  RESOURCE_LOCK xvfb)
+# One recorded GUI test: the client plays Testing/GUI/<name>.xml and compares its render view
+# with Baseline/<name>.png.
+function (sonicvolume_add_gui_test name threshold)
+  add_test(NAME GUI.${name}
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh" "${XVFB_RUN}"
+      "$<TARGET_FILE:ParaView::paraview>"
+        --dr
+        --enable-bt
+        "--plugin-search-paths=${_sonicvolume_plugin_dir}"
+        --plugins=SonicVolume
+        "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/${name}.xml"
+        "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baseline/${name}.png"
+        "--test-threshold=${threshold}"
+        "--test-directory=${_sonicvolume_gui_test_dir}"
+        --exit)
+  set_tests_properties(GUI.${name} PROPERTIES
+    LABELS "GUI"
+    # About 5 s here; a hung client must not block the suite.
+    TIMEOUT 60
+    # QtTesting reports a missing widget and may then wait forever; stop 5 s after that.
+    TIMEOUT_AFTER_MATCH "5;Couldn't find object"
+    # xvfb-run -a picks a free display by probing lock files, which races when several
+    # Xvfb-based tests start at once under ctest -j; tests using Xvfb share this lock.
+    RESOURCE_LOCK xvfb
+    ${ARGN})
+endfunction ()
+
+sonicvolume_add_gui_test(MIDIFieldFromMenu ${MIDIFieldFromMenu_THRESHOLD})
+
+# The Sonification dock: New Ray creates a Ray Sonification on the active Wavelet (one click)
+# and "X" snaps it to the x axis through the focal point. The view shows the ray's line widget
+# and its modal segments along x; a ray left on the default diagonal (not moved) or no ray at
+# all differ from the baseline by far more than the threshold (see the negative controls in
+# the commit message). Same threshold reasoning as above.
+sonicvolume_add_gui_test(DockCreatesAndMovesRay 10)

@@ -29,6 +29,14 @@ pkg_check_modules(SONIC_FFTW3 REQUIRED IMPORTED_TARGET GLOBAL fftw3)
 pkg_check_modules(SONIC_MYSOFA REQUIRED IMPORTED_TARGET GLOBAL libmysofa)
 target_link_libraries(SonicVolumeCore PRIVATE PkgConfig::SONIC_FFTW3 PkgConfig::SONIC_MYSOFA)
 
+# Superconductor case study (issue 6): vortex lattice models, TDGL relaxation, vortex detection
+# and scan guidance.
+target_sources(SonicVolumeCore PRIVATE
+  VortexDetection.cxx
+  VortexDetection.h
+  VortexLattice.cxx
+  VortexLattice.h)
+
 # SonicVolume::Playback: the OpenAL Soft player (AudioPlayer), its own library so that only
 # what plays sound links OpenAL. Plain C++17, no VTK, like the core.
 find_package(Threads REQUIRED)

@@ -296,6 +296,49 @@ std::string FormatCount(double n)
   return out.str();
 }
 
+// Continuous pitch (mapping.IsContinuous()): the pieces of the ray with the integral of the
+// policy's effective value over each, then each area's frequency from its mean value.
+struct ValuePiece
+{
+  double start;
+  double end;
+  double integral; // of the effective value over [start, end] (world units)
+};
+
+void AssignContinuousFrequencies(std::vector<ModalArea>& areas, const std::vector<ValuePiece>& pieces,
+  const ScaleMapping& mapping)
+{
+  std::size_t p = 0;
+  for (ModalArea& area : areas)
+  {
+    if (area.key == SilentKey)
+    {
+      continue;
+    }
+    double sum = 0.0;
+    double covered = 0.0;
+    while (p < pieces.size() && 0.5 * (pieces[p].start + pieces[p].end) < area.start)
+    {
+      ++p;
+    }
+    std::size_t q = p;
+    while (q < pieces.size() && 0.5 * (pieces[q].start + pieces[q].end) <= area.end)
+    {
+      if (std::isfinite(pieces[q].integral))
+      {
+        sum += pieces[q].integral;
+        covered += pieces[q].end - pieces[q].start;
+      }
+      ++q;
+    }
+    p = q;
+    if (covered > 0.0)
+    {
+      area.frequency = mapping.ContinuousFrequency(sum / covered);
+    }
+  }
+}
+
 } // namespace
 
 void CubicRootsInInterval(double a, double b, double c, double d, double value, double lo,
@@ -456,6 +499,8 @@ std::vector<ModalArea> MarchExact(const RegularGrid& grid, const ScaleMapping& m
 
   AreaBuilder builder(areas);
   const Note nonFinite = mapping.Map(std::numeric_limits<double>::quiet_NaN());
+  const bool continuous = mapping.IsContinuous();
+  std::vector<ValuePiece> valuePieces;
   std::vector<double> crossings;
   std::vector<double> roots;
   const double span = t1 - t0;
@@ -518,6 +563,11 @@ std::vector<ModalArea> MarchExact(const RegularGrid& grid, const ScaleMapping& m
       {
         ++report.nonFiniteCells;
         builder.Begin(tA * length, nonFinite);
+        if (continuous)
+        {
+          const double value = mapping.EffectiveValue(std::numeric_limits<double>::quiet_NaN());
+          valuePieces.push_back(ValuePiece{ tA * length, tB * length, value * (dt * length) });
+        }
       }
       else
       {
@@ -582,9 +632,28 @@ std::vector<ModalArea> MarchExact(const RegularGrid& grid, const ScaleMapping& m
           const double sB = piece < crossings.size() ? crossings[piece] : 1.0;
           if (sB > sA)
           {
-            const Note note = mapping.Map(Evaluate(p, 0.5 * (sA + sB)));
+            const double middle = Evaluate(p, 0.5 * (sA + sB));
+            const Note note = mapping.Map(middle);
             const double t = std::min(tB, tA + sA * dt);
             builder.Begin(t * length, note);
+            if (continuous)
+            {
+              // In range: the exact integral of the cubic; outside: the policy's value.
+              const double scale = dt * length;
+              double integral;
+              if (middle >= mapping.Parameters().rangeMin && middle <= mapping.Parameters().rangeMax)
+              {
+                auto primitive = [&p](double x) {
+                  return (((0.25 * p[3] * x + p[2] / 3.0) * x + 0.5 * p[1]) * x + p[0]) * x;
+                };
+                integral = (primitive(sB) - primitive(sA)) * scale;
+              }
+              else
+              {
+                integral = mapping.EffectiveValue(middle) * (sB - sA) * scale;
+              }
+              valuePieces.push_back(ValuePiece{ t * length, std::min(tB, tA + sB * dt) * length, integral });
+            }
             sA = sB;
           }
         }
@@ -624,6 +693,10 @@ std::vector<ModalArea> MarchExact(const RegularGrid& grid, const ScaleMapping& m
     builder.Begin(report.entry, mapping.Map(grid.value(cell[0], cell[1], cell[2])));
   }
   builder.Finish(report.aborted ? tReached * length : report.exit);
+  if (continuous)
+  {
+    AssignContinuousFrequencies(areas, valuePieces, mapping);
+  }
   return areas;
 }
 
@@ -673,6 +746,8 @@ std::vector<ModalArea> MarchFixedStep(const std::function<double(double)>& sampl
 
   AreaBuilder builder(areas);
   double previous = entry;
+  const bool continuous = mapping.IsContinuous();
+  std::vector<ValuePiece> valuePieces;
   for (std::int64_t k = 0; k < samples; ++k)
   {
     double distance = entry + (static_cast<double>(k) + 0.5) * step;
@@ -683,7 +758,18 @@ std::vector<ModalArea> MarchFixedStep(const std::function<double(double)>& sampl
       ++report.nonFiniteCells;
     }
     const Note note = mapping.Map(value);
-    builder.Begin(k == 0 ? entry : 0.5 * (previous + distance), note);
+    const double pieceStart = k == 0 ? entry : 0.5 * (previous + distance);
+    builder.Begin(pieceStart, note);
+    if (continuous)
+    {
+      // Each sample stands for the stretch between the midpoints to its neighbours.
+      if (!valuePieces.empty())
+      {
+        valuePieces.back().integral *= pieceStart - valuePieces.back().start;
+        valuePieces.back().end = pieceStart;
+      }
+      valuePieces.push_back(ValuePiece{ pieceStart, pieceStart, mapping.EffectiveValue(value) });
+    }
     previous = distance;
     ++report.cellsVisited; // samples taken
     if (progress && (k + 1) % ProgressInterval == 0 && k + 1 < samples)
@@ -696,6 +782,13 @@ std::vector<ModalArea> MarchFixedStep(const std::function<double(double)>& sampl
     }
   }
   builder.Finish(report.aborted ? previous : exit);
+  if (continuous && !valuePieces.empty())
+  {
+    const double last = report.aborted ? previous : exit;
+    valuePieces.back().integral *= last - valuePieces.back().start;
+    valuePieces.back().end = last;
+    AssignContinuousFrequencies(areas, valuePieces, mapping);
+  }
   return areas;
 }
 

@@ -31,6 +31,10 @@ struct ModalArea
   double end = 0.0;
   int degree = 0;     // scale degree, or SilentDegree
   int key = 0;        // MIDI key, or SilentKey
+  /// The degree's frequency; with a continuous-pitch mapping (ScaleMapping::IsContinuous) the
+  /// continuous pitch of the area's mean value along the ray instead (the policy's value
+  /// standing in for out-of-range and non-finite stretches): the areas keep the quantised
+  /// degrees for their timing, and a tiny field difference gives a tiny frequency difference.
   double frequency = 0.0;
 };
 

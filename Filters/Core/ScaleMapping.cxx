@@ -222,6 +222,52 @@ double ScaleMapping::Threshold(int n) const
   return this->Thresholds[n];
 }
 
+double ScaleMapping::EffectiveValue(double f) const
+{
+  const double lo = this->Params.rangeMin;
+  const double hi = this->Params.rangeMax;
+  if (f >= lo && f <= hi)
+  {
+    return f;
+  }
+  switch (this->Params.outside)
+  {
+    case OutsideRange::Tonic:
+      return lo;
+    case OutsideRange::Silent:
+      return std::numeric_limits<double>::quiet_NaN();
+    case OutsideRange::Clamp:
+      return f > hi ? hi : lo; // NaN compares false and goes to the tonic
+  }
+  return lo;
+}
+
+double ScaleMapping::ContinuousKey(double f) const
+{
+  if (this->DegreeKeys.empty())
+  {
+    return SilentKey;
+  }
+  const double v = this->EffectiveValue(f);
+  if (!(v == v))
+  {
+    return SilentKey;
+  }
+  const double k0 = this->DegreeKeys.front();
+  if (this->Degenerate)
+  {
+    return k0;
+  }
+  const double t = (v - this->Params.rangeMin) / (this->Params.rangeMax - this->Params.rangeMin);
+  return k0 + (this->DegreeKeys.back() - k0) * t;
+}
+
+double ScaleMapping::ContinuousFrequency(double f) const
+{
+  const double key = this->ContinuousKey(f);
+  return key < 0.0 ? 0.0 : KeyToFrequency(key, this->Params.a4Hz);
+}
+
 int ScaleMapping::OutsideDegree(double f) const
 {
   switch (this->Params.outside)

@@ -72,6 +72,9 @@ struct MappingParameters
   double rangeMax = 1.0;
   double a4Hz = 440.0;
   OutsideRange outside = OutsideRange::Tonic;
+  /// Continuous pitch (default off): Note::frequency follows the value itself instead of the
+  /// degree's key (see ScaleMapping::ContinuousKey); degree and key stay quantised.
+  bool continuousPitch = false;
 };
 
 /// One mapped value.
@@ -131,6 +134,8 @@ public:
     return this->OutsideDegree(f);
   }
 
+  /// The note of a value. With continuousPitch, `frequency` is ContinuousFrequency(f) (the
+  /// degree and key are still the quantised ones).
   Note Map(double f) const
   {
     const int n = this->Degree(f);
@@ -138,8 +143,27 @@ public:
     {
       return Note{ SilentDegree, SilentKey, 0.0 };
     }
-    return Note{ n, this->DegreeKeys[n], this->DegreeFrequencies[n] };
+    return Note{ n, this->DegreeKeys[n],
+      this->Params.continuousPitch ? this->ContinuousFrequency(f) : this->DegreeFrequencies[n] };
   }
+
+  bool IsContinuous() const { return this->Params.continuousPitch; }
+
+  /// The continuous-pitch key of a value, not quantised: linear in the value from the tonic
+  /// key K_0 at f_min to the top degree's key K_{N-1} at f_max,
+  ///   k(f) = K_0 + (K_{N-1} - K_0) (f - f_min) / (f_max - f_min),
+  /// so that a tiny difference of values gives a tiny difference of pitch. Values outside the
+  /// range and NaN/Inf follow the OutsideRange policy: Tonic -> K_0, Clamp -> the nearer end
+  /// (NaN -> K_0), Silent -> SilentKey. A degenerate range gives K_0. Valid in either mode.
+  double ContinuousKey(double f) const;
+
+  /// KeyToFrequency(ContinuousKey(f)), or 0 for a silent value.
+  double ContinuousFrequency(double f) const;
+
+  /// The value a run of the ray counts with when its mean value gives the continuous pitch:
+  /// f itself inside the range; outside it and for NaN/Inf the value the policy puts there
+  /// (Tonic -> f_min, Clamp -> the nearer end, NaN -> f_min). Silent values give NaN.
+  double EffectiveValue(double f) const;
 
   /// Lower threshold of degree n: f_min + n * dd (n = N gives f_max). Used by the ray marcher
   /// to solve for the exact crossings.

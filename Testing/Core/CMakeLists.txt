@@ -33,6 +33,13 @@ target_compile_definitions(SonicVolumeCoreTestBinaural PRIVATE
   SONIC_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/binaural-tmp")
 gtest_discover_tests(SonicVolumeCoreTestBinaural TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 
+# Superconductor case study (issue 6): lattice models, TDGL, detection, continuous pitch.
+foreach (name IN ITEMS VortexLattice VortexDetection ContinuousPitch)
+  add_executable(SonicVolumeCoreTest${name} Test${name}.cxx)
+  target_link_libraries(SonicVolumeCoreTest${name} PRIVATE SonicVolume::Core GTest::gtest_main)
+  gtest_discover_tests(SonicVolumeCoreTest${name} TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
+endforeach ()
+
 # Playback (AudioPlayer, OpenAL Soft): the loopback device renders into memory. Tests that
 # need their own OpenAL configuration (read once per process) run AudioPlayerEnvCheck with
 # their environment: no usable backend, and the wave-file backend (real time, 0.25 s).

@@ -1,0 +1,954 @@
+// SonicVolume core: vortex lattice models and the TDGL relaxation (see VortexLattice.h).
+//
+// Implementation notes
+//  - The LLL sum is separable on a grid: psi(x_i, y_j) = sum_n G_n(x_i) E_n(y_j) with the real
+//    Gaussians G_n = exp(-b (X - n d)^2 / 2) and the phases E_n = exp(i (pi n^2 s / L1 + q n Y)).
+//    Terms with b (X - n d)^2 / 2 > 40 (below 4e-18 of the peak) are left out.
+//  - The phase is given in a Landau gauge centred on the grid: the lattice anchor is moved by
+//    a whole number j of columns d with the magnetic translation
+//        psi(X + j d, Y) = (phase) psi(X, Y + j s),
+//    which leaves |psi| unchanged, so the gauge potential and the phase gradient stay small on
+//    the grid (and the link phases small per cell).
+//  - Random displacements come from a counter-based generator keyed by (seed, n, m), so a
+//    vortex moves the same way whatever grid it is drawn on.
+#include "VortexLattice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace sonicvolume
+{
+namespace vortex
+{
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr double TwoPi = 2.0 * Pi;
+constexpr double GaussianCut = 40.0; // exp(-40) = 4e-18
+
+std::string Num(double x)
+{
+  std::ostringstream out;
+  out.precision(6);
+  out << x;
+  return out.str();
+}
+
+// splitmix64: a counter-based generator for reproducible per-vortex draws.
+std::uint64_t Mix(std::uint64_t x)
+{
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+double Uniform(std::uint64_t key)
+{
+  // (0, 1): 53 random bits, never exactly 0.
+  return (static_cast<double>(Mix(key) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+}
+
+// Two independent standard normals for vortex (n, m) (Box-Muller).
+void Normals(std::uint64_t seed, int n, int m, double& g1, double& g2)
+{
+  const std::uint64_t key = Mix(seed ^ Mix(static_cast<std::uint64_t>(static_cast<std::int64_t>(n)) * 0x100000001B3ull ^
+    Mix(static_cast<std::uint64_t>(static_cast<std::int64_t>(m)) + 0x632BE59BD9B4E019ull)));
+  const double u1 = Uniform(key);
+  const double u2 = Uniform(key + 1);
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  g1 = r * std::cos(TwoPi * u2);
+  g2 = r * std::sin(TwoPi * u2);
+}
+
+struct LatticeSite
+{
+  int n, m;
+  double x0, y0; // the undisplaced position
+  double x, y;   // the final position
+};
+} // namespace
+
+double Gauge::LinkX(double x, double y, double hx) const
+{
+  (void)x;
+  switch (this->type)
+  {
+    case GaugeType::Symmetric:
+      // A_x = -(b/2)(y - y0): -int A_x dx = (b/2)(y - y0) hx
+      return 0.5 * this->b * (y - this->y0) * hx;
+    case GaugeType::Landau:
+    case GaugeType::None:
+      break;
+  }
+  return 0.0;
+}
+
+double Gauge::LinkY(double x, double y, double hy) const
+{
+  (void)y;
+  switch (this->type)
+  {
+    case GaugeType::Landau:
+      return -this->b * (x - this->x0) * hy;
+    case GaugeType::Symmetric:
+      return -0.5 * this->b * (x - this->x0) * hy;
+    case GaugeType::None:
+      break;
+  }
+  return 0.0;
+}
+
+void SetLinksFromGauge(ComplexField& field, const Gauge& gauge)
+{
+  const Grid2D& g = field.grid;
+  field.periodic = false;
+  if (gauge.type == GaugeType::None || gauge.b == 0.0)
+  {
+    field.ux.clear();
+    field.uy.clear();
+    return;
+  }
+  field.ux.assign(g.Size(), Complex(1.0, 0.0));
+  field.uy.assign(g.Size(), Complex(1.0, 0.0));
+  for (int j = 0; j < g.ny; ++j)
+  {
+    for (int i = 0; i < g.nx; ++i)
+    {
+      const std::size_t k = g.Index(i, j);
+      field.ux[k] = std::polar(1.0, gauge.LinkX(g.X(i), g.Y(j), g.spacing[0]));
+      field.uy[k] = std::polar(1.0, gauge.LinkY(g.X(i), g.Y(j), g.spacing[1]));
+    }
+  }
+}
+
+double LatticeGeometry::NearestNeighbourDistance() const
+{
+  // Lagrange-Gauss reduction of the basis (0, L1), (d, -s) gives the shortest vector.
+  double u[2] = { 0.0, this->L1 };
+  double v[2] = { this->d, -this->s };
+  auto dot = [](const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1]; };
+  if (dot(u, u) > dot(v, v))
+  {
+    std::swap(u, v);
+  }
+  for (int iteration = 0; iteration < 100; ++iteration)
+  {
+    const double mu = std::round(dot(u, v) / dot(u, u));
+    v[0] -= mu * u[0];
+    v[1] -= mu * u[1];
+    if (dot(v, v) >= dot(u, u))
+    {
+      break;
+    }
+    std::swap(u, v);
+  }
+  return std::sqrt(dot(u, u));
+}
+
+bool ResolveLattice(LatticeType type, double b, double customL1, double customS, double stretch,
+  double shear, LatticeGeometry& geometry, std::string& error)
+{
+  if (!(b > 0.0) || !std::isfinite(b))
+  {
+    error = "the field b = B/B_c2 must be a positive number, got " + Num(b);
+    return false;
+  }
+  double L1 = 0.0, s = 0.0;
+  switch (type)
+  {
+    case LatticeType::Triangular:
+      L1 = std::sqrt(4.0 * Pi / (std::sqrt(3.0) * b));
+      s = 0.5 * L1;
+      break;
+    case LatticeType::Square:
+      L1 = std::sqrt(TwoPi / b);
+      s = 0.0;
+      break;
+    case LatticeType::Custom:
+      L1 = customL1;
+      s = customS;
+      if (!(L1 > 0.0) || !std::isfinite(L1) || !std::isfinite(s))
+      {
+        error = "a custom lattice needs a positive finite L1 and a finite shift s; got L1 = " +
+          Num(L1) + ", s = " + Num(s);
+        return false;
+      }
+      break;
+    default:
+      error = "unknown lattice type " + std::to_string(static_cast<int>(type));
+      return false;
+  }
+  if (!(stretch > 0.0) || !std::isfinite(stretch) || !std::isfinite(shear))
+  {
+    error = "the stretch must be positive and finite and the shear finite; got stretch " +
+      Num(stretch) + ", shear " + Num(shear);
+    return false;
+  }
+  double d = TwoPi / (b * L1);
+  const double L1p = stretch * L1;
+  const double dp = d / stretch;
+  const double sp = stretch * s - shear * d / stretch;
+  if (!(std::min(L1p, dp) > 1e-6 * std::max(L1p, dp)) || !std::isfinite(L1p) || !std::isfinite(dp))
+  {
+    error = "degenerate lattice: the cell is " + Num(dp) + " by " + Num(L1p) +
+      " (one side below 1e-6 of the other)";
+    return false;
+  }
+  geometry.L1 = L1p;
+  geometry.s = sp;
+  geometry.d = dp;
+  geometry.b = b;
+  // A shear so large that the lattice is nearly flat shows as a very short lattice vector.
+  const double nn = geometry.NearestNeighbourDistance();
+  if (!(nn > 1e-6 * std::sqrt(geometry.CellArea())))
+  {
+    error = "degenerate lattice: the shortest lattice vector is " + Num(nn) + " for a cell area of " +
+      Num(geometry.CellArea());
+    return false;
+  }
+  return true;
+}
+
+double CoreAmplitude(CoreProfile profile, double r, double clemXiV)
+{
+  if (profile == CoreProfile::Clem)
+  {
+    return r / std::sqrt(r * r + clemXiV * clemXiV);
+  }
+  constexpr double a1 = 11.0 / 32.0, a2 = 11.0 / 384.0, b1 = 1.0 / 3.0;
+  const double r2 = r * r;
+  return std::sqrt(r2 * (a1 + a2 * r2) / (1.0 + b1 * r2 + a2 * r2 * r2));
+}
+
+Complex LLLValue(const LatticeGeometry& g, double X, double Y)
+{
+  const double q = TwoPi / g.L1;
+  const int window = static_cast<int>(std::ceil(std::sqrt(2.0 * GaussianCut / g.b) / g.d)) + 1;
+  const int nc = static_cast<int>(std::floor(X / g.d));
+  Complex sum(0.0, 0.0);
+  for (int n = nc - window; n <= nc + window + 1; ++n)
+  {
+    const double dx = X - n * g.d;
+    const double e = 0.5 * g.b * dx * dx;
+    if (e > GaussianCut)
+    {
+      continue;
+    }
+    const double phase = Pi * std::fmod(static_cast<double>(n) * n * (g.s / g.L1), 2.0) + q * n * Y;
+    sum += std::exp(-e) * std::polar(1.0, phase);
+  }
+  return sum;
+}
+
+void LLLCellAverages(const LatticeGeometry& g, int samples, double& betaA, double& peakRatio,
+  double& meanPsi2Raw)
+{
+  samples = std::max(8, samples);
+  auto density = [&g](double u, double v) {
+    return std::norm(LLLValue(g, u * g.d, v * g.L1 - u * g.s));
+  };
+  double sum2 = 0.0, sum4 = 0.0, best = -1.0, bu = 0.0, bv = 0.0;
+  for (int a = 0; a < samples; ++a)
+  {
+    for (int c = 0; c < samples; ++c)
+    {
+      const double u = static_cast<double>(a) / samples, v = static_cast<double>(c) / samples;
+      const double f = density(u, v);
+      sum2 += f;
+      sum4 += f * f;
+      if (f > best)
+      {
+        best = f;
+        bu = u;
+        bv = v;
+      }
+    }
+  }
+  const double n = static_cast<double>(samples) * samples;
+  meanPsi2Raw = sum2 / n;
+  betaA = (sum4 / n) / (meanPsi2Raw * meanPsi2Raw);
+  // The maximum: shrinking pattern search around the best sample.
+  double step = 1.0 / samples;
+  for (int iteration = 0; iteration < 60; ++iteration)
+  {
+    double nbu = bu, nbv = bv;
+    for (int a = -2; a <= 2; ++a)
+    {
+      for (int c = -2; c <= 2; ++c)
+      {
+        const double f = density(bu + 0.5 * a * step, bv + 0.5 * c * step);
+        if (f > best)
+        {
+          best = f;
+          nbu = bu + 0.5 * a * step;
+          nbv = bv + 0.5 * c * step;
+        }
+      }
+    }
+    bu = nbu;
+    bv = nbv;
+    step *= 0.5;
+  }
+  peakRatio = best / meanPsi2Raw;
+}
+
+bool GenerateLattice(const LatticeParameters& p, const Grid2D& grid, GeneratedLattice& result,
+  std::string& error, const Progress& progress)
+{
+  result = GeneratedLattice{};
+  if (grid.nx < 2 || grid.ny < 2)
+  {
+    error = "the grid needs at least 2 x 2 points, got " + std::to_string(grid.nx) + " x " +
+      std::to_string(grid.ny);
+    return false;
+  }
+  if (!(grid.spacing[0] > 0.0) || !(grid.spacing[1] > 0.0) || !std::isfinite(grid.spacing[0]) ||
+    !std::isfinite(grid.spacing[1]) || !std::isfinite(grid.origin[0]) || !std::isfinite(grid.origin[1]))
+  {
+    error = "the grid spacing must be positive and the origin finite";
+    return false;
+  }
+  if (grid.Size() > static_cast<std::size_t>(1) << 31)
+  {
+    error = "the grid has more than 2^31 points";
+    return false;
+  }
+  if (p.model != LatticeModel::LowestLandauLevel && p.model != LatticeModel::LowField)
+  {
+    error = "unknown lattice model " + std::to_string(static_cast<int>(p.model));
+    return false;
+  }
+  const bool lll = p.model == LatticeModel::LowestLandauLevel;
+  if (lll && !(p.b < 1.0))
+  {
+    error = "the lowest-Landau-level lattice needs 0 < b < 1 (b = B/B_c2 >= 1 is the normal "
+            "state), got b = " + Num(p.b);
+    return false;
+  }
+  if (p.kappa != 0.0 && !(p.kappa > std::sqrt(0.5) && std::isfinite(p.kappa)))
+  {
+    error = "kappa must exceed 1/sqrt(2) (a type-II superconductor), or be 0 for kappa -> "
+            "infinity; got " + Num(p.kappa);
+    return false;
+  }
+  LatticeGeometry& geo = result.geometry;
+  if (!ResolveLattice(p.type, p.b, p.customL1, p.customS, p.stretch, p.shear, geo, error))
+  {
+    return false;
+  }
+  if (!std::isfinite(p.anchor[0]) || !std::isfinite(p.anchor[1]) || !std::isfinite(p.displacement[0]) ||
+    !std::isfinite(p.displacement[1]) || !(p.randomSigma >= 0.0) || !std::isfinite(p.randomSigma))
+  {
+    error = "the lattice anchor and the displacements must be finite (sigma >= 0)";
+    return false;
+  }
+  if (!lll)
+  {
+    if (!(p.coreEllipticity > 0.0) || !std::isfinite(p.coreEllipticity) || !std::isfinite(p.coreAngle))
+    {
+      error = "the core ellipticity must be positive, got " + Num(p.coreEllipticity);
+      return false;
+    }
+    if (p.profile == CoreProfile::Clem && !(p.clemXiV > 0.0 && std::isfinite(p.clemXiV)))
+    {
+      error = "Clem's core size xi_v must be positive, got " + Num(p.clemXiV);
+      return false;
+    }
+    if (!(p.cutoff > 0.0) || !std::isfinite(p.cutoff))
+    {
+      error = "the core cutoff must be a positive number of lattice constants, got " + Num(p.cutoff);
+      return false;
+    }
+    if (p.profile != CoreProfile::Pade && p.profile != CoreProfile::Clem)
+    {
+      error = "unknown core profile " + std::to_string(static_cast<int>(p.profile));
+      return false;
+    }
+  }
+  else if (p.coreEllipticity != 1.0)
+  {
+    result.warnings.push_back("elliptical cores apply to the low-field model; in the LLL an "
+                              "anisotropic lattice is a Stretch (ellipticity ignored)");
+  }
+
+  const double a = geo.NearestNeighbourDistance();
+  const double h = std::max(grid.spacing[0], grid.spacing[1]);
+  if (h > a / 6.0)
+  {
+    result.warnings.push_back("the grid spacing " + Num(h) + " is coarse for the lattice constant " +
+      Num(a) + " (fewer than 6 points per vortex spacing)");
+  }
+
+  const double xmin = grid.X(0), xmax = grid.X(grid.nx - 1);
+  const double ymin = grid.Y(0), ymax = grid.Y(grid.ny - 1);
+  const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
+
+  // The vortices in and around the grid, displaced as asked.
+  const double margin = lll ? 2.0 * a : (p.cutoff + 1.0) * a + 2.0 * p.randomSigma;
+  std::vector<LatticeSite> sites;
+  {
+    const int n0 = static_cast<int>(std::floor((xmin - margin - p.anchor[0]) / geo.d)) - 1;
+    const int n1 = static_cast<int>(std::ceil((xmax + margin - p.anchor[0]) / geo.d)) + 1;
+    const double count = (n1 - n0 + 1.0) * ((ymax - ymin + 2 * margin) / geo.L1 + 3.0);
+    if (count > 5e6)
+    {
+      error = "the grid holds too many vortices (" + Num(count) + "); lower b or the grid size";
+      return false;
+    }
+    for (int n = n0; n <= n1; ++n)
+    {
+      const double x = p.anchor[0] + (n + 0.5) * geo.d;
+      const double yOffset = p.anchor[1] - (n + 0.5) * geo.s;
+      const int m0 = static_cast<int>(std::floor((ymin - margin - yOffset) / geo.L1)) - 1;
+      const int m1 = static_cast<int>(std::ceil((ymax + margin - yOffset) / geo.L1)) + 1;
+      for (int m = m0; m <= m1; ++m)
+      {
+        const double y = yOffset + (m + 0.5) * geo.L1;
+        if (x < xmin - margin || x > xmax + margin || y < ymin - margin || y > ymax + margin)
+        {
+          continue;
+        }
+        LatticeSite site{ n, m, x, y, x, y };
+        if (p.randomSigma > 0.0)
+        {
+          double g1, g2;
+          Normals(p.seed, n, m, g1, g2);
+          site.x += p.randomSigma * g1;
+          site.y += p.randomSigma * g2;
+        }
+        sites.push_back(site);
+      }
+    }
+  }
+  const double tolerance = 1e-9 * std::max(1.0, std::max(std::fabs(xmax - xmin), std::fabs(ymax - ymin)));
+  auto inside = [&](double x, double y) {
+    return x >= xmin - tolerance && x <= xmax + tolerance && y >= ymin - tolerance && y <= ymax + tolerance;
+  };
+  // The single displaced vortex: the lattice site nearest the chosen point (the grid's centre
+  // by default), so the choice does not depend on the grid when a point is given.
+  const bool displaceOne = p.displacement[0] != 0.0 || p.displacement[1] != 0.0;
+  if (displaceOne)
+  {
+    const double px = p.displaceNearPoint ? p.displacedPoint[0] : cx;
+    const double py = p.displaceNearPoint ? p.displacedPoint[1] : cy;
+    if (!std::isfinite(px) || !std::isfinite(py))
+    {
+      error = "the point choosing the displaced vortex must be finite";
+      return false;
+    }
+    if (sites.empty())
+    {
+      error = "there is no vortex to displace";
+      return false;
+    }
+    std::size_t chosen = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < sites.size(); ++k)
+    {
+      const double r2 = (sites[k].x0 - px) * (sites[k].x0 - px) + (sites[k].y0 - py) * (sites[k].y0 - py);
+      if (r2 < best - 1e-12 * a * a)
+      {
+        best = r2;
+        chosen = k;
+      }
+    }
+    if (p.displaceNearPoint && best > 4.0 * a * a + margin * margin)
+    {
+      error = "no vortex near the point chosen for the displacement";
+      return false;
+    }
+    sites[chosen].x += p.displacement[0];
+    sites[chosen].y += p.displacement[1];
+  }
+  for (const LatticeSite& s : sites)
+  {
+    if (inside(s.x, s.y))
+    {
+      TrueVortex v;
+      v.x = s.x;
+      v.y = s.y;
+      v.winding = 1;
+      v.n = s.n;
+      v.m = s.m;
+      v.dx = s.x - s.x0;
+      v.dy = s.y - s.y0;
+      result.truth.push_back(v);
+    }
+  }
+
+  ComplexField& field = result.field;
+  field.grid = grid;
+  field.psi.assign(grid.Size(), Complex(0.0, 0.0));
+  auto report = [&](double done) { return !progress || progress(done); };
+
+  if (lll)
+  {
+    double betaA = 0.0, peak = 0.0, raw = 0.0;
+    LLLCellAverages(geo, 64, betaA, peak, raw);
+    result.betaA = betaA;
+    const double kappaFactor = p.kappa > 0.0 ? 1.0 - 1.0 / (2.0 * p.kappa * p.kappa) : 1.0;
+    result.meanPsi2 = (1.0 - p.b) / (kappaFactor * betaA);
+    const double scale = std::sqrt(result.meanPsi2 / raw);
+
+    // Centred Landau gauge: anchor moved by j columns (magnetic translation).
+    const int jShift = static_cast<int>(std::round((cx - p.anchor[0]) / geo.d));
+    const double xg = p.anchor[0] + jShift * geo.d;
+    const double yShift = -p.anchor[1] + jShift * geo.s;
+    result.gauge = Gauge{ GaugeType::Landau, p.b, xg, 0.0 };
+    const double q = TwoPi / geo.L1;
+
+    const int window = static_cast<int>(std::ceil(std::sqrt(2.0 * GaussianCut / p.b) / geo.d)) + 1;
+    const int nLo = static_cast<int>(std::floor((xmin - xg) / geo.d)) - window - 1;
+    const int nHi = static_cast<int>(std::ceil((xmax - xg) / geo.d)) + window + 1;
+    const int nCount = nHi - nLo + 1;
+    std::vector<Complex> rows(static_cast<std::size_t>(nCount) * grid.ny);
+    for (int n = nLo; n <= nHi; ++n)
+    {
+      const double c = Pi * std::fmod(static_cast<double>(n) * n * (geo.s / geo.L1), 2.0);
+      for (int j = 0; j < grid.ny; ++j)
+      {
+        rows[static_cast<std::size_t>(n - nLo) * grid.ny + j] =
+          std::polar(scale, c + q * n * (grid.Y(j) + yShift));
+      }
+    }
+    std::vector<double> gauss(nCount);
+    for (int i = 0; i < grid.nx; ++i)
+    {
+      const double X = grid.X(i) - xg;
+      int first = nCount, last = -1;
+      for (int k = 0; k < nCount; ++k)
+      {
+        const double dx = X - (nLo + k) * geo.d;
+        const double e = 0.5 * p.b * dx * dx;
+        gauss[k] = e > GaussianCut ? 0.0 : std::exp(-e);
+        if (gauss[k] > 0.0)
+        {
+          first = std::min(first, k);
+          last = std::max(last, k);
+        }
+      }
+      for (int j = 0; j < grid.ny; ++j)
+      {
+        Complex sum(0.0, 0.0);
+        for (int k = first; k <= last; ++k)
+        {
+          sum += gauss[k] * rows[static_cast<std::size_t>(k) * grid.ny + j];
+        }
+        field.psi[grid.Index(i, j)] = sum;
+      }
+      if ((i & 63) == 0 && !report(0.5 * i / grid.nx))
+      {
+        error = "aborted";
+        return false;
+      }
+    }
+
+    // Displaced zeros: psi *= (z - z') / (z - z_k), exact for the zero at z_k.
+    struct Move
+    {
+      Complex from, to;
+    };
+    std::vector<Move> moves;
+    for (const LatticeSite& s : sites)
+    {
+      if (s.x != s.x0 || s.y != s.y0)
+      {
+        moves.push_back(Move{ Complex(s.x0, s.y0), Complex(s.x, s.y) });
+      }
+    }
+    if (!moves.empty())
+    {
+      // The raw (undisplaced) value anywhere, for the 0/0 limit at a grid point on a zero.
+      auto raw0 = [&](double x, double y) {
+        return scale * LLLValue(geo, x - xg, y + yShift);
+      };
+      const double tiny = 1e-9 * a;
+      for (int j = 0; j < grid.ny; ++j)
+      {
+        for (int i = 0; i < grid.nx; ++i)
+        {
+          const Complex z(grid.X(i), grid.Y(j));
+          Complex value = field.psi[grid.Index(i, j)];
+          for (const Move& mv : moves)
+          {
+            const Complex dz = z - mv.from;
+            if (std::abs(dz) < tiny)
+            {
+              // psi ~ c (z - z_k) near its zero: c from a nearby value, then times (z - z').
+              const double eps = 1e-6 * a;
+              const Complex c = raw0(z.real() + eps, z.imag()) / Complex(eps, 0.0);
+              value = c * (z - mv.to);
+              // The other moves' factors at this point still apply below.
+              for (const Move& other : moves)
+              {
+                if (&other != &mv)
+                {
+                  value *= (z - other.to) / (z - other.from);
+                }
+              }
+              break;
+            }
+            value *= (z - mv.to) / dz;
+          }
+          field.psi[grid.Index(i, j)] = value;
+        }
+        if ((j & 15) == 0 && !report(0.5 + 0.5 * j / grid.ny))
+        {
+          error = "aborted";
+          return false;
+        }
+      }
+    }
+  }
+  else
+  {
+    result.gauge = Gauge{ GaugeType::Symmetric, p.b, cx, cy };
+    const double rc = p.cutoff * a;
+    const double rTaper = rc + a;
+    const double ca = std::cos(p.coreAngle), sa = std::sin(p.coreAngle);
+    const double e = p.coreEllipticity;
+    for (int j = 0; j < grid.ny; ++j)
+    {
+      const double y = grid.Y(j);
+      for (int i = 0; i < grid.nx; ++i)
+      {
+        const double x = grid.X(i);
+        double logAmplitude = 0.0;
+        bool zero = false;
+        Complex phase(1.0, 0.0);
+        int sinceNormalised = 0;
+        for (const LatticeSite& s : sites)
+        {
+          const double dx = x - s.x, dy = y - s.y;
+          const double r2 = dx * dx + dy * dy;
+          if (r2 == 0.0)
+          {
+            zero = true;
+            break;
+          }
+          phase *= Complex(dx, dy);
+          if (++sinceNormalised == 16)
+          {
+            phase /= std::abs(phase);
+            sinceNormalised = 0;
+          }
+          if (r2 < rTaper * rTaper)
+          {
+            const double r = std::sqrt(r2);
+            const double u = ca * dx + sa * dy, v = -sa * dx + ca * dy;
+            const double re = std::sqrt(u * u / e + v * v * e);
+            const double w = r <= rc ? 1.0 : 0.5 * (1.0 + std::cos(Pi * (r - rc) / a));
+            logAmplitude += w * std::log(CoreAmplitude(p.profile, re, p.clemXiV));
+          }
+        }
+        field.psi[grid.Index(i, j)] =
+          zero ? Complex(0.0, 0.0) : std::exp(logAmplitude) * (phase / std::abs(phase));
+      }
+      if ((j & 7) == 0 && !report(static_cast<double>(j) / grid.ny))
+      {
+        error = "aborted";
+        return false;
+      }
+    }
+  }
+  SetLinksFromGauge(field, result.gauge);
+  return true;
+}
+
+void Supercurrent(const ComplexField& field, std::vector<double>& jx, std::vector<double>& jy)
+{
+  const Grid2D& g = field.grid;
+  jx.assign(g.Size(), 0.0);
+  jy.assign(g.Size(), 0.0);
+  if (g.nx < 2 || g.ny < 2)
+  {
+    return;
+  }
+  const double hx = g.spacing[0], hy = g.spacing[1];
+  for (int j = 0; j < g.ny; ++j)
+  {
+    for (int i = 0; i < g.nx; ++i)
+    {
+      const std::size_t k = g.Index(i, j);
+      const Complex c = std::conj(field.psi[k]);
+      // x: forward and backward transported neighbours.
+      const bool hasRight = field.periodic || i + 1 < g.nx;
+      const bool hasLeft = field.periodic || i > 0;
+      const int ir = (i + 1) % g.nx, il = (i + g.nx - 1) % g.nx;
+      const Complex right = hasRight ? field.UX(k) * field.psi[g.Index(ir, j)] : field.psi[k];
+      const Complex left = hasLeft ? std::conj(field.UX(g.Index(il, j))) * field.psi[g.Index(il, j)] : field.psi[k];
+      const double wx = (hasRight && hasLeft) ? 2.0 * hx : hx;
+      jx[k] = std::imag(c * (right - left)) / wx;
+      const bool hasUp = field.periodic || j + 1 < g.ny;
+      const bool hasDown = field.periodic || j > 0;
+      const int ju = (j + 1) % g.ny, jd = (j + g.ny - 1) % g.ny;
+      const Complex up = hasUp ? field.UY(k) * field.psi[g.Index(i, ju)] : field.psi[k];
+      const Complex down = hasDown ? std::conj(field.UY(g.Index(i, jd))) * field.psi[g.Index(i, jd)] : field.psi[k];
+      const double wy = (hasUp && hasDown) ? 2.0 * hy : hy;
+      jy[k] = std::imag(c * (up - down)) / wy;
+    }
+  }
+}
+
+bool MakePeriodicLandauLinks(ComplexField& field, double b, double x0, double wrapPhase,
+  std::string& error)
+{
+  const Grid2D& g = field.grid;
+  const double Lx = g.nx * g.spacing[0], Ly = g.ny * g.spacing[1];
+  const double flux = b * Lx * Ly / TwoPi;
+  if (!(std::fabs(flux - std::round(flux)) < 1e-6 * std::max(1.0, flux)) || !std::isfinite(flux))
+  {
+    error = "magnetic periodic boundaries need a whole number of flux quanta b Lx Ly / 2 pi in "
+            "the box; got " + Num(flux);
+    return false;
+  }
+  field.ux.assign(g.Size(), Complex(1.0, 0.0));
+  field.uy.assign(g.Size(), Complex(1.0, 0.0));
+  for (int j = 0; j < g.ny; ++j)
+  {
+    for (int i = 0; i < g.nx; ++i)
+    {
+      const std::size_t k = g.Index(i, j);
+      field.uy[k] = std::polar(1.0, -b * (g.X(i) - x0) * g.spacing[1]);
+    }
+    // The twist: psi(x + Lx, y) = exp(i (b Lx y + w)) psi(x, y).
+    field.ux[g.Index(g.nx - 1, j)] = std::polar(1.0, b * Lx * (j * g.spacing[1]) + wrapPhase);
+  }
+  field.periodic = true;
+  return true;
+}
+
+bool GeneratePeriodicLattice(const LatticeParameters& params, const Grid2D& torus,
+  GeneratedLattice& result, std::string& error, const Progress& progress)
+{
+  if (params.model != LatticeModel::LowestLandauLevel)
+  {
+    error = "a periodic box is made for the lowest-Landau-level lattice only";
+    return false;
+  }
+  Grid2D closed = torus;
+  closed.nx += 1;
+  closed.ny += 1;
+  GeneratedLattice ext;
+  if (!GenerateLattice(params, closed, ext, error, progress))
+  {
+    return false;
+  }
+  result = GeneratedLattice{};
+  result.gauge = ext.gauge;
+  result.geometry = ext.geometry;
+  result.betaA = ext.betaA;
+  result.meanPsi2 = ext.meanPsi2;
+  result.warnings = ext.warnings;
+  ComplexField& field = result.field;
+  field.grid = torus;
+  field.psi.resize(torus.Size());
+  for (int j = 0; j < torus.ny; ++j)
+  {
+    for (int i = 0; i < torus.nx; ++i)
+    {
+      field.psi[torus.Index(i, j)] = ext.field.psi[closed.Index(i, j)];
+    }
+  }
+  // The twist in x, measured on the row where psi is largest.
+  const double b = params.b;
+  const double Lx = torus.nx * torus.spacing[0];
+  int best = 0;
+  for (int j = 1; j < torus.ny; ++j)
+  {
+    if (std::abs(ext.field.psi[closed.Index(0, j)]) > std::abs(ext.field.psi[closed.Index(0, best)]))
+    {
+      best = j;
+    }
+  }
+  const double wrap = std::arg(ext.field.psi[closed.Index(torus.nx, best)] *
+                        std::conj(ext.field.psi[closed.Index(0, best)])) -
+    b * Lx * (best * torus.spacing[1]);
+  if (!MakePeriodicLandauLinks(field, b, result.gauge.x0, wrap, error))
+  {
+    return false;
+  }
+  // Does the seed fit the box?
+  double seam = 0.0, peak = 0.0;
+  for (int j = 0; j < torus.ny; ++j)
+  {
+    const Complex twisted = std::polar(1.0, b * Lx * (j * torus.spacing[1]) + wrap) *
+      ext.field.psi[closed.Index(0, j)];
+    seam = std::max(seam, std::abs(ext.field.psi[closed.Index(torus.nx, j)] - twisted));
+    peak = std::max(peak, std::abs(ext.field.psi[closed.Index(0, j)]));
+  }
+  for (int i = 0; i < torus.nx; ++i)
+  {
+    seam = std::max(seam, std::abs(ext.field.psi[closed.Index(i, torus.ny)] - ext.field.psi[closed.Index(i, 0)]));
+  }
+  if (seam > 1e-6 * peak)
+  {
+    result.warnings.push_back("the lattice does not fit the periodic box (the seed jumps by " +
+      Num(seam / peak) + " of its peak at the seam)");
+  }
+  const double tolerance = 1e-9 * std::max(Lx, torus.ny * torus.spacing[1]);
+  for (const TrueVortex& v : ext.truth)
+  {
+    if (v.x < torus.origin[0] + Lx - tolerance && v.y < torus.origin[1] + torus.ny * torus.spacing[1] - tolerance)
+    {
+      result.truth.push_back(v);
+    }
+  }
+  return true;
+}
+
+void GaugeTransform(ComplexField& field, const std::vector<double>& chi)
+{
+  const Grid2D& g = field.grid;
+  if (field.ux.empty())
+  {
+    field.ux.assign(g.Size(), Complex(1.0, 0.0));
+  }
+  if (field.uy.empty())
+  {
+    field.uy.assign(g.Size(), Complex(1.0, 0.0));
+  }
+  for (int j = 0; j < g.ny; ++j)
+  {
+    for (int i = 0; i < g.nx; ++i)
+    {
+      const std::size_t k = g.Index(i, j);
+      const int ir = (i + 1) % g.nx, ju = (j + 1) % g.ny;
+      if (field.periodic || i + 1 < g.nx)
+      {
+        field.ux[k] *= std::polar(1.0, chi[k] - chi[g.Index(ir, j)]);
+      }
+      if (field.periodic || j + 1 < g.ny)
+      {
+        field.uy[k] *= std::polar(1.0, chi[k] - chi[g.Index(i, ju)]);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < g.Size(); ++k)
+  {
+    field.psi[k] *= std::polar(1.0, chi[k]);
+  }
+}
+
+double TDGLStep(ComplexField& field, double dt, std::vector<Complex>& scratch)
+{
+  const Grid2D& g = field.grid;
+  const double ix2 = 1.0 / (g.spacing[0] * g.spacing[0]);
+  const double iy2 = 1.0 / (g.spacing[1] * g.spacing[1]);
+  scratch.resize(g.Size());
+  const std::vector<Complex>& psi = field.psi;
+  double maxChange = 0.0;
+  for (int j = 0; j < g.ny; ++j)
+  {
+    const bool up = field.periodic || j + 1 < g.ny;
+    const bool down = field.periodic || j > 0;
+    const int ju = (j + 1) % g.ny, jd = (j + g.ny - 1) % g.ny;
+    for (int i = 0; i < g.nx; ++i)
+    {
+      const std::size_t k = g.Index(i, j);
+      const Complex p = psi[k];
+      Complex lap(0.0, 0.0);
+      if (field.periodic || i + 1 < g.nx)
+      {
+        lap += (field.UX(k) * psi[g.Index((i + 1) % g.nx, j)] - p) * ix2;
+      }
+      if (field.periodic || i > 0)
+      {
+        const std::size_t kl = g.Index((i + g.nx - 1) % g.nx, j);
+        lap += (std::conj(field.UX(kl)) * psi[kl] - p) * ix2;
+      }
+      if (up)
+      {
+        lap += (field.UY(k) * psi[g.Index(i, ju)] - p) * iy2;
+      }
+      if (down)
+      {
+        const std::size_t kd = g.Index(i, jd);
+        lap += (std::conj(field.UY(kd)) * psi[kd] - p) * iy2;
+      }
+      const Complex rate = lap + (1.0 - std::norm(p)) * p;
+      maxChange = std::max(maxChange, std::abs(rate));
+      scratch[k] = p + dt * rate;
+    }
+  }
+  field.psi.swap(scratch);
+  return maxChange;
+}
+
+bool RelaxTDGL(ComplexField& field, const TDGLParameters& params, TDGLReport& report,
+  std::string& error, const Progress& progress)
+{
+  report = TDGLReport{};
+  const Grid2D& g = field.grid;
+  if (g.nx < 2 || g.ny < 2 || field.psi.size() != g.Size())
+  {
+    error = "the TDGL relaxation needs psi on a grid of at least 2 x 2 points";
+    return false;
+  }
+  if (params.steps < 0)
+  {
+    error = "the number of TDGL steps must not be negative, got " + std::to_string(params.steps);
+    return false;
+  }
+  if (!std::isfinite(params.dt) || params.dt < 0.0)
+  {
+    error = "the TDGL time step must be positive (or 0 for the default), got " + Num(params.dt);
+    return false;
+  }
+  report.dtLimit = 1.0 / (2.0 / (g.spacing[0] * g.spacing[0]) + 2.0 / (g.spacing[1] * g.spacing[1]));
+  report.dt = params.dt == 0.0 ? 0.9 * report.dtLimit : params.dt;
+  if (report.dt > report.dtLimit)
+  {
+    report.dt = report.dtLimit;
+    report.clamped = true;
+  }
+  std::vector<Complex> scratch;
+  for (int step = 0; step < params.steps; ++step)
+  {
+    report.lastChange = TDGLStep(field, report.dt, scratch);
+    ++report.stepsDone;
+    if (!std::isfinite(report.lastChange))
+    {
+      error = "the TDGL relaxation diverged at step " + std::to_string(step);
+      return false;
+    }
+    if (progress && (step & 15) == 0 && !progress(static_cast<double>(step) / params.steps))
+    {
+      report.aborted = true;
+      break;
+    }
+  }
+  double m4 = 0.0, mx = 0.0;
+  FieldAverages(field, false, report.meanPsi2, m4, mx);
+  return true;
+}
+
+void FieldAverages(const ComplexField& field, bool periodicAverage, double& mean2, double& mean4,
+  double& max2)
+{
+  const Grid2D& g = field.grid;
+  const int nx = periodicAverage ? g.nx - 1 : g.nx;
+  const int ny = periodicAverage ? g.ny - 1 : g.ny;
+  double s2 = 0.0, s4 = 0.0;
+  max2 = 0.0;
+  for (int j = 0; j < ny; ++j)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      const double f = std::norm(field.psi[g.Index(i, j)]);
+      s2 += f;
+      s4 += f * f;
+      max2 = std::max(max2, f);
+    }
+  }
+  const double n = static_cast<double>(nx) * ny;
+  mean2 = n > 0 ? s2 / n : 0.0;
+  mean4 = n > 0 ? s4 / n : 0.0;
+}
+
+} // namespace vortex
+} // namespace sonicvolume

@@ -19,12 +19,16 @@ paraview_add_plugin(SonicVolume
     pqPianoKeyboardWidget.h
     pqSonificationDock.cxx
     pqSonificationDock.h
+    pqSonificationTransport.cxx
+    pqSonificationTransport.h
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIField.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/NotePatternQuery.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/RaySonification.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml")
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")
 
 target_link_libraries(SonicVolume
   PRIVATE
@@ -33,4 +37,6 @@ target_link_libraries(SonicVolume
     ParaView::pqCore
     ParaView::RemotingServerManager
     ParaView::RemotingViews
-    Qt5::Widgets)
+    Qt5::Widgets
+    SonicVolume::Core
+    SonicVolume::Playback)

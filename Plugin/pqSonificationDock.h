@@ -10,6 +10,9 @@
 class pqPipelineSource;
 class pqPropertyWidget;
 class pqPianoKeyboardWidget;
+class pqSonificationTransport;
+class QCheckBox;
+class QSlider;
 class QListWidget;
 class QListWidgetItem;
 class QLabel;
@@ -45,6 +48,13 @@ public Q_SLOTS:
   /// the data; axis 3 = along the view direction through the focal point.
   void snapRay(int axis);
 
+  /// Transport: plays every audible ray (muted left out, solo respected) with a cursor.
+  void play();
+  void pause();
+  void stop();
+  /// Steps the cursor to the next (+1) or previous (-1) mode of the selected ray and plays it.
+  void stepMode(int direction);
+
 protected Q_SLOTS:
   void refreshRayList();
   void onRaySelectionChanged();
@@ -52,10 +62,14 @@ protected Q_SLOTS:
   void onLineWidgetChanged();
   void onParallelSettingsChanged();
   void refreshLegend();
+  void onPianoKey(int midi);
+  void onDurationChanged();
+  void onTransportStateChanged();
 
 private:
   QWidget* buildRaysSection();
   QWidget* buildLegendSection();
+  QWidget* buildTransportSection();
   void showLineWidget(pqPipelineSource* ray);
   void applyAndRender(pqPipelineSource* ray);
 
@@ -67,6 +81,15 @@ private:
   QSpinBox* MatrixColumns = nullptr;
   pqPianoKeyboardWidget* Piano = nullptr;
   QLabel* Status = nullptr;
+  pqSonificationTransport* Transport = nullptr;
+  QPushButton* PlayButton = nullptr;
+  QPushButton* PauseButton = nullptr;
+  QPushButton* StopButton = nullptr;
+  QCheckBox* Loop = nullptr;
+  QSlider* Gain = nullptr;
+  QDoubleSpinBox* Duration = nullptr;
+  QLabel* PositionLabel = nullptr;
+  int CurrentMode = -1;
   bool Updating = false;
 };
 

@@ -67,3 +67,40 @@ sonicvolume_add_gui_test(MIDIFieldFromMenu ${MIDIFieldFromMenu_THRESHOLD})
 # all differ from the baseline by far more than the threshold (see the negative controls in
 # the commit message). Same threshold reasoning as above.
 sonicvolume_add_gui_test(DockCreatesAndMovesRay 10)
+
+# Playback from the dock through OpenAL Soft's wave-file backend (this machine has no sound
+# card): the dock's Play must send the ray's audio to OpenAL; check_played_wave.py then compares
+# the file OpenAL wrote with the ray's audio computed again in pvpython. Three steps, as ctest
+# fixtures: remove an old file, play, check.
+set(_sonicvolume_played_wave "${_sonicvolume_gui_test_dir}/DockPlaysThroughOpenAL.wav")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/alsoft-wave.conf"
+  "[general]\ndrivers=wave\n[wave]\nfile=${_sonicvolume_played_wave}\n")
+add_test(NAME GUI.DockPlaysThroughOpenAL.Clean
+  COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_played_wave}")
+set_tests_properties(GUI.DockPlaysThroughOpenAL.Clean PROPERTIES FIXTURES_SETUP sonicvolume_play_clean)
+add_test(NAME GUI.DockPlaysThroughOpenAL
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh" "${XVFB_RUN}"
+    "$<TARGET_FILE:ParaView::paraview>"
+      --dr
+      --enable-bt
+      "--plugin-search-paths=${_sonicvolume_plugin_dir}"
+      --plugins=SonicVolume
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockPlaysThroughOpenAL.xml"
+      --exit)
+set_tests_properties(GUI.DockPlaysThroughOpenAL PROPERTIES
+  LABELS "GUI"
+  ENVIRONMENT "ALSOFT_CONF=${CMAKE_CURRENT_BINARY_DIR}/alsoft-wave.conf"
+  TIMEOUT 60
+  TIMEOUT_AFTER_MATCH "5;Couldn't find object"
+  RESOURCE_LOCK xvfb
+  FIXTURES_REQUIRED sonicvolume_play_clean
+  FIXTURES_SETUP sonicvolume_played)
+find_program(PVPYTHON_FOR_GUI_CHECK pvpython REQUIRED)
+add_test(NAME GUI.DockPlaysThroughOpenAL.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_played_wave.py"
+    "${SONICVOLUME_PLUGIN_FILE}" "${_sonicvolume_played_wave}"
+    "${CMAKE_CURRENT_BINARY_DIR}/played_check")
+set_tests_properties(GUI.DockPlaysThroughOpenAL.Check PROPERTIES
+  LABELS "GUI"
+  TIMEOUT 60
+  FIXTURES_REQUIRED sonicvolume_played)

@@ -3,6 +3,7 @@ set(classes
   vtkMIDIField
   vtkMIDIFileWriter
   vtkMIDIMapping
+  vtkNotePatternQuery
   vtkRaySonification
   vtkWAVWriter)
 

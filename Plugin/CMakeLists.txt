@@ -25,8 +25,10 @@ paraview_add_plugin(SonicVolume
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIField.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/NotePatternQuery.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/RaySonification.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml")
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")
 
 target_link_libraries(SonicVolume
   PRIVATE

@@ -1,6 +1,7 @@
 # VTK-level tests of the filters (GoogleTest linked with the SonicVolume::Filters module).
 add_executable(SonicVolumeFilterTests
   TestMIDIField.cxx
+  TestNotePatternQuery.cxx
   TestRaySonification.cxx)
 target_link_libraries(SonicVolumeFilterTests PRIVATE
   SonicVolume::Filters

@@ -20,3 +20,8 @@ add_test(NAME Python.RaySonificationDistributed
           "${PVBATCH_EXECUTABLE}" "${MPIEXEC_PROGRAM}" "${SONICVOLUME_PLUGIN_FILE}"
           "${CMAKE_CURRENT_BINARY_DIR}/distributed")
 set_tests_properties(Python.RaySonificationDistributed PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
+
+add_test(NAME Python.NotePatternQuery
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_note_pattern_query.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/note_pattern_output")
+set_tests_properties(Python.NotePatternQuery PROPERTIES TIMEOUT 120)

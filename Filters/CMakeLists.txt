@@ -7,6 +7,9 @@ set(classes
   vtkRaySonification
   vtkWAVWriter)
 
+# The client-side player of audio tables (OpenAL Soft through SonicVolume::Playback).
+list(APPEND classes vtkSonicAudioPlayer)
+
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
   SOURCES SonicMappingAdapter.cxx
@@ -14,3 +17,4 @@ vtk_module_add_module(SonicVolume::Filters
 
 # The core is linked privately: no VTK consumer sees its headers through this module.
 vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Core)
+vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Playback)

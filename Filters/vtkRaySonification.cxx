@@ -1,5 +1,7 @@
 #include "vtkRaySonification.h"
 
+#include "Binaural.h"
+#include "Hrtf.h"
 #include "ModalSynth.h"
 #include "RayMarch.h"
 #include "ScaleMapping.h"
@@ -20,6 +22,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMIDIMapping.h"
+#include "vtkMath.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -192,6 +195,88 @@ vtkMultiProcessController* ParallelController()
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
   return (c && c->GetNumberOfProcesses() > 1) ? c : nullptr;
 }
+
+// The spatialisation settings of the filter, gathered for SpatializeRay.
+struct SpatialSettings
+{
+  int mode = 0; // vtkRaySonification::Spatializations
+  std::string hrtfFile;
+  bool automatic = true;
+  double position[3], forward[3], up[3];
+  double referenceDistance = 0.0;
+  double sampleRate = 48000.0;
+};
+
+// Renders ray 0's mono audio as the source moving along the scan (linearly from the entry
+// point at t = 0 to the exit point at `duration`) for the listener, then normalises the pair.
+bool SpatializeRay(const MarchedRay& ray, double duration, const double bounds[6],
+  const SpatialSettings& settings, const sonicvolume::SynthParameters& synth,
+  const std::vector<float>& mono, std::vector<float>& left, std::vector<float>& right,
+  std::string& description, std::string& error, const sonicvolume::ProgressCallback& progress)
+{
+  double entry[3], exit[3], middle[3];
+  const double d0 = ray.Hit ? ray.Entry : 0.0, d1 = ray.Hit ? ray.Exit : ray.Length;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double dir = (ray.P2[a] - ray.P1[a]) / ray.Length;
+    entry[a] = ray.P1[a] + dir * d0;
+    exit[a] = ray.P1[a] + dir * d1;
+    middle[a] = 0.5 * (entry[a] + exit[a]);
+  }
+  sonicvolume::Trajectory path;
+  path.times = { 0.0, duration };
+  path.points = { { entry[0], entry[1], entry[2] }, { exit[0], exit[1], exit[2] } };
+
+  sonicvolume::Listener listener;
+  if (settings.automatic)
+  {
+    // ParaView's default camera: looking down -z at the centre, +y up, at the distance that
+    // fits the bounding sphere in the 30 degree view angle (vtkRenderer::ResetCamera).
+    double radius = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      listener.position[a] = 0.5 * (bounds[2 * a] + bounds[2 * a + 1]);
+      radius += 0.25 * (bounds[2 * a + 1] - bounds[2 * a]) * (bounds[2 * a + 1] - bounds[2 * a]);
+    }
+    radius = std::sqrt(radius);
+    listener.position[2] += radius > 0.0 ? radius / std::sin(vtkMath::RadiansFromDegrees(15.0)) : 1.0;
+    const double forward[3] = { 0.0, 0.0, -1.0 }, up[3] = { 0.0, 1.0, 0.0 };
+    std::copy(forward, forward + 3, listener.forward);
+    std::copy(up, up + 3, listener.up);
+  }
+  else
+  {
+    std::copy(settings.position, settings.position + 3, listener.position);
+    std::copy(settings.forward, settings.forward + 3, listener.forward);
+    std::copy(settings.up, settings.up + 3, listener.up);
+  }
+
+  sonicvolume::SpatialParameters params;
+  params.mode = settings.mode == vtkRaySonification::HRTF ? sonicvolume::SpatialMode::Hrtf
+                                                          : sonicvolume::SpatialMode::StereoPan;
+  params.sampleRate = settings.sampleRate;
+  params.referenceDistance = settings.referenceDistance > 0.0
+    ? settings.referenceDistance
+    : std::sqrt(vtkMath::Distance2BetweenPoints(listener.position, middle));
+  description = params.mode == sonicvolume::SpatialMode::Hrtf ? "" : "constant-power pan";
+  if (params.mode == sonicvolume::SpatialMode::Hrtf)
+  {
+    params.hrtf = sonicvolume::OpenSofaHrtf(settings.hrtfFile, settings.sampleRate, error);
+    if (!params.hrtf)
+    {
+      error += " (choose another HRTF File, or Spatialization Stereo Pan or Mono)";
+      return false;
+    }
+    description = params.hrtf->Description();
+  }
+  sonicvolume::SpatialReport report;
+  if (!sonicvolume::Spatialize(mono, path, listener, params, left, right, report, error, progress))
+  {
+    return false;
+  }
+  sonicvolume::NormalizeChannels({ &left, &right }, synth.normalization, synth.peakLevel);
+  return true;
+}
 } // namespace
 
 struct vtkRaySonification::Internals
@@ -211,9 +296,64 @@ vtkRaySonification::vtkRaySonification()
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
   this->MarchParametersTime.Modified();
+  this->SetHRTFFile("/usr/share/libmysofa/default.sofa");
 }
 
-vtkRaySonification::~vtkRaySonification() = default;
+vtkRaySonification::~vtkRaySonification()
+{
+  this->SetHRTFFile(nullptr);
+}
+
+bool vtkRaySonification::DataBounds(
+  vtkDataSet* input, vtkInformationVector** inputVector, double bounds[6])
+{
+  // The whole data's bounds: from the whole extent for image data (the request may have
+  // cropped the input to the rays' sub-extent), else the input's, reduced over the ranks.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (vtkImageData::SafeDownCast(input) && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    int whole[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    vtkImageData* image = vtkImageData::SafeDownCast(input);
+    const double* origin = image->GetOrigin();
+    const double* spacing = image->GetSpacing();
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lo = origin[a] + whole[2 * a] * spacing[a];
+      const double hi = origin[a] + whole[2 * a + 1] * spacing[a];
+      bounds[2 * a] = std::min(lo, hi);
+      bounds[2 * a + 1] = std::max(lo, hi);
+    }
+  }
+  else
+  {
+    input->GetBounds(bounds);
+    if (!vtkMath::AreBoundsInitialized(bounds))
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        bounds[2 * a] = std::numeric_limits<double>::infinity();
+        bounds[2 * a + 1] = -std::numeric_limits<double>::infinity();
+      }
+    }
+  }
+  if (vtkMultiProcessController* controller = ParallelController())
+  {
+    double local[6], global[6];
+    for (int a = 0; a < 3; ++a)
+    {
+      local[2 * a] = bounds[2 * a];
+      local[2 * a + 1] = -bounds[2 * a + 1];
+    }
+    controller->AllReduce(local, global, 6, vtkCommunicator::MIN_OP);
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = global[2 * a];
+      bounds[2 * a + 1] = -global[2 * a + 1];
+    }
+  }
+  return vtkMath::AreBoundsInitialized(bounds) && std::isfinite(bounds[0]);
+}
 
 void vtkRaySonification::SetMapping(vtkMIDIMapping* mapping)
 {
@@ -698,6 +838,15 @@ int vtkRaySonification::RequestData(
     this->LastInputMTime = input->GetMTime();
     this->LastMarchTime.Modified();
   }
+  // The automatic listener needs the whole data's bounds (a collective call in parallel).
+  double bounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+  if (this->Spatialization != MONO && this->ListenerMode == AUTOMATIC &&
+    !this->DataBounds(input, inputVector, bounds))
+  {
+    vtkErrorMacro("Ray Sonification: the data has no bounds to place the automatic listener; "
+                  "set Listener Mode to Explicit.");
+    return 0;
+  }
   if (controller && controller->GetLocalProcessId() != 0)
   {
     return 1; // rank 0 holds the gathered result; the other ranks' outputs stay empty
@@ -790,8 +939,9 @@ int vtkRaySonification::RequestData(
   {
     std::vector<float> samples;
     sonicvolume::SynthReport report;
-    auto progress = [this, j, audioRays](double done) {
-      this->UpdateProgress(0.8 + 0.2 * (j + done) / audioRays);
+    const double share = this->Spatialization != MONO ? 0.1 : 0.2; // the rest: spatialisation
+    auto progress = [this, j, audioRays, share](double done) {
+      this->UpdateProgress(0.8 + share * (j + done) / audioRays);
       return !this->GetAbortExecute();
     };
     if (!sonicvolume::Synthesize(modes[j], durations[j], synth, samples, report, error, progress))
@@ -800,6 +950,31 @@ int vtkRaySonification::RequestData(
       return 0;
     }
     channels.push_back(std::move(samples));
+  }
+  // Spatialisation of ray 0 (an audio setting: the march is reused).
+  std::vector<float> left, right;
+  std::string spatialDescription = "mono";
+  if (this->Spatialization != MONO)
+  {
+    SpatialSettings settings;
+    settings.mode = this->Spatialization;
+    settings.hrtfFile = this->HRTFFile ? this->HRTFFile : "";
+    settings.automatic = this->ListenerMode == AUTOMATIC;
+    std::copy(this->ListenerPosition, this->ListenerPosition + 3, settings.position);
+    std::copy(this->ListenerForward, this->ListenerForward + 3, settings.forward);
+    std::copy(this->ListenerUp, this->ListenerUp + 3, settings.up);
+    settings.referenceDistance = this->ReferenceDistance;
+    settings.sampleRate = this->SampleRate;
+    auto progress = [this](double done) {
+      this->UpdateProgress(0.9 + 0.1 * done);
+      return !this->GetAbortExecute();
+    };
+    if (!SpatializeRay(internal.Rays[0], durations[0], bounds, settings, synth, channels[0], left,
+          right, spatialDescription, error, progress))
+    {
+      vtkErrorMacro("Ray Sonification: " << error << ".");
+      return 0;
+    }
   }
   size_t length = 0;
   for (const auto& c : channels)
@@ -814,21 +989,63 @@ int vtkRaySonification::RequestData(
     timeColumn->SetValue(static_cast<vtkIdType>(n), static_cast<double>(n) / this->SampleRate);
   }
   audio->AddColumn(timeColumn);
-  for (size_t j = 0; j < channels.size() + (this->AudioForEachRay ? 1 : 0); ++j)
-  {
-    // Mono is ray 0; with AudioForEachRay, Ray0, Ray1, ... follow.
-    const std::vector<float>& source = channels[j == 0 ? 0 : j - 1];
+  auto addColumn = [audio, length](const char* name, const std::vector<float>& source) {
     vtkNew<vtkFloatArray> column;
-    column->SetName(j == 0 ? "Mono" : ("Ray" + std::to_string(j - 1)).c_str());
+    column->SetName(name);
     column->SetNumberOfTuples(static_cast<vtkIdType>(length));
     for (size_t n = 0; n < length; ++n)
     {
       column->SetValue(static_cast<vtkIdType>(n), n < source.size() ? source[n] : 0.0f);
     }
     audio->AddColumn(column);
+  };
+  for (size_t j = 0; j < channels.size() + (this->AudioForEachRay ? 1 : 0); ++j)
+  {
+    // Mono is ray 0 (Left and Right when spatialised); with AudioForEachRay, Ray0, Ray1, ...
+    // (mono) follow.
+    if (j == 0 && this->Spatialization != MONO)
+    {
+      addColumn("Left", left);
+      addColumn("Right", right);
+    }
+    else
+    {
+      addColumn(j == 0 ? "Mono" : ("Ray" + std::to_string(j - 1)).c_str(), channels[j == 0 ? 0 : j - 1]);
+    }
     if (!this->AudioForEachRay)
     {
       break;
+    }
+  }
+  {
+    // Where the sound source is: linear from ScanEntry (t = 0) to ScanExit (t = ScanDuration).
+    const MarchedRay& ray = internal.Rays[0];
+    const double d0 = ray.Hit ? ray.Entry : 0.0, d1 = ray.Hit ? ray.Exit : ray.Length;
+    vtkNew<vtkDoubleArray> entryPoint, exitPoint, scanDuration;
+    entryPoint->SetName("ScanEntry");
+    exitPoint->SetName("ScanExit");
+    entryPoint->SetNumberOfComponents(3);
+    exitPoint->SetNumberOfComponents(3);
+    double a[3], b[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      const double dir = (ray.P2[c] - ray.P1[c]) / ray.Length;
+      a[c] = ray.P1[c] + dir * d0;
+      b[c] = ray.P1[c] + dir * d1;
+    }
+    entryPoint->InsertNextTuple(a);
+    exitPoint->InsertNextTuple(b);
+    scanDuration->SetName("ScanDuration");
+    scanDuration->InsertNextValue(durations[0]);
+    vtkNew<vtkStringArray> spatial;
+    spatial->SetName("Spatialization");
+    spatial->InsertNextValue(spatialDescription);
+    for (vtkAbstractArray* array : { static_cast<vtkAbstractArray*>(entryPoint.Get()),
+           static_cast<vtkAbstractArray*>(exitPoint.Get()),
+           static_cast<vtkAbstractArray*>(scanDuration.Get()),
+           static_cast<vtkAbstractArray*>(spatial.Get()) })
+    {
+      audio->GetFieldData()->AddArray(array);
     }
   }
   vtkNew<vtkDoubleArray> rate;
@@ -968,6 +1185,13 @@ void vtkRaySonification::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SampleRate: " << this->SampleRate << "\n";
   os << indent << "AmplitudeMode: " << this->AmplitudeMode << "\n";
   os << indent << "Envelope: " << this->Envelope << "\n";
+  os << indent << "Spatialization: " << this->Spatialization << "\n";
+  os << indent << "HRTFFile: " << (this->HRTFFile ? this->HRTFFile : "(none)") << "\n";
+  os << indent << "ListenerMode: " << this->ListenerMode << "\n";
+  os << indent << "ListenerPosition: " << this->ListenerPosition[0] << " " << this->ListenerPosition[1] << " " << this->ListenerPosition[2] << "\n";
+  os << indent << "ListenerForward: " << this->ListenerForward[0] << " " << this->ListenerForward[1] << " " << this->ListenerForward[2] << "\n";
+  os << indent << "ListenerUp: " << this->ListenerUp[0] << " " << this->ListenerUp[1] << " " << this->ListenerUp[2] << "\n";
+  os << indent << "ReferenceDistance: " << this->ReferenceDistance << "\n";
   os << indent << "NumberOfMarches: " << this->NumberOfMarches << "\n";
   os << indent << "Mapping:\n";
   this->Mapping->PrintSelf(os, indent.GetNextIndent());

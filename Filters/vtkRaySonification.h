@@ -19,7 +19,10 @@
  *
  * Outputs:
  *  0  audio, vtkTable: Time (double, s) and float channel columns (Mono = ray 0; Ray<j> per
- *     ray with AudioForEachRay); field data SampleRate.
+ *     ray with AudioForEachRay); field data SampleRate. With Spatialization STEREO_PAN or
+ *     HRTF, Left and Right (ray 0 spatialised) replace Mono, so a WAV export is stereo; field
+ *     data Spatialization, ScanEntry, ScanExit (world points) and ScanDuration (s): the sound
+ *     source moves linearly from ScanEntry at t = 0 to ScanExit at ScanDuration (a cursor).
  *  1  the rays as polydata, one line per modal area, cell data MIDIKey, ScaleDegree,
  *     Frequency, Onset, Duration, Amplitude, RayIndex; field data MIDI_* (the mapping).
  *  2  the modes, vtkTable: RayIndex, Distance, Length, Onset, Duration, ScaleDegree, MIDIKey,
@@ -31,6 +34,18 @@
  * that the rays cross is requested upstream (with the data's own range the whole extent is
  * needed to know that range). Changing only audio settings (time, amplitude, envelope,
  * sample rate, normalisation) re-synthesises from the cached modal areas without re-marching.
+ *
+ * Spatialisation (paper section 3.3): the source sits at the scan position on ray 0 as time
+ * advances; the listener is ListenerPosition/Forward/Up (ListenerMode EXPLICIT, e.g. the
+ * camera, see sonicvolume.listen_from_camera) or, by default (AUTOMATIC), where ParaView's
+ * default camera would be: on the +z side of the data centre at the distance that fits the
+ * bounding sphere in a 30 degree view (radius / sin 15 deg), looking down -z with +y up, so
+ * what is left on screen sounds left. STEREO_PAN pans at constant power; HRTF convolves with
+ * HRTFFile (a SOFA file, default the MIT KEMAR file libmysofa ships, opened once per file and
+ * rate for the whole process). Both apply the distance gain ReferenceDistance / r (0: the
+ * distance from the listener to the middle of the scan, so that point has gain 1), then the
+ * stereo pair is normalised together like the mono signal. These are audio settings: they
+ * do not re-march. HRTF work is skipped in MONO.
  *
  * Distributed (pvbatch under MPI): each rank marches its piece; the modal areas are gathered
  * on rank 0 through the global vtkMultiProcessController, merged, and synthesised there.
@@ -79,6 +94,17 @@ public:
   {
     PEAK = 0,
     LIMIT = 1
+  };
+  enum Spatializations
+  {
+    MONO = 0,
+    STEREO_PAN = 1,
+    HRTF = 2
+  };
+  enum ListenerModes
+  {
+    AUTOMATIC = 0,
+    EXPLICIT = 1
   };
 
   ///@{
@@ -193,6 +219,41 @@ public:
   vtkBooleanMacro(AudioForEachRay, bool);
   ///@}
 
+  // ---- spatialisation (audio settings: they re-render, never re-march) ----
+  ///@{
+  /// MONO (default: the Mono column), STEREO_PAN or HRTF (Left and Right columns).
+  vtkSetClampMacro(Spatialization, int, MONO, HRTF);
+  vtkGetMacro(Spatialization, int);
+  ///@}
+
+  ///@{
+  /// The SOFA file for HRTF (default /usr/share/libmysofa/default.sofa, MIT KEMAR). A missing
+  /// or invalid file is an error naming it.
+  vtkSetStringMacro(HRTFFile);
+  vtkGetStringMacro(HRTFFile);
+  ///@}
+
+  ///@{
+  /// AUTOMATIC (default): ParaView's default camera for the data bounds (see the class
+  /// notes). EXPLICIT: ListenerPosition, ListenerForward and ListenerUp (world coordinates;
+  /// defaults (0, 0, 10), (0, 0, -1), (0, 1, 0)).
+  vtkSetClampMacro(ListenerMode, int, AUTOMATIC, EXPLICIT);
+  vtkGetMacro(ListenerMode, int);
+  vtkSetVector3Macro(ListenerPosition, double);
+  vtkGetVector3Macro(ListenerPosition, double);
+  vtkSetVector3Macro(ListenerForward, double);
+  vtkGetVector3Macro(ListenerForward, double);
+  vtkSetVector3Macro(ListenerUp, double);
+  vtkGetVector3Macro(ListenerUp, double);
+  ///@}
+
+  ///@{
+  /// Distance (world units) at which the distance gain ReferenceDistance / r is 1; 0 (the
+  /// default): the listener's distance to the middle of the scan.
+  vtkSetMacro(ReferenceDistance, double);
+  vtkGetMacro(ReferenceDistance, double);
+  ///@}
+
   /// How many times the rays were marched (a test hook: audio-only changes must not march).
   vtkGetMacro(NumberOfMarches, int);
 
@@ -216,6 +277,7 @@ private:
 
   void MarchModified();
   bool March(vtkDataSet* input, vtkInformationVector** inputVector);
+  bool DataBounds(vtkDataSet* input, vtkInformationVector** inputVector, double bounds[6]);
 
   vtkSmartPointer<vtkMIDIMapping> Mapping;
   double Point1[3] = { 0.0, 0.0, 0.0 };
@@ -243,6 +305,13 @@ private:
   double PeakLevel = 0.891;
   double MaximumDuration = 1200.0;
   bool AudioForEachRay = false;
+  int Spatialization = MONO;
+  char* HRTFFile = nullptr;
+  int ListenerMode = AUTOMATIC;
+  double ListenerPosition[3] = { 0.0, 0.0, 10.0 };
+  double ListenerForward[3] = { 0.0, 0.0, -1.0 };
+  double ListenerUp[3] = { 0.0, 1.0, 0.0 };
+  double ReferenceDistance = 0.0;
 
   int NumberOfMarches = 0;
   vtkTimeStamp MarchParametersTime;

@@ -27,7 +27,8 @@ paraview_add_plugin(SonicVolume
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIField.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/NotePatternQuery.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/RaySonification.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml")
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")
 
 target_link_libraries(SonicVolume
   PRIVATE

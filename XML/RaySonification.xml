@@ -7,8 +7,9 @@
         The field is mapped to notes along the ray with the same mapping as MIDI Field (only
         the values the ray needs are mapped). The runs of constant key along the ray, the
         modal areas, become decaying sine modes I(t) = sum A_i sin(w_i (t - t_i)) env_i(t).
-        Outputs: 0 the audio (a table: Time and Mono, plus Ray0.. per ray on request; field
-        data SampleRate), 1 the ray as polydata split into modal segments (cell data MIDIKey,
+        Outputs: 0 the audio (a table: Time and Mono, or Left and Right with Spatialization,
+        plus Ray0.. per ray on request; field data SampleRate, and ScanEntry, ScanExit and
+        ScanDuration: where the sound source is as time advances), 1 the ray as polydata split into modal segments (cell data MIDIKey,
         ScaleDegree, Frequency, Onset, Duration, Amplitude, RayIndex), 2 the mode list (a
         table), 3 the sound matrix (image data, one row per ray, one column per time step,
         holding the MIDI key). Save output 0 as .wav and output 2 as .mid with File > Save
@@ -280,6 +281,73 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="Spatialization" command="SetSpatialization" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Mono"/>
+          <Entry value="1" text="Stereo Pan"/>
+          <Entry value="2" text="HRTF"/>
+        </EnumerationDomain>
+        <Documentation>
+          How the sound of ray 0 reaches the listener (paper section 3.3). The sound source sits at the scan position on the ray as time advances. Mono (default): one Mono channel, no spatialisation. Stereo Pan: constant-power panning by the source's lateral angle seen from the listener. HRTF: binaural rendering, convolution with the head-related impulse responses of HRTF File (for headphones). Stereo Pan and HRTF output Left and Right instead of Mono (a stereo WAV) and apply the distance gain Reference Distance / r. Changing this does not re-march the ray.
+        </Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="HRTFFile" label="HRTF File" command="SetHRTFFile" number_of_elements="1" default_values="/usr/share/libmysofa/default.sofa">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="sofa" file_description="SOFA HRTF files"/>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Spatialization" value="2"/>
+        </Hints>
+        <Documentation>
+          The HRTF as a SOFA file (AES69), read with libmysofa and resampled to the Sample Rate. The default is the MIT KEMAR mannequin that libmysofa ships (710 measured directions at 1.4 m). Each file is opened once per sample rate for the whole session. A missing or invalid file is an error naming it.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="ListenerMode" label="Listener Mode" command="SetListenerMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="Explicit"/>
+        </EnumerationDomain>
+        <Documentation>
+          Automatic (default): the listener is where ParaView's default camera would be, on the +z side of the data centre at the distance that fits the data in the view, looking down -z with +y up, so what is left on screen sounds left. Explicit: Listener Position, Listener Forward and Listener Up. In pvpython, sonicvolume.listen_from_camera(ray, view) copies a view's camera into them.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ListenerPosition" label="Listener Position" command="SetListenerPosition" number_of_elements="3" default_values="0 0 10">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ListenerMode" value="1"/>
+        </Hints>
+        <Documentation>
+          Where the listener's head is (world coordinates), for Listener Mode Explicit: e.g. the camera position.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ListenerForward" label="Listener Forward" command="SetListenerForward" number_of_elements="3" default_values="0 0 -1">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ListenerMode" value="1"/>
+        </Hints>
+        <Documentation>
+          The direction the listener faces, for Listener Mode Explicit: e.g. the camera's focal point minus its position. Must not be zero.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ListenerUp" label="Listener Up" command="SetListenerUp" number_of_elements="3" default_values="0 1 0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ListenerMode" value="1"/>
+        </Hints>
+        <Documentation>
+          The top of the listener's head, for Listener Mode Explicit: e.g. the camera's view-up. Only its part orthogonal to Listener Forward counts; it must not be parallel to it.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ReferenceDistance" label="Reference Distance" command="SetReferenceDistance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Hints><PanelVisibility mode="advanced"/></Hints>
+        <Documentation>
+          Stereo Pan and HRTF scale the sound by Reference Distance / r, r the source-listener distance in world units (libmysofa's responses do not change with distance). 0 (default): the listener's distance to the middle of the scan, which then has gain 1. The stereo pair is normalised afterwards like the mono signal (Normalization, Peak Level).
+        </Documentation>
+      </DoubleVectorProperty>
+
       <StringVectorProperty name="LegendAnnotations" command="GetLegendAnnotations"
                             information_only="1" number_of_elements="1">
         <SimpleStringInformationHelper/>
@@ -317,6 +385,15 @@
         <Property name="Absorption"/>
         <Property name="ScalarOpacityFunction"/>
         <Property name="OpacityUnitDistance"/>
+      </PropertyGroup>
+      <PropertyGroup label="Spatialization">
+        <Property name="Spatialization"/>
+        <Property name="HRTFFile"/>
+        <Property name="ListenerMode"/>
+        <Property name="ListenerPosition"/>
+        <Property name="ListenerForward"/>
+        <Property name="ListenerUp"/>
+        <Property name="ReferenceDistance"/>
       </PropertyGroup>
       <PropertyGroup label="Synthesis">
         <Property name="Envelope"/>

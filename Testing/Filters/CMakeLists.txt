@@ -13,3 +13,9 @@ target_link_libraries(SonicVolumeFilterTests PRIVATE
   VTK::ImagingCore
   GTest::gtest_main)
 gtest_discover_tests(SonicVolumeFilterTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 30)
+
+# Spatialisation on Ray Sonification and the client-side player (OpenAL loopback device).
+target_sources(SonicVolumeFilterTests PRIVATE TestRaySpatialization.cxx TestSonicAudioPlayer.cxx)
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/spatialization-tmp")
+target_compile_definitions(SonicVolumeFilterTests PRIVATE
+  SONIC_FILTERS_TMP="${CMAKE_CURRENT_BINARY_DIR}/spatialization-tmp")

@@ -301,8 +301,15 @@ TEST(RaySonification, AudioOnlyChangesDoNotReMarch)
   s.Filter->SetEnvelope(vtkRaySonification::PAPER);
   s.Filter->SetAbsorption(0.1);
   s.Filter->SetSampleRate(44100.0);
+  s.Filter->SetSpatialization(vtkRaySonification::HRTF);
+  s.Filter->SetListenerMode(vtkRaySonification::EXPLICIT);
+  s.Filter->SetListenerPosition(7.0, -10.0, 0.5);
+  s.Filter->SetListenerForward(0.0, 1.0, 0.0);
+  s.Filter->SetListenerUp(0.0, 0.0, 1.0);
+  s.Filter->SetReferenceDistance(5.0);
   s.Filter->Update();
   EXPECT_EQ(s.Filter->GetNumberOfMarches(), 1) << "audio settings must not re-march";
+  EXPECT_NE(s.Audio()->GetColumnByName("Left"), nullptr) << "spatialised";
   EXPECT_NE(s.Audio()->GetNumberOfRows(), samplesBefore) << "but the audio is re-rendered";
   EXPECT_EQ(s.Audio()->GetNumberOfRows(), static_cast<vtkIdType>(2.0 * 44100));
   s.Filter->SetPoint1(0.0, 0.6, 0.5);

@@ -25,3 +25,25 @@ add_test(NAME Python.NotePatternQuery
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_note_pattern_query.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/note_pattern_output")
 set_tests_properties(Python.NotePatternQuery PROPERTIES TIMEOUT 120)
+
+# Playback from pvpython (sonicvolume.play, listen_from_camera): through OpenAL's wave-file
+# backend (real time, 0.3 s, compared bit for bit), with no usable backend, and under pvbatch.
+set(_sonic_play_dir "${CMAKE_CURRENT_BINARY_DIR}/playback")
+file(MAKE_DIRECTORY "${_sonic_play_dir}")
+file(WRITE "${_sonic_play_dir}/alsoft-wave.conf"
+  "[general]\ndrivers=wave\nchannels=stereo\nsample-type=float32\nfrequency=48000\nhrtf=false\n"
+  "[wave]\nfile=${_sonic_play_dir}/played.wav\n")
+foreach (mode IN ITEMS wave nodevice)
+  add_test(NAME Python.AudioPlayback.${mode}
+    COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_audio_playback.py"
+            "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/Plugin/Python" "${_sonic_play_dir}" ${mode})
+endforeach ()
+set_tests_properties(Python.AudioPlayback.wave PROPERTIES TIMEOUT 120
+  ENVIRONMENT "ALSOFT_CONF=${_sonic_play_dir}/alsoft-wave.conf")
+set_tests_properties(Python.AudioPlayback.nodevice PROPERTIES TIMEOUT 120
+  ENVIRONMENT "ALSOFT_CONF=/dev/null;ALSOFT_DRIVERS=sonicvolume-no-such-backend")
+add_test(NAME Python.AudioPlayback.batch
+  COMMAND "${PVBATCH_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_audio_playback.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/Plugin/Python" "${_sonic_play_dir}" batch)
+set_tests_properties(Python.AudioPlayback.batch PROPERTIES TIMEOUT 120
+  ENVIRONMENT "ALSOFT_CONF=/dev/null")

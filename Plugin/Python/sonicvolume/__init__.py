@@ -101,3 +101,10 @@ def apply_piano_legend(midi_source, view=None, array="MIDIKey", show_bar=True):
         bar.DrawAnnotations = 1
     return lut
 
+
+
+# Playback on the client and the camera as listener (sonicvolume/audio.py).
+from .audio import (close, listen_from_camera, pause, play, player, playing, position,  # noqa: E402
+                    resume, seek, stop)
+__all__ += ["play", "stop", "pause", "resume", "seek", "position", "playing", "player", "close",
+            "listen_from_camera"]

@@ -1,0 +1,290 @@
+#include "vtkSonicAudioPlayer.h"
+
+#include "AudioPlayer.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkSonicAudioPlayer);
+
+struct vtkSonicAudioPlayer::Internals
+{
+  sonicvolume::AudioPlayer Player;
+  vtkSmartPointer<vtkTable> Table; // what is loaded into the player
+  vtkMTimeType TableTime = 0;
+  double Rate = 0.0;
+};
+
+vtkSonicAudioPlayer::vtkSonicAudioPlayer()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(0);
+}
+
+vtkSonicAudioPlayer::~vtkSonicAudioPlayer() = default; // the player stops and closes
+
+int vtkSonicAudioPlayer::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+vtkTypeBool vtkSonicAudioPlayer::ProcessRequest(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+{
+  return 1; // a sink: the table is read when Play() is called
+}
+
+void vtkSonicAudioPlayer::SetInputData(vtkTable* table)
+{
+  this->SetInputDataInternal(0, table);
+}
+
+void vtkSonicAudioPlayer::SetDevice(const char* name)
+{
+  const std::string value = name ? name : "";
+  if (value != this->Device)
+  {
+    this->Device = value;
+    this->Internal->Player.Close();
+    this->Internal->Table = nullptr;
+    this->Modified();
+  }
+}
+
+bool vtkSonicAudioPlayer::Fail(const std::string& message)
+{
+  this->LastError = message;
+  vtkErrorMacro("Audio Player: " << message);
+  return false;
+}
+
+bool vtkSonicAudioPlayer::LoadTable()
+{
+  if (this->GetNumberOfInputConnections(0) > 0)
+  {
+    int port = 0;
+    if (vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0, port))
+    {
+      producer->Update(port);
+    }
+  }
+  vtkTable* table = vtkTable::SafeDownCast(this->GetInputDataObject(0, 0));
+  if (!table)
+  {
+    return this->Fail("no audio table to play: give it the Audio output (port 0) of Ray "
+                      "Sonification, e.g. sonicvolume.play(ray) in pvpython.");
+  }
+  Internals& internal = *this->Internal;
+  if (table == internal.Table && table->GetMTime() == internal.TableTime)
+  {
+    return true; // already loaded
+  }
+  auto column = [table](const char* name) {
+    vtkDataArray* a = vtkDataArray::SafeDownCast(table->GetColumnByName(name));
+    return a && a->GetNumberOfComponents() == 1 ? a : nullptr;
+  };
+  vtkDataArray* left = column("Left");
+  vtkDataArray* right = column("Right");
+  std::string channels = "Left,Right";
+  if (!left || !right)
+  {
+    right = nullptr;
+    left = column("Mono");
+    channels = "Mono";
+    for (vtkIdType c = 0; !left && c < table->GetNumberOfColumns(); ++c)
+    {
+      vtkDataArray* a = vtkDataArray::SafeDownCast(table->GetColumn(c));
+      const char* name = table->GetColumnName(c);
+      if (a && a->GetNumberOfComponents() == 1 && !(name && std::string(name) == "Time"))
+      {
+        left = a;
+        channels = name ? name : "column " + std::to_string(c);
+      }
+    }
+  }
+  if (!left)
+  {
+    return this->Fail("the table has no audio column (Left and Right, Mono, or any numeric "
+                      "column besides Time).");
+  }
+  double rate = 48000.0;
+  vtkDataArray* rateArray = table->GetFieldData()
+    ? vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("SampleRate"))
+    : nullptr;
+  if (rateArray && rateArray->GetNumberOfTuples() > 0)
+  {
+    rate = rateArray->GetTuple1(0);
+  }
+  else
+  {
+    vtkWarningMacro("Audio Player: the table has no SampleRate field data; playing at 48000 Hz.");
+  }
+  std::vector<float> l(static_cast<size_t>(left->GetNumberOfTuples()));
+  std::vector<float> r(right ? l.size() : 0);
+  for (vtkIdType n = 0; n < left->GetNumberOfTuples(); ++n)
+  {
+    l[n] = static_cast<float>(left->GetTuple1(n));
+    if (right)
+    {
+      r[n] = static_cast<float>(right->GetTuple1(n));
+    }
+  }
+  if (!this->EnsureDevice(rate))
+  {
+    return false;
+  }
+  std::string error;
+  if (!internal.Player.SetAudio(l, r, rate, error))
+  {
+    return this->Fail(error + ".");
+  }
+  internal.Table = table;
+  internal.TableTime = table->GetMTime();
+  internal.Rate = rate;
+  this->Channels = channels;
+  return true;
+}
+
+bool vtkSonicAudioPlayer::EnsureDevice(double rate)
+{
+  Internals& internal = *this->Internal;
+  if (internal.Player.IsOpen() && !(this->Device == "loopback" && rate != internal.Rate && internal.Rate > 0))
+  {
+    return true;
+  }
+  sonicvolume::PlaybackDevice device;
+  if (this->Device == "loopback")
+  {
+    device.kind = sonicvolume::PlaybackDevice::Loopback;
+    device.loopbackRate = static_cast<int>(std::lround(rate));
+  }
+  else if (!this->Device.empty())
+  {
+    device.kind = sonicvolume::PlaybackDevice::Named;
+    device.name = this->Device;
+  }
+  std::string error;
+  if (!internal.Player.Open(device, error))
+  {
+    internal.Table = nullptr;
+    return this->Fail(error);
+  }
+  internal.Player.SetLoop(this->Loop != 0);
+  internal.Player.SetGain(this->Gain);
+  internal.Table = nullptr;
+  return true;
+}
+
+bool vtkSonicAudioPlayer::Play()
+{
+  this->LastError.clear();
+  if (!this->LoadTable())
+  {
+    return false;
+  }
+  std::string error;
+  if (!this->Internal->Player.Play(error))
+  {
+    return this->Fail(error + ".");
+  }
+  return true;
+}
+
+void vtkSonicAudioPlayer::Pause()
+{
+  this->Internal->Player.Pause();
+}
+
+void vtkSonicAudioPlayer::Stop()
+{
+  this->Internal->Player.Stop();
+}
+
+void vtkSonicAudioPlayer::Seek(double seconds)
+{
+  this->Internal->Player.Seek(seconds);
+}
+
+void vtkSonicAudioPlayer::Close()
+{
+  this->Internal->Player.Close();
+  this->Internal->Table = nullptr;
+  this->Internal->Rate = 0.0;
+}
+
+void vtkSonicAudioPlayer::SetLoop(int loop)
+{
+  if (loop != this->Loop)
+  {
+    this->Loop = loop;
+    this->Internal->Player.SetLoop(loop != 0);
+    this->Modified();
+  }
+}
+
+void vtkSonicAudioPlayer::SetGain(double gain)
+{
+  const double g = std::isfinite(gain) ? std::min(std::max(gain, 0.0), 16.0) : 1.0;
+  if (g != this->Gain)
+  {
+    this->Gain = g;
+    this->Internal->Player.SetGain(g);
+    this->Modified();
+  }
+}
+
+double vtkSonicAudioPlayer::GetPosition()
+{
+  return this->Internal->Player.Position();
+}
+
+double vtkSonicAudioPlayer::GetDuration()
+{
+  return this->Internal->Player.IsOpen() ? this->Internal->Player.Duration() : 0.0;
+}
+
+int vtkSonicAudioPlayer::GetPlaying()
+{
+  return this->Internal->Player.IsPlaying() ? 1 : 0;
+}
+
+int vtkSonicAudioPlayer::GetState()
+{
+  return static_cast<int>(this->Internal->Player.GetState());
+}
+
+const char* vtkSonicAudioPlayer::GetDeviceName()
+{
+  this->DeviceNameCache = this->Internal->Player.DeviceName();
+  return this->DeviceNameCache.c_str();
+}
+
+bool vtkSonicAudioPlayer::RenderLoopback(float* out, int frames)
+{
+  std::string error;
+  if (!this->Internal->Player.RenderLoopback(out, frames, error))
+  {
+    return this->Fail(error + ".");
+  }
+  return true;
+}
+
+void vtkSonicAudioPlayer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Device: " << (this->Device.empty() ? "(default)" : this->Device) << "\n";
+  os << indent << "Loop: " << this->Loop << "\n";
+  os << indent << "Gain: " << this->Gain << "\n";
+  os << indent << "Channels: " << this->Channels << "\n";
+  os << indent << "LastError: " << this->LastError << "\n";
+}

@@ -1,0 +1,111 @@
+/**
+ * @class   vtkSonicAudioPlayer
+ * @brief   Plays an audio table (Ray Sonification's output 0) through OpenAL Soft.
+ *
+ * A sink: its input is a vtkTable with float channel columns and field data SampleRate, as
+ * vtkRaySonification makes: Left and Right when both exist (played untouched, with
+ * AL_SOFT_direct_channels), else Mono (sent to both channels), else the first numeric column
+ * that is not Time. The table is read when Play() is called; a newer table (or a changed one)
+ * is loaded again.
+ *
+ * It lives on the client, where the listener is: the ParaView proxy AudioPlayer (group
+ * sonicvolume_players, processes="client") wraps it, and pvpython's sonicvolume.play(source)
+ * fetches the audio table from the server and hands it over. The commands Play, Pause, Stop
+ * and Seek, and the information Position/Duration/Playing/LastError, are proxy properties.
+ *
+ * Streaming happens on a worker thread (SonicVolume::Playback), so no call blocks. The device
+ * is opened at the first Play: with no sound card, Play fails, reports a clear error
+ * (vtkErrorMacro and LastError) and nothing else happens; WAV export is unaffected.
+ */
+#ifndef vtkSonicAudioPlayer_h
+#define vtkSonicAudioPlayer_h
+
+#include "SonicVolumeFiltersModule.h" // for export macro
+#include "vtkAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+class vtkTable;
+
+class SONICVOLUMEFILTERS_EXPORT vtkSonicAudioPlayer : public vtkAlgorithm
+{
+public:
+  static vtkSonicAudioPlayer* New();
+  vtkTypeMacro(vtkSonicAudioPlayer, vtkAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The output device: "" (default) for the system's default, an OpenAL device name, or
+  /// "loopback" for an in-memory device that renders only through RenderLoopback (tests).
+  /// Changing it closes the open device.
+  void SetDevice(const char* name);
+  const char* GetDevice() const { return this->Device.c_str(); }
+  ///@}
+
+  /// The audio table to play (the input on port 0).
+  void SetInputData(vtkTable* table);
+
+  /// Starts (or resumes) playing the input table. False, with LastError and an error
+  /// message, when there is no table, no usable audio column, or no audio device.
+  bool Play();
+  void Pause();
+  void Stop();
+  /// Moves the playing position (seconds, clamped to the audio); keeps playing or paused.
+  void Seek(double seconds);
+  /// Stops, closes the device and forgets the loaded audio (the next Play opens it again).
+  void Close();
+
+  ///@{
+  /// Loop the audio (default off) and the linear gain (default 1, at most 16).
+  void SetLoop(int loop);
+  int GetLoop() const { return this->Loop; }
+  void SetGain(double gain);
+  double GetGain() const { return this->Gain; }
+  ///@}
+
+  /// The position being heard, seconds from the start (for a cursor on the ray).
+  double GetPosition();
+  /// Length of the loaded audio, seconds (0 before the first Play).
+  double GetDuration();
+  /// 1 while playing, 0 when stopped (or at the end) or paused.
+  int GetPlaying();
+  /// 0 stopped, 1 playing, 2 paused.
+  int GetState();
+  /// Which column(s) play: "Left,Right", "Mono", ... ("" before the first Play).
+  const char* GetChannels() const { return this->Channels.c_str(); }
+  /// The message of the last failure ("" after a success).
+  const char* GetLastError() const { return this->LastError.c_str(); }
+  /// The opened device's name ("" when none is open).
+  const char* GetDeviceName();
+
+  /// Loopback device only: renders `frames` frames of interleaved stereo float (tests).
+  bool RenderLoopback(float* out, int frames);
+
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+protected:
+  vtkSonicAudioPlayer();
+  ~vtkSonicAudioPlayer() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+private:
+  vtkSonicAudioPlayer(const vtkSonicAudioPlayer&) = delete;
+  void operator=(const vtkSonicAudioPlayer&) = delete;
+
+  bool Fail(const std::string& message);
+  bool EnsureDevice(double rate);
+  bool LoadTable();
+
+  std::string Device;
+  int Loop = 0;
+  double Gain = 1.0;
+  std::string Channels;
+  std::string LastError;
+  std::string DeviceNameCache;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

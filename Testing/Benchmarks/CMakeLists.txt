@@ -1,1 +1,2 @@
 # Benchmarks
+include(AudioBenchmarks.cmake)

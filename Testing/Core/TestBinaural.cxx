@@ -519,6 +519,8 @@ TEST(Renderer, StaticSourceEqualsDirectConvolution)
       worst = std::max(worst, std::abs(0.5 * yr - s.right[n]));
     }
     EXPECT_LT(worst, 1e-6) << blockSize;
+    std::printf("static source, block %d: largest difference from direct convolution %.2g\n",
+      blockSize, worst);
   }
 }
 

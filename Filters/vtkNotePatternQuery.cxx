@@ -54,7 +54,10 @@ constexpr double MaximumRays = 1.0e8;  // lines of a line scan
 // rays along Y or Z walks memory in cache lines rather than one value per line.
 constexpr vtkIdType RayGroup = 16;
 
-// One match found on one ray. FirstSample..LastSample are inclusive sample indices.
+// One match found on one ray. FirstSample..LastSample are inclusive sample indices. The
+// matched run keys (as many as the pattern has notes) and, for line scans, the ids to
+// highlight (one per sample, -1 for none) live in the pools of the thread that found it:
+// a plain struct keeps millions of matches cheap to gather and sort.
 struct FoundMatch
 {
   vtkIdType Ray = 0;
@@ -62,8 +65,15 @@ struct FoundMatch
   vtkIdType LastSample = 0;
   double Start[3] = { 0, 0, 0 };
   double End[3] = { 0, 0, 0 };
-  std::vector<int> Keys;        // the keys of the matched runs
-  std::vector<vtkIdType> Marks; // line scans: the ids to highlight, one per sample (-1: none)
+  std::size_t KeyOffset = 0;
+  std::size_t MarkOffset = 0;
+  int Pool = 0;
+};
+
+struct MatchPools
+{
+  std::vector<int> Keys;
+  std::vector<vtkIdType> Marks;
 };
 
 // How a value becomes a key.
@@ -99,6 +109,7 @@ struct Scratch
   vtkSmartPointer<vtkGenericCell> Cell;
   vtkIdType MaxRuns = 0;
   std::vector<FoundMatch> Found;
+  MatchPools Pools;
 };
 
 // What every scan shares.
@@ -112,15 +123,22 @@ struct ScanSetup
   vtkIdType MaxRuns = 0;
   bool Stopped = false;
   std::vector<FoundMatch> Found; // from every thread, in no particular order
+  std::vector<MatchPools> Pools; // FoundMatch::Pool indexes these
 
   void Collect(vtkSMPThreadLocal<Scratch>& scratch)
   {
     for (Scratch& s : scratch)
     {
       this->MaxRuns = std::max(this->MaxRuns, s.MaxRuns);
-      this->Found.insert(this->Found.end(), std::make_move_iterator(s.Found.begin()),
-        std::make_move_iterator(s.Found.end()));
-      s.Found.clear();
+      const int pool = static_cast<int>(this->Pools.size());
+      for (FoundMatch& f : s.Found)
+      {
+        f.Pool = pool;
+      }
+      this->Found.insert(this->Found.end(), s.Found.begin(), s.Found.end());
+      this->Pools.push_back(std::move(s.Pools));
+      s.Found = std::vector<FoundMatch>();
+      s.Pools = MatchPools();
     }
   }
 };
@@ -155,7 +173,8 @@ void MatchRay(const int* keys, std::size_t ns, vtkIdType ray, const double* t, c
     f.Ray = ray;
     f.FirstSample = static_cast<vtkIdType>(s.Runs[m.beginRun].begin);
     f.LastSample = static_cast<vtkIdType>(s.Runs[m.endRun - 1].end) - 1;
-    f.Keys.assign(s.RunKeys.begin() + static_cast<long>(m.beginRun),
+    f.KeyOffset = s.Pools.Keys.size();
+    s.Pools.Keys.insert(s.Pools.Keys.end(), s.RunKeys.begin() + static_cast<long>(m.beginRun),
       s.RunKeys.begin() + static_cast<long>(m.endRun));
     if (t)
     {
@@ -164,9 +183,10 @@ void MatchRay(const int* keys, std::size_t ns, vtkIdType ray, const double* t, c
         f.Start[c] = p0[c] + t[f.FirstSample] * dir[c];
         f.End[c] = p0[c] + t[f.LastSample] * dir[c];
       }
-      f.Marks.assign(marks + f.FirstSample, marks + f.LastSample + 1);
+      f.MarkOffset = s.Pools.Marks.size();
+      s.Pools.Marks.insert(s.Pools.Marks.end(), marks + f.FirstSample, marks + f.LastSample + 1);
     }
-    out.push_back(std::move(f));
+    out.push_back(f);
   }
 }
 
@@ -1007,33 +1027,19 @@ int vtkNotePatternQuery::RequestData(
   int* mark = marks->GetPointer(0);
   vtkSMPTools::Fill(mark, mark + numTuples, 0);
 
-  vtkNew<vtkIntArray> idColumn;
-  idColumn->SetName("MatchId");
-  vtkNew<vtkIdTypeArray> rayColumn;
-  rayColumn->SetName("RayIndex");
-  vtkNew<vtkIdTypeArray> firstColumn;
-  firstColumn->SetName("FirstSample");
-  vtkNew<vtkIdTypeArray> lastColumn;
-  lastColumn->SetName("LastSample");
-  vtkNew<vtkDoubleArray> startColumn;
-  startColumn->SetName("Start");
-  startColumn->SetNumberOfComponents(3);
-  vtkNew<vtkDoubleArray> endColumn;
-  endColumn->SetName("End");
-  endColumn->SetNumberOfComponents(3);
-  vtkNew<vtkStringArray> keysColumn;
-  keysColumn->SetName("Keys");
-  vtkNew<vtkStringArray> notesColumn;
-  notesColumn->SetName("Notes");
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lineCells;
-  vtkNew<vtkIntArray> segmentIds;
-  segmentIds->SetName("MatchId");
-  vtkNew<vtkIdTypeArray> segmentRays;
-  segmentRays->SetName("RayIndex");
-
-  int nextId = 1;
+  // Ids in ray order, then along the ray (each ray's matches have distinct first samples).
+  std::vector<FoundMatch>& found = setup.Found;
+  std::sort(found.begin(), found.end(), [](const FoundMatch& a, const FoundMatch& b) {
+    return a.Ray != b.Ray ? a.Ray < b.Ray : a.FirstSample < b.FirstSample;
+  });
+  if (found.size() >= static_cast<std::size_t>(VTK_INT_MAX))
+  {
+    vtkErrorMacro("Note Pattern Query: " << found.size()
+                                         << " matches exceed the int range of PatternMatch.");
+    return 0;
+  }
+  const vtkIdType count = static_cast<vtkIdType>(found.size());
+  const std::size_t m = pattern.size();
   int extent[6] = { 0, 0, 0, 0, 0, 0 };
   if (image)
   {
@@ -1053,58 +1059,114 @@ int vtkNotePatternQuery::RequestData(
     }
     image->TransformContinuousIndexToPhysicalPoint(ijk, x);
   };
-  // Ids in ray order, then along the ray (each ray's matches have distinct first samples).
-  std::sort(setup.Found.begin(), setup.Found.end(), [](const FoundMatch& a, const FoundMatch& b) {
-    return a.Ray != b.Ray ? a.Ray < b.Ray : a.FirstSample < b.FirstSample;
-  });
-  if (setup.Found.size() >= static_cast<std::size_t>(VTK_INT_MAX))
+
+  // PatternMatch: serial, in id order, so overlapping matches keep the lowest id.
+  for (vtkIdType n = 0; n < count; ++n)
   {
-    vtkErrorMacro("Note Pattern Query: " << setup.Found.size() << " matches exceed the int range of PatternMatch.");
-    return 0;
-  }
-  {
-    for (FoundMatch& m : setup.Found)
+    FoundMatch& f = found[n];
+    const int id = static_cast<int>(n) + 1;
+    if (axisScan)
     {
-      const int id = nextId++;
-      if (axisScan)
+      gridPoint(f.Ray, f.FirstSample, f.Start);
+      gridPoint(f.Ray, f.LastSample, f.End);
+      const vtkIdType base = axis.Base(f.Ray);
+      const vtkIdType stride = axis.Stride[axis.Axis];
+      for (vtkIdType sample = f.FirstSample; sample <= f.LastSample; ++sample)
       {
-        gridPoint(m.Ray, m.FirstSample, m.Start);
-        gridPoint(m.Ray, m.LastSample, m.End);
-        const vtkIdType base = axis.Base(m.Ray);
-        const vtkIdType stride = axis.Stride[axis.Axis];
-        for (vtkIdType s = m.FirstSample; s <= m.LastSample; ++s)
+        int& target = mark[base + sample * stride];
+        target = target ? target : id;
+      }
+    }
+    else
+    {
+      const vtkIdType* ids = setup.Pools[f.Pool].Marks.data() + f.MarkOffset;
+      for (vtkIdType sample = 0; sample <= f.LastSample - f.FirstSample; ++sample)
+      {
+        const vtkIdType t = ids[sample];
+        if (t >= 0 && t < numTuples)
         {
-          int& target = mark[base + s * stride];
-          target = target ? target : id;
+          mark[t] = mark[t] ? mark[t] : id;
         }
       }
-      else
-      {
-        for (vtkIdType t : m.Marks)
-        {
-          if (t >= 0 && t < numTuples)
-          {
-            mark[t] = mark[t] ? mark[t] : id;
-          }
-        }
-      }
-      idColumn->InsertNextValue(id);
-      rayColumn->InsertNextValue(m.Ray);
-      firstColumn->InsertNextValue(m.FirstSample);
-      lastColumn->InsertNextValue(m.LastSample);
-      startColumn->InsertNextTuple(m.Start);
-      endColumn->InsertNextTuple(m.End);
-      keysColumn->InsertNextValue(sonicvolume::KeysToString(m.Keys));
-      notesColumn->InsertNextValue(sonicvolume::KeysToNoteNames(m.Keys));
-      const vtkIdType a = points->InsertNextPoint(m.Start);
-      const vtkIdType b = points->InsertNextPoint(m.End);
-      const vtkIdType ends[2] = { a, b };
-      lineCells->InsertNextCell(2, ends);
-      segmentIds->InsertNextValue(id);
-      segmentRays->InsertNextValue(m.Ray);
     }
   }
-  this->NumberOfMatches = nextId - 1;
+
+  // The table and the segments, allocated once and filled in parallel.
+  vtkNew<vtkIntArray> idColumn;
+  idColumn->SetName("MatchId");
+  idColumn->SetNumberOfTuples(count);
+  vtkNew<vtkIdTypeArray> rayColumn;
+  rayColumn->SetName("RayIndex");
+  rayColumn->SetNumberOfTuples(count);
+  vtkNew<vtkIdTypeArray> firstColumn;
+  firstColumn->SetName("FirstSample");
+  firstColumn->SetNumberOfTuples(count);
+  vtkNew<vtkIdTypeArray> lastColumn;
+  lastColumn->SetName("LastSample");
+  lastColumn->SetNumberOfTuples(count);
+  vtkNew<vtkDoubleArray> startColumn;
+  startColumn->SetName("Start");
+  startColumn->SetNumberOfComponents(3);
+  startColumn->SetNumberOfTuples(count);
+  vtkNew<vtkDoubleArray> endColumn;
+  endColumn->SetName("End");
+  endColumn->SetNumberOfComponents(3);
+  endColumn->SetNumberOfTuples(count);
+  vtkNew<vtkStringArray> keysColumn;
+  keysColumn->SetName("Keys");
+  keysColumn->SetNumberOfValues(count);
+  vtkNew<vtkStringArray> notesColumn;
+  notesColumn->SetName("Notes");
+  notesColumn->SetNumberOfValues(count);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(2 * count);
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(count + 1);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(2 * count);
+  vtkNew<vtkIntArray> segmentIds;
+  segmentIds->SetName("MatchId");
+  segmentIds->SetNumberOfTuples(count);
+  vtkNew<vtkIdTypeArray> segmentRays;
+  segmentRays->SetName("RayIndex");
+  segmentRays->SetNumberOfTuples(count);
+  double* pointData = static_cast<vtkDoubleArray*>(points->GetData())->GetPointer(0);
+  vtkIdType* off = offsets->GetPointer(0);
+  vtkIdType* conn = connectivity->GetPointer(0);
+  vtkStdString* keyText = keysColumn->GetPointer(0);
+  vtkStdString* noteText = notesColumn->GetPointer(0);
+  off[count] = 2 * count;
+  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+    std::vector<int> keys(m);
+    for (vtkIdType n = begin; n < end; ++n)
+    {
+      const FoundMatch& f = found[n];
+      const int id = static_cast<int>(n) + 1;
+      const int* k = setup.Pools[f.Pool].Keys.data() + f.KeyOffset;
+      keys.assign(k, k + m);
+      idColumn->SetValue(n, id);
+      rayColumn->SetValue(n, f.Ray);
+      firstColumn->SetValue(n, f.FirstSample);
+      lastColumn->SetValue(n, f.LastSample);
+      startColumn->SetTypedTuple(n, f.Start);
+      endColumn->SetTypedTuple(n, f.End);
+      keyText[n] = sonicvolume::KeysToString(keys); // distinct elements: no race
+      noteText[n] = sonicvolume::KeysToNoteNames(keys);
+      std::copy(f.Start, f.Start + 3, pointData + 6 * n);
+      std::copy(f.End, f.End + 3, pointData + 6 * n + 3);
+      off[n] = 2 * n;
+      conn[2 * n] = 2 * n;
+      conn[2 * n + 1] = 2 * n + 1;
+      segmentIds->SetValue(n, id);
+      segmentRays->SetValue(n, f.Ray);
+    }
+  });
+  keysColumn->DataChanged();
+  notesColumn->DataChanged();
+  vtkNew<vtkCellArray> lineCells;
+  lineCells->SetData(offsets, connectivity);
+  this->NumberOfMatches = count;
 
   vtkDataSetAttributes* attributes = cells
     ? static_cast<vtkDataSetAttributes*>(output->GetCellData())

@@ -5,6 +5,7 @@ include(GoogleTest)
 
 add_subdirectory(Core)
 add_subdirectory(Filters)
+add_subdirectory(Fuzz)
 add_subdirectory(Python)
 add_subdirectory(GUI)
 add_subdirectory(Benchmarks)

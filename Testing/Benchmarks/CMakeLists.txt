@@ -1,2 +1,3 @@
 # Benchmarks
 include(AudioBenchmarks.cmake)
+include(QueryBenchmarks.cmake)

@@ -15,6 +15,8 @@ paraview_add_plugin(SonicVolume
   UI_INTERFACES ${dock_interfaces}
   SOURCES
     ${dock_sources}
+    pqNoteQueryPanel.cxx
+    pqNoteQueryPanel.h
     pqPianoKeyboardWidget.cxx
     pqPianoKeyboardWidget.h
     pqSonificationDock.cxx
@@ -29,6 +31,19 @@ paraview_add_plugin(SonicVolume
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/RaySonification.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")
+
+# Hardware MIDI keyboards through RtMidi (ALSA), when its development package is present.
+find_package(PkgConfig QUIET)
+if (PkgConfig_FOUND)
+  pkg_check_modules(SONIC_RTMIDI IMPORTED_TARGET rtmidi)
+endif ()
+if (SONIC_RTMIDI_FOUND)
+  target_link_libraries(SonicVolume PRIVATE PkgConfig::SONIC_RTMIDI)
+  target_compile_definitions(SonicVolume PRIVATE SONICVOLUME_HAVE_RTMIDI=1)
+else ()
+  message(STATUS "RtMidi not found: the dock's MIDI keyboard input is disabled")
+  target_compile_definitions(SonicVolume PRIVATE SONICVOLUME_HAVE_RTMIDI=0)
+endif ()
 
 target_link_libraries(SonicVolume
   PRIVATE

@@ -2,6 +2,7 @@
 
 #include "pqPianoKeyboardWidget.h"
 #include "pqSonificationTransport.h"
+#include "pqNoteQueryPanel.h"
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
@@ -98,10 +99,13 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   layout->addWidget(this->buildRaysSection());
   layout->addWidget(this->buildTransportSection());
   layout->addWidget(this->buildLegendSection());
+  this->Query = new pqNoteQueryPanel(this->Transport, body);
+  layout->addWidget(this->Query);
   this->Status = new QLabel(body);
   this->Status->setObjectName("Status");
   this->Status->setWordWrap(true);
   layout->addWidget(this->Status);
+  QObject::connect(this->Query, &pqNoteQueryPanel::status, this->Status, &QLabel::setText);
   layout->addStretch(1);
   scroll->setWidget(body);
   this->setWidget(scroll);
@@ -620,6 +624,10 @@ void pqSonificationDock::stepMode(int direction)
 void pqSonificationDock::onPianoKey(int midi)
 {
   this->Piano->setHighlightedKey(midi);
+  if (this->Query->pianoInputEnabled())
+  {
+    this->Query->appendKey(midi);
+  }
   if (!this->Transport->playNote(midi))
   {
     this->Status->setText(this->Transport->errorString());

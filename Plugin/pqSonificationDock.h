@@ -11,6 +11,7 @@ class pqPipelineSource;
 class pqPropertyWidget;
 class pqPianoKeyboardWidget;
 class pqSonificationTransport;
+class pqNoteQueryPanel;
 class QCheckBox;
 class QSlider;
 class QListWidget;
@@ -82,6 +83,7 @@ private:
   pqPianoKeyboardWidget* Piano = nullptr;
   QLabel* Status = nullptr;
   pqSonificationTransport* Transport = nullptr;
+  pqNoteQueryPanel* Query = nullptr;
   QPushButton* PlayButton = nullptr;
   QPushButton* PauseButton = nullptr;
   QPushButton* StopButton = nullptr;

@@ -270,24 +270,29 @@ double pqSonificationTransport::position() const
   return this->Player ? this->Player->Position() : 0.0;
 }
 
-bool pqSonificationTransport::playNote(int midi, double a4)
+bool pqSonificationTransport::playNotes(const QVector<int>& keys, double seconds, double a4)
 {
   if (!this->ensureDevice())
   {
     return false;
   }
-  sonicvolume::Mode mode;
-  mode.key = midi;
-  mode.frequency = sonicvolume::KeyToFrequency(midi, a4);
-  mode.onset = 0.0;
-  mode.duration = 0.6;
-  mode.amplitude = 0.5;
+  std::vector<sonicvolume::Mode> modes;
+  for (int i = 0; i < keys.size(); ++i)
+  {
+    sonicvolume::Mode mode;
+    mode.key = keys[i];
+    mode.frequency = sonicvolume::KeyToFrequency(keys[i], a4);
+    mode.onset = i * seconds;
+    mode.duration = seconds;
+    mode.amplitude = 0.5;
+    modes.push_back(mode);
+  }
   sonicvolume::SynthParameters params;
   params.sampleRate = 48000.0;
   std::vector<float> samples;
   sonicvolume::SynthReport report;
   std::string error;
-  if (!sonicvolume::Synthesize({ mode }, 0.6, params, samples, report, error) ||
+  if (!sonicvolume::Synthesize(modes, seconds * keys.size(), params, samples, report, error) ||
     !this->Player->SetAudio(samples, {}, params.sampleRate, error) || !this->Player->Play(error))
   {
     this->Error = QString::fromStdString(error);

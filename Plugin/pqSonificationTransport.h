@@ -47,7 +47,9 @@ public:
   double position() const;
 
   /// One short note at `midi` (A4 = `a4`), e.g. a piano key.
-  bool playNote(int midi, double a4 = 440.0);
+  bool playNote(int midi, double a4 = 440.0) { return this->playNotes({ midi }, 0.6, a4); }
+  /// Notes one after the other, `seconds` each (e.g. a matched pattern).
+  bool playNotes(const QVector<int>& keys, double seconds, double a4 = 440.0);
   /// Mode `index` of `ray`: seeks to its onset, plays its duration, puts the cursor there.
   /// Returns a description "E4 at (x, y, z), 1.20 s" for the dock, or "" on failure.
   QString playMode(pqPipelineSource* ray, int index);

@@ -46,6 +46,7 @@ function (sonicvolume_add_gui_test name threshold)
         "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baseline/${name}.png"
         "--test-threshold=${threshold}"
         "--test-directory=${_sonicvolume_gui_test_dir}"
+        "--data-directory=${CMAKE_CURRENT_SOURCE_DIR}/Data"
         --exit)
   set_tests_properties(GUI.${name} PROPERTIES
     LABELS "GUI"
@@ -67,6 +68,11 @@ sonicvolume_add_gui_test(MIDIFieldFromMenu ${MIDIFieldFromMenu_THRESHOLD})
 # all differ from the baseline by far more than the threshold (see the negative controls in
 # the commit message). Same threshold reasoning as above.
 sonicvolume_add_gui_test(DockCreatesAndMovesRay 10)
+
+# The dock's note-pattern query: a typed "C5 E5 G5" on Data/planted.vti (made by
+# Data/make_planted.py: the pattern planted along y in two columns only) must highlight exactly
+# those columns. Same threshold reasoning as above.
+sonicvolume_add_gui_test(DockQueryHighlightsPattern 10)
 
 # Playback from the dock through OpenAL Soft's wave-file backend (this machine has no sound
 # card): the dock's Play must send the ray's audio to OpenAL; check_played_wave.py then compares

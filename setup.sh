@@ -35,6 +35,8 @@ PACKAGES=(
   xvfb xauth
   # Independent readers of exported audio and MIDI files (used by tests)
   sox ffmpeg python3-mido
+  # The dock's hardware MIDI keyboard input (ALSA through RtMidi)
+  librtmidi-dev
   # libFuzzer (clang's runtime) for the fuzz smoke test of the note-pattern parser
   clang libclang-rt-14-dev
 )

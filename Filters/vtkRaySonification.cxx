@@ -13,6 +13,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
+#include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
@@ -483,20 +484,45 @@ int vtkRaySonification::RequestInformation(
 }
 
 int vtkRaySonification::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // With the data's own range the whole extent must be read to know that range; with a custom
-  // range and a single piece, ask only for the sub-extent the rays cross.
+  // The input request must not depend on which output asked: the executive's default copies
+  // the requesting port's UPDATE_EXTENT upstream, and the sound matrix's extent (columns x
+  // rays) means nothing for the field. So set the input's piece and extent here, always.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  if (!this->Mapping->GetUseCustomRange() ||
-    !inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()) ||
-    !inInfo->Has(vtkDataObject::SPACING()) || !inInfo->Has(vtkDataObject::ORIGIN()) ||
-    inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+  int piece = 0, pieces = 1, ghosts = 0;
+  const int fromPort = request->Has(vtkExecutive::FROM_OUTPUT_PORT())
+    ? request->Get(vtkExecutive::FROM_OUTPUT_PORT())
+    : 0;
+  vtkInformation* outInfo = outputVector->GetInformationObject(std::max(0, fromPort));
+  if (outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
   {
-    return 1;
+    piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+    pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+    ghosts = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), piece);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), pieces);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts);
+  if (!inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return 1; // unstructured input: pieces only
   }
   int whole[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  // Structured input: this piece's share of the whole extent...
+  vtkNew<vtkExtentTranslator> translator;
+  int pieceExtent[6];
+  translator->PieceToExtentThreadSafe(piece, pieces, ghosts, whole, pieceExtent,
+    vtkExtentTranslator::BLOCK_MODE, 0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), pieceExtent, 6);
+  // ...or, with a custom range and a single piece, only the sub-extent the rays cross (with
+  // the data's own range the whole extent must be read to know that range).
+  if (!this->Mapping->GetUseCustomRange() || pieces > 1 ||
+    !inInfo->Has(vtkDataObject::SPACING()) || !inInfo->Has(vtkDataObject::ORIGIN()))
+  {
+    return 1;
+  }
   double origin[3], spacing[3];
   inInfo->Get(vtkDataObject::ORIGIN(), origin);
   inInfo->Get(vtkDataObject::SPACING(), spacing);

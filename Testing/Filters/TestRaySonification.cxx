@@ -476,3 +476,25 @@ TEST(RaySonification, BadSettingsGiveClearErrors)
     EXPECT_TRUE(s.Log->Has(s.Log->Errors, "ScalarOpacityFunction"));
   }
 }
+
+TEST(RaySonification, AMatrixRequestDoesNotCropTheInput)
+{
+  // Updating the sound matrix (output 3, extent columns x rays) first must not pass its extent
+  // upstream as if it were the field's: the input keeps its whole extent and the ray its modes.
+  vtkNew<vtkRTAnalyticSource> wavelet;
+  wavelet->SetWholeExtent(-10, 10, -10, 10, -10, 10);
+  Sonifier s;
+  s.Filter->SetInputConnection(wavelet->GetOutputPort());
+  s.Filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RTData");
+  s.Filter->SetPoint1(-10.0, -10.0, -10.0);
+  s.Filter->SetPoint2(10.0, 10.0, 10.0);
+  s.Filter->Update(3);
+  EXPECT_TRUE(s.Log->Errors.empty());
+  int extent[6];
+  vtkImageData::SafeDownCast(wavelet->GetOutputDataObject(0))->GetExtent(extent);
+  EXPECT_EQ(extent[0], -10);
+  EXPECT_EQ(extent[1], 10);
+  EXPECT_EQ(extent[5], 10);
+  s.Filter->Update(0);
+  EXPECT_GT(s.Modes()->GetNumberOfRows(), 5);
+}

@@ -33,6 +33,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -108,7 +110,7 @@ struct Scratch
   std::vector<double> Weights;
   vtkSmartPointer<vtkGenericCell> Cell;
   vtkIdType MaxRuns = 0;
-  std::vector<FoundMatch> Found;
+  std::deque<FoundMatch> Found; // a deque: growing never copies what was found
   MatchPools Pools;
 };
 
@@ -122,7 +124,7 @@ struct ScanSetup
   std::function<bool(double)> Progress;
   vtkIdType MaxRuns = 0;
   bool Stopped = false;
-  std::vector<FoundMatch> Found; // from every thread, in no particular order
+  std::deque<FoundMatch> Found; // from every thread, in no particular order
   std::vector<MatchPools> Pools; // FoundMatch::Pool indexes these
 
   void Collect(vtkSMPThreadLocal<Scratch>& scratch)
@@ -135,9 +137,16 @@ struct ScanSetup
       {
         f.Pool = pool;
       }
-      this->Found.insert(this->Found.end(), s.Found.begin(), s.Found.end());
+      if (this->Found.empty())
+      {
+        this->Found.swap(s.Found); // one thread (the Sequential backend): no copy
+      }
+      else
+      {
+        this->Found.insert(this->Found.end(), s.Found.begin(), s.Found.end());
+      }
       this->Pools.push_back(std::move(s.Pools));
-      s.Found = std::vector<FoundMatch>();
+      s.Found = std::deque<FoundMatch>();
       s.Pools = MatchPools();
     }
   }
@@ -166,7 +175,7 @@ void MatchRay(const int* keys, std::size_t ns, vtkIdType ray, const double* t, c
   {
     return;
   }
-  std::vector<FoundMatch>& out = s.Found;
+  std::deque<FoundMatch>& out = s.Found;
   for (const RunMatch& m : s.Matches)
   {
     FoundMatch f;
@@ -1023,15 +1032,26 @@ int vtkNotePatternQuery::RequestData(
   const vtkIdType numTuples = array->GetNumberOfTuples();
   vtkNew<vtkIntArray> marks;
   marks->SetName("PatternMatch");
-  marks->SetNumberOfTuples(numTuples);
-  int* mark = marks->GetPointer(0);
-  vtkSMPTools::Fill(mark, mark + numTuples, 0);
+  // Zeroed by calloc: for a large array the pages come from the kernel already zero and are
+  // only faulted in where a match writes (or when a consumer reads them), instead of
+  // writing 4 bytes of zeros per voxel here.
+  int* mark = static_cast<int*>(std::calloc(static_cast<std::size_t>(std::max<vtkIdType>(numTuples, 1)), sizeof(int)));
+  if (!mark)
+  {
+    vtkErrorMacro("Note Pattern Query: cannot allocate PatternMatch for " << numTuples << " values.");
+    return 0;
+  }
+  marks->SetArray(mark, numTuples, 0, vtkIntArray::VTK_DATA_ARRAY_FREE);
 
   // Ids in ray order, then along the ray (each ray's matches have distinct first samples).
-  std::vector<FoundMatch>& found = setup.Found;
-  std::sort(found.begin(), found.end(), [](const FoundMatch& a, const FoundMatch& b) {
+  std::deque<FoundMatch>& found = setup.Found;
+  const auto inOrder = [](const FoundMatch& a, const FoundMatch& b) {
     return a.Ray != b.Ray ? a.Ray < b.Ray : a.FirstSample < b.FirstSample;
-  });
+  };
+  if (!std::is_sorted(found.begin(), found.end(), inOrder)) // one thread: already in order
+  {
+    std::sort(found.begin(), found.end(), inOrder);
+  }
   if (found.size() >= static_cast<std::size_t>(VTK_INT_MAX))
   {
     vtkErrorMacro("Note Pattern Query: " << found.size()

@@ -219,6 +219,17 @@ public:
   vtkBooleanMacro(AudioForEachRay, bool);
   ///@}
 
+  ///@{
+  /// Playback state of this ray in the Sonification dock: Muted rays are left out of the mix,
+  /// and when any ray is Solo only the Solo rays are heard. They change nothing the filter
+  /// computes (so they do not mark it modified); they live here so that state files and
+  /// Python trace keep them.
+  void SetMuted(bool muted) { this->Muted = muted; }
+  bool GetMuted() const { return this->Muted; }
+  void SetSolo(bool solo) { this->Solo = solo; }
+  bool GetSolo() const { return this->Solo; }
+  ///@}
+
   // ---- spatialisation (audio settings: they re-render, never re-march) ----
   ///@{
   /// MONO (default: the Mono column), STEREO_PAN or HRTF (Left and Right columns).
@@ -305,6 +316,8 @@ private:
   double PeakLevel = 0.891;
   double MaximumDuration = 1200.0;
   bool AudioForEachRay = false;
+  bool Muted = false;
+  bool Solo = false;
   int Spatialization = MONO;
   char* HRTFFile = nullptr;
   int ListenerMode = AUTOMATIC;

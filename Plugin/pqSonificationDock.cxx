@@ -141,8 +141,21 @@ QWidget* pqSonificationDock::buildRaysSection()
   add->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
   auto* remove = new QPushButton(tr("Remove"), box);
   remove->setObjectName("RemoveRay");
+  auto* solo = new QPushButton(tr("Solo"), box);
+  solo->setObjectName("SoloRay");
+  solo->setToolTip(tr("Toggle solo for the selected ray: when any ray is solo, only solo rays play"));
   buttons->addWidget(add);
   buttons->addWidget(remove);
+  buttons->addWidget(solo);
+  QObject::connect(solo, &QPushButton::clicked, this, [this]() {
+    if (pqPipelineSource* ray = this->selectedRay())
+    {
+      vtkSMPropertyHelper helper(ray->getProxy(), "Solo");
+      helper.Set(helper.GetAsInt() ? 0 : 1);
+      ray->getProxy()->UpdateVTKObjects();
+      this->refreshRayList();
+    }
+  });
   layout->addLayout(buttons);
   QObject::connect(add, &QPushButton::clicked, this, &pqSonificationDock::createRay);
   QObject::connect(remove, &QPushButton::clicked, this, &pqSonificationDock::removeRay);
@@ -305,9 +318,17 @@ void pqSonificationDock::refreshRayList()
   this->RayList->clear();
   for (pqPipelineSource* ray : AllRays())
   {
+    vtkSMProxy* proxy = ray->getProxy();
+    const bool solo = vtkSMPropertyHelper(proxy, "Solo").GetAsInt() != 0;
     auto* item = new QListWidgetItem(ray->getSMName(), this->RayList);
     item->setData(Qt::UserRole, QVariant::fromValue(reinterpret_cast<quintptr>(ray)));
-    item->setFlags(item->flags() | Qt::ItemIsEditable);
+    item->setFlags(item->flags() | Qt::ItemIsEditable | Qt::ItemIsUserCheckable);
+    // Checked = audible; the Muted property of the proxy holds it.
+    item->setCheckState(vtkSMPropertyHelper(proxy, "Muted").GetAsInt() ? Qt::Unchecked : Qt::Checked);
+    item->setToolTip(solo ? tr("Solo: only solo rays are played") : tr("Uncheck to mute"));
+    QFont font = item->font();
+    font.setBold(solo);
+    item->setFont(font);
     if (ray == selected)
     {
       item->setSelected(true);
@@ -328,7 +349,17 @@ void pqSonificationDock::onRayItemChanged(QListWidgetItem* item)
     return;
   }
   auto* ray = reinterpret_cast<pqPipelineSource*>(item->data(Qt::UserRole).value<quintptr>());
-  if (AllRays().contains(ray) && item->text() != ray->getSMName() && !item->text().isEmpty())
+  if (!AllRays().contains(ray))
+  {
+    return;
+  }
+  const int muted = item->checkState() == Qt::Checked ? 0 : 1;
+  if (vtkSMPropertyHelper(ray->getProxy(), "Muted").GetAsInt() != muted)
+  {
+    vtkSMPropertyHelper(ray->getProxy(), "Muted").Set(muted);
+    ray->getProxy()->UpdateVTKObjects();
+  }
+  if (item->text() != ray->getSMName() && !item->text().isEmpty())
   {
     ray->rename(item->text());
   }
@@ -562,8 +593,8 @@ void pqSonificationDock::play()
   for (pqPipelineSource* ray : AllRays())
   {
     vtkSMProxy* proxy = ray->getProxy();
-    const bool muted = proxy->GetProperty("Muted") && vtkSMPropertyHelper(proxy, "Muted").GetAsInt();
-    const bool soloed = proxy->GetProperty("Solo") && vtkSMPropertyHelper(proxy, "Solo").GetAsInt();
+    const bool muted = vtkSMPropertyHelper(proxy, "Muted").GetAsInt() != 0;
+    const bool soloed = vtkSMPropertyHelper(proxy, "Solo").GetAsInt() != 0;
     if (soloed)
     {
       solo.push_back(ray);

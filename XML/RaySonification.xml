@@ -57,6 +57,7 @@
           <Property name="UseCustomRange"/>
           <Property name="CustomRange"/>
           <Property name="OutsideRange"/>
+          <Property name="ContinuousPitch"/>
         </ExposedProperties>
       </SubProxy>
 
@@ -118,6 +119,22 @@
         <IntRangeDomain name="range" min="1" max="65536"/>
         <Documentation>
           Columns (time steps) of the sound matrix output: column c holds the key at distance (c + 1/2)/C of the ray length from Point1, -1 outside the data.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Muted" command="SetMuted" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Playback only: a muted ray is left out when the Sonification dock plays the rays
+          together. Changes nothing the filter computes.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Solo" command="SetSolo" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Playback only: when any ray is solo, the dock plays only the solo rays. Changes
+          nothing the filter computes.
         </Documentation>
       </IntVectorProperty>
 
@@ -372,6 +389,10 @@
         <Property name="SweepVector"/>
         <Property name="MatrixColumns"/>
         <Property name="AudioForEachRay"/>
+      </PropertyGroup>
+      <PropertyGroup label="Playback">
+        <Property name="Muted"/>
+        <Property name="Solo"/>
       </PropertyGroup>
       <PropertyGroup label="Time">
         <Property name="TimeMode"/>

@@ -47,3 +47,8 @@ add_test(NAME Python.AudioPlayback.batch
           "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/Plugin/Python" "${_sonic_play_dir}" batch)
 set_tests_properties(Python.AudioPlayback.batch PROPERTIES TIMEOUT 120
   ENVIRONMENT "ALSOFT_CONF=/dev/null")
+
+add_test(NAME Python.DockStateRoundTrip
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_dock_state.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/dock_state")
+set_tests_properties(Python.DockStateRoundTrip PROPERTIES TIMEOUT 120)

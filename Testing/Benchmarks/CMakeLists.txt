@@ -1,3 +1,4 @@
 # Benchmarks
+include(MIDIFieldBenchmarks.cmake)
 include(AudioBenchmarks.cmake)
 include(QueryBenchmarks.cmake)

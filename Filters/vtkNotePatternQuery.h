@@ -65,6 +65,9 @@
  * Messages: a pattern error (a malformed token with its position, an empty pattern, an
  * unreadable .mid file) is an error; a pattern with more notes than any ray has runs gives
  * no match and a warning.
+ *
+ * Distributed runs: each rank scans its own piece, so a pattern that straddles a piece
+ * boundary is not found (and match ids are per rank).
  */
 #ifndef vtkNotePatternQuery_h
 #define vtkNotePatternQuery_h

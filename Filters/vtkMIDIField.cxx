@@ -208,15 +208,27 @@ int vtkMIDIField::RequestData(
   this->MappedRange[1] = range[1];
 
   const vtkIdType numTuples = scalars->GetNumberOfTuples();
-  vtkNew<vtkIntArray> degrees;
-  degrees->SetName("ScaleDegree");
-  degrees->SetNumberOfTuples(numTuples);
-  vtkNew<vtkIntArray> keys;
-  keys->SetName("MIDIKey");
-  keys->SetNumberOfTuples(numTuples);
-  vtkNew<vtkDoubleArray> hz;
-  hz->SetName("Frequency");
-  hz->SetNumberOfTuples(numTuples);
+  // Reuse the previous execution's arrays when this filter holds the only reference (the
+  // previous output let go of them in ShallowCopy above) and the size matches: no allocation
+  // and no first-touch page faults on re-execution. Otherwise allocate new ones.
+  const auto reusable = [numTuples](vtkDataArray* a) {
+    return a && a->GetReferenceCount() == 1 && a->GetNumberOfTuples() == numTuples;
+  };
+  if (!reusable(this->Degrees) || !reusable(this->Keys) || !reusable(this->Hz))
+  {
+    this->Degrees = vtkSmartPointer<vtkIntArray>::New();
+    this->Degrees->SetName("ScaleDegree");
+    this->Degrees->SetNumberOfTuples(numTuples);
+    this->Keys = vtkSmartPointer<vtkIntArray>::New();
+    this->Keys->SetName("MIDIKey");
+    this->Keys->SetNumberOfTuples(numTuples);
+    this->Hz = vtkSmartPointer<vtkDoubleArray>::New();
+    this->Hz->SetName("Frequency");
+    this->Hz->SetNumberOfTuples(numTuples);
+  }
+  vtkIntArray* degrees = this->Degrees;
+  vtkIntArray* keys = this->Keys;
+  vtkDoubleArray* hz = this->Hz;
 
   MapWorker mapWorker;
   mapWorker.Mapping = &mapping;
@@ -249,6 +261,10 @@ int vtkMIDIField::RequestData(
   {
     vtkDebugMacro(<< mapWorker.OutOfRange << " value(s) outside the custom range.");
   }
+
+  degrees->Modified();
+  keys->Modified();
+  hz->Modified();
 
   vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_POINTS
     ? static_cast<vtkDataSetAttributes*>(output->GetPointData())

@@ -23,6 +23,8 @@
 #include "vtkDataSetAlgorithm.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+class vtkDoubleArray;
+class vtkIntArray;
 class vtkMIDIMapping;
 
 class SONICVOLUMEFILTERS_EXPORT vtkMIDIField : public vtkDataSetAlgorithm
@@ -60,6 +62,10 @@ private:
 
   vtkSmartPointer<vtkMIDIMapping> Mapping;
   double MappedRange[2] = { 0.0, 0.0 };
+  // The last execution's output arrays, reused while no one else holds them.
+  vtkSmartPointer<vtkIntArray> Degrees;
+  vtkSmartPointer<vtkIntArray> Keys;
+  vtkSmartPointer<vtkDoubleArray> Hz;
 };
 
 #endif

@@ -1,6 +1,6 @@
 # Binaural rendering benchmarks (issue 4): SonicVolume's renderer with the KEMAR HRIRs against
 # OpenAL Soft's HRTF mixer on the loopback device, one run. Built, never a timed test; the
-# results and the command are in AUDIO_RESULTS.md.
+# results and the command are in README.md (Binaural rendering).
 find_package(benchmark REQUIRED)
 add_executable(SonicVolumeAudioBenchmarks BenchBinaural.cxx)
 target_link_libraries(SonicVolumeAudioBenchmarks

@@ -1,4 +1,5 @@
 # Benchmarks
 include(MIDIFieldBenchmarks.cmake)
-include(AudioBenchmarks.cmake)
+include(RayBenchmarks.cmake)
 include(QueryBenchmarks.cmake)
+include(AudioBenchmarks.cmake)

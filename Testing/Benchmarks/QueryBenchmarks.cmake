@@ -1,6 +1,6 @@
 # Note Pattern Query benchmarks (issue 5): the query against MIDI Field on the same 256^3
 # field, rays along Y. Built by the normal build so it keeps compiling; never a timed test.
-# Results and the command line: QUERY_RESULTS.md.
+# Results and the command line: README.md (Note Pattern Query).
 # Found here too, so this file stands alone (a repeated find_package is harmless).
 find_package(benchmark REQUIRED)
 

@@ -233,12 +233,19 @@ QWidget* pqSonificationDock::buildTransportSection()
   this->StopButton->setObjectName("Stop");
   this->Loop = new QCheckBox(tr("Loop"), box);
   this->Loop->setObjectName("Loop");
+  this->ListenAtCamera = new QCheckBox(tr("Listen at the camera"), box);
+  this->ListenAtCamera->setObjectName("ListenAtCamera");
+  this->ListenAtCamera->setChecked(true);
+  this->ListenAtCamera->setToolTip(tr("On Play, spatialised rays (Stereo Pan, HRTF) hear the scan "
+                                      "from the active view's camera: position, focal direction and "
+                                      "view-up go into their Listener properties."));
   for (QWidget* w : { static_cast<QWidget*>(this->PlayButton), static_cast<QWidget*>(this->PauseButton),
          static_cast<QWidget*>(this->StopButton), static_cast<QWidget*>(this->Loop) })
   {
     buttons->addWidget(w);
   }
   layout->addLayout(buttons);
+  layout->addWidget(this->ListenAtCamera);
   auto* form = new QFormLayout();
   this->Gain = new QSlider(Qt::Horizontal, box);
   this->Gain->setObjectName("Gain");
@@ -616,6 +623,10 @@ void pqSonificationDock::play()
       rays.prepend(selected);
     }
   }
+  if (this->ListenAtCamera->isChecked())
+  {
+    this->listenAtCamera(rays);
+  }
   if (!this->Transport->play(rays, this->Loop->isChecked(), this->Gain->value() / 100.0))
   {
     this->Status->setText(this->Transport->errorString());
@@ -684,5 +695,36 @@ void pqSonificationDock::onTransportStateChanged()
   if (!playing)
   {
     this->PositionLabel->setText(tr("stopped"));
+  }
+}
+
+void pqSonificationDock::listenAtCamera(const QList<pqPipelineSource*>& rays)
+{
+  auto* view = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
+  if (!view)
+  {
+    return;
+  }
+  vtkCamera* camera = view->getRenderViewProxy()->GetActiveCamera();
+  double position[3], forward[3], up[3];
+  camera->GetPosition(position);
+  camera->GetDirectionOfProjection(forward);
+  camera->GetViewUp(up);
+  for (pqPipelineSource* ray : rays)
+  {
+    vtkSMProxy* proxy = ray->getProxy();
+    if (!proxy->GetProperty("ListenerMode") ||
+      vtkSMPropertyHelper(proxy, "Spatialization").GetAsInt() == 0)
+    {
+      continue; // mono: nothing to place
+    }
+    // An audio-only change: the ray re-synthesises without re-marching.
+    vtkSMPropertyHelper(proxy, "ListenerMode").Set(1);
+    vtkSMPropertyHelper(proxy, "ListenerPosition").Set(position, 3);
+    vtkSMPropertyHelper(proxy, "ListenerForward").Set(forward, 3);
+    vtkSMPropertyHelper(proxy, "ListenerUp").Set(up, 3);
+    proxy->UpdateVTKObjects();
+    ray->updatePipeline();
+    ray->setModifiedState(pqProxy::UNMODIFIED);
   }
 }

@@ -73,6 +73,9 @@ private:
   QWidget* buildTransportSection();
   void showLineWidget(pqPipelineSource* ray);
   void applyAndRender(pqPipelineSource* ray);
+  /// Puts the listener of the spatialised rays at the active view's camera (position, focal
+  /// direction, view-up) through their explicit listener properties.
+  void listenAtCamera(const QList<pqPipelineSource*>& rays);
 
   QListWidget* RayList = nullptr;
   QVBoxLayout* LineWidgetHolder = nullptr;
@@ -88,6 +91,7 @@ private:
   QPushButton* PauseButton = nullptr;
   QPushButton* StopButton = nullptr;
   QCheckBox* Loop = nullptr;
+  QCheckBox* ListenAtCamera = nullptr;
   QSlider* Gain = nullptr;
   QDoubleSpinBox* Duration = nullptr;
   QLabel* PositionLabel = nullptr;

@@ -19,6 +19,8 @@
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "SonicMessageLog.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,38 +32,11 @@ namespace
 {
 const std::vector<int> CMajor2 = { 60, 62, 64, 65, 67, 69, 71, 72, 74, 76, 77, 79, 81, 83 };
 
-// Collects the error and warning messages a filter emits.
-class MessageLog : public vtkCommand
-{
-public:
-  static MessageLog* New() { return new MessageLog; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    const std::string text = data ? static_cast<const char*>(data) : "";
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings).push_back(text);
-  }
-  bool HasError(const std::string& part) const { return Contains(this->Errors, part); }
-  bool HasWarning(const std::string& part) const { return Contains(this->Warnings, part); }
-  std::vector<std::string> Errors, Warnings;
-
-private:
-  static bool Contains(const std::vector<std::string>& all, const std::string& part)
-  {
-    for (const auto& s : all)
-    {
-      if (s.find(part) != std::string::npos)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-};
 
 struct FilterRun
 {
   vtkNew<vtkMIDIField> Filter;
-  vtkNew<MessageLog> Log;
+  vtkNew<SonicMessageLog> Log;
   FilterRun()
   {
     this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Log);

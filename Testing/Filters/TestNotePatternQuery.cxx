@@ -37,6 +37,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include "SonicMessageLog.h"
+
 #include <set>
 #include <string>
 #include <vector>
@@ -53,37 +55,6 @@ float ValueOfKey(int key)
   return static_cast<float>(key - Tonic) + 0.5f;
 }
 
-class MessageLog : public vtkCommand
-{
-public:
-  static MessageLog* New() { return new MessageLog; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    const std::string text = data ? static_cast<const char*>(data) : "";
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings).push_back(text);
-  }
-  bool HasError(const std::string& part) const { return Contains(this->Errors, part); }
-  bool HasWarning(const std::string& part) const { return Contains(this->Warnings, part); }
-  std::string All() const
-  {
-    std::string s;
-    for (const auto& e : this->Errors)
-      s += "error: " + e + "\n";
-    for (const auto& w : this->Warnings)
-      s += "warning: " + w + "\n";
-    return s;
-  }
-  std::vector<std::string> Errors, Warnings;
-
-private:
-  static bool Contains(const std::vector<std::string>& all, const std::string& part)
-  {
-    for (const auto& s : all)
-      if (s.find(part) != std::string::npos)
-        return true;
-    return false;
-  }
-};
 
 // Keys on a grid of samples (points, or cells when the image is built with cell data), with
 // the planted samples remembered.
@@ -163,7 +134,7 @@ vtkSmartPointer<vtkImageData> MakeImage(const Grid& g, bool cells = false,
 struct Query
 {
   vtkNew<vtkNotePatternQuery> Filter;
-  vtkNew<MessageLog> Log;
+  vtkNew<SonicMessageLog> Log;
   Query()
   {
     this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Log);

@@ -25,6 +25,8 @@
 #include "vtkTrivialProducer.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "SonicMessageLog.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,24 +39,6 @@ namespace
 {
 const std::vector<int> CMajor2 = { 60, 62, 64, 65, 67, 69, 71, 72, 74, 76, 77, 79, 81, 83 };
 
-class MessageLog : public vtkCommand
-{
-public:
-  static MessageLog* New() { return new MessageLog; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)
-      .push_back(data ? static_cast<const char*>(data) : "");
-  }
-  bool Has(const std::vector<std::string>& all, const std::string& part) const
-  {
-    for (const auto& s : all)
-      if (s.find(part) != std::string::npos)
-        return true;
-    return false;
-  }
-  std::vector<std::string> Errors, Warnings;
-};
 
 // An image whose point values are f(x, y, z) at the point positions.
 vtkSmartPointer<vtkImageData> Field(int nx, int ny, int nz, double spacing, const double origin[3],
@@ -80,7 +64,7 @@ vtkSmartPointer<vtkImageData> Field(int nx, int ny, int nz, double spacing, cons
 struct Sonifier
 {
   vtkNew<vtkRaySonification> Filter;
-  vtkNew<MessageLog> Log;
+  vtkNew<SonicMessageLog> Log;
   Sonifier()
   {
     this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Log);
@@ -240,7 +224,7 @@ TEST(RaySonification, UnstructuredGridIsSampledThroughItsCells)
   s.Filter->SetPoint2(16.0, 0.4, 0.6);
   s.Filter->SetStepSize(0.05);
   s.Filter->Update();
-  EXPECT_TRUE(s.Log->Has(s.Log->Warnings, "exact crossings need image point data"));
+  EXPECT_TRUE(s.Log->HasWarning("exact crossings need image point data"));
   const std::vector<double> distance = s.Column(s.Modes(), "Distance");
   ASSERT_EQ(distance.size(), 14u);
   for (int n = 0; n < 14; ++n)
@@ -387,7 +371,7 @@ TEST(RaySonification, MissingRayWarnsAndIsSilent)
   s.Filter->SetPoint2(20.0, 10.0, 10.0);
   s.Filter->SetTotalDuration(0.5);
   s.Filter->Update();
-  EXPECT_TRUE(s.Log->Has(s.Log->Warnings, "misses the data"));
+  EXPECT_TRUE(s.Log->HasWarning("misses the data"));
   const std::vector<double> audio = s.Column(s.Audio(), "Mono");
   EXPECT_EQ(audio.size(), 24000u);
   for (double v : audio)
@@ -450,14 +434,14 @@ TEST(RaySonification, BadSettingsGiveClearErrors)
     s.Filter->SetPoint1(1.0, 1.0, 1.0);
     s.Filter->SetPoint2(1.0, 1.0, 1.0);
     s.Filter->Update();
-    EXPECT_TRUE(s.Log->Has(s.Log->Errors, "distinct"));
+    EXPECT_TRUE(s.Log->HasError("distinct"));
   }
   {
     Sonifier s;
     s.Filter->SetInputData(image);
     s.Filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "nope");
     s.Filter->Update();
-    EXPECT_TRUE(s.Log->Has(s.Log->Errors, "no scalar array"));
+    EXPECT_TRUE(s.Log->HasError("no scalar array"));
   }
   {
     Sonifier s;
@@ -465,7 +449,7 @@ TEST(RaySonification, BadSettingsGiveClearErrors)
     s.Filter->SetPoint2(4.0, 4.0, 4.0);
     s.Filter->SetTotalDuration(3600.0); // one hour exceeds the default 20-minute bound
     s.Filter->Update();
-    EXPECT_TRUE(s.Log->Has(s.Log->Errors, "limit"));
+    EXPECT_TRUE(s.Log->HasError("limit"));
   }
   {
     Sonifier s;
@@ -473,7 +457,7 @@ TEST(RaySonification, BadSettingsGiveClearErrors)
     s.Filter->SetPoint2(4.0, 4.0, 4.0);
     s.Filter->SetAmplitudeMode(vtkRaySonification::COMPOSITING);
     s.Filter->Update();
-    EXPECT_TRUE(s.Log->Has(s.Log->Errors, "ScalarOpacityFunction"));
+    EXPECT_TRUE(s.Log->HasError("ScalarOpacityFunction"));
   }
 }
 

@@ -57,7 +57,6 @@
           <Property name="UseCustomRange"/>
           <Property name="CustomRange"/>
           <Property name="OutsideRange"/>
-          <Property name="ContinuousPitch"/>
         </ExposedProperties>
       </SubProxy>
 

@@ -67,6 +67,7 @@ case "$ACTION" in
   demo)
     # Rendering needs an X server: Debian's VTK cannot render offscreen without one.
     xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Data/demo.py "$OUT_DIR" --plugin "$PLUGIN"
+    xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Data/vortex_demo.py "$OUT_DIR" --plugin "$PLUGIN"
     ;;
   test)
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"

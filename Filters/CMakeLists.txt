@@ -10,6 +10,10 @@ set(classes
 # The client-side player of audio tables (OpenAL Soft through SonicVolume::Playback).
 list(APPEND classes vtkSonicAudioPlayer)
 
+# Superconductor case study (issue 6): the vortex lattice source, vortex detection with scan
+# guidance, and the symmetry probe.
+list(APPEND classes vtkSymmetryProbe vtkVortexDetection vtkVortexLatticeSource)
+
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
   SOURCES SonicMappingAdapter.cxx

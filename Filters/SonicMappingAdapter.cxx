@@ -36,6 +36,7 @@ bool Configure(vtkMIDIMapping* settings, double lo, double hi, ScaleMapping& map
   p.rangeMin = lo;
   p.rangeMax = hi;
   p.outside = static_cast<OutsideRange>(settings->GetOutsideRange());
+  p.continuousPitch = settings->GetContinuousPitch();
   return mapping.Configure(p, error);
 }
 
@@ -150,6 +151,10 @@ void RecordMapping(const ScaleMapping& mapping, const char* sourceArray, int com
   AddValue<int, vtkIntArray>(fd, "MIDI_Octaves", p.octaves);
   AddValue<int, vtkIntArray>(fd, "MIDI_Component", component);
   AddValue<double, vtkDoubleArray>(fd, "MIDI_A4Frequency", p.a4Hz);
+  if (p.continuousPitch)
+  {
+    AddValue<int, vtkIntArray>(fd, "MIDI_ContinuousPitch", 1);
+  }
   vtkNew<vtkDoubleArray> range;
   range->SetName("MIDI_Range");
   range->InsertNextValue(p.rangeMin);

@@ -39,4 +39,5 @@ void vtkMIDIMapping::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutsideRange: " << this->OutsideRange << "\n";
   os << indent << "VectorMode: " << this->VectorMode << "\n";
   os << indent << "Component: " << this->Component << "\n";
+  os << indent << "ContinuousPitch: " << this->ContinuousPitch << "\n";
 }

@@ -99,6 +99,17 @@ public:
   vtkGetMacro(Component, int);
   ///@}
 
+  ///@{
+  /// Continuous pitch (default off): frequencies follow the value itself, not the degree's
+  /// key: k(f) = K_0 + (K_{N-1} - K_0) (f - f_min) / (f_max - f_min), Hz = A4 2^((k - 69)/12),
+  /// so a tiny field difference gives a tiny frequency difference (an audible beat between two
+  /// rays). Degrees and keys stay quantised (the legend, the sound matrix, the timing of the
+  /// modal areas); on rays each modal area sounds at the continuous pitch of its mean value.
+  vtkSetMacro(ContinuousPitch, bool);
+  vtkGetMacro(ContinuousPitch, bool);
+  vtkBooleanMacro(ContinuousPitch, bool);
+  ///@}
+
   /// "key;name;key;name;..." for every degree of the current settings, for a categorical
   /// colour legend (ParaView's Annotations). The keys do not depend on the data. Empty when
   /// the settings are invalid.
@@ -122,6 +133,7 @@ private:
   int OutsideRange = TONIC;
   int VectorMode = MAGNITUDE;
   int Component = 0;
+  bool ContinuousPitch = false;
   std::string LegendAnnotations;
 };
 

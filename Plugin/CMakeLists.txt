@@ -30,6 +30,9 @@ paraview_add_plugin(SonicVolume
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/NotePatternQuery.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/RaySonification.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SymmetryProbe.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VortexDetection.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VortexLattice.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")
 
 # Hardware MIDI keyboards through RtMidi (ALSA), when its development package is present.

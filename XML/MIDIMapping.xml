@@ -129,6 +129,22 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="ContinuousPitch" label="Continuous Pitch" command="SetContinuousPitch"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Off (default): every value sounds at its degree's key. On: frequencies follow the
+          value itself, not quantised: key k = K_0 + (K_top - K_0)(f - f_min)/(f_max - f_min)
+          from the tonic K_0 at f_min to the top degree's key K_top at f_max, Hz = A4 x
+          2^((k - 69)/12), so that a tiny field difference gives a tiny frequency difference
+          (an audible beat between two rays). ScaleDegree and MIDIKey stay quantised (the
+          legend and the sound matrix); MIDI Field's Frequency array becomes continuous; on a
+          ray each modal area keeps its quantised timing and sounds at the continuous pitch of
+          its mean value along the ray (values outside the range counting as the Outside
+          Range policy puts them).
+        </Documentation>
+      </IntVectorProperty>
+
     </Proxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -29,9 +29,11 @@ pkg_check_modules(SONIC_FFTW3 REQUIRED IMPORTED_TARGET GLOBAL fftw3)
 pkg_check_modules(SONIC_MYSOFA REQUIRED IMPORTED_TARGET GLOBAL libmysofa)
 target_link_libraries(SonicVolumeCore PRIVATE PkgConfig::SONIC_FFTW3 PkgConfig::SONIC_MYSOFA)
 
-# Superconductor case study (issue 6): vortex lattice models, TDGL relaxation, vortex detection
-# and scan guidance.
+# Superconductor case study (issue 6): vortex lattice models, TDGL relaxation, vortex detection,
+# scan guidance and the symmetry probe's ray comparison.
 target_sources(SonicVolumeCore PRIVATE
+  SymmetryProbe.cxx
+  SymmetryProbe.h
   VortexDetection.cxx
   VortexDetection.h
   VortexLattice.cxx

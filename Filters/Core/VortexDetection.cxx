@@ -60,7 +60,9 @@ bool BilinearZero(Complex p00, Complex p10, Complex p01, Complex p11, double& u,
       }
     }
   }
-  const double tol = 1e-9;
+  // A zero within 2% of a cell outside counts as this cell's (the winding number, exact,
+  // says the zero is here; the bilinear interpolant can put it just across an edge).
+  const double tol = 0.02;
   double bestU = 0.5, bestV = 0.5, bestOut = std::numeric_limits<double>::infinity();
   for (int r = 0; r < count; ++r)
   {

@@ -71,8 +71,8 @@ bool DetectMinima(const Grid2D& grid, const std::vector<double>& psi2, double th
   std::vector<DetectedVortex>& vortices, DetectionReport& report, std::string& error);
 
 /// The zero (u, v) in [0, 1]^2 of P(u, v) = p00 (1-u)(1-v) + p10 u (1-v) + p01 (1-u) v + p11 u v.
-/// False when it has no zero there (within a small tolerance; the nearest candidate is then
-/// returned clamped).
+/// False when it has no zero there (a zero up to 2% of the cell outside still counts, clamped
+/// onto the cell; otherwise the nearest candidate is returned clamped).
 bool BilinearZero(Complex p00, Complex p10, Complex p01, Complex p11, double& u, double& v);
 
 struct Bond

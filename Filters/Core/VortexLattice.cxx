@@ -562,41 +562,63 @@ bool GenerateLattice(const LatticeParameters& p, const Grid2D& grid, GeneratedLa
     }
     if (!moves.empty())
     {
-      // The raw (undisplaced) value anywhere, for the 0/0 limit at a grid point on a zero.
+      // Each factor acts within R2 = max(2 a, 4 |delta|) of its vortex: exact inside R1 = R2/2,
+      // raised to a raised-cosine weight w between R1 and R2 (there |delta / (z - z_k)| <= 1/2,
+      // so the principal logarithm is continuous), 1 beyond. The zero moves exactly; the
+      // defect stays local, as it would in a screened lattice.
       auto raw0 = [&](double x, double y) {
         return scale * LLLValue(geo, x - xg, y + yShift);
       };
       const double tiny = 1e-9 * a;
-      for (int j = 0; j < grid.ny; ++j)
-      {
-        for (int i = 0; i < grid.nx; ++i)
+      auto radius = [a](const Move& mv) { return std::max(2.0 * a, 4.0 * std::abs(mv.to - mv.from)); };
+      // The tapered factor of one move at z (1 beyond its radius; z must not be its vortex).
+      auto factor = [&](const Move& mv, Complex z) {
+        const Complex dz = z - mv.from;
+        const double r = std::abs(dz), r2 = radius(mv), r1 = 0.5 * r2;
+        if (r >= r2)
         {
-          const Complex z(grid.X(i), grid.Y(j));
-          Complex value = field.psi[grid.Index(i, j)];
-          for (const Move& mv : moves)
-          {
-            const Complex dz = z - mv.from;
-            if (std::abs(dz) < tiny)
-            {
-              // psi ~ c (z - z_k) near its zero: c from a nearby value, then times (z - z').
-              const double eps = 1e-6 * a;
-              const Complex c = raw0(z.real() + eps, z.imag()) / Complex(eps, 0.0);
-              value = c * (z - mv.to);
-              // The other moves' factors at this point still apply below.
-              for (const Move& other : moves)
-              {
-                if (&other != &mv)
-                {
-                  value *= (z - other.to) / (z - other.from);
-                }
-              }
-              break;
-            }
-            value *= (z - mv.to) / dz;
-          }
-          field.psi[grid.Index(i, j)] = value;
+          return Complex(1.0, 0.0);
         }
-        if ((j & 15) == 0 && !report(0.5 + 0.5 * j / grid.ny))
+        const Complex ratio = (z - mv.to) / dz;
+        if (r <= r1)
+        {
+          return ratio;
+        }
+        const double w = 0.5 * (1.0 + std::cos(Pi * (r - r1) / (r2 - r1)));
+        return std::exp(w * std::log(ratio));
+      };
+      for (std::size_t k = 0; k < moves.size(); ++k)
+      {
+        const Move& mv = moves[k];
+        const double r2 = radius(mv);
+        const int i0 = std::max(0, static_cast<int>(std::floor((mv.from.real() - r2 - grid.origin[0]) / grid.spacing[0])));
+        const int i1 = std::min(grid.nx - 1, static_cast<int>(std::ceil((mv.from.real() + r2 - grid.origin[0]) / grid.spacing[0])));
+        const int j0 = std::max(0, static_cast<int>(std::floor((mv.from.imag() - r2 - grid.origin[1]) / grid.spacing[1])));
+        const int j1 = std::min(grid.ny - 1, static_cast<int>(std::ceil((mv.from.imag() + r2 - grid.origin[1]) / grid.spacing[1])));
+        for (int j = j0; j <= j1; ++j)
+        {
+          for (int i = i0; i <= i1; ++i)
+          {
+            const Complex z(grid.X(i), grid.Y(j));
+            Complex& value = field.psi[grid.Index(i, j)];
+            if (std::abs(z - mv.from) < tiny)
+            {
+              // A grid point on the zero being moved: psi ~ c (z - z_k) there, with c from a
+              // nearby value (raw, times the factors applied so far), then times (z - z').
+              const double eps = 1e-6 * a;
+              const Complex near(z.real() + eps, z.imag());
+              Complex c = raw0(near.real(), near.imag()) / Complex(eps, 0.0);
+              for (std::size_t other = 0; other < k; ++other)
+              {
+                c *= factor(moves[other], near);
+              }
+              value = c * (z - mv.to);
+              continue;
+            }
+            value *= factor(mv, z);
+          }
+        }
+        if ((k & 15) == 0 && !report(0.5 + 0.5 * static_cast<double>(k) / moves.size()))
         {
           error = "aborted";
           return false;

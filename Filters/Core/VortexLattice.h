@@ -19,8 +19,10 @@
 // Symmetry breaks with known truth: global shear and area-preserving stretch of the lattice
 // (both models, exact: they give another (L1, s)), one vortex displaced by delta, random
 // displacements sigma (seeded, reproducible), elliptical cores (LowField). A displaced zero of
-// the LLL solution is moved exactly by the holomorphic factor (z - z') / (z - z_k), z = x + i y,
-// which keeps every other zero where it was.
+// the LLL solution is moved exactly by the factor (z - z') / (z - z_k), z = x + i y, which keeps
+// every other zero where it was; the factor is tapered to 1 (raised to a raised-cosine power
+// of the distance) between R1 = max(a, 2|delta|) and R2 = 2 R1 from the vortex, so the defect
+// is local, as in a screened lattice, rather than a 1/r change of |psi| everywhere.
 //
 // Relaxation: RelaxTDGL integrates dpsi/dt = D^2 psi + (1 - |psi|^2) psi (kappa -> infinity,
 // fixed A) with link variables U_ij = exp(-i int_i^j A.dl) and explicit Euler, dt <= h^2/4

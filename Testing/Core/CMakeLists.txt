@@ -34,7 +34,7 @@ target_compile_definitions(SonicVolumeCoreTestBinaural PRIVATE
 gtest_discover_tests(SonicVolumeCoreTestBinaural TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 
 # Superconductor case study (issue 6): lattice models, TDGL, detection, continuous pitch.
-foreach (name IN ITEMS VortexLattice VortexDetection ContinuousPitch)
+foreach (name IN ITEMS VortexLattice VortexDetection ContinuousPitch SymmetryProbe)
   add_executable(SonicVolumeCoreTest${name} Test${name}.cxx)
   target_link_libraries(SonicVolumeCoreTest${name} PRIVATE SonicVolume::Core GTest::gtest_main)
   gtest_discover_tests(SonicVolumeCoreTest${name} TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

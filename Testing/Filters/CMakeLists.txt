@@ -19,3 +19,6 @@ target_sources(SonicVolumeFilterTests PRIVATE TestRaySpatialization.cxx TestSoni
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/spatialization-tmp")
 target_compile_definitions(SonicVolumeFilterTests PRIVATE
   SONIC_FILTERS_TMP="${CMAKE_CURRENT_BINARY_DIR}/spatialization-tmp")
+
+# Superconductor case study (issue 6): Vortex Lattice, Vortex Detection, Symmetry Probe.
+target_sources(SonicVolumeFilterTests PRIVATE TestVortexFilters.cxx TestSymmetryProbeFilter.cxx)

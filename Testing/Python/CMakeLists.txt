@@ -48,6 +48,20 @@ add_test(NAME Python.AudioPlayback.batch
 set_tests_properties(Python.AudioPlayback.batch PROPERTIES TIMEOUT 120
   ENVIRONMENT "ALSOFT_CONF=/dev/null")
 
+# Superconductor case study (issue 6): Vortex Lattice, Vortex Detection and Symmetry Probe from
+# pvpython, the pair as WAV, and the demo state Data/vortex_demo.pvsm.
+add_test(NAME Python.Vortex
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_vortex.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/vortex_output")
+set_tests_properties(Python.Vortex PROPERTIES TIMEOUT 300)
+# Loading the state creates views: under Xvfb (Debian's VTK renders only through X).
+find_program(SONICVOLUME_XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME Python.VortexDemoState
+  COMMAND "${PROJECT_SOURCE_DIR}/Testing/GUI/run-under-xvfb.sh" "${SONICVOLUME_XVFB_RUN}"
+          "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_vortex.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/vortex_output" "${PROJECT_SOURCE_DIR}/Data")
+set_tests_properties(Python.VortexDemoState PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
+
 add_test(NAME Python.DockStateRoundTrip
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_dock_state.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/dock_state")

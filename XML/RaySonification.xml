@@ -57,6 +57,7 @@
           <Property name="UseCustomRange"/>
           <Property name="CustomRange"/>
           <Property name="OutsideRange"/>
+          <Property name="ContinuousPitch"/>
         </ExposedProperties>
       </SubProxy>
 

@@ -486,36 +486,43 @@ int vtkRaySonification::RequestInformation(
 int vtkRaySonification::RequestUpdateExtent(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The input request must not depend on which output asked: the executive's default copies
-  // the requesting port's UPDATE_EXTENT upstream, and the sound matrix's extent (columns x
-  // rays) means nothing for the field. So set the input's piece and extent here, always.
+  // A request for the sound matrix (output 3, an image of columns x rays) must not reach the
+  // field as its update extent, which the executive's default would copy upstream. For that
+  // port, ask for this piece's share of the field instead; requests from the other outputs
+  // (tables, polydata) keep the executive's default piece-to-extent translation.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  int piece = 0, pieces = 1, ghosts = 0;
   const int fromPort = request->Has(vtkExecutive::FROM_OUTPUT_PORT())
     ? request->Get(vtkExecutive::FROM_OUTPUT_PORT())
     : 0;
-  vtkInformation* outInfo = outputVector->GetInformationObject(std::max(0, fromPort));
-  if (outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
-  {
-    piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-    pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
-    ghosts = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
-  }
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), piece);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), pieces);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts);
+  int pieces = inInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
   if (!inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     return 1; // unstructured input: pieces only
   }
   int whole[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  // Structured input: this piece's share of the whole extent...
-  vtkNew<vtkExtentTranslator> translator;
-  int pieceExtent[6];
-  translator->PieceToExtentThreadSafe(piece, pieces, ghosts, whole, pieceExtent,
-    vtkExtentTranslator::BLOCK_MODE, 0);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), pieceExtent, 6);
+  if (fromPort == 3)
+  {
+    int piece = 0, ghosts = 0;
+    pieces = 1;
+    vtkInformation* outInfo = outputVector->GetInformationObject(3);
+    if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
+    {
+      piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+      pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+      ghosts = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+    }
+    vtkNew<vtkExtentTranslator> translator;
+    int pieceExtent[6];
+    translator->PieceToExtentThreadSafe(piece, pieces, ghosts, whole, pieceExtent,
+      vtkExtentTranslator::BLOCK_MODE, 0);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), piece);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), pieces);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), pieceExtent, 6);
+  }
   // ...or, with a custom range and a single piece, only the sub-extent the rays cross (with
   // the data's own range the whole extent must be read to know that range).
   if (!this->Mapping->GetUseCustomRange() || pieces > 1 ||

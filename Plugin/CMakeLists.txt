@@ -23,6 +23,8 @@ paraview_add_plugin(SonicVolume
     pqSonificationDock.h
     pqSonificationTransport.cxx
     pqSonificationTransport.h
+    pqSymmetryPanel.cxx
+    pqSymmetryPanel.h
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"

@@ -3,6 +3,7 @@
 #include "pqPianoKeyboardWidget.h"
 #include "pqSonificationTransport.h"
 #include "pqNoteQueryPanel.h"
+#include "pqSymmetryPanel.h"
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
@@ -101,11 +102,14 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   layout->addWidget(this->buildLegendSection());
   this->Query = new pqNoteQueryPanel(this->Transport, body);
   layout->addWidget(this->Query);
+  auto* symmetry = new pqSymmetryPanel(this->Transport, &AllRays, [this]() { return this->selectedRay(); }, body);
+  layout->addWidget(symmetry);
   this->Status = new QLabel(body);
   this->Status->setObjectName("Status");
   this->Status->setWordWrap(true);
   layout->addWidget(this->Status);
   QObject::connect(this->Query, &pqNoteQueryPanel::status, this->Status, &QLabel::setText);
+  QObject::connect(symmetry, &pqSymmetryPanel::status, this->Status, &QLabel::setText);
   layout->addStretch(1);
   scroll->setWidget(body);
   this->setWidget(scroll);

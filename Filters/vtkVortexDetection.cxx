@@ -9,6 +9,7 @@
 #include "vtkDelaunay2D.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -241,8 +242,37 @@ int vtkVortexDetection::RequestData(
     vx::ComplexField field;
     field.grid = grid;
     field.psi.resize(grid.Size());
-    for (vtkIdType k = 0; k < static_cast<vtkIdType>(grid.Size()); ++k)
+    // Typed fast paths for the common (Re, Im) arrays; the generic API otherwise.
+    const vtkIdType count = static_cast<vtkIdType>(grid.Size());
+    bool done = false;
+    if (auto* d = vtkDoubleArray::SafeDownCast(psiArray))
     {
+      const double* v = d->GetPointer(2 * offset);
+      for (vtkIdType k = 0; k < count; ++k)
+      {
+        field.psi[k] = vx::Complex(v[2 * k], v[2 * k + 1]);
+      }
+      done = true;
+    }
+    else if (auto* f = vtkFloatArray::SafeDownCast(psiArray))
+    {
+      const float* v = f->GetPointer(2 * offset);
+      for (vtkIdType k = 0; k < count; ++k)
+      {
+        field.psi[k] = vx::Complex(v[2 * k], v[2 * k + 1]);
+      }
+      done = true;
+    }
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      if (done)
+      {
+        if (!std::isfinite(field.psi[k].real()) || !std::isfinite(field.psi[k].imag()))
+        {
+          field.psi[k] = vx::Complex(0.0, 0.0);
+        }
+        continue;
+      }
       if (psiArray)
       {
         field.psi[k] = vx::Complex(psiArray->GetComponent(offset + k, 0), psiArray->GetComponent(offset + k, 1));
@@ -424,11 +454,7 @@ int vtkVortexDetection::RequestData(
       vtkAbstractArray* copy = src->NewInstance();
       copy->SetName(src->GetName());
       copy->SetNumberOfComponents(src->GetNumberOfComponents());
-      copy->SetNumberOfTuples(plane);
-      for (vtkIdType k = 0; k < plane; ++k)
-      {
-        copy->SetTuple(k, offset + k, src);
-      }
+      copy->InsertTuples(0, plane, offset, src); // one block copy for arrays of the same type
       out->AddArray(copy);
       copy->Delete();
     }

@@ -145,10 +145,15 @@
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="MirrorOrigin" label="Mirror Origin" command="SetMirrorOrigin" number_of_elements="3" default_values="0 0 0">
+        <BoundsDomain name="range" mode="normal" default_mode="mid" scale_factor="1.0">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RayMode" value="1"/>
         </Hints>
-        <Documentation>A point of the mirror plane.</Documentation>
+        <Documentation>A point of the mirror plane; defaults to the centre of the data.</Documentation>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="MirrorNormal" label="Mirror Normal" command="SetMirrorNormal" number_of_elements="3" default_values="1 0 0">
@@ -159,10 +164,15 @@
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="RotationCentre" label="Rotation Centre" command="SetRotationCentre" number_of_elements="3" default_values="0 0 0">
+        <BoundsDomain name="range" mode="normal" default_mode="mid" scale_factor="1.0">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RayMode" value="2"/>
         </Hints>
-        <Documentation>A point of the rotation axis, e.g. the vortex the rays start from.</Documentation>
+        <Documentation>A point of the rotation axis, e.g. the vortex the rays start from; defaults to the centre of the data.</Documentation>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="RotationAxis" label="Rotation Axis" command="SetRotationAxis" number_of_elements="3" default_values="0 0 1">

@@ -127,16 +127,27 @@ bool DetectVortices(const ComplexField& field, std::vector<DetectedVortex>& vort
       const Complex t3 = u03 * psi[k3];
       const Complex t2a = u01 * u12 * psi[k2];
       const Complex holonomy = u01 * u12 * std::conj(u32) * std::conj(u03);
+      const Complex e0 = std::conj(psi[k0]) * t1, e1 = std::conj(t1) * t2a,
+                    e2 = std::conj(t2a) * t3 * holonomy, e3 = std::conj(t3) * psi[k0];
+      ++report.plaquettes;
+      // Fast path, exact: when every edge phase is within 3 pi / 8 (Re e > cos(3 pi/8) |e|,
+      // tested without a square root) and the plaquette's flux is below pi / 4, the sum of the
+      // four phases lies within 3 pi / 2 of 0 and so cannot equal 2 pi k - flux for k != 0.
+      // Most plaquettes of a smooth field take it and need no atan2.
+      constexpr double cos2 = 0.14644660940672624; // cos^2(3 pi / 8)
+      auto small = [](const Complex& e) { return e.real() > 0.0 && e.real() * e.real() > cos2 * std::norm(e); };
+      if (small(e0) && small(e1) && small(e2) && small(e3) && holonomy.real() > 0.7071067811865476)
+      {
+        continue;
+      }
       const double flux = -std::arg(holonomy);
-      const double sum = std::arg(std::conj(psi[k0]) * t1) + std::arg(std::conj(t1) * t2a) +
-        std::arg(std::conj(t2a) * t3 * holonomy) + std::arg(std::conj(t3) * psi[k0]);
+      const double sum = std::arg(e0) + std::arg(e1) + std::arg(e2) + std::arg(e3);
       // Edge gamma values: arg(conj psi_a U_ab psi_b). With the transported values the first,
       // second and fourth are as written; the third (2 -> 3) is arg(conj(psi2) conj(u32) psi3)
       // = arg(conj(t2a) * holonomy * t3) since t2a = u01 u12 psi2 and t3 = u03 psi3.
       const double kReal = (sum + flux) / TwoPi;
       const int k = static_cast<int>(std::lround(kReal));
       report.worstIntegerError = std::max(report.worstIntegerError, std::fabs(kReal - k));
-      ++report.plaquettes;
       if (k == 0)
       {
         continue;

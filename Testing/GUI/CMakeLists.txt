@@ -110,3 +110,28 @@ set_tests_properties(GUI.DockPlaysThroughOpenAL.Check PROPERTIES
   LABELS "GUI"
   TIMEOUT 60
   FIXTURES_REQUIRED sonicvolume_played)
+
+# State files: part 1 makes a ray in the dock, snaps it to z and saves the state; part 2 starts a
+# new client with --state on that file and compares its view (the restored ray along z) with the
+# baseline, after selecting the ray in the dock's list.
+add_test(NAME GUI.DockStateRoundTrip.Save
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh" "${XVFB_RUN}"
+    "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
+      "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockStateSave.xml"
+      "--test-directory=${_sonicvolume_gui_test_dir}" --exit)
+set_tests_properties(GUI.DockStateRoundTrip.Save PROPERTIES
+  LABELS "GUI" TIMEOUT 60 TIMEOUT_AFTER_MATCH "5;Couldn't find object" RESOURCE_LOCK xvfb
+  FIXTURES_SETUP sonicvolume_state_saved)
+add_test(NAME GUI.DockStateRoundTrip
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh" "${XVFB_RUN}"
+    "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
+      "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
+      "--state=${_sonicvolume_gui_test_dir}/DockStateRoundTrip.pvsm"
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockStateLoad.xml"
+      "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baseline/DockStateRoundTrip.png"
+      --test-threshold=10
+      "--test-directory=${_sonicvolume_gui_test_dir}" --exit)
+set_tests_properties(GUI.DockStateRoundTrip PROPERTIES
+  LABELS "GUI" TIMEOUT 60 TIMEOUT_AFTER_MATCH "5;Couldn't find object" RESOURCE_LOCK xvfb
+  FIXTURES_REQUIRED sonicvolume_state_saved)

@@ -1,6 +1,6 @@
 # Superconductor case study benchmarks (issue 6): vortex detection on a 1024^2 field (core and
 # filter) and the latency of a Symmetry Probe pair. Built by the normal build so it keeps
-# compiling; never a timed test. Results and the command line: VORTEX_RESULTS.md.
+# compiling; never a timed test. Results and the command line: README.md (vortex case study).
 # Found here too, so this file stands alone (a repeated find_package is harmless).
 find_package(benchmark REQUIRED)
 

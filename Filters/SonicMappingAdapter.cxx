@@ -5,6 +5,8 @@
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMIDIMapping.h"
 #include "vtkNew.h"
@@ -76,6 +78,44 @@ double ValueOf(vtkDataArray* array, vtkIdType t, int component)
     sum += v * v;
   }
   return std::sqrt(sum);
+}
+
+RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component)
+{
+  RegularGrid grid;
+  int extent[6];
+  image->GetExtent(extent);
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+    grid.spacing[a] = spacing[a];
+    grid.origin[a] = origin[a] + extent[2 * a] * spacing[a];
+  }
+  const vtkIdType nx = grid.dims[0];
+  const vtkIdType nxy = nx * grid.dims[1];
+  // Fast paths for the common single-component float and double arrays.
+  if (component == 0 && array->GetNumberOfComponents() == 1)
+  {
+    if (auto* f = vtkFloatArray::SafeDownCast(array))
+    {
+      const float* v = f->GetPointer(0);
+      grid.value = [v, nx, nxy](int i, int j, int k) { return static_cast<double>(v[i + j * nx + k * nxy]); };
+      return grid;
+    }
+    if (auto* d = vtkDoubleArray::SafeDownCast(array))
+    {
+      const double* v = d->GetPointer(0);
+      grid.value = [v, nx, nxy](int i, int j, int k) { return v[i + j * nx + k * nxy]; };
+      return grid;
+    }
+  }
+  grid.value = [array, component, nx, nxy](int i, int j, int k) {
+    return ValueOf(array, i + j * nx + k * nxy, component);
+  };
+  return grid;
 }
 
 namespace

@@ -3,6 +3,7 @@
 #ifndef SonicMappingAdapter_h
 #define SonicMappingAdapter_h
 
+#include "RayMarch.h"
 #include "ScaleMapping.h"
 
 #include "vtkType.h"
@@ -12,6 +13,7 @@
 
 class vtkDataArray;
 class vtkFieldData;
+class vtkImageData;
 class vtkMIDIMapping;
 
 namespace sonicvolume
@@ -52,6 +54,10 @@ bool SelectComponent(vtkMIDIMapping* settings, vtkDataArray* array, int& compone
 /// The value of tuple t that is mapped (one component or the magnitude), through the
 /// generic vtkDataArray API: for the few values a ray needs, not for whole-array loops.
 double ValueOf(vtkDataArray* array, vtkIdType t, int component);
+
+/// A view of image point data as the core's RegularGrid, for the exact march (no copy of the
+/// volume): direct reads for one-component float and double arrays, ValueOf otherwise.
+RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component);
 
 /// Finite [min, max] of the mapped value over tuples [0, n) (typed dispatch, vtkSMPTools).
 /// Returns false when there is no finite value.

@@ -131,44 +131,6 @@ private:
   std::vector<double> Weights;
 };
 
-// A view of image point data for the exact march (no copy of the volume).
-sonicvolume::RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component)
-{
-  sonicvolume::RegularGrid grid;
-  int extent[6];
-  image->GetExtent(extent);
-  double origin[3], spacing[3];
-  image->GetOrigin(origin);
-  image->GetSpacing(spacing);
-  for (int a = 0; a < 3; ++a)
-  {
-    grid.dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
-    grid.spacing[a] = spacing[a];
-    grid.origin[a] = origin[a] + extent[2 * a] * spacing[a];
-  }
-  const vtkIdType nx = grid.dims[0];
-  const vtkIdType nxy = nx * grid.dims[1];
-  // Fast paths for the common single-component float and double arrays.
-  if (component == 0 && array->GetNumberOfComponents() == 1)
-  {
-    if (auto* f = vtkFloatArray::SafeDownCast(array))
-    {
-      const float* v = f->GetPointer(0);
-      grid.value = [v, nx, nxy](int i, int j, int k) { return static_cast<double>(v[i + j * nx + k * nxy]); };
-      return grid;
-    }
-    if (auto* d = vtkDoubleArray::SafeDownCast(array))
-    {
-      const double* v = d->GetPointer(0);
-      grid.value = [v, nx, nxy](int i, int j, int k) { return v[i + j * nx + k * nxy]; };
-      return grid;
-    }
-  }
-  grid.value = [array, component, nx, nxy](int i, int j, int k) {
-    return sonicvolume::adapter::ValueOf(array, i + j * nx + k * nxy, component);
-  };
-  return grid;
-}
 
 // Sorts areas gathered from several pieces and joins neighbours of the same key.
 void MergeAreas(std::vector<ModalArea>& areas, double tolerance)
@@ -715,7 +677,7 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
     if (exact && !localEmpty)
     {
       ray.Areas = sonicvolume::MarchExact(
-        GridOf(image, array, component), internal.Mapping, ray.P1, ray.P2, report, progress);
+        sonicvolume::adapter::GridOf(image, array, component), internal.Mapping, ray.P1, ray.P2, report, progress);
     }
     else if (!exact)
     {

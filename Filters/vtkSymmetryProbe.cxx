@@ -39,42 +39,6 @@ namespace
 constexpr double Pi = 3.14159265358979323846;
 constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 
-sonicvolume::RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component)
-{
-  sonicvolume::RegularGrid grid;
-  int extent[6];
-  image->GetExtent(extent);
-  double origin[3], spacing[3];
-  image->GetOrigin(origin);
-  image->GetSpacing(spacing);
-  for (int a = 0; a < 3; ++a)
-  {
-    grid.dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
-    grid.spacing[a] = spacing[a];
-    grid.origin[a] = origin[a] + extent[2 * a] * spacing[a];
-  }
-  const vtkIdType nx = grid.dims[0];
-  const vtkIdType nxy = nx * grid.dims[1];
-  if (component == 0 && array->GetNumberOfComponents() == 1)
-  {
-    if (auto* d = vtkDoubleArray::SafeDownCast(array))
-    {
-      const double* v = d->GetPointer(0);
-      grid.value = [v, nx, nxy](int i, int j, int k) { return v[i + j * nx + k * nxy]; };
-      return grid;
-    }
-    if (auto* f = vtkFloatArray::SafeDownCast(array))
-    {
-      const float* v = f->GetPointer(0);
-      grid.value = [v, nx, nxy](int i, int j, int k) { return static_cast<double>(v[i + j * nx + k * nxy]); };
-      return grid;
-    }
-  }
-  grid.value = [array, component, nx, nxy](int i, int j, int k) {
-    return sonicvolume::adapter::ValueOf(array, i + j * nx + k * nxy, component);
-  };
-  return grid;
-}
 
 // The mode sounding at time t (onset <= t < onset + duration), or -1.
 int ModeAt(const std::vector<sonicvolume::Mode>& modes, double t)
@@ -376,7 +340,7 @@ int vtkSymmetryProbe::RequestData(
   }
 
   // March both rays (quantised areas; continuous frequencies from their means).
-  const sonicvolume::RegularGrid grid = GridOf(image, array, component);
+  const sonicvolume::RegularGrid grid = sonicvolume::adapter::GridOf(image, array, component);
   sonicvolume::MarchReport reportA, reportB;
   auto progressA = [this](double done) {
     this->UpdateProgress(0.3 * done);

@@ -44,6 +44,8 @@
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 
+#include "BenchOptions.h"
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -337,32 +339,12 @@ BENCHMARK(BM_CoreMap)->Name("Core/Map")->Apply(Common);
 BENCHMARK(BM_CoreFiniteRange)->Name("Core/FiniteRange")->Apply(Common);
 BENCHMARK(BM_MIDIFieldUpdate)->Name("MIDIField/Update")->Apply(Common);
 
-// Removes --sv_NAME=VALUE from argv; returns true and sets value when found.
-bool TakeOption(int& argc, char** argv, const std::string& name, std::string& value)
-{
-  const std::string prefix = "--sv_" + name + "=";
-  bool found = false;
-  int out = 1;
-  for (int in = 1; in < argc; ++in)
-  {
-    const std::string arg = argv[in];
-    if (arg.compare(0, prefix.size(), prefix) == 0)
-    {
-      value = arg.substr(prefix.size());
-      found = true;
-      continue;
-    }
-    argv[out++] = argv[in];
-  }
-  argc = out;
-  return found;
-}
 } // namespace
 
 int main(int argc, char** argv)
 {
   std::string value;
-  if (TakeOption(argc, argv, "size", value))
+  if (sonicbench::TakeOption(argc, argv, "size", value))
   {
     gSize = std::atoi(value.c_str());
     if (gSize < 2)
@@ -371,17 +353,10 @@ int main(int argc, char** argv)
       return 1;
     }
   }
-  if (TakeOption(argc, argv, "smp_backend", value) && !vtkSMPTools::SetBackend(value.c_str()))
+  if (!sonicbench::TakeSMPOptions(argc, argv))
   {
-    std::cerr << "vtkSMPTools backend '" << value << "' is not available\n";
     return 1;
   }
-  int threads = 0;
-  if (TakeOption(argc, argv, "threads", value))
-  {
-    threads = std::atoi(value.c_str());
-  }
-  vtkSMPTools::Initialize(threads);
 
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv))

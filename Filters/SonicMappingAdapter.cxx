@@ -7,6 +7,8 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkIntArray.h"
 #include "vtkMIDIMapping.h"
 #include "vtkNew.h"
@@ -78,6 +80,16 @@ double ValueOf(vtkDataArray* array, vtkIdType t, int component)
     sum += v * v;
   }
   return std::sqrt(sum);
+}
+
+void RequestWholeExtent(vtkInformation* inInfo)
+{
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    int whole[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+  }
 }
 
 RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component)

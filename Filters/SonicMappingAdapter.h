@@ -14,6 +14,7 @@
 class vtkDataArray;
 class vtkFieldData;
 class vtkImageData;
+class vtkInformation;
 class vtkMIDIMapping;
 
 namespace sonicvolume
@@ -58,6 +59,10 @@ double ValueOf(vtkDataArray* array, vtkIdType t, int component);
 /// A view of image point data as the core's RegularGrid, for the exact march (no copy of the
 /// volume): direct reads for one-component float and double arrays, ValueOf otherwise.
 RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component);
+
+/// Asks an input (its pipeline information) for its whole extent, when it is structured:
+/// for filters that need the whole field whatever the downstream request.
+void RequestWholeExtent(vtkInformation* inInfo);
 
 /// Finite [min, max] of the mapped value over tuples [0, n) (typed dispatch, vtkSMPTools).
 /// Returns false when there is no finite value.

@@ -128,13 +128,7 @@ vtkTypeBool vtkSymmetryProbe::ProcessRequest(
 {
   if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
   {
-    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-    if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      int whole[6];
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
-    }
+    sonicvolume::adapter::RequestWholeExtent(inputVector[0]->GetInformationObject(0));
     return 1;
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))

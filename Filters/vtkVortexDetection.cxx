@@ -1,5 +1,7 @@
 #include "vtkVortexDetection.h"
 
+#include "SonicMappingAdapter.h"
+
 #include "VortexDetection.h"
 #include "VortexLattice.h"
 
@@ -92,13 +94,7 @@ vtkTypeBool vtkVortexDetection::ProcessRequest(
   if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
   {
     // The whole input: vortices and neighbours need the whole layer.
-    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-    if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      int whole[6];
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
-    }
+    sonicvolume::adapter::RequestWholeExtent(inputVector[0]->GetInformationObject(0));
     return 1;
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))

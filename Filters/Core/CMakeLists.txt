@@ -4,6 +4,8 @@
 add_library(SonicVolumeCore STATIC
   AudioFormats.cxx
   AudioFormats.h
+  BulkMapping.cxx
+  BulkMapping.h
   Binaural.cxx
   Binaural.h
   Hrtf.cxx

@@ -1,5 +1,6 @@
 #include "ScaleMapping.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <limits>
@@ -198,15 +199,37 @@ bool ScaleMapping::Configure(const MappingParameters& params, std::string& error
   }
   this->LastDegree = static_cast<int>(degrees) - 1;
   this->Degenerate = !(params.rangeMax > params.rangeMin);
+  // The width overflows for ranges such as [-1e308, 1e308]; it is a denormal (or rounds to
+  // one) for ranges such as [0, 1e-320]. Neither may produce Inf or NaN thresholds.
   const double span = params.rangeMax - params.rangeMin;
-  this->DegreesPerUnit = this->Degenerate ? 0.0 : static_cast<double>(degrees) / span;
+  const bool finiteSpan = std::isfinite(span);
+  this->DegreesPerUnit = 0.0;
+  if (!this->Degenerate && finiteSpan)
+  {
+    const double perUnit = static_cast<double>(degrees) / span;
+    this->DegreesPerUnit = std::isfinite(perUnit) ? perUnit : 0.0; // 0: always search
+  }
   this->Thresholds.resize(degrees + 1);
   for (long long n = 0; n <= degrees; ++n)
   {
-    this->Thresholds[n] = params.rangeMin + span * static_cast<double>(n) / static_cast<double>(degrees);
+    const double a = static_cast<double>(n) / static_cast<double>(degrees);
+    double t = finiteSpan ? params.rangeMin + span * a
+                          : params.rangeMin * (1.0 - a) + params.rangeMax * a;
+    // Rounding may not make the thresholds step backwards or leave the range.
+    t = std::min(std::max(t, n > 0 ? this->Thresholds[n - 1] : params.rangeMin), params.rangeMax);
+    this->Thresholds[n] = t;
   }
+  this->Thresholds[0] = params.rangeMin;
   this->Thresholds[degrees] = params.rangeMax;
   return true;
+}
+
+int ScaleMapping::SearchDegree(double f) const
+{
+  // The number of inner thresholds 1..N-1 at or below f: the n with T[n] <= f < T[n+1].
+  const auto first = this->Thresholds.begin() + 1;
+  const auto last = this->Thresholds.begin() + this->LastDegree + 1;
+  return static_cast<int>(std::upper_bound(first, last, f) - first);
 }
 
 double ScaleMapping::Threshold(int n) const
@@ -258,7 +281,11 @@ double ScaleMapping::ContinuousKey(double f) const
   {
     return k0;
   }
-  const double t = (v - this->Params.rangeMin) / (this->Params.rangeMax - this->Params.rangeMin);
+  const double lo = this->Params.rangeMin;
+  const double hi = this->Params.rangeMax;
+  // Halved when the width overflows a double (a range such as [-1e308, 1e308]).
+  const bool finiteSpan = std::isfinite(hi - lo);
+  const double t = finiteSpan ? (v - lo) / (hi - lo) : (0.5 * v - 0.5 * lo) / (0.5 * hi - 0.5 * lo);
   return k0 + (this->DegreeKeys.back() - k0) * t;
 }
 

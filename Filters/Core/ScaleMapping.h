@@ -113,6 +113,12 @@ public:
 
   /// Degree of a value; follows the OutsideRange policy for values out of range or non-finite.
   /// Inline and branch-light: it is the inner loop of every filter.
+  ///
+  /// Exact for any finite range: the result is the n with Threshold(n) <= f < Threshold(n+1)
+  /// (f == max in the top degree), the same thresholds the ray marcher solves for. A first
+  /// guess from the scaled offset is checked against the stored thresholds; when it is wrong
+  /// (a value within rounding of a threshold, or a range so wide or so narrow that the scaled
+  /// offset is not representable) a binary search over the thresholds decides.
   int Degree(double f) const
   {
     if (f >= this->Params.rangeMin && f <= this->Params.rangeMax) // false for NaN
@@ -121,15 +127,17 @@ public:
       {
         return 0;
       }
-      // First guess from the scaled offset, then one correction step against the stored
-      // thresholds, so that Degree(f) == n exactly when Threshold(n) <= f < Threshold(n+1)
-      // (the ray marcher solves for crossings of the same thresholds). f == max gives N,
-      // which the top degree absorbs (closed on the right).
-      int n = static_cast<int>((f - this->Params.rangeMin) * this->DegreesPerUnit);
-      n = n < this->LastDegree ? n : this->LastDegree;
-      n -= (f < this->Thresholds[n]);
-      n += (n < this->LastDegree && f >= this->Thresholds[n + 1]);
-      return n;
+      // Clamp in double before the conversion: a NaN or an out-of-range product must never
+      // reach the int cast (undefined behaviour, and an index into the threshold table).
+      double x = (f - this->Params.rangeMin) * this->DegreesPerUnit;
+      x = x > 0.0 ? x : 0.0;
+      x = x < this->LastDegree ? x : this->LastDegree;
+      const int n = static_cast<int>(x);
+      if (f >= this->Thresholds[n] && (n == this->LastDegree || f < this->Thresholds[n + 1]))
+      {
+        return n;
+      }
+      return this->SearchDegree(f);
     }
     return this->OutsideDegree(f);
   }
@@ -166,11 +174,13 @@ public:
   double EffectiveValue(double f) const;
 
   /// Lower threshold of degree n: f_min + n * dd (n = N gives f_max). Used by the ray marcher
-  /// to solve for the exact crossings.
+  /// to solve for the exact crossings. Non-decreasing in n for any finite range (a range
+  /// whose width overflows a double is interpolated without forming the width).
   double Threshold(int n) const;
 
 private:
   int OutsideDegree(double f) const;
+  int SearchDegree(double f) const;
 
   MappingParameters Params;
   std::vector<int> StepPattern;

@@ -1,0 +1,275 @@
+#include "BulkMapping.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+// The comparison loops are compiled for AVX-512, AVX2 and the x86-64 baseline, and the loader
+// picks the best the processor has (GCC function multi-versioning): a plugin built once runs
+// at full width on the machine it lands on without -march=native.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define SONIC_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#else
+#define SONIC_VECTOR_CLONES
+#endif
+
+namespace sonicvolume
+{
+namespace
+{
+
+// Values per chunk: the accumulators stay in L1 while every threshold passes over them.
+constexpr int Chunk = 256;
+
+// The smallest float >= d, and the largest float <= d: for a float f, f >= d exactly when
+// f >= RoundUp(d), and f <= d exactly when f <= RoundDown(d).
+float RoundUp(double d)
+{
+  float f = static_cast<float>(d);
+  if (static_cast<double>(f) < d)
+  {
+    f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  }
+  return f;
+}
+
+float RoundDown(double d)
+{
+  float f = static_cast<float>(d);
+  if (static_cast<double>(f) > d)
+  {
+    f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  }
+  return f;
+}
+
+// The compare tables of one output (keys or degrees).
+template <typename T>
+struct Ladder
+{
+  const T* thresholds;
+  const std::int32_t* steps;
+  int count;
+  T lo, hi;
+  std::int32_t base, below, above;
+};
+
+// out[i] = base + sum_t steps[t] [v[i] >= thresholds[t]] inside [lo, hi], the policy's value
+// outside; counts what the policy handled. No branch and no index that depends on the data.
+template <typename T>
+inline __attribute__((always_inline)) void ClimbChunk(const T* __restrict v, int n,
+  const Ladder<T>& ladder, std::int8_t* __restrict out, std::int64_t* notInRange,
+  std::int64_t* nonFinite)
+{
+  alignas(64) std::int32_t acc[Chunk];
+  for (int i = 0; i < n; ++i)
+  {
+    acc[i] = ladder.base;
+  }
+  for (int t = 0; t < ladder.count; ++t)
+  {
+    const T threshold = ladder.thresholds[t];
+    const std::int32_t step = ladder.steps[t];
+    for (int i = 0; i < n; ++i)
+    {
+      acc[i] += v[i] >= threshold ? step : 0;
+    }
+  }
+  const T lo = ladder.lo;
+  const T hi = ladder.hi;
+  std::int32_t outside = 0, odd = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    const T f = v[i];
+    const bool inside = (f >= lo) & (f <= hi); // false for NaN
+    const std::int32_t policy = f > hi ? ladder.above : ladder.below;
+    out[i] = static_cast<std::int8_t>(inside ? acc[i] : policy);
+    outside += !inside;
+    odd += (f - f) != T(0); // NaN for NaN and +-Inf, 0 otherwise
+  }
+  if (notInRange)
+  {
+    *notInRange += outside;
+    *nonFinite += odd;
+  }
+}
+
+SONIC_VECTOR_CLONES
+void ClimbFloat(const float* v, int n, const Ladder<float>& ladder, std::int8_t* out,
+  std::int64_t* notInRange, std::int64_t* nonFinite)
+{
+  ClimbChunk(v, n, ladder, out, notInRange, nonFinite);
+}
+
+SONIC_VECTOR_CLONES
+void ClimbDouble(const double* v, int n, const Ladder<double>& ladder, std::int8_t* out,
+  std::int64_t* notInRange, std::int64_t* nonFinite)
+{
+  ClimbChunk(v, n, ladder, out, notInRange, nonFinite);
+}
+
+inline void Climb(const float* v, int n, const Ladder<float>& l, std::int8_t* out,
+  std::int64_t* notInRange, std::int64_t* nonFinite)
+{
+  ClimbFloat(v, n, l, out, notInRange, nonFinite);
+}
+
+inline void Climb(const double* v, int n, const Ladder<double>& l, std::int8_t* out,
+  std::int64_t* notInRange, std::int64_t* nonFinite)
+{
+  ClimbDouble(v, n, l, out, notInRange, nonFinite);
+}
+
+} // namespace
+
+BulkMapper::BulkMapper(const ScaleMapping& mapping)
+  : Mapping(mapping)
+{
+  const MappingParameters& p = mapping.Parameters();
+  const int degrees = mapping.NumberOfDegrees();
+  const std::vector<int>& keys = mapping.Keys();
+  this->Vectorized = degrees >= 1 && degrees <= MaxComparedDegrees;
+  if (!this->Vectorized)
+  {
+    return;
+  }
+  this->LoD = p.rangeMin;
+  this->HiD = p.rangeMax;
+  this->LoF = RoundUp(p.rangeMin);
+  this->HiF = RoundDown(p.rangeMax);
+  this->TonicKey = keys.front();
+  if (!mapping.IsDegenerate()) // a constant field: every value in range is the tonic
+  {
+    for (int t = 1; t < degrees; ++t)
+    {
+      this->ThresholdsD.push_back(mapping.Threshold(t));
+      this->ThresholdsF.push_back(RoundUp(mapping.Threshold(t)));
+      this->KeySteps.push_back(keys[t] - keys[t - 1]);
+      this->DegreeSteps.push_back(1);
+    }
+  }
+  switch (p.outside)
+  {
+    case OutsideRange::Tonic:
+      this->KeyBelow = this->KeyAbove = keys.front();
+      this->DegreeBelow = this->DegreeAbove = 0;
+      break;
+    case OutsideRange::Clamp:
+      this->KeyBelow = keys.front();
+      this->KeyAbove = keys.back();
+      this->DegreeBelow = 0;
+      this->DegreeAbove = degrees - 1;
+      break;
+    case OutsideRange::Silent:
+      this->KeyBelow = this->KeyAbove = SilentKey;
+      this->DegreeBelow = this->DegreeAbove = SilentDegree;
+      break;
+  }
+}
+
+void BulkMapper::Map(
+  const float* values, std::size_t n, const BulkTargets& out, BulkCounts& counts) const
+{
+  this->MapAny(values, n, out, counts);
+}
+
+void BulkMapper::Map(
+  const double* values, std::size_t n, const BulkTargets& out, BulkCounts& counts) const
+{
+  this->MapAny(values, n, out, counts);
+}
+
+template <typename T>
+void BulkMapper::MapAny(
+  const T* values, std::size_t n, const BulkTargets& out, BulkCounts& counts) const
+{
+  const ScaleMapping& mapping = this->Mapping;
+  if (!this->Vectorized)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double f = static_cast<double>(values[i]);
+      const Note note = mapping.Map(f);
+      if (out.keys)
+      {
+        out.keys[i] = static_cast<std::int8_t>(note.key);
+      }
+      if (out.degrees)
+      {
+        out.degrees[i] = static_cast<std::int8_t>(note.degree);
+      }
+      if (out.frequencies)
+      {
+        out.frequencies[i] = note.frequency;
+      }
+      const bool inside = f >= mapping.Parameters().rangeMin && f <= mapping.Parameters().rangeMax;
+      counts.notInRange += !inside;
+      counts.nonFinite += !std::isfinite(f);
+    }
+    return;
+  }
+
+  constexpr bool isFloat = std::is_same<T, float>::value;
+  const T* thresholds;
+  if constexpr (isFloat)
+  {
+    thresholds = this->ThresholdsF.data();
+  }
+  else
+  {
+    thresholds = this->ThresholdsD.data();
+  }
+  const int count = static_cast<int>(this->KeySteps.size());
+  const T lo = isFloat ? static_cast<T>(this->LoF) : static_cast<T>(this->LoD);
+  const T hi = isFloat ? static_cast<T>(this->HiF) : static_cast<T>(this->HiD);
+  const Ladder<T> keyLadder{ thresholds, this->KeySteps.data(), count, lo, hi, this->TonicKey,
+    this->KeyBelow, this->KeyAbove };
+  const Ladder<T> degreeLadder{ thresholds, this->DegreeSteps.data(), count, lo, hi, 0,
+    this->DegreeBelow, this->DegreeAbove };
+  const bool continuous = mapping.IsContinuous();
+  const std::vector<double>& hz = mapping.Frequencies();
+  const bool needDegrees = out.degrees || out.frequencies;
+  alignas(64) std::int8_t scratch[Chunk];
+
+  std::int64_t notInRange = 0, nonFinite = 0;
+  for (std::size_t begin = 0; begin < n; begin += Chunk)
+  {
+    const int m = static_cast<int>(std::min<std::size_t>(Chunk, n - begin));
+    const T* v = values + begin;
+    // The counts ride along with the first ladder that runs.
+    bool counted = false;
+    if (out.keys)
+    {
+      Climb(v, m, keyLadder, out.keys + begin, &notInRange, &nonFinite);
+      counted = true;
+    }
+    if (needDegrees)
+    {
+      std::int8_t* degrees = out.degrees ? out.degrees + begin : scratch;
+      Climb(v, m, degreeLadder, degrees, counted ? nullptr : &notInRange,
+        counted ? nullptr : &nonFinite);
+      counted = true;
+      if (out.frequencies)
+      {
+        double* f = out.frequencies + begin;
+        for (int i = 0; i < m; ++i)
+        {
+          const int d = degrees[i];
+          f[i] = d < 0 ? 0.0
+                       : (continuous ? mapping.ContinuousFrequency(static_cast<double>(v[i]))
+                                     : hz[static_cast<std::size_t>(d)]);
+        }
+      }
+    }
+    if (!counted)
+    {
+      std::int8_t* sink = scratch;
+      Climb(v, m, keyLadder, sink, &notInRange, &nonFinite);
+    }
+  }
+  counts.notInRange += notInRange;
+  counts.nonFinite += nonFinite;
+}
+
+} // namespace sonicvolume

@@ -4,7 +4,8 @@ Makes a demo field (a small vortex lattice of a type-II superconductor: |psi|^2 
 triangular lattice of Clem vortex cores, with a slow modulation along z), maps it to notes
 with MIDI Field, and writes into OUTDIR (default ./out):
   demo_field.vti       the field
-  demo_midi.vti        the field with ScaleDegree, MIDIKey and Frequency
+  demo_midi.vti        the field with MIDIKey (1 byte per voxel) and the MIDI_* mapping
+                       record (ScaleDegree and Frequency are opt-in, not needed here)
   demo_volume.png      a volume rendering coloured by note, with the piano legend and the
                        scan ray
   demo_ray.wav         the scan ray through the vortex row, sonified (16-bit PCM, 48 kHz)

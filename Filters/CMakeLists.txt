@@ -16,8 +16,8 @@ list(APPEND classes vtkSymmetryProbe vtkVortexDetection vtkVortexLatticeSource)
 
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
-  SOURCES SonicMappingAdapter.cxx
-  PRIVATE_HEADERS SonicMappingAdapter.h)
+  SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicMappingAdapter.cxx
+  PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicMappingAdapter.h)
 
 # The core is linked privately: no VTK consumer sees its headers through this module.
 vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Core)

@@ -1,8 +1,6 @@
 #include "SonicMappingAdapter.h"
 
-#include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
-#include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -12,8 +10,6 @@
 #include "vtkIntArray.h"
 #include "vtkMIDIMapping.h"
 #include "vtkNew.h"
-#include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -130,54 +126,14 @@ RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component)
   return grid;
 }
 
-namespace
-{
-struct FiniteRangeWorker
-{
-  double Range[2] = { std::numeric_limits<double>::infinity(),
-    -std::numeric_limits<double>::infinity() };
-
-  template <typename ArrayT>
-  void operator()(ArrayT* array, int component)
-  {
-    const auto tuples = vtk::DataArrayTupleRange(array);
-    struct MinMax
-    {
-      double Min = std::numeric_limits<double>::infinity();
-      double Max = -std::numeric_limits<double>::infinity();
-    };
-    vtkSMPThreadLocal<MinMax> local;
-    vtkSMPTools::For(0, tuples.size(), [&](vtkIdType begin, vtkIdType end) {
-      MinMax& mm = local.Local();
-      for (vtkIdType t = begin; t < end; ++t)
-      {
-        const double f = ScalarOf(tuples, t, component);
-        if (std::isfinite(f))
-        {
-          mm.Min = std::min(mm.Min, f);
-          mm.Max = std::max(mm.Max, f);
-        }
-      }
-    });
-    for (const MinMax& mm : local)
-    {
-      this->Range[0] = std::min(this->Range[0], mm.Min);
-      this->Range[1] = std::max(this->Range[1], mm.Max);
-    }
-  }
-};
-} // namespace
-
 bool FiniteRange(vtkDataArray* array, int component, double range[2])
 {
-  FiniteRangeWorker worker;
-  if (!vtkArrayDispatch::Dispatch::Execute(array, worker, component))
-  {
-    worker(array, component); // an unusual array type: the generic vtkDataArray path
-  }
-  range[0] = worker.Range[0];
-  range[1] = worker.Range[1];
-  return range[0] <= range[1];
+  // VTK keeps the range in the array's information, keyed on the array's modification time:
+  // a ray move, a new pattern or a new tonic on unchanged data reads no value again. VTK's
+  // component -1 is the Euclidean magnitude, as ours.
+  const int numComps = array->GetNumberOfComponents();
+  array->GetFiniteRange(range, numComps == 1 ? 0 : component);
+  return range[0] <= range[1]; // VTK leaves [max, lowest] when no value is finite
 }
 
 namespace

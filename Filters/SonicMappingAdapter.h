@@ -64,7 +64,8 @@ RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component);
 /// for filters that need the whole field whatever the downstream request.
 void RequestWholeExtent(vtkInformation* inInfo);
 
-/// Finite [min, max] of the mapped value over tuples [0, n) (typed dispatch, vtkSMPTools).
+/// Finite [min, max] of the mapped value (one component, or the magnitude for -1). VTK's
+/// cached range of the array: computed once per modification of the array, free after that.
 /// Returns false when there is no finite value.
 bool FiniteRange(vtkDataArray* array, int component, double range[2]);
 

@@ -1,6 +1,9 @@
 #include "vtkMIDIField.h"
 
+#include "BulkMapping.h"
 #include "ScaleMapping.h"
+#include "SonicAllCoresScope.h"
+#include "SonicLargeArrays.h"
 #include "SonicMappingAdapter.h"
 
 #include "vtkArrayDispatch.h"
@@ -10,20 +13,22 @@
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
 #include "vtkMIDIMapping.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkSignedCharArray.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkMIDIField);
 
@@ -31,62 +36,75 @@ namespace
 {
 using sonicvolume::adapter::ScalarOf;
 
-// Pass 2: value -> degree, key, Hz for tuples [begin, end), counting the values the policy
-// handled (non-finite, out of range) so the filter can warn once instead of per value.
+// Values handed to one BulkMapper call: large enough to amortise the call, small enough for a
+// conversion buffer that stays in cache.
+constexpr vtkIdType Grain = 1 << 16;
+
+// Maps tuples [begin, end) on every core into the targets, counting what the OutsideRange
+// policy handled. Contiguous one-component float and double arrays are read in place; any
+// other array (other types, several components, SOA layouts) is converted to double a grain
+// at a time through its typed tuple range (no virtual call per value).
 struct MapWorker
 {
-  const sonicvolume::ScaleMapping* Mapping = nullptr;
-  int* Degrees = nullptr;
-  int* Keys = nullptr;
-  double* Frequencies = nullptr;
-  vtkIdType NonFinite = 0;
-  vtkIdType OutOfRange = 0;
+  const sonicvolume::BulkMapper* Mapper = nullptr;
+  sonicvolume::BulkTargets Out;
+  sonicvolume::BulkCounts Counts;
+
+  sonicvolume::BulkTargets At(vtkIdType t) const
+  {
+    sonicvolume::BulkTargets o;
+    o.keys = this->Out.keys ? this->Out.keys + t : nullptr;
+    o.degrees = this->Out.degrees ? this->Out.degrees + t : nullptr;
+    o.frequencies = this->Out.frequencies ? this->Out.frequencies + t : nullptr;
+    return o;
+  }
+
+  template <typename ValueT>
+  void Contiguous(const ValueT* values, vtkIdType begin, vtkIdType end)
+  {
+    vtkSMPThreadLocal<sonicvolume::BulkCounts> local;
+    vtkSMPTools::For(begin, end, Grain, [&](vtkIdType b, vtkIdType e) {
+      this->Mapper->Map(values + b, static_cast<std::size_t>(e - b), this->At(b), local.Local());
+    });
+    this->Gather(local);
+  }
 
   template <typename ArrayT>
   void operator()(ArrayT* array, int component, vtkIdType begin, vtkIdType end)
   {
     const auto tuples = vtk::DataArrayTupleRange(array);
-    const sonicvolume::ScaleMapping& mapping = *this->Mapping;
-    const double lo = mapping.Parameters().rangeMin;
-    const double hi = mapping.Parameters().rangeMax;
-    struct Counts
-    {
-      vtkIdType NonFinite = 0;
-      vtkIdType OutOfRange = 0;
-    };
-    vtkSMPThreadLocal<Counts> local;
-    int* degrees = this->Degrees;
-    int* keys = this->Keys;
-    double* hz = this->Frequencies;
-    vtkSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) {
-      Counts& c = local.Local();
+    vtkSMPThreadLocal<sonicvolume::BulkCounts> local;
+    vtkSMPThreadLocal<std::vector<double>> buffers;
+    vtkSMPTools::For(begin, end, Grain, [&](vtkIdType b, vtkIdType e) {
+      std::vector<double>& values = buffers.Local();
+      values.resize(static_cast<std::size_t>(e - b));
       for (vtkIdType t = b; t < e; ++t)
       {
-        const double f = ScalarOf(tuples, t, component);
-        const sonicvolume::Note note = mapping.Map(f);
-        degrees[t] = note.degree;
-        keys[t] = note.key;
-        hz[t] = note.frequency;
-        if (!(f >= lo && f <= hi))
-        {
-          if (std::isfinite(f))
-          {
-            ++c.OutOfRange;
-          }
-          else
-          {
-            ++c.NonFinite;
-          }
-        }
+        values[static_cast<std::size_t>(t - b)] = ScalarOf(tuples, t, component);
       }
+      this->Mapper->Map(values.data(), values.size(), this->At(b), local.Local());
     });
-    for (const Counts& c : local)
+    this->Gather(local);
+  }
+
+  void Gather(vtkSMPThreadLocal<sonicvolume::BulkCounts>& local)
+  {
+    for (const sonicvolume::BulkCounts& c : local)
     {
-      this->NonFinite += c.NonFinite;
-      this->OutOfRange += c.OutOfRange;
+      this->Counts.notInRange += c.notInRange;
+      this->Counts.nonFinite += c.nonFinite;
     }
   }
 };
+
+// The contiguous values of a one-component float or double AOS array, else null.
+template <typename ArrayT>
+const typename ArrayT::ValueType* ContiguousValues(vtkDataArray* array, int component)
+{
+  ArrayT* typed = ArrayT::FastDownCast(array);
+  return typed && component == 0 && array->GetNumberOfComponents() == 1 ? typed->GetPointer(0)
+                                                                         : nullptr;
+}
 
 } // namespace
 
@@ -127,6 +145,7 @@ const char* vtkMIDIField::GetLegendAnnotations()
 int vtkMIDIField::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const sonicvolume::adapter::AllCoresScope allCores;
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkDataSet* output = vtkDataSet::GetData(outputVector);
   if (!input || !output)
@@ -161,7 +180,7 @@ int vtkMIDIField::RequestData(
       << (scalars->GetName() ? scalars->GetName() : "") << "' is neither.");
     return 0;
   }
-    std::string error;
+  std::string error;
   int component = -1;
   if (!sonicvolume::adapter::SelectComponent(this->Mapping, scalars, component, error))
   {
@@ -208,69 +227,93 @@ int vtkMIDIField::RequestData(
   this->MappedRange[1] = range[1];
 
   const vtkIdType numTuples = scalars->GetNumberOfTuples();
-  // Reuse the previous execution's arrays when this filter holds the only reference (the
-  // previous output let go of them in ShallowCopy above) and the size matches: no allocation
-  // and no first-touch page faults on re-execution. Otherwise allocate new ones.
-  const auto reusable = [numTuples](vtkDataArray* a) {
-    return a && a->GetReferenceCount() == 1 && a->GetNumberOfTuples() == numTuples;
-  };
-  if (!reusable(this->Degrees) || !reusable(this->Keys) || !reusable(this->Hz))
+  // Only what the scene asked for, each array reused from the previous execution while no
+  // one else holds it (the previous output let go of them in ShallowCopy above).
+  using sonicvolume::adapter::ReuseOrNewLargeArray;
+  vtkSignedCharArray* keys = ReuseOrNewLargeArray(this->Keys, "MIDIKey", numTuples);
+  vtkSignedCharArray* degrees = this->ComputeScaleDegree
+    ? ReuseOrNewLargeArray(this->Degrees, "ScaleDegree", numTuples)
+    : nullptr;
+  vtkDoubleArray* hz =
+    this->ComputeFrequency ? ReuseOrNewLargeArray(this->Hz, "Frequency", numTuples) : nullptr;
+  if (!keys || (this->ComputeScaleDegree && !degrees) || (this->ComputeFrequency && !hz))
   {
-    this->Degrees = vtkSmartPointer<vtkIntArray>::New();
-    this->Degrees->SetName("ScaleDegree");
-    this->Degrees->SetNumberOfTuples(numTuples);
-    this->Keys = vtkSmartPointer<vtkIntArray>::New();
-    this->Keys->SetName("MIDIKey");
-    this->Keys->SetNumberOfTuples(numTuples);
-    this->Hz = vtkSmartPointer<vtkDoubleArray>::New();
-    this->Hz->SetName("Frequency");
-    this->Hz->SetNumberOfTuples(numTuples);
+    vtkErrorMacro("MIDI Field: cannot allocate the output arrays for "
+      << numTuples << " values; turn off Compute Scale Degree / Compute Frequency or use a "
+                      "smaller field.");
+    return 0;
   }
-  vtkIntArray* degrees = this->Degrees;
-  vtkIntArray* keys = this->Keys;
-  vtkDoubleArray* hz = this->Hz;
+  if (!this->ComputeScaleDegree)
+  {
+    this->Degrees = nullptr;
+  }
+  if (!this->ComputeFrequency)
+  {
+    this->Hz = nullptr;
+  }
 
+  const sonicvolume::BulkMapper mapper(mapping);
   MapWorker mapWorker;
-  mapWorker.Mapping = &mapping;
-  mapWorker.Degrees = degrees->GetPointer(0);
-  mapWorker.Keys = keys->GetPointer(0);
-  mapWorker.Frequencies = hz->GetPointer(0);
+  mapWorker.Mapper = &mapper;
+  mapWorker.Out.keys = keys->GetPointer(0);
+  mapWorker.Out.degrees = degrees ? degrees->GetPointer(0) : nullptr;
+  mapWorker.Out.frequencies = hz ? hz->GetPointer(0) : nullptr;
+  const float* floats = ContiguousValues<vtkFloatArray>(scalars, component);
+  const double* doubles = ContiguousValues<vtkDoubleArray>(scalars, component);
   // Chunks, so that ParaView sees progress and can abort a long mapping.
-  const vtkIdType chunks = numTuples > (1 << 22) ? 10 : 1;
+  const vtkIdType chunks = numTuples > (1 << 24) ? 10 : 1;
   for (vtkIdType c = 0; c < chunks; ++c)
   {
     const vtkIdType begin = numTuples * c / chunks;
     const vtkIdType end = numTuples * (c + 1) / chunks;
-    if (!vtkArrayDispatch::Dispatch::Execute(scalars, mapWorker, component, begin, end))
+    if (floats)
+    {
+      mapWorker.Contiguous(floats, begin, end);
+    }
+    else if (doubles)
+    {
+      mapWorker.Contiguous(doubles, begin, end);
+    }
+    else if (!vtkArrayDispatch::Dispatch::Execute(scalars, mapWorker, component, begin, end))
     {
       mapWorker(scalars, component, begin, end);
     }
-    this->UpdateProgress(static_cast<double>(c + 1) / chunks);
+    if (chunks > 1)
+    {
+      this->UpdateProgress(static_cast<double>(c + 1) / chunks);
+    }
     if (this->GetAbortExecute())
     {
       break;
     }
   }
-  if (mapWorker.NonFinite > 0)
+  const vtkIdType nonFinite = mapWorker.Counts.nonFinite;
+  const vtkIdType outOfRange = mapWorker.Counts.notInRange - nonFinite;
+  if (nonFinite > 0)
   {
-    vtkWarningMacro("MIDI Field: " << mapWorker.NonFinite << " NaN or Inf value(s) in '"
+    vtkWarningMacro("MIDI Field: " << nonFinite << " NaN or Inf value(s) in '"
                                    << scalars->GetName() << "' mapped by OutsideRange = "
                                    << sonicvolume::OutsideRangeName(mapping.Parameters().outside) << ".");
   }
-  if (mapWorker.OutOfRange > 0)
+  if (outOfRange > 0)
   {
-    vtkDebugMacro(<< mapWorker.OutOfRange << " value(s) outside the custom range.");
+    vtkDebugMacro(<< outOfRange << " value(s) outside the custom range.");
   }
 
-  degrees->Modified();
   keys->Modified();
-  hz->Modified();
-
   vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_POINTS
     ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
     : static_cast<vtkDataSetAttributes*>(output->GetCellData());
-  attributes->AddArray(degrees);
-  attributes->AddArray(hz);
+  if (degrees)
+  {
+    degrees->Modified();
+    attributes->AddArray(degrees);
+  }
+  if (hz)
+  {
+    hz->Modified();
+    attributes->AddArray(hz);
+  }
   attributes->AddArray(keys);
   // Colour by note by default. SetScalars() would replace the input's active scalars array;
   // SetActiveScalars keeps it and only moves the flag.
@@ -284,6 +327,8 @@ int vtkMIDIField::RequestData(
 void vtkMIDIField::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "ComputeScaleDegree: " << this->ComputeScaleDegree << "\n";
+  os << indent << "ComputeFrequency: " << this->ComputeFrequency << "\n";
   os << indent << "Mapping:\n";
   this->Mapping->PrintSelf(os, indent.GetNextIndent());
 }

@@ -8,10 +8,18 @@
  * f = f_max maps to the top degree N-1 (every degree has the same width). The settings live
  * in a vtkMIDIMapping (GetMapping()), shared with the other SonicVolume filters.
  *
- * Output: the input, plus arrays ScaleDegree (int), MIDIKey (int, made the active scalars)
- * and Frequency (double, Hz) on the same association as the chosen array, and field data
- * arrays MIDI_* that record the mapping (scale, steps, tonic, octaves, range, A4, policy,
- * thresholds, the keys and their note names) for downstream filters and the legend.
+ * Output: the input, plus MIDIKey (signed char: 0-127, -1 for Silent; made the active
+ * scalars) on the same association as the chosen array, and field data arrays MIDI_* that
+ * record the mapping (scale, steps, tonic, octaves, range, A4, policy, thresholds, the keys
+ * and their note names) for downstream filters and the legend. ScaleDegree (signed char, -1
+ * for Silent) and Frequency (double, Hz) are computed only when asked for
+ * (ComputeScaleDegree, ComputeFrequency): one byte per value of fresh output instead of 16,
+ * and the MIDI_* tables give the degree and frequency of every key anyway.
+ *
+ * Fast by construction: the range is VTK's cached range of the array (no pass over unchanged
+ * data), the mapping runs on every core (see SonicLargeArrays.h), float and double arrays are
+ * mapped without conversion by sonicvolume::BulkMapper, and the output arrays are reused on
+ * re-execution or allocated on huge pages.
  *
  * Values outside the range or not finite follow the mapping's OutsideRange: Tonic (the
  * paper's choice), Clamp, or Silent (degree -1, key -1, frequency 0).
@@ -24,8 +32,8 @@
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
 class vtkDoubleArray;
-class vtkIntArray;
 class vtkMIDIMapping;
+class vtkSignedCharArray;
 
 class SONICVOLUMEFILTERS_EXPORT vtkMIDIField : public vtkDataSetAlgorithm
 {
@@ -43,6 +51,21 @@ public:
 
   /// "key;name;..." of the current mapping's notes, for the legend (forwards to the mapping).
   const char* GetLegendAnnotations();
+
+  ///@{
+  /// Also write ScaleDegree (signed char, 0..N-1, -1 for Silent). Default off.
+  vtkSetMacro(ComputeScaleDegree, bool);
+  vtkGetMacro(ComputeScaleDegree, bool);
+  vtkBooleanMacro(ComputeScaleDegree, bool);
+  ///@}
+
+  ///@{
+  /// Also write Frequency (double, Hz; the continuous pitch when the mapping has it; 0 for
+  /// Silent). Default off.
+  vtkSetMacro(ComputeFrequency, bool);
+  vtkGetMacro(ComputeFrequency, bool);
+  vtkBooleanMacro(ComputeFrequency, bool);
+  ///@}
 
   /// The range used by the last execution (the data's or the custom one).
   vtkGetVector2Macro(MappedRange, double);
@@ -62,9 +85,11 @@ private:
 
   vtkSmartPointer<vtkMIDIMapping> Mapping;
   double MappedRange[2] = { 0.0, 0.0 };
+  bool ComputeScaleDegree = false;
+  bool ComputeFrequency = false;
   // The last execution's output arrays, reused while no one else holds them.
-  vtkSmartPointer<vtkIntArray> Degrees;
-  vtkSmartPointer<vtkIntArray> Keys;
+  vtkSmartPointer<vtkSignedCharArray> Degrees;
+  vtkSmartPointer<vtkSignedCharArray> Keys;
   vtkSmartPointer<vtkDoubleArray> Hz;
 };
 

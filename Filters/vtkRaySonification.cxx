@@ -5,6 +5,7 @@
 #include "ModalSynth.h"
 #include "RayMarch.h"
 #include "ScaleMapping.h"
+#include "SonicAllCoresScope.h"
 #include "SonicMappingAdapter.h"
 
 #include "vtkCellArray.h"
@@ -802,6 +803,7 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
 int vtkRaySonification::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const sonicvolume::adapter::AllCoresScope allCores;
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkTable* audio = vtkTable::GetData(outputVector, 0);
   vtkPolyData* segments = vtkPolyData::GetData(outputVector, 1);

@@ -3,6 +3,7 @@
 #include "ModalSynth.h"
 #include "RayMarch.h"
 #include "ScaleMapping.h"
+#include "SonicAllCoresScope.h"
 #include "SonicMappingAdapter.h"
 #include "SymmetryProbe.h"
 
@@ -254,6 +255,7 @@ bool vtkSymmetryProbe::RayB(
 int vtkSymmetryProbe::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const sonicvolume::adapter::AllCoresScope allCores;
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkTable* audio = vtkTable::GetData(outputVector, 0);
   vtkTable* perTime = vtkTable::GetData(outputVector, 1);

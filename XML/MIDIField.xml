@@ -9,12 +9,15 @@
         becomes a MIDI key by the scale's interval pattern counted from the tonic, and the key
         a frequency by equal temperament (f = A4 x 2^((key - 69)/12)). Every degree covers an
         interval of the same width; f = f_max belongs to the top degree N - 1, so the highest
-        note is one scale step below the closing octave. The output is the input with three
-        new arrays on the same points or cells as the chosen array: ScaleDegree (int),
-        MIDIKey (int, the active scalars) and Frequency (double, Hz). Field data arrays
-        MIDI_* record the mapping (scale, steps, tonic, octaves, range, thresholds, keys and
-        note names). A constant field maps to the tonic with a warning; NaN and Inf follow
-        OutsideRange with a warning.
+        note is one scale step below the closing octave. The output is the input with MIDIKey
+        (signed char: the key 0-127, -1 for Silent; the active scalars) on the same points or
+        cells as the chosen array: one byte per value, so mapping a large field costs little
+        more than reading it. ScaleDegree (signed char) and Frequency (double, Hz) are added
+        only when Compute Scale Degree / Compute Frequency are on. Field data arrays MIDI_*
+        record the mapping (scale, steps, tonic, octaves, range, thresholds, the key of every
+        degree and its note name), from which degree and frequency of any key can be read.
+        A constant field maps to the tonic with a warning; NaN and Inf follow OutsideRange
+        with a warning.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -60,6 +63,28 @@
           <Property name="ContinuousPitch"/>
         </ExposedProperties>
       </SubProxy>
+
+      <IntVectorProperty name="ComputeScaleDegree" label="Compute Scale Degree"
+                         command="SetComputeScaleDegree" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Also write ScaleDegree (signed char: the degree 0 .. N-1 within the scale, -1 for
+          Silent). Off by default: MIDIKey and the MIDI_Keys field data give the degree of
+          every key, and an extra byte per value costs time on large fields.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ComputeFrequency" label="Compute Frequency"
+                         command="SetComputeFrequency" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Also write Frequency (double, Hz: A4 x 2^((key - 69)/12), or the continuous pitch of
+          the value when Continuous Pitch is on; 0 for Silent). Off by default: 8 bytes per
+          value; the frequency of every key follows from MIDIKey and MIDI_A4Frequency.
+        </Documentation>
+      </IntVectorProperty>
 
       <StringVectorProperty name="LegendAnnotations" command="GetLegendAnnotations"
                             information_only="1" number_of_elements="1">

@@ -125,7 +125,8 @@
           What values outside the range, NaN and Inf become. Tonic (the paper's choice): degree
           0, so the listener keeps the reference pitch. Clamp: the nearest end of the scale
           (NaN, which has no nearest end, goes to the tonic). Silent: ScaleDegree -1,
-          MIDIKey -1 and Frequency 0.
+          MIDIKey -1 and Frequency 0 (MIDI Field writes ScaleDegree and Frequency only with
+          Compute Scale Degree and Compute Frequency on).
         </Documentation>
       </IntVectorProperty>
 
@@ -138,10 +139,10 @@
           from the tonic K_0 at f_min to the top degree's key K_top at f_max, Hz = A4 x
           2^((k - 69)/12), so that a tiny field difference gives a tiny frequency difference
           (an audible beat between two rays). ScaleDegree and MIDIKey stay quantised (the
-          legend and the sound matrix); MIDI Field's Frequency array becomes continuous; on a
-          ray each modal area keeps its quantised timing and sounds at the continuous pitch of
-          its mean value along the ray (values outside the range counting as the Outside
-          Range policy puts them).
+          legend and the sound matrix); MIDI Field's Frequency array (with Compute Frequency
+          on) becomes continuous; on a ray each modal area keeps its quantised timing and
+          sounds at the continuous pitch of its mean value along the ray (values outside the
+          range counting as the Outside Range policy puts them).
         </Documentation>
       </IntVectorProperty>
 

@@ -31,7 +31,8 @@
 //   Core/FiniteRange        finite min/max over the raw buffer, one thread: a replica of the
 //                           filter's pass 1 (the filter scans the data once for its range).
 //   MIDIField/Update        vtkMIDIField::Modified() + Update() on the vtkImageData (the
-//                           filter's whole RequestData, allocation included).
+//                           filter's whole RequestData, allocation included), default output:
+//                           the 1 B/voxel MIDIKey only (ScaleDegree and Frequency off).
 #include "vtkMIDIField.h"
 
 #include "ScaleMapping.h"
@@ -39,7 +40,7 @@
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkIntArray.h"
+#include "vtkSignedCharArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
@@ -311,9 +312,9 @@ void BM_MIDIFieldUpdate(benchmark::State& state)
     filter->Update();
     benchmark::ClobberMemory();
   }
-  // A sanity check, not a test of time: the output must hold the keys.
+  // A sanity check, not a test of time: the output must hold the keys (1 byte each).
   vtkDataSet* out = filter->GetOutput();
-  vtkIntArray* keys = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("MIDIKey"));
+  vtkSignedCharArray* keys = vtkSignedCharArray::SafeDownCast(out->GetPointData()->GetArray("MIDIKey"));
   if (!keys || keys->GetNumberOfTuples() != field.Voxels)
   {
     state.SkipWithError("vtkMIDIField produced no MIDIKey array of the input's size");

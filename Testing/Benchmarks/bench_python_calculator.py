@@ -8,8 +8,8 @@ A benchmark, not a test. Builds the N^3 float32 field of BenchMIDIField.cxx in p
 SonicVolumeBenchmarks prints too), then times, rotating the order in every round so all cases
 see the same machine noise:
 
-  MIDIField                     Major, 2 octaves, tonic 60 (the defaults): ScaleDegree, MIDIKey
-                                and Frequency (16 B/voxel of output).
+  MIDIField                     Major, 2 octaves, tonic 60 (the defaults): MIDIKey only (1 B/voxel
+                                of output, signed char; ScaleDegree and Frequency are off).
   PythonCalculator (thresholds) MIDIKey only (4 B/voxel), with ScaleMapping's thresholds: its
                                 keys equal MIDIField's exactly (checked). The fair comparison.
   PythonCalculator (floor)      MIDIKey only, degree = clip(floor((f-min)/(max-min)*14), 0, 13):

@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkShortArray.h"
+#include "vtkSignedCharArray.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -73,10 +74,11 @@ vtkSmartPointer<ArrayT> Ramp(const char* name, int n)
   return a;
 }
 
+// MIDIKey is 1 byte per value: vtkSignedCharArray, -1 for Silent.
 std::vector<int> Keys(vtkDataSetAttributes* attributes)
 {
   std::vector<int> keys;
-  vtkIntArray* a = vtkIntArray::SafeDownCast(attributes->GetArray("MIDIKey"));
+  vtkSignedCharArray* a = vtkSignedCharArray::SafeDownCast(attributes->GetArray("MIDIKey"));
   EXPECT_NE(a, nullptr);
   for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
   {
@@ -130,13 +132,15 @@ vtkSmartPointer<vtkUnstructuredGrid> HexChain()
 TEST(MIDIField, ImagePointDataRampGivesTheScaleTable)
 {
   FilterRun run;
+  run.Filter->ComputeScaleDegreeOn(); // ScaleDegree and Frequency are opt-in
+  run.Filter->ComputeFrequencyOn();
   auto image = RampImage(Ramp<vtkFloatArray>("f", 15));
   vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
   ASSERT_NE(out, nullptr);
   EXPECT_TRUE(run.Log->Errors.empty());
   EXPECT_EQ(Keys(out->GetPointData()), ExpectedRampKeys(15));
   // f = f_max (14) is in the top degree 13.
-  auto* degrees = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("ScaleDegree"));
+  auto* degrees = vtkSignedCharArray::SafeDownCast(out->GetPointData()->GetArray("ScaleDegree"));
   ASSERT_NE(degrees, nullptr);
   EXPECT_EQ(degrees->GetValue(14), 13);
   auto* hz = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("Frequency"));
@@ -363,9 +367,11 @@ TEST(MIDIField, NaNAndInfFollowThePolicyWithAWarning)
   {
     FilterRun run;
     run.Filter->GetMapping()->SetOutsideRange(vtkMIDIMapping::SILENT);
+    run.Filter->ComputeFrequencyOn();
     vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
     EXPECT_EQ(Keys(out->GetPointData()), (std::vector<int>{ 60, -1, 72, -1, 83, -1 }));
     auto* hz = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("Frequency"));
+    ASSERT_NE(hz, nullptr);
     EXPECT_EQ(hz->GetValue(1), 0.0);
   }
 }
@@ -430,7 +436,7 @@ TEST(MIDIField, LargeImageMatchesTheCoreMappingEverywhere)
   image->GetPointData()->AddArray(f);
   FilterRun run;
   vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
-  auto* keys = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("MIDIKey"));
+  auto* keys = vtkSignedCharArray::SafeDownCast(out->GetPointData()->GetArray("MIDIKey"));
   ASSERT_NE(keys, nullptr);
   double range[2];
   run.Filter->GetMappedRange(range);
@@ -449,4 +455,114 @@ TEST(MIDIField, LargeImageMatchesTheCoreMappingEverywhere)
     mismatches += keys->GetValue(i) != CMajor2[n];
   }
   EXPECT_EQ(mismatches, 0);
+}
+
+TEST(MIDIField, DefaultOutputIsOneByteKeysOnly)
+{
+  // Points: 1 B/voxel of output, MIDIKey only; ScaleDegree and Frequency are opt-in.
+  {
+    FilterRun run;
+    vtkDataSet* out = run.Execute(
+      RampImage(Ramp<vtkFloatArray>("f", 15)), "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    ASSERT_NE(out, nullptr);
+    EXPECT_TRUE(run.Log->Errors.empty());
+    vtkDataArray* keys = out->GetPointData()->GetArray("MIDIKey");
+    ASSERT_NE(keys, nullptr);
+    EXPECT_NE(vtkSignedCharArray::SafeDownCast(keys), nullptr) << keys->GetClassName();
+    EXPECT_EQ(keys->GetDataTypeSize(), 1);
+    EXPECT_EQ(keys->GetNumberOfComponents(), 1);
+    EXPECT_EQ(out->GetPointData()->GetScalars(), keys) << "MIDIKey stays the active scalars";
+    EXPECT_EQ(Keys(out->GetPointData()), ExpectedRampKeys(15));
+    EXPECT_EQ(out->GetPointData()->GetAbstractArray("ScaleDegree"), nullptr);
+    EXPECT_EQ(out->GetPointData()->GetAbstractArray("Frequency"), nullptr);
+    // The tables that give degree and Hz for a key are still recorded.
+    EXPECT_NE(out->GetFieldData()->GetArray("MIDI_Keys"), nullptr);
+    EXPECT_NE(out->GetFieldData()->GetArray("MIDI_A4Frequency"), nullptr);
+  }
+  // Cells: the same, and nothing on the points.
+  {
+    FilterRun run;
+    vtkDataSet* out = run.Execute(HexChain(), "cx", vtkDataObject::FIELD_ASSOCIATION_CELLS);
+    ASSERT_NE(out, nullptr);
+    EXPECT_NE(vtkSignedCharArray::SafeDownCast(out->GetCellData()->GetArray("MIDIKey")), nullptr);
+    EXPECT_EQ(out->GetCellData()->GetAbstractArray("ScaleDegree"), nullptr);
+    EXPECT_EQ(out->GetCellData()->GetAbstractArray("Frequency"), nullptr);
+    EXPECT_EQ(out->GetPointData()->GetAbstractArray("MIDIKey"), nullptr);
+    EXPECT_EQ(out->GetPointData()->GetAbstractArray("ScaleDegree"), nullptr);
+    EXPECT_EQ(out->GetPointData()->GetAbstractArray("Frequency"), nullptr);
+  }
+}
+
+TEST(MIDIField, OptInDegreeAndFrequencyAgreeWithKeysAndTheKeyTable)
+{
+  // f = 0..14 and NaN over the custom range [4, 10], Silent outside, A4 = 442 Hz: in-range
+  // degrees 0, 2, 4, 7, 9, 11, 13 (width 3/7) and Silent values below, above and for NaN.
+  vtkSmartPointer<vtkFloatArray> f = Ramp<vtkFloatArray>("f", 15);
+  f->InsertNextValue(std::numeric_limits<float>::quiet_NaN());
+  auto image = RampImage(f);
+  FilterRun run;
+  run.Filter->GetMapping()->SetUseCustomRange(true);
+  run.Filter->GetMapping()->SetCustomRange(4.0, 10.0);
+  run.Filter->GetMapping()->SetOutsideRange(vtkMIDIMapping::SILENT);
+  run.Filter->GetMapping()->SetA4Frequency(442.0);
+  run.Filter->ComputeScaleDegreeOn();
+  run.Filter->ComputeFrequencyOn();
+  vtkDataSet* out = run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  ASSERT_NE(out, nullptr);
+  EXPECT_TRUE(run.Log->Errors.empty());
+
+  auto* keys = vtkSignedCharArray::SafeDownCast(out->GetPointData()->GetArray("MIDIKey"));
+  auto* degrees = vtkSignedCharArray::SafeDownCast(out->GetPointData()->GetArray("ScaleDegree"));
+  auto* hz = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("Frequency"));
+  ASSERT_NE(keys, nullptr);
+  ASSERT_NE(degrees, nullptr) << "ScaleDegree is a vtkSignedCharArray when on";
+  ASSERT_NE(hz, nullptr) << "Frequency is a vtkDoubleArray when on";
+  ASSERT_EQ(keys->GetNumberOfTuples(), 16);
+  ASSERT_EQ(degrees->GetNumberOfTuples(), 16);
+  ASSERT_EQ(hz->GetNumberOfTuples(), 16);
+  EXPECT_STREQ(out->GetPointData()->GetScalars()->GetName(), "MIDIKey");
+
+  vtkDataArray* table = out->GetFieldData()->GetArray("MIDI_Keys");
+  vtkDataArray* a4 = out->GetFieldData()->GetArray("MIDI_A4Frequency");
+  ASSERT_NE(table, nullptr);
+  ASSERT_NE(a4, nullptr);
+  ASSERT_EQ(table->GetNumberOfTuples(), 14);
+  EXPECT_EQ(a4->GetTuple1(0), 442.0);
+  for (int d = 0; d < 14; ++d)
+  {
+    EXPECT_EQ(table->GetTuple1(d), CMajor2[d]) << "MIDI_Keys[" << d << "]";
+  }
+
+  const std::vector<int> expectedDegrees = { -1, -1, -1, -1, 0, 2, 4, 7, 9, 11, 13, -1, -1, -1,
+    -1, -1 };
+  for (vtkIdType i = 0; i < 16; ++i)
+  {
+    const int key = keys->GetValue(i);
+    const int degree = degrees->GetValue(i);
+    EXPECT_EQ(degree, expectedDegrees[i]) << "value " << i;
+    if (degree < 0)
+    {
+      // Silent: key -1, degree -1, 0 Hz.
+      EXPECT_EQ(key, -1) << "value " << i;
+      EXPECT_EQ(hz->GetValue(i), 0.0) << "value " << i;
+      continue;
+    }
+    ASSERT_LT(degree, 14);
+    EXPECT_EQ(key, static_cast<int>(table->GetTuple1(degree))) << "degree " << degree;
+    const double want = a4->GetTuple1(0) * std::exp2((key - 69.0) / 12.0);
+    EXPECT_NEAR(hz->GetValue(i), want, 1e-9 * want) << "key " << key;
+  }
+  // An independent anchor: f = 4 is the tonic C4, 442 * 2^(-9/12) Hz.
+  EXPECT_NEAR(hz->GetValue(4), 262.81477241560134, 1e-9 * 262.8);
+
+  // Switched off again, the next execution drops them; MIDIKey is unchanged.
+  run.Filter->SetComputeScaleDegree(false);
+  run.Filter->SetComputeFrequency(false);
+  run.Filter->Update();
+  out = vtkDataSet::SafeDownCast(run.Filter->GetOutputDataObject(0));
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(out->GetPointData()->GetAbstractArray("ScaleDegree"), nullptr);
+  EXPECT_EQ(out->GetPointData()->GetAbstractArray("Frequency"), nullptr);
+  EXPECT_EQ(Keys(out->GetPointData()),
+    (std::vector<int>{ -1, -1, -1, -1, 60, 64, 67, 72, 76, 79, 83, -1, -1, -1, -1, -1 }));
 }

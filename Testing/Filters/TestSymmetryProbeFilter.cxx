@@ -438,9 +438,12 @@ TEST(ContinuousPitchFilters, MIDIFieldAndRaySonificationFollowTheValue)
   vtkNew<vtkMIDIField> midi;
   midi->SetInputData(image);
   midi->GetMapping()->SetContinuousPitch(true);
+  midi->ComputeFrequencyOn(); // MIDI Field's Frequency array is opt-in
   midi->Update();
   vtkDataArray* hz = vtkImageData::SafeDownCast(midi->GetOutputDataObject(0))->GetPointData()->GetArray("Frequency");
   vtkDataArray* keys = vtkImageData::SafeDownCast(midi->GetOutputDataObject(0))->GetPointData()->GetArray("MIDIKey");
+  ASSERT_NE(hz, nullptr);
+  ASSERT_NE(keys, nullptr);
   for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
   {
     EXPECT_NEAR(hz->GetTuple1(p), continuousHz(f->GetValue(p)), 1e-9);
@@ -450,6 +453,8 @@ TEST(ContinuousPitchFilters, MIDIFieldAndRaySonificationFollowTheValue)
   midi->Update();
   hz = vtkImageData::SafeDownCast(midi->GetOutputDataObject(0))->GetPointData()->GetArray("Frequency");
   keys = vtkImageData::SafeDownCast(midi->GetOutputDataObject(0))->GetPointData()->GetArray("MIDIKey");
+  ASSERT_NE(hz, nullptr);
+  ASSERT_NE(keys, nullptr);
   EXPECT_NEAR(hz->GetTuple1(5), 440.0 * std::exp2((keys->GetTuple1(5) - 69.0) / 12.0), 1e-9);
 
   vtkNew<vtkRaySonification> ray;

@@ -129,6 +129,7 @@ check(channels == "1", "mixed WAV has 1 channel (got %s)" % channels)
 midi = MIDIField(Input=src, Scalars=["POINTS", "psi2"])
 check(midi.ContinuousPitch == 0, "MIDI Field's Continuous Pitch defaults to off")
 midi.ContinuousPitch = 1
+midi.ComputeFrequency = 1  # MIDI Field's Frequency array is opt-in
 hz = np.asarray(dsa.WrapDataObject(servermanager.Fetch(midi)).PointData["Frequency"])
 check(len(np.unique(np.round(hz, 6))) > 100, "continuous frequencies take many values")
 

@@ -1,0 +1,61 @@
+// Private to the SonicVolume::Filters module: output arrays for whole fields, allocated so that
+// filling them does not fault page by page.
+//
+// Why: on these VMs the first touch of a fresh 4 KiB page costs about 11 us, so a 256^3 output
+// paid more in page faults than in mapping. Large arrays are 2 MiB-aligned with transparent
+// huge pages advised (512x fewer faults), and a filter keeps its last output arrays to reuse
+// them while no one else holds them (no allocation at all on re-execution).
+#ifndef SonicLargeArrays_h
+#define SonicLargeArrays_h
+
+#include "vtkAOSDataArrayTemplate.h"
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <cstddef>
+
+namespace sonicvolume
+{
+namespace adapter
+{
+
+/// `bytes` of uninitialised memory to be released with free(): 2 MiB-aligned with huge pages
+/// advised from 4 MiB up, plain malloc below. Null when the memory cannot be had.
+void* AllocateLarge(std::size_t bytes);
+
+/// A one-component AOS array of `tuples` values named `name` on memory from AllocateLarge,
+/// freed by the array itself. Null (nothing allocated) when the memory cannot be had.
+template <typename ArrayT>
+vtkSmartPointer<ArrayT> NewLargeArray(const char* name, vtkIdType tuples)
+{
+  using ValueT = typename ArrayT::ValueType;
+  const std::size_t count = static_cast<std::size_t>(tuples > 0 ? tuples : 0);
+  void* memory = AllocateLarge((count > 0 ? count : 1) * sizeof(ValueT));
+  if (!memory)
+  {
+    return nullptr;
+  }
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
+  array->SetArray(static_cast<ValueT*>(memory), tuples, 0, ArrayT::VTK_DATA_ARRAY_FREE);
+  return array;
+}
+
+/// `kept` when it can be written again for `tuples` values (this holder has the only
+/// reference, so no earlier output still shows it, and the size matches), else a new large
+/// array, which is also stored in `kept`. Null when the memory cannot be had.
+template <typename ArrayT>
+ArrayT* ReuseOrNewLargeArray(vtkSmartPointer<ArrayT>& kept, const char* name, vtkIdType tuples)
+{
+  if (!(kept && kept->GetReferenceCount() == 1 && kept->GetNumberOfTuples() == tuples &&
+        kept->GetNumberOfComponents() == 1))
+  {
+    kept = NewLargeArray<ArrayT>(name, tuples);
+  }
+  return kept;
+}
+
+} // namespace adapter
+} // namespace sonicvolume
+
+#endif

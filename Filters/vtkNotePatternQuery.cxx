@@ -2,8 +2,11 @@
 
 #include "NotePattern.h"
 #include "ScaleMapping.h"
+#include "SonicAllCoresScope.h"
+#include "SonicLargeArrays.h"
 #include "SonicMappingAdapter.h"
 
+#include "vtkAOSDataArrayTemplate.h"
 #include "vtkArrayDispatch.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -29,16 +32,20 @@
 #include "vtkStaticCellLocator.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <deque>
 #include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkNotePatternQuery);
@@ -53,8 +60,13 @@ using sonicvolume::RunMatch;
 constexpr double MaximumSamples = 2.0e9;
 constexpr double MaximumRays = 1.0e8;  // lines of a line scan
 // Rays scanned together along the grid lines of image data, so that reading the samples of
-// rays along Y or Z walks memory in cache lines rather than one value per line.
-constexpr vtkIdType RayGroup = 16;
+// rays along Y or Z walks memory in whole cache lines (64 one-byte keys, 16 floats) rather
+// than one value per line.
+template <typename ValueT>
+constexpr vtkIdType RayGroupOf()
+{
+  return sizeof(ValueT) >= 64 ? 1 : static_cast<vtkIdType>(64 / sizeof(ValueT));
+}
 
 // One match found on one ray. FirstSample..LastSample are inclusive sample indices. The
 // matched run keys (as many as the pattern has notes) and, for line scans, the ids to
@@ -102,6 +114,7 @@ struct KeyRule
 struct Scratch
 {
   std::vector<int> Keys;
+  std::vector<std::int8_t> Bytes;
   std::vector<double> T;
   std::vector<vtkIdType> Marks;
   std::vector<KeyRun> Runs;
@@ -112,6 +125,22 @@ struct Scratch
   vtkIdType MaxRuns = 0;
   std::deque<FoundMatch> Found; // a deque: growing never copies what was found
   MatchPools Pools;
+
+  /// A block of n keys of type KeyT (int or one byte), kept between calls.
+  template <typename KeyT>
+  KeyT* Block(std::size_t n)
+  {
+    if constexpr (sizeof(KeyT) == 1)
+    {
+      this->Bytes.resize(n);
+      return this->Bytes.data();
+    }
+    else
+    {
+      this->Keys.resize(n);
+      return this->Keys.data();
+    }
+  }
 };
 
 // What every scan shares.
@@ -155,7 +184,8 @@ struct ScanSetup
 // Run-length encodes one ray, matches the runs, and records the matches. For line scans
 // `t` (parameter of each sample), p0/dir (the line) and `marks` give positions and the
 // ids to highlight; for grid-line scans they are null and filled in later.
-void MatchRay(const int* keys, std::size_t ns, vtkIdType ray, const double* t, const double* p0,
+template <typename KeyT>
+void MatchRay(const KeyT* keys, std::size_t ns, vtkIdType ray, const double* t, const double* p0,
   const double* dir, const vtkIdType* marks, Scratch& s, const ScanSetup& setup)
 {
   sonicvolume::RunLengthEncode(keys, ns, setup.MinRun, s.Runs);
@@ -221,10 +251,50 @@ void RunBatched(vtkIdType n, double samples, ScanSetup& setup,
 template <typename TupleRangeT>
 inline int KeyAt(const TupleRangeT& tuples, vtkIdType id, const KeyRule& rule)
 {
+  using ValueT = typename TupleRangeT::ComponentType;
+  if constexpr (std::is_integral<ValueT>::value)
+  {
+    if (rule.Existing)
+    {
+      // Integer keys (MIDI Field's signed char MIDIKey): no conversion to double and no
+      // rounding; the same "no sensible size, no note" rule as FromValue.
+      const ValueT v = tuples[id][rule.Component];
+      if constexpr (sizeof(ValueT) == 1)
+      {
+        return static_cast<int>(v);
+      }
+      else
+      {
+        return (v > ValueT(-1000000) || !std::is_signed<ValueT>::value) && v < ValueT(1000000)
+          ? static_cast<int>(v)
+          : sonicvolume::SilentKey;
+      }
+    }
+  }
   return rule.FromValue(sonicvolume::adapter::ScalarOf(tuples, id, rule.Component));
 }
 
 // ---- grid lines of image data ------------------------------------------------------------
+
+// keys[r * ns + j] = the key of sample j of ray r, for `count` rays starting at tuple `base`,
+// rays strideU apart, samples strideA apart. Everything arrives by value and the block is
+// __restrict: one-byte stores may alias anything, and without both the compiler reloads the
+// loop's bounds and pointers after every store.
+template <typename TupleRangeT, typename KeyT>
+void GatherGroup(const TupleRangeT& tuples, const KeyRule rule, const vtkIdType base,
+  const vtkIdType strideA, const vtkIdType strideU, const vtkIdType ns, const vtkIdType count,
+  KeyT* __restrict keys)
+{
+  for (vtkIdType j = 0; j < ns; ++j)
+  {
+    const vtkIdType id = base + j * strideA;
+    KeyT* __restrict column = keys + j;
+    for (vtkIdType r = 0; r < count; ++r)
+    {
+      column[r * ns] = static_cast<KeyT>(KeyAt(tuples, id + r * strideU, rule));
+    }
+  }
+}
 
 struct AxisGeometry
 {
@@ -248,6 +318,7 @@ struct AxisScanWorker
   void operator()(ArrayT* array, const AxisGeometry& g, ScanSetup& setup)
   {
     const auto tuples = vtk::DataArrayTupleRange(array);
+    constexpr vtkIdType RayGroup = RayGroupOf<typename decltype(tuples)::ComponentType>();
     const vtkIdType ns = g.Dims[g.Axis];
     const vtkIdType nu = g.Dims[g.U];
     const vtkIdType nv = g.Dims[g.V];
@@ -256,32 +327,74 @@ struct AxisScanWorker
     const vtkIdType groupsPerRow = (nu + RayGroup - 1) / RayGroup;
     const KeyRule rule = setup.Rule;
     vtkSMPThreadLocal<Scratch> scratch;
-    RunBatched(groupsPerRow * nv, double(ns) * nu * nv, setup,
-      [&](vtkIdType begin, vtkIdType end) {
-        Scratch& s = scratch.Local();
-        s.Keys.resize(static_cast<std::size_t>(RayGroup * ns));
-        int* keys = s.Keys.data();
-        for (vtkIdType group = begin; group < end; ++group)
-        {
-          const vtkIdType v = group / groupsPerRow;
-          const vtkIdType u0 = (group % groupsPerRow) * RayGroup;
-          const vtkIdType count = std::min(RayGroup, nu - u0);
-          const vtkIdType base = g.Base(u0 + nu * v);
-          for (vtkIdType j = 0; j < ns; ++j)
+    // Keys are gathered a group of rays at a time (a cache line of each row) into a per-thread
+    // block, one ray after the other, then each ray is encoded and matched. One-byte keys when
+    // every key fits (mapped values, or a one-byte key array such as MIDI Field's MIDIKey):
+    // the block stays in L1 and run ends are found eight keys at a time.
+    using ValueT = typename decltype(tuples)::ComponentType;
+    const bool byteKeys = !rule.Existing || sizeof(ValueT) == 1;
+    // One-byte keys stored contiguously (MIDI Field's MIDIKey): rays along X are read where
+    // they lie, rays along Y or Z are transposed out 8 x 8 bytes at a time.
+    const std::int8_t* rawBytes = nullptr;
+    if constexpr (sizeof(ValueT) == 1 &&
+      std::is_base_of<vtkAOSDataArrayTemplate<ValueT>, ArrayT>::value)
+    {
+      if (rule.Existing && array->GetNumberOfComponents() == 1)
+      {
+        rawBytes = reinterpret_cast<const std::int8_t*>(array->GetPointer(0));
+      }
+    }
+    const auto scan = [&](auto* keyType) {
+      using KeyT = std::remove_pointer_t<decltype(keyType)>;
+      RunBatched(groupsPerRow * nv, double(ns) * nu * nv, setup,
+        [&](vtkIdType begin, vtkIdType end) {
+          Scratch& s = scratch.Local();
+          KeyT* keys = s.Block<KeyT>(static_cast<std::size_t>(RayGroup * ns));
+          for (vtkIdType group = begin; group < end; ++group)
           {
-            const vtkIdType id = base + j * strideA;
+            const vtkIdType v = group / groupsPerRow;
+            const vtkIdType u0 = (group % groupsPerRow) * RayGroup;
+            const vtkIdType count = std::min<vtkIdType>(RayGroup, nu - u0);
+            const vtkIdType base = g.Base(u0 + nu * v);
+            const KeyT* rays = keys;
+            vtkIdType rayStride = ns;
+            if constexpr (sizeof(KeyT) == 1)
+            {
+              if (rawBytes && strideA == 1)
+              {
+                rays = rawBytes + base; // ray r at base + r * strideU, samples contiguous
+                rayStride = strideU;
+              }
+              else if (rawBytes && strideU == 1)
+              {
+                sonicvolume::GatherRays(rawBytes + base, strideA, static_cast<std::size_t>(ns),
+                  static_cast<std::size_t>(count), keys);
+              }
+              else
+              {
+                GatherGroup(tuples, rule, base, strideA, strideU, ns, count, keys);
+              }
+            }
+            else
+            {
+              GatherGroup(tuples, rule, base, strideA, strideU, ns, count, keys);
+            }
             for (vtkIdType r = 0; r < count; ++r)
             {
-              keys[r * ns + j] = KeyAt(tuples, id + r * strideU, rule);
+              MatchRay(rays + r * rayStride, static_cast<std::size_t>(ns), u0 + r + nu * v,
+                nullptr, nullptr, nullptr, nullptr, s, setup);
             }
           }
-          for (vtkIdType r = 0; r < count; ++r)
-          {
-            MatchRay(keys + r * ns, static_cast<std::size_t>(ns), u0 + r + nu * v, nullptr, nullptr,
-              nullptr, nullptr, s, setup);
-          }
-        }
-      });
+        });
+    };
+    if (byteKeys)
+    {
+      scan(static_cast<std::int8_t*>(nullptr));
+    }
+    else
+    {
+      scan(static_cast<int*>(nullptr));
+    }
     setup.Collect(scratch);
   }
 };
@@ -748,6 +861,7 @@ int vtkNotePatternQuery::RequestDataObject(
 int vtkNotePatternQuery::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const sonicvolume::adapter::AllCoresScope allCores;
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkDataSet* output = vtkDataSet::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
@@ -1012,6 +1126,14 @@ int vtkNotePatternQuery::RequestData(
     }
     else
     {
+      if (input->GetNumberOfCells() == 0)
+      {
+        vtkErrorMacro("Note Pattern Query: '"
+          << input->GetClassName() << "' has points but no cells, so there is nothing to sample "
+          << "between them along a scan line. Give the points cells (e.g. Delaunay 3D, or "
+             "Mask Points with Generate Vertices) or resample them to an image.");
+        return 0;
+      }
       locator = vtkSmartPointer<vtkStaticCellLocator>::New();
       locator->SetDataSet(input);
       locator->BuildLocator();
@@ -1030,18 +1152,6 @@ int vtkNotePatternQuery::RequestData(
 
   // ---- the outputs
   const vtkIdType numTuples = array->GetNumberOfTuples();
-  vtkNew<vtkIntArray> marks;
-  marks->SetName("PatternMatch");
-  // Zeroed by calloc: for a large array the pages come from the kernel already zero and are
-  // only faulted in where a match writes (or when a consumer reads them), instead of
-  // writing 4 bytes of zeros per voxel here.
-  int* mark = static_cast<int*>(std::calloc(static_cast<std::size_t>(std::max<vtkIdType>(numTuples, 1)), sizeof(int)));
-  if (!mark)
-  {
-    vtkErrorMacro("Note Pattern Query: cannot allocate PatternMatch for " << numTuples << " values.");
-    return 0;
-  }
-  marks->SetArray(mark, numTuples, 0, vtkIntArray::VTK_DATA_ARRAY_FREE);
 
   // Ids in ray order, then along the ray (each ray's matches have distinct first samples).
   std::deque<FoundMatch>& found = setup.Found;
@@ -1080,35 +1190,72 @@ int vtkNotePatternQuery::RequestData(
     image->TransformContinuousIndexToPhysicalPoint(ijk, x);
   };
 
-  // PatternMatch: serial, in id order, so overlapping matches keep the lowest id.
-  for (vtkIdType n = 0; n < count; ++n)
+  // PatternMatch: the match id (1..count) of each value, 0 for none, in the smallest unsigned
+  // type that holds the largest id (one byte up to 255 matches): the array is as large as the
+  // field, and its pages are what a query pays for, not the matching.
+  vtkSmartPointer<vtkDataArray> marks;
+  if (count <= VTK_UNSIGNED_CHAR_MAX)
   {
-    FoundMatch& f = found[n];
-    const int id = static_cast<int>(n) + 1;
-    if (axisScan)
+    marks = sonicvolume::adapter::NewLargeArray<vtkUnsignedCharArray>("PatternMatch", numTuples);
+  }
+  else if (count <= VTK_UNSIGNED_SHORT_MAX)
+  {
+    marks = sonicvolume::adapter::NewLargeArray<vtkUnsignedShortArray>("PatternMatch", numTuples);
+  }
+  else
+  {
+    marks = sonicvolume::adapter::NewLargeArray<vtkIntArray>("PatternMatch", numTuples);
+  }
+  if (!marks)
+  {
+    vtkErrorMacro("Note Pattern Query: cannot allocate PatternMatch for " << numTuples << " values.");
+    return 0;
+  }
+  const auto writeMarks = [&](auto* mark) {
+    using MarkT = std::remove_pointer_t<decltype(mark)>;
+    vtkSMPTools::Fill(mark, mark + numTuples, MarkT(0));
+    // Serial, in id order, so overlapping matches keep the lowest id.
+    for (vtkIdType n = 0; n < count; ++n)
     {
-      gridPoint(f.Ray, f.FirstSample, f.Start);
-      gridPoint(f.Ray, f.LastSample, f.End);
-      const vtkIdType base = axis.Base(f.Ray);
-      const vtkIdType stride = axis.Stride[axis.Axis];
-      for (vtkIdType sample = f.FirstSample; sample <= f.LastSample; ++sample)
+      FoundMatch& f = found[n];
+      const MarkT id = static_cast<MarkT>(n + 1);
+      if (axisScan)
       {
-        int& target = mark[base + sample * stride];
-        target = target ? target : id;
-      }
-    }
-    else
-    {
-      const vtkIdType* ids = setup.Pools[f.Pool].Marks.data() + f.MarkOffset;
-      for (vtkIdType sample = 0; sample <= f.LastSample - f.FirstSample; ++sample)
-      {
-        const vtkIdType t = ids[sample];
-        if (t >= 0 && t < numTuples)
+        gridPoint(f.Ray, f.FirstSample, f.Start);
+        gridPoint(f.Ray, f.LastSample, f.End);
+        const vtkIdType base = axis.Base(f.Ray);
+        const vtkIdType stride = axis.Stride[axis.Axis];
+        for (vtkIdType sample = f.FirstSample; sample <= f.LastSample; ++sample)
         {
-          mark[t] = mark[t] ? mark[t] : id;
+          MarkT& target = mark[base + sample * stride];
+          target = target ? target : id;
+        }
+      }
+      else
+      {
+        const vtkIdType* ids = setup.Pools[f.Pool].Marks.data() + f.MarkOffset;
+        for (vtkIdType sample = 0; sample <= f.LastSample - f.FirstSample; ++sample)
+        {
+          const vtkIdType t = ids[sample];
+          if (t >= 0 && t < numTuples)
+          {
+            mark[t] = mark[t] ? mark[t] : id;
+          }
         }
       }
     }
+  };
+  if (auto* bytes = vtkUnsignedCharArray::FastDownCast(marks))
+  {
+    writeMarks(bytes->GetPointer(0));
+  }
+  else if (auto* shorts = vtkUnsignedShortArray::FastDownCast(marks))
+  {
+    writeMarks(shorts->GetPointer(0));
+  }
+  else
+  {
+    writeMarks(vtkIntArray::FastDownCast(marks)->GetPointer(0));
   }
 
   // The table and the segments, allocated once and filled in parallel.

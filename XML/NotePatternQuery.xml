@@ -9,8 +9,8 @@
         the pattern is searched among the run keys: exact keys, or transposed (the same
         intervals from any start key), within a tolerance of +-k semitones. Velocities and
         durations of the pattern are ignored, as in the paper. Keys come from an integer
-        MIDIKey array (the output of MIDI Field) or are mapped from the chosen scalars on the
-        fly with the MIDI Field settings. Outputs: 0 the input with a PatternMatch array (0,
+        MIDIKey array (the 1-byte output of MIDI Field) or are mapped from the chosen scalars
+        on the fly with the MIDI Field settings. Outputs: 0 the input with a PatternMatch array (0,
         or the id of the match covering the point), coloured by it; 1 a table of the matches
         (ray, first and last sample, start and end points, the matched keys and note names);
         2 the matched segments as lines. Every occurrence is reported, overlapping ones
@@ -59,9 +59,10 @@
           <Entry value="2" text="Existing Keys"/>
         </EnumerationDomain>
         <Documentation>
-          Auto (default): an integer one-component array named MIDIKey is taken as the keys
-          as it is; any other array is mapped with the mapping settings (the same mapping as
-          MIDI Field, so the keys agree with a MIDI Field of the same settings). Map Scalars:
+          Auto (default): an integer one-component array named MIDIKey (any integer type,
+          such as MIDI Field's signed char) is taken as the keys as it is; any other array is
+          mapped with the mapping settings (the same mapping as MIDI Field, so the keys agree
+          with a MIDI Field of the same settings). Map Scalars:
           always map. Existing Keys: the array's values are MIDI keys (rounded to integers).
           A key outside 0..127 (the Silent key -1) is no note: it matches nothing and no match
           spans it.

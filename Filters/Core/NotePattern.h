@@ -99,6 +99,19 @@ struct KeyRun
 /// surviving one separates matches). `runs` is cleared first. Linear in n.
 void RunLengthEncode(const int* keys, std::size_t n, std::size_t minRun, std::vector<KeyRun>& runs);
 
+/// Copies `rays` neighbouring rays of one-byte keys out of a grid into one block, ray after
+/// ray: out[r * samples + j] = grid[r + j * sampleStride] (ray r is the r-th byte of each
+/// row, sample j is row j). This is a transposition of a rays x samples block; it is done
+/// 8 x 8 bytes at a time in registers, so each store writes eight samples of one ray instead
+/// of one byte to each of eight rays (scattered one-byte stores dominated the query's time).
+void GatherRays(const std::int8_t* grid, std::ptrdiff_t sampleStride, std::size_t samples,
+  std::size_t rays, std::int8_t* out);
+
+/// The same for one-byte keys (MIDI Field's MIDIKey, -1 for no note): the runs are equal to
+/// those of the int keys of the same values. Ends of runs are found eight keys at a time.
+void RunLengthEncode(
+  const std::int8_t* keys, std::size_t n, std::size_t minRun, std::vector<KeyRun>& runs);
+
 // ---------------------------------------------------------------------------------------------
 // Matching over run keys
 

@@ -20,7 +20,7 @@
 //
 // Cases (wall-clock time, UseRealTime; items = voxels):
 //   MIDIField/Update                      vtkMIDIField: Modified() + Update() (range pass,
-//                                         mapping, three output arrays)
+//                                         mapping, the default output: 1 B/voxel MIDIKey)
 //   NotePatternQuery/Y/Exact              the query, keys mapped on the fly, KMP
 //   NotePatternQuery/Y/TransposedTol1     transposed with tolerance 1 (Shift-And)
 //   NotePatternQuery/Y/ExactMinRun2       exact with MinimumRunLength 2
@@ -41,6 +41,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
+#include "vtkSignedCharArray.h"
 #include "vtkSmartPointer.h"
 
 #include "BenchOptions.h"
@@ -148,7 +149,8 @@ void BM_MIDIFieldUpdate(benchmark::State& state)
     filter->Update();
     benchmark::ClobberMemory();
   }
-  vtkIntArray* keys = vtkIntArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("MIDIKey"));
+  vtkSignedCharArray* keys =
+    vtkSignedCharArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("MIDIKey"));
   if (!keys || keys->GetNumberOfTuples() != field.Voxels)
   {
     state.SkipWithError("vtkMIDIField produced no MIDIKey array of the input's size");
@@ -192,7 +194,7 @@ void BM_QueryUpdate(benchmark::State& state)
     benchmark::ClobberMemory();
   }
   vtkDataSet* out = vtkDataSet::SafeDownCast(filter->GetOutputDataObject(0));
-  vtkIntArray* marks = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("PatternMatch"));
+  vtkDataArray* marks = out->GetPointData()->GetArray("PatternMatch");
   if (!marks || marks->GetNumberOfTuples() != field.Voxels || filter->GetNumberOfMatches() < 1)
   {
     state.SkipWithError("vtkNotePatternQuery gave no PatternMatch array or no match");

@@ -806,3 +806,69 @@ TEST(NotePatternMatch, ConfigureErrorsAndAlgorithmChoice)
   EXPECT_EQ(matcher.Tolerance(), 2);
   EXPECT_EQ(matcher.Mode(), MatchMode::Transposed);
 }
+
+// The byte-key encoder (used on MIDI Field's one-byte MIDIKey) finds its run ends eight keys
+// at a time; it must give the runs of the int encoder on every input. Random rays with long
+// and short runs, every minimum run length, lengths around the word size, and -1 keys.
+TEST(RunLengthEncode, ByteKeysGiveTheSameRunsAsIntKeys)
+{
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> key(-1, 127), length(1, 20), size(0, 70);
+  int compared = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+  {
+    std::vector<int> keys;
+    const int target = size(rng);
+    while (static_cast<int>(keys.size()) < target)
+    {
+      const int k = trial % 3 == 0 ? key(rng) % 3 + 60 : key(rng); // few distinct keys too
+      keys.insert(keys.end(), static_cast<std::size_t>(length(rng) % (trial % 5 + 1) + 1), k);
+    }
+    keys.resize(static_cast<std::size_t>(target));
+    const std::vector<std::int8_t> bytes(keys.begin(), keys.end());
+    for (std::size_t minRun = 1; minRun <= 4; ++minRun)
+    {
+      std::vector<KeyRun> fromBytes = { KeyRun{ 99, 9, 9 } };
+      RunLengthEncode(bytes.data(), bytes.size(), minRun, fromBytes);
+      ASSERT_TRUE(RunsAre(fromBytes, Rle(keys, minRun))) << "trial " << trial << " minRun " << minRun;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 12000);
+}
+
+// GatherRays transposes in 8 x 8 byte blocks; every block size and edge must equal the plain
+// element-by-element copy (sizes below, at and above multiples of eight, negative strides).
+TEST(GatherRays, EqualsThePlainTransposition)
+{
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> byte(-128, 127);
+  for (std::size_t rays : { 1u, 7u, 8u, 9u, 16u, 63u, 64u })
+  {
+    for (std::size_t samples : { 1u, 5u, 8u, 15u, 16u, 33u })
+    {
+      for (std::ptrdiff_t stride : { std::ptrdiff_t(rays), std::ptrdiff_t(rays + 13), -std::ptrdiff_t(rays + 3) })
+      {
+        const std::size_t rows = samples;
+        const std::size_t width = static_cast<std::size_t>(std::abs(stride));
+        std::vector<std::int8_t> grid(rows * width + 64);
+        for (auto& v : grid)
+        {
+          v = static_cast<std::int8_t>(byte(rng));
+        }
+        // Row 0 at the start for a positive stride, at the end for a negative one.
+        const std::int8_t* origin = stride > 0 ? grid.data() : grid.data() + (rows - 1) * width;
+        std::vector<std::int8_t> got(rays * samples, 0), want(rays * samples, 1);
+        GatherRays(origin, stride, samples, rays, got.data());
+        for (std::size_t r = 0; r < rays; ++r)
+        {
+          for (std::size_t j = 0; j < samples; ++j)
+          {
+            want[r * samples + j] = origin[static_cast<std::ptrdiff_t>(j) * stride + static_cast<std::ptrdiff_t>(r)];
+          }
+        }
+        ASSERT_EQ(got, want) << rays << " rays, " << samples << " samples, stride " << stride;
+      }
+    }
+  }
+}

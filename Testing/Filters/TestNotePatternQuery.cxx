@@ -26,6 +26,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSignedCharArray.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
@@ -164,11 +165,20 @@ struct Query
   {
     vtkDataSetAttributes* a = cells ? static_cast<vtkDataSetAttributes*>(this->Output()->GetCellData())
                                     : static_cast<vtkDataSetAttributes*>(this->Output()->GetPointData());
-    vtkIntArray* m = vtkIntArray::SafeDownCast(a->GetArray("PatternMatch"));
+    // The smallest unsigned type that holds the largest match id (or int).
+    vtkDataArray* m = a->GetArray("PatternMatch");
     std::vector<int> out;
     EXPECT_NE(m, nullptr) << "no PatternMatch array";
+    if (m)
+    {
+      const vtkIdType n = this->Matches();
+      const int expected = n <= VTK_UNSIGNED_CHAR_MAX ? VTK_UNSIGNED_CHAR
+        : n <= VTK_UNSIGNED_SHORT_MAX                 ? VTK_UNSIGNED_SHORT
+                                                      : VTK_INT;
+      EXPECT_EQ(m->GetDataType(), expected) << "PatternMatch type for " << n << " matches";
+    }
     for (vtkIdType i = 0; m && i < m->GetNumberOfTuples(); ++i)
-      out.push_back(m->GetValue(i));
+      out.push_back(static_cast<int>(m->GetTuple1(i)));
     return out;
   }
   vtkIdType Matches() { return this->Table() ? this->Table()->GetNumberOfRows() : -1; }
@@ -597,6 +607,17 @@ TEST(NotePatternQuery, ExistingKeysAndMIDIFieldKeys)
   mapped.Filter->Update();
   ASSERT_EQ(mapped.Matches(), 1);
   EXPECT_TRUE(MarksAre(mapped.Marks(), WithId(planted, 1)));
+  // MIDI Field's MIDIKey is 1 byte (vtkSignedCharArray); Auto still takes it as the keys: a
+  // query whose own mapping differs completely (major over the data's range) finds the triad.
+  EXPECT_NE(vtkSignedCharArray::SafeDownCast(midi->GetOutput()->GetPointData()->GetArray("MIDIKey")), nullptr);
+  Query other;
+  other.Filter->GetMapping()->SetScale(vtkMIDIMapping::MAJOR);
+  other.Filter->GetMapping()->SetUseCustomRange(false);
+  other.Filter->SetInputConnection(midi->GetOutputPort());
+  other.Filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MIDIKey");
+  other.Filter->Update();
+  ASSERT_EQ(other.Matches(), 1);
+  EXPECT_TRUE(MarksAre(other.Marks(), WithId(planted, 1)));
 }
 
 TEST(NotePatternQuery, SilentValuesBreakAMatch)

@@ -1193,27 +1193,55 @@ int vtkNotePatternQuery::RequestData(
   // PatternMatch: the match id (1..count) of each value, 0 for none, in the smallest unsigned
   // type that holds the largest id (one byte up to 255 matches): the array is as large as the
   // field, and its pages are what a query pays for, not the matching.
-  vtkSmartPointer<vtkDataArray> marks;
-  if (count <= VTK_UNSIGNED_CHAR_MAX)
+  const int markType = count <= VTK_UNSIGNED_CHAR_MAX ? VTK_UNSIGNED_CHAR
+    : count <= VTK_UNSIGNED_SHORT_MAX                 ? VTK_UNSIGNED_SHORT
+                                                      : VTK_INT;
+  // The previous execution's array when only this filter holds it (the previous output let
+  // go of it in ShallowCopy above) and it fits: then only what it marked is cleared.
+  vtkSmartPointer<vtkDataArray> marks = this->KeptMarks;
+  const bool reuse = marks && marks->GetReferenceCount() == 2 && marks->GetDataType() == markType &&
+    marks->GetNumberOfTuples() == numTuples && marks->GetNumberOfComponents() == 1;
+  if (!reuse)
   {
-    marks = sonicvolume::adapter::NewLargeArray<vtkUnsignedCharArray>("PatternMatch", numTuples);
-  }
-  else if (count <= VTK_UNSIGNED_SHORT_MAX)
-  {
-    marks = sonicvolume::adapter::NewLargeArray<vtkUnsignedShortArray>("PatternMatch", numTuples);
-  }
-  else
-  {
-    marks = sonicvolume::adapter::NewLargeArray<vtkIntArray>("PatternMatch", numTuples);
+    this->KeptMarks = nullptr;
+    if (markType == VTK_UNSIGNED_CHAR)
+    {
+      marks = sonicvolume::adapter::NewLargeArray<vtkUnsignedCharArray>("PatternMatch", numTuples);
+    }
+    else if (markType == VTK_UNSIGNED_SHORT)
+    {
+      marks = sonicvolume::adapter::NewLargeArray<vtkUnsignedShortArray>("PatternMatch", numTuples);
+    }
+    else
+    {
+      marks = sonicvolume::adapter::NewLargeArray<vtkIntArray>("PatternMatch", numTuples);
+    }
   }
   if (!marks)
   {
     vtkErrorMacro("Note Pattern Query: cannot allocate PatternMatch for " << numTuples << " values.");
     return 0;
   }
+  const bool clearAll = !reuse || this->MarksAllDirty;
+  this->MarkedRuns.clear();
+  this->MarksAllDirty = !axisScan;
   const auto writeMarks = [&](auto* mark) {
     using MarkT = std::remove_pointer_t<decltype(mark)>;
-    vtkSMPTools::Fill(mark, mark + numTuples, MarkT(0));
+    if (clearAll)
+    {
+      vtkSMPTools::Fill(mark, mark + numTuples, MarkT(0));
+    }
+    else
+    {
+      for (const auto& run : this->MarkedRuns)
+      {
+        for (vtkIdType i = 0; i < run[2]; ++i)
+        {
+          mark[run[0] + i * run[1]] = 0;
+        }
+      }
+    }
+    this->MarkedRuns.clear();
     // Serial, in id order, so overlapping matches keep the lowest id.
     for (vtkIdType n = 0; n < count; ++n)
     {
@@ -1230,6 +1258,8 @@ int vtkNotePatternQuery::RequestData(
           MarkT& target = mark[base + sample * stride];
           target = target ? target : id;
         }
+        this->MarkedRuns.push_back(
+          { base + f.FirstSample * stride, stride, f.LastSample - f.FirstSample + 1 });
       }
       else
       {
@@ -1338,7 +1368,9 @@ int vtkNotePatternQuery::RequestData(
   vtkDataSetAttributes* attributes = cells
     ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
     : static_cast<vtkDataSetAttributes*>(output->GetPointData());
+  marks->Modified(); // a reused array's cached range must not survive the new marks
   attributes->AddArray(marks);
+  this->KeptMarks = marks;
   attributes->SetActiveScalars("PatternMatch"); // highlight by default; keeps the other arrays
 
   table->AddColumn(idColumn);

@@ -76,8 +76,11 @@
 #include "vtkDataSetAlgorithm.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <array>  // for std::array
 #include <string> // for std::string
+#include <vector> // for std::vector
 
+class vtkDataArray;
 class vtkMIDIMapping;
 
 class SONICVOLUMEFILTERS_EXPORT vtkNotePatternQuery : public vtkDataSetAlgorithm
@@ -212,6 +215,13 @@ private:
   vtkIdType MaximumRunsPerRay = 0;
   std::string PatternKeys;
   std::string PatternNotes;
+
+  // The last PatternMatch array, reused while no one else holds it (a new pattern on a large
+  // field then pays no fresh memory), and the samples it marked, as runs (first id, stride,
+  // count), so that only those are cleared; MarksAllDirty when they were not recorded.
+  vtkSmartPointer<vtkDataArray> KeptMarks;
+  std::vector<std::array<vtkIdType, 3>> MarkedRuns;
+  bool MarksAllDirty = true;
 };
 
 #endif

@@ -190,13 +190,25 @@ bool ScaleMapping::Configure(const MappingParameters& params, std::string& error
     key += this->StepPattern[n % perOctave];
   }
 
+  // Every key's frequency must be a finite, positive number of Hz (A4 = 1e308 would make the
+  // keys above A4 Inf).
+  std::vector<double> frequencies(keys.size());
+  for (size_t n = 0; n < keys.size(); ++n)
+  {
+    frequencies[n] = KeyToFrequency(keys[n], params.a4Hz);
+    if (!(frequencies[n] > 0.0) || !std::isfinite(frequencies[n]))
+    {
+      std::ostringstream message;
+      message << "A4 frequency " << params.a4Hz << " Hz gives key " << keys[n] << " ("
+              << KeyName(keys[n]) << ") a frequency that is not a finite positive number";
+      error = message.str();
+      return false;
+    }
+  }
+
   this->Params = params;
   this->DegreeKeys = std::move(keys);
-  this->DegreeFrequencies.resize(this->DegreeKeys.size());
-  for (size_t n = 0; n < this->DegreeKeys.size(); ++n)
-  {
-    this->DegreeFrequencies[n] = KeyToFrequency(this->DegreeKeys[n], params.a4Hz);
-  }
+  this->DegreeFrequencies = std::move(frequencies);
   this->LastDegree = static_cast<int>(degrees) - 1;
   this->Degenerate = !(params.rangeMax > params.rangeMin);
   // The width overflows for ranges such as [-1e308, 1e308]; it is a denormal (or rounds to

@@ -18,6 +18,8 @@
 //   Synthesis/10s48k            core Synthesize: 10 s at 48 kHz of 200 modes; real-time factor
 //                               counter rtf = 10 s / time
 //   SoundMatrix/512             512 parallel exact rays through a 512^2 slice (the filter)
+//   RaySonification/MoveDataRange  one move of Point1 and the update of 3 s of audio on the
+//                               256^3 field with the data's own (cached) range
 #include "ModalSynth.h"
 #include "RayMarch.h"
 #include "ScaleMapping.h"
@@ -212,6 +214,30 @@ void BM_RaySonificationFixedStep(benchmark::State& state)
   state.counters["samples"] = samples;
 }
 
+// One ray move as the user makes it: the default exact march, the data's own range (no
+// custom range: the range comes from the array's cached range, which a move must not
+// recompute), 3 s of audio. Point1 moves by a fraction of a voxel each iteration.
+void BM_RayMoveDataRange(benchmark::State& state)
+{
+  vtkNew<vtkRaySonification> ray;
+  ray->SetInputData(RampImage());
+  ray->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+  ray->SetPoint1(P1);
+  ray->SetPoint2(P2);
+  ray->SetTimeMode(vtkRaySonification::TOTAL_DURATION);
+  ray->SetTotalDuration(3.0);
+  ray->Update(); // the first execution (range included), not timed
+  double shift = 0.0;
+  for (auto _ : state)
+  {
+    shift = shift > 0.5 ? 0.0 : shift + 0.013;
+    ray->SetPoint1(P1[0] + shift, P1[1], P1[2]);
+    ray->Update();
+  }
+  state.counters["modes"] = static_cast<double>(
+    vtkTable::SafeDownCast(ray->GetOutputDataObject(2))->GetNumberOfRows());
+}
+
 void BM_ProbeLine(benchmark::State& state)
 {
   const int samples = static_cast<int>(state.range(0));
@@ -320,6 +346,8 @@ BENCHMARK(BM_RaySonificationFixedStep)->Name("RaySonification/FixedStep")->Arg(4
   ->Unit(benchmark::kMillisecond)->UseRealTime();
 // Plot Over Line rebuilds a cell locator over the 16.7 M cells on every execution: seconds per
 // iteration, so one iteration per repetition.
+BENCHMARK(BM_RayMoveDataRange)->Name("RaySonification/MoveDataRange")
+  ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ProbeLine)->Name("ProbeLine")->Arg(443)->Arg(7088)->Iterations(1)
   ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Probe)->Name("Probe")->Arg(443)->Arg(7088)->Unit(benchmark::kMillisecond)->UseRealTime();

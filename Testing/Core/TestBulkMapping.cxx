@@ -230,3 +230,22 @@ TEST(ScaleMappingExtremeRanges, SymmetricHugeRangePutsZeroInTheMiddle)
   EXPECT_EQ(m.Degree(1.7e308), 13);
   EXPECT_EQ(m.Degree(-1.7e308), 0);
 }
+
+// Issue 11: A4 = 1e308 wrote Inf into Frequency; now the mapping refuses it with a message.
+TEST(ScaleMappingExtremeRanges, A4ThatMakesAFrequencyNonFiniteIsRejected)
+{
+  for (double a4 : { 1e308, 1.7e308 })
+  {
+    MappingParameters p;
+    p.a4Hz = a4;
+    ScaleMapping m;
+    std::string error;
+    EXPECT_FALSE(m.Configure(p, error)) << a4;
+    EXPECT_NE(error.find("not a finite positive number"), std::string::npos) << error;
+  }
+  MappingParameters ok;
+  ok.a4Hz = 1e6; // high but finite for every key: accepted
+  ScaleMapping m;
+  std::string error;
+  EXPECT_TRUE(m.Configure(ok, error)) << error;
+}

@@ -1223,8 +1223,7 @@ int vtkNotePatternQuery::RequestData(
     return 0;
   }
   const bool clearAll = !reuse || this->MarksAllDirty;
-  this->MarkedRuns.clear();
-  this->MarksAllDirty = !axisScan;
+  this->MarksAllDirty = !axisScan; // line scans do not record their runs
   const auto writeMarks = [&](auto* mark) {
     using MarkT = std::remove_pointer_t<decltype(mark)>;
     if (clearAll)

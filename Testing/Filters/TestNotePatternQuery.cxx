@@ -403,6 +403,45 @@ TEST(NotePatternQuery, OverlappingMatchesKeepTheLowestId)
   EXPECT_TRUE(MarksAre(q.Marks(), expected));
 }
 
+// A new pattern on the same field reuses the PatternMatch array (no one else holds it) and
+// clears only what the previous pattern marked: nothing of the previous marks may survive,
+// and the array must be a new one whenever an earlier output still holds the old.
+TEST(NotePatternQuery, ReusedPatternMatchKeepsNoStaleMarks)
+{
+  Grid g(4, 9, 3);
+  const auto first = g.PlantAlong(1, 1, 2, 1, { 60, 62, 64 });
+  const auto second = g.PlantAlong(1, 2, 2, 2, { 65, 67, 69 });
+  auto image = MakeImage(g);
+  Query q;
+  q.Filter->SetPattern("60 62 64");
+  q.Run(image);
+  ASSERT_EQ(q.Matches(), 1);
+  EXPECT_TRUE(MarksAre(q.Marks(), WithId(first, 1)));
+  vtkDataArray* before = q.Output()->GetPointData()->GetArray("PatternMatch");
+
+  q.Filter->SetPattern("65 67 69");
+  q.Run(image);
+  ASSERT_EQ(q.Matches(), 1);
+  EXPECT_EQ(q.Output()->GetPointData()->GetArray("PatternMatch"), before) << "not reused";
+  EXPECT_TRUE(MarksAre(q.Marks(), WithId(second, 1)));
+
+  // An earlier output kept by someone: the next execution must not write into its array.
+  vtkSmartPointer<vtkDataArray> kept = q.Output()->GetPointData()->GetArray("PatternMatch");
+  q.Filter->SetPattern("60 62 64");
+  q.Run(image);
+  EXPECT_NE(q.Output()->GetPointData()->GetArray("PatternMatch"), kept.Get());
+  EXPECT_TRUE(MarksAre(q.Marks(), WithId(first, 1)));
+  std::vector<int> keptValues;
+  for (vtkIdType i = 0; i < kept->GetNumberOfTuples(); ++i)
+    keptValues.push_back(static_cast<int>(kept->GetTuple1(i)));
+  EXPECT_TRUE(MarksAre(keptValues, WithId(second, 1))) << "the kept output was changed";
+
+  q.Filter->SetPattern("72 74 76"); // no match: all zero, with the first plant cleared
+  q.Run(image);
+  EXPECT_EQ(q.Matches(), 0);
+  EXPECT_TRUE(MarksAre(q.Marks(), {}));
+}
+
 TEST(NotePatternQuery, ArbitraryAlongYEqualsTheGridLineScan)
 {
   // Lines along (0, 1, 0) with the grid's spacing as Ray Spacing and Step Size run through

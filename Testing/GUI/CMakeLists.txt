@@ -8,11 +8,13 @@
 # To regenerate the baseline: move Baseline/MIDIFieldFromMenu.png away, run
 # `ctest -R GUI`; the client then writes the captured view to
 # <build>/Testing/Temporary/MIDIFieldFromMenu.png. Look at it before committing it.
-find_program(XVFB_RUN xvfb-run)
-if (NOT XVFB_RUN)
-  message(WARNING "xvfb-run not found: GUI test GUI.MIDIFieldFromMenu is not added.")
+# Each client gets its own X server from Testing/run_with_xvfb.sh (Xvfb -displayfd).
+find_program(SONICVOLUME_XVFB Xvfb)
+if (NOT SONICVOLUME_XVFB)
+  message(WARNING "Xvfb not found: the GUI tests are not added.")
   return ()
 endif ()
+set(_sonicvolume_with_xvfb "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}")
 if (NOT TARGET ParaView::paraview)
   message(WARNING "ParaView::paraview (the Qt client) not found: GUI test not added.")
   return ()
@@ -36,7 +38,7 @@ set(MIDIFieldFromMenu_THRESHOLD 10)
 # with Baseline/<name>.png.
 function (sonicvolume_add_gui_test name threshold)
   add_test(NAME GUI.${name}
-    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh" "${XVFB_RUN}"
+    COMMAND ${_sonicvolume_with_xvfb}
       "$<TARGET_FILE:ParaView::paraview>"
         --dr
         --enable-bt
@@ -54,9 +56,6 @@ function (sonicvolume_add_gui_test name threshold)
     TIMEOUT 60
     # QtTesting reports a missing widget and may then wait forever; stop 5 s after that.
     TIMEOUT_AFTER_MATCH "5;Couldn't find object"
-    # xvfb-run -a picks a free display by probing lock files, which races when several
-    # Xvfb-based tests start at once under ctest -j; tests using Xvfb share this lock.
-    RESOURCE_LOCK xvfb
     ${ARGN})
 endfunction ()
 
@@ -85,7 +84,7 @@ add_test(NAME GUI.DockPlaysThroughOpenAL.Clean
   COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_played_wave}")
 set_tests_properties(GUI.DockPlaysThroughOpenAL.Clean PROPERTIES FIXTURES_SETUP sonicvolume_play_clean)
 add_test(NAME GUI.DockPlaysThroughOpenAL
-  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh" "${XVFB_RUN}"
+  COMMAND ${_sonicvolume_with_xvfb}
     "$<TARGET_FILE:ParaView::paraview>"
       --dr
       --enable-bt
@@ -98,7 +97,7 @@ set_tests_properties(GUI.DockPlaysThroughOpenAL PROPERTIES
   ENVIRONMENT "ALSOFT_CONF=${CMAKE_CURRENT_BINARY_DIR}/alsoft-wave.conf"
   TIMEOUT 60
   TIMEOUT_AFTER_MATCH "5;Couldn't find object"
-  RESOURCE_LOCK xvfb
+ 
   FIXTURES_REQUIRED sonicvolume_play_clean
   FIXTURES_SETUP sonicvolume_played)
 find_program(PVPYTHON_FOR_GUI_CHECK pvpython REQUIRED)
@@ -115,16 +114,16 @@ set_tests_properties(GUI.DockPlaysThroughOpenAL.Check PROPERTIES
 # new client with --state on that file and compares its view (the restored ray along z) with the
 # baseline, after selecting the ray in the dock's list.
 add_test(NAME GUI.DockStateRoundTrip.Save
-  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh" "${XVFB_RUN}"
+  COMMAND ${_sonicvolume_with_xvfb}
     "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
       "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
       "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockStateSave.xml"
       "--test-directory=${_sonicvolume_gui_test_dir}" --exit)
 set_tests_properties(GUI.DockStateRoundTrip.Save PROPERTIES
-  LABELS "GUI" TIMEOUT 60 TIMEOUT_AFTER_MATCH "5;Couldn't find object" RESOURCE_LOCK xvfb
+  LABELS "GUI" TIMEOUT 60 TIMEOUT_AFTER_MATCH "5;Couldn't find object"
   FIXTURES_SETUP sonicvolume_state_saved)
 add_test(NAME GUI.DockStateRoundTrip
-  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh" "${XVFB_RUN}"
+  COMMAND ${_sonicvolume_with_xvfb}
     "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
       "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
       "--state=${_sonicvolume_gui_test_dir}/DockStateRoundTrip.pvsm"
@@ -133,5 +132,5 @@ add_test(NAME GUI.DockStateRoundTrip
       --test-threshold=10
       "--test-directory=${_sonicvolume_gui_test_dir}" --exit)
 set_tests_properties(GUI.DockStateRoundTrip PROPERTIES
-  LABELS "GUI" TIMEOUT 60 TIMEOUT_AFTER_MATCH "5;Couldn't find object" RESOURCE_LOCK xvfb
+  LABELS "GUI" TIMEOUT 60 TIMEOUT_AFTER_MATCH "5;Couldn't find object"
   FIXTURES_REQUIRED sonicvolume_state_saved)

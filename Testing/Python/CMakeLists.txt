@@ -54,13 +54,14 @@ add_test(NAME Python.Vortex
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_vortex.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/vortex_output")
 set_tests_properties(Python.Vortex PROPERTIES TIMEOUT 300)
-# Loading the state creates views: under Xvfb (Debian's VTK renders only through X).
-find_program(SONICVOLUME_XVFB_RUN xvfb-run REQUIRED)
+# Loading the state creates views: under Xvfb (Debian's VTK renders only through X), on a
+# server of its own (Testing/run_with_xvfb.sh: Xvfb -displayfd, no shared display number).
+find_program(SONICVOLUME_XVFB Xvfb REQUIRED)
 add_test(NAME Python.VortexDemoState
-  COMMAND "${PROJECT_SOURCE_DIR}/Testing/GUI/run-under-xvfb.sh" "${SONICVOLUME_XVFB_RUN}"
+  COMMAND "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}"
           "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_vortex.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/vortex_output" "${PROJECT_SOURCE_DIR}/Data")
-set_tests_properties(Python.VortexDemoState PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
+set_tests_properties(Python.VortexDemoState PROPERTIES TIMEOUT 300)
 
 add_test(NAME Python.DockStateRoundTrip
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_dock_state.py"

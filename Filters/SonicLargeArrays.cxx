@@ -1,5 +1,12 @@
 #include "SonicLargeArrays.h"
 
+#include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleVectorKey.h"
+#include "vtkInformationInformationVectorKey.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+
 #include <cstdlib>
 
 #include <sys/mman.h>
@@ -31,6 +38,25 @@ void* AllocateLarge(std::size_t bytes)
   }
 #endif
   return memory;
+}
+
+void SetKnownRange(vtkDataArray* array, double lo, double hi)
+{
+  if (!array || !(lo <= hi) || array->GetNumberOfComponents() != 1)
+  {
+    return;
+  }
+  const double range[2] = { lo, hi };
+  // Set after the array's Modified(): VTK trusts a cached range whose information is newer
+  // than the array.
+  for (vtkInformationInformationVectorKey* key :
+    { vtkAbstractArray::PER_COMPONENT(), vtkAbstractArray::PER_FINITE_COMPONENT() })
+  {
+    vtkNew<vtkInformationVector> perComponent;
+    perComponent->SetNumberOfInformationObjects(1);
+    perComponent->GetInformationObject(0)->Set(vtkDataArray::COMPONENT_RANGE(), range, 2);
+    array->GetInformation()->Set(key, perComponent);
+  }
 }
 
 } // namespace adapter

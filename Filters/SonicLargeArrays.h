@@ -14,6 +14,8 @@
 
 #include <cstddef>
 
+class vtkDataArray;
+
 namespace sonicvolume
 {
 namespace adapter
@@ -54,6 +56,13 @@ ArrayT* ReuseOrNewLargeArray(vtkSmartPointer<ArrayT>& kept, const char* name, vt
   }
   return kept;
 }
+
+/// Hands the range [lo, hi] of a one-component array that was just filled (and Modified())
+/// to VTK's range cache, as GetRange and GetFiniteRange would store it: ParaView gathers the
+/// range of every output array after each update (its data information), and VTK 9.2 needs
+/// ~22 ns per value for a signed char range, more than the filter spent writing it. Does
+/// nothing when lo > hi (an empty array) or the array has several components.
+void SetKnownRange(vtkDataArray* array, double lo, double hi);
 
 } // namespace adapter
 } // namespace sonicvolume

@@ -91,8 +91,7 @@ struct MapWorker
   {
     for (const sonicvolume::BulkCounts& c : local)
     {
-      this->Counts.notInRange += c.notInRange;
-      this->Counts.nonFinite += c.nonFinite;
+      this->Counts.Merge(c);
     }
   }
 };
@@ -262,6 +261,7 @@ int vtkMIDIField::RequestData(
   const double* doubles = ContiguousValues<vtkDoubleArray>(scalars, component);
   // Chunks, so that ParaView sees progress and can abort a long mapping.
   const vtkIdType chunks = numTuples > (1 << 24) ? 10 : 1;
+  bool aborted = false;
   for (vtkIdType c = 0; c < chunks; ++c)
   {
     const vtkIdType begin = numTuples * c / chunks;
@@ -284,6 +284,7 @@ int vtkMIDIField::RequestData(
     }
     if (this->GetAbortExecute())
     {
+      aborted = true;
       break;
     }
   }
@@ -300,18 +301,31 @@ int vtkMIDIField::RequestData(
     vtkDebugMacro(<< outOfRange << " value(s) outside the custom range.");
   }
 
+  // The ranges of what was written go to VTK's range cache, so that ParaView's data
+  // information (gathered after every update) does not scan the outputs again.
+  // (Not after an abort: part of the arrays was not written.)
+  const auto SetKnownRange = [aborted](vtkDataArray* array, double lo, double hi) {
+    if (!aborted)
+    {
+      sonicvolume::adapter::SetKnownRange(array, lo, hi);
+    }
+  };
+  const sonicvolume::BulkCounts& written = mapWorker.Counts;
   keys->Modified();
+  SetKnownRange(keys, written.minKey, written.maxKey);
   vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_POINTS
     ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
     : static_cast<vtkDataSetAttributes*>(output->GetCellData());
   if (degrees)
   {
     degrees->Modified();
+    SetKnownRange(degrees, written.minDegree, written.maxDegree);
     attributes->AddArray(degrees);
   }
   if (hz)
   {
     hz->Modified();
+    SetKnownRange(hz, written.minHz, written.maxHz);
     attributes->AddArray(hz);
   }
   attributes->AddArray(keys);

@@ -1224,6 +1224,7 @@ int vtkNotePatternQuery::RequestData(
   }
   const bool clearAll = !reuse || this->MarksAllDirty;
   this->MarksAllDirty = !axisScan; // line scans do not record their runs
+  vtkIdType markedSamples = 0, largestId = 0; // for the range of PatternMatch
   const auto writeMarks = [&](auto* mark) {
     using MarkT = std::remove_pointer_t<decltype(mark)>;
     if (clearAll)
@@ -1241,6 +1242,14 @@ int vtkNotePatternQuery::RequestData(
       }
     }
     this->MarkedRuns.clear();
+    const auto markOnce = [&](MarkT& target, MarkT id) {
+      if (!target)
+      {
+        target = id;
+        ++markedSamples;
+        largestId = static_cast<vtkIdType>(id);
+      }
+    };
     // Serial, in id order, so overlapping matches keep the lowest id.
     for (vtkIdType n = 0; n < count; ++n)
     {
@@ -1254,8 +1263,7 @@ int vtkNotePatternQuery::RequestData(
         const vtkIdType stride = axis.Stride[axis.Axis];
         for (vtkIdType sample = f.FirstSample; sample <= f.LastSample; ++sample)
         {
-          MarkT& target = mark[base + sample * stride];
-          target = target ? target : id;
+          markOnce(mark[base + sample * stride], id);
         }
         this->MarkedRuns.push_back(
           { base + f.FirstSample * stride, stride, f.LastSample - f.FirstSample + 1 });
@@ -1268,7 +1276,7 @@ int vtkNotePatternQuery::RequestData(
           const vtkIdType t = ids[sample];
           if (t >= 0 && t < numTuples)
           {
-            mark[t] = mark[t] ? mark[t] : id;
+            markOnce(mark[t], id);
           }
         }
       }
@@ -1368,6 +1376,9 @@ int vtkNotePatternQuery::RequestData(
     ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
     : static_cast<vtkDataSetAttributes*>(output->GetPointData());
   marks->Modified(); // a reused array's cached range must not survive the new marks
+  // Known without a pass: 0 wherever nothing matched, ids up to the largest one written.
+  sonicvolume::adapter::SetKnownRange(
+    marks, markedSamples < numTuples ? 0.0 : 1.0, static_cast<double>(largestId));
   attributes->AddArray(marks);
   this->KeptMarks = marks;
   attributes->SetActiveScalars("PatternMatch"); // highlight by default; keeps the other arrays

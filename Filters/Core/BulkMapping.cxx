@@ -57,10 +57,18 @@ struct Ladder
 
 // out[i] = base + sum_t steps[t] [v[i] >= thresholds[t]] inside [lo, hi], the policy's value
 // outside; counts what the policy handled. No branch and no index that depends on the data.
+// What one climb adds up: the policy's counts (when asked) and the range of the output.
+struct ClimbTotals
+{
+  std::int64_t* notInRange;
+  std::int64_t* nonFinite;
+  int* minOut;
+  int* maxOut;
+};
+
 template <typename T>
 inline __attribute__((always_inline)) void ClimbChunk(const T* __restrict v, int n,
-  const Ladder<T>& ladder, std::int8_t* __restrict out, std::int64_t* notInRange,
-  std::int64_t* nonFinite)
+  const Ladder<T>& ladder, std::int8_t* __restrict out, const ClimbTotals& totals)
 {
   alignas(64) std::int32_t acc[Chunk];
   for (int i = 0; i < n; ++i)
@@ -79,49 +87,67 @@ inline __attribute__((always_inline)) void ClimbChunk(const T* __restrict v, int
   const T lo = ladder.lo;
   const T hi = ladder.hi;
   std::int32_t outside = 0, odd = 0;
+  std::int32_t lowest = 127, highest = -128;
   for (int i = 0; i < n; ++i)
   {
     const T f = v[i];
     const bool inside = (f >= lo) & (f <= hi); // false for NaN
     const std::int32_t policy = f > hi ? ladder.above : ladder.below;
-    out[i] = static_cast<std::int8_t>(inside ? acc[i] : policy);
+    const std::int32_t result = inside ? acc[i] : policy;
+    out[i] = static_cast<std::int8_t>(result);
+    lowest = result < lowest ? result : lowest;
+    highest = result > highest ? result : highest;
     outside += !inside;
     odd += (f - f) != T(0); // NaN for NaN and +-Inf, 0 otherwise
   }
-  if (notInRange)
+  if (totals.notInRange)
   {
-    *notInRange += outside;
-    *nonFinite += odd;
+    *totals.notInRange += outside;
+    *totals.nonFinite += odd;
   }
+  *totals.minOut = std::min(*totals.minOut, static_cast<int>(lowest));
+  *totals.maxOut = std::max(*totals.maxOut, static_cast<int>(highest));
 }
 
 SONIC_VECTOR_CLONES
 void ClimbFloat(const float* v, int n, const Ladder<float>& ladder, std::int8_t* out,
-  std::int64_t* notInRange, std::int64_t* nonFinite)
+  const ClimbTotals& totals)
 {
-  ClimbChunk(v, n, ladder, out, notInRange, nonFinite);
+  ClimbChunk(v, n, ladder, out, totals);
 }
 
 SONIC_VECTOR_CLONES
 void ClimbDouble(const double* v, int n, const Ladder<double>& ladder, std::int8_t* out,
-  std::int64_t* notInRange, std::int64_t* nonFinite)
+  const ClimbTotals& totals)
 {
-  ClimbChunk(v, n, ladder, out, notInRange, nonFinite);
+  ClimbChunk(v, n, ladder, out, totals);
 }
 
-inline void Climb(const float* v, int n, const Ladder<float>& l, std::int8_t* out,
-  std::int64_t* notInRange, std::int64_t* nonFinite)
+inline void Climb(
+  const float* v, int n, const Ladder<float>& l, std::int8_t* out, const ClimbTotals& totals)
 {
-  ClimbFloat(v, n, l, out, notInRange, nonFinite);
+  ClimbFloat(v, n, l, out, totals);
 }
 
-inline void Climb(const double* v, int n, const Ladder<double>& l, std::int8_t* out,
-  std::int64_t* notInRange, std::int64_t* nonFinite)
+inline void Climb(
+  const double* v, int n, const Ladder<double>& l, std::int8_t* out, const ClimbTotals& totals)
 {
-  ClimbDouble(v, n, l, out, notInRange, nonFinite);
+  ClimbDouble(v, n, l, out, totals);
 }
 
 } // namespace
+
+void BulkCounts::Merge(const BulkCounts& o)
+{
+  this->notInRange += o.notInRange;
+  this->nonFinite += o.nonFinite;
+  this->minKey = std::min(this->minKey, o.minKey);
+  this->maxKey = std::max(this->maxKey, o.maxKey);
+  this->minDegree = std::min(this->minDegree, o.minDegree);
+  this->maxDegree = std::max(this->maxDegree, o.maxDegree);
+  this->minHz = std::min(this->minHz, o.minHz);
+  this->maxHz = std::max(this->maxHz, o.maxHz);
+}
 
 BulkMapper::BulkMapper(const ScaleMapping& mapping)
   : Mapping(mapping)
@@ -194,14 +220,20 @@ void BulkMapper::MapAny(
       if (out.keys)
       {
         out.keys[i] = static_cast<std::int8_t>(note.key);
+        counts.minKey = std::min(counts.minKey, note.key);
+        counts.maxKey = std::max(counts.maxKey, note.key);
       }
       if (out.degrees)
       {
         out.degrees[i] = static_cast<std::int8_t>(note.degree);
+        counts.minDegree = std::min(counts.minDegree, note.degree);
+        counts.maxDegree = std::max(counts.maxDegree, note.degree);
       }
       if (out.frequencies)
       {
         out.frequencies[i] = note.frequency;
+        counts.minHz = std::min(counts.minHz, note.frequency);
+        counts.maxHz = std::max(counts.maxHz, note.frequency);
       }
       const bool inside = f >= mapping.Parameters().rangeMin && f <= mapping.Parameters().rangeMax;
       counts.notInRange += !inside;
@@ -233,6 +265,9 @@ void BulkMapper::MapAny(
   alignas(64) std::int8_t scratch[Chunk];
 
   std::int64_t notInRange = 0, nonFinite = 0;
+  int minKey = 127, maxKey = -128, minDegree = 127, maxDegree = -128;
+  double minHz = 1e300, maxHz = -1e300;
+  int sinkMin = 127, sinkMax = -128;
   for (std::size_t begin = 0; begin < n; begin += Chunk)
   {
     const int m = static_cast<int>(std::min<std::size_t>(Chunk, n - begin));
@@ -241,14 +276,15 @@ void BulkMapper::MapAny(
     bool counted = false;
     if (out.keys)
     {
-      Climb(v, m, keyLadder, out.keys + begin, &notInRange, &nonFinite);
+      Climb(v, m, keyLadder, out.keys + begin, { &notInRange, &nonFinite, &minKey, &maxKey });
       counted = true;
     }
     if (needDegrees)
     {
       std::int8_t* degrees = out.degrees ? out.degrees + begin : scratch;
-      Climb(v, m, degreeLadder, degrees, counted ? nullptr : &notInRange,
-        counted ? nullptr : &nonFinite);
+      Climb(v, m, degreeLadder, degrees,
+        { counted ? nullptr : &notInRange, counted ? nullptr : &nonFinite,
+          out.degrees ? &minDegree : &sinkMin, out.degrees ? &maxDegree : &sinkMax });
       counted = true;
       if (out.frequencies)
       {
@@ -259,17 +295,26 @@ void BulkMapper::MapAny(
           f[i] = d < 0 ? 0.0
                        : (continuous ? mapping.ContinuousFrequency(static_cast<double>(v[i]))
                                      : hz[static_cast<std::size_t>(d)]);
+          minHz = std::min(minHz, f[i]);
+          maxHz = std::max(maxHz, f[i]);
         }
       }
     }
     if (!counted)
     {
-      std::int8_t* sink = scratch;
-      Climb(v, m, keyLadder, sink, &notInRange, &nonFinite);
+      Climb(v, m, keyLadder, scratch, { &notInRange, &nonFinite, &sinkMin, &sinkMax });
     }
   }
-  counts.notInRange += notInRange;
-  counts.nonFinite += nonFinite;
+  BulkCounts part;
+  part.notInRange = notInRange;
+  part.nonFinite = nonFinite;
+  part.minKey = minKey;
+  part.maxKey = maxKey;
+  part.minDegree = minDegree;
+  part.maxDegree = maxDegree;
+  part.minHz = minHz;
+  part.maxHz = maxHz;
+  counts.Merge(part);
 }
 
 } // namespace sonicvolume

@@ -30,11 +30,18 @@ struct BulkTargets
   double* frequencies = nullptr;     // Hz as Note::frequency, 0 for silence
 };
 
-/// What the OutsideRange policy handled, counted on the way.
+/// What the OutsideRange policy handled, counted on the way, and the range of what was
+/// written (so that the array's range is known without another pass over it).
 struct BulkCounts
 {
   std::int64_t notInRange = 0; // outside [f_min, f_max], NaN and Inf included
   std::int64_t nonFinite = 0;  // NaN or Inf
+  int minKey = 127, maxKey = -128;       // of the keys written (empty: min > max)
+  int minDegree = 127, maxDegree = -128; // of the degrees written
+  double minHz = 1e300, maxHz = -1e300;  // of the frequencies written
+
+  /// Adds another part's counts and ranges.
+  void Merge(const BulkCounts& o);
 };
 
 class BulkMapper

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -75,6 +76,8 @@ void ExpectSameAsMap(const ScaleMapping& m, const std::vector<T>& values, const 
   BulkCounts counts;
   bulk.Map(values.data(), n, BulkTargets{ keys.data(), degrees.data(), hz.data() }, counts);
   std::int64_t notInRange = 0, nonFinite = 0;
+  int minKey = 127, maxKey = -128, minDegree = 127, maxDegree = -128;
+  double minHz = 1e300, maxHz = -1e300;
   int wrong = 0;
   for (std::size_t i = 0; i < n && wrong < 5; ++i)
   {
@@ -90,9 +93,22 @@ void ExpectSameAsMap(const ScaleMapping& m, const std::vector<T>& values, const 
     }
     notInRange += !(f >= m.Parameters().rangeMin && f <= m.Parameters().rangeMax);
     nonFinite += !std::isfinite(f);
+    minKey = std::min(minKey, note.key);
+    maxKey = std::max(maxKey, note.key);
+    minDegree = std::min(minDegree, note.degree);
+    maxDegree = std::max(maxDegree, note.degree);
+    minHz = std::min(minHz, note.frequency);
+    maxHz = std::max(maxHz, note.frequency);
   }
   EXPECT_EQ(counts.notInRange, notInRange) << what;
   EXPECT_EQ(counts.nonFinite, nonFinite) << what;
+  // The ranges of what was written, which the filter hands to VTK's range cache.
+  EXPECT_EQ(counts.minKey, minKey) << what;
+  EXPECT_EQ(counts.maxKey, maxKey) << what;
+  EXPECT_EQ(counts.minDegree, minDegree) << what;
+  EXPECT_EQ(counts.maxDegree, maxDegree) << what;
+  EXPECT_EQ(counts.minHz, minHz) << what;
+  EXPECT_EQ(counts.maxHz, maxHz) << what;
 
   // Keys alone (the default output) take the same path without the degree ladder.
   std::vector<std::int8_t> keysOnly(n, 99);

@@ -566,3 +566,43 @@ TEST(MIDIField, OptInDegreeAndFrequencyAgreeWithKeysAndTheKeyTable)
   EXPECT_EQ(Keys(out->GetPointData()),
     (std::vector<int>{ -1, -1, -1, -1, 60, 64, 67, 72, 76, 79, 83, -1, -1, -1, -1, -1 }));
 }
+
+// The outputs' ranges go to VTK's range cache (so that ParaView's data information does not
+// scan them): each cached range must equal the range a fresh scan of the same values gives,
+// for keys, degrees and frequencies, with the policy's silent -1 and out-of-range values in.
+TEST(MIDIField, CachedOutputRangesEqualAFreshScan)
+{
+  auto values = vtkSmartPointer<vtkFloatArray>::New();
+  values->SetName("f");
+  for (int i = 0; i < 4000; ++i)
+  {
+    values->InsertNextValue(static_cast<float>(std::sin(i * 0.01) * 3.0));
+  }
+  values->SetValue(17, std::numeric_limits<float>::quiet_NaN());
+  for (int policy : { vtkMIDIMapping::TONIC, vtkMIDIMapping::SILENT, vtkMIDIMapping::CLAMP })
+  {
+    FilterRun run;
+    run.Filter->ComputeScaleDegreeOn();
+    run.Filter->ComputeFrequencyOn();
+    run.Filter->GetMapping()->SetOutsideRange(policy);
+    run.Filter->GetMapping()->SetUseCustomRange(true);
+    run.Filter->GetMapping()->SetCustomRange(-1.0, 2.0); // values outside on both sides
+    vtkDataSet* out = run.Execute(RampImage(values), "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    for (const char* name : { "MIDIKey", "ScaleDegree", "Frequency" })
+    {
+      vtkDataArray* array = out->GetPointData()->GetArray(name);
+      ASSERT_NE(array, nullptr) << name;
+      vtkSmartPointer<vtkDataArray> fresh = vtk::TakeSmartPointer(array->NewInstance());
+      fresh->DeepCopy(array); // DeepCopy drops the cached ranges
+      double cached[2], scanned[2], cachedFinite[2], scannedFinite[2];
+      array->GetRange(cached, 0);
+      fresh->GetRange(scanned, 0);
+      array->GetFiniteRange(cachedFinite, 0);
+      fresh->GetFiniteRange(scannedFinite, 0);
+      EXPECT_EQ(cached[0], scanned[0]) << name << " policy " << policy;
+      EXPECT_EQ(cached[1], scanned[1]) << name << " policy " << policy;
+      EXPECT_EQ(cachedFinite[0], scannedFinite[0]) << name << " policy " << policy;
+      EXPECT_EQ(cachedFinite[1], scannedFinite[1]) << name << " policy " << policy;
+    }
+  }
+}

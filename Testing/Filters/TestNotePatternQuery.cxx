@@ -176,6 +176,14 @@ struct Query
         : n <= VTK_UNSIGNED_SHORT_MAX                 ? VTK_UNSIGNED_SHORT
                                                       : VTK_INT;
       EXPECT_EQ(m->GetDataType(), expected) << "PatternMatch type for " << n << " matches";
+      // The filter hands PatternMatch's range to VTK's cache: it must be the scanned one.
+      vtkSmartPointer<vtkDataArray> fresh = vtk::TakeSmartPointer(m->NewInstance());
+      fresh->DeepCopy(m);
+      double cached[2], scanned[2];
+      m->GetRange(cached, 0);
+      fresh->GetRange(scanned, 0);
+      EXPECT_EQ(cached[0], scanned[0]) << "cached PatternMatch minimum";
+      EXPECT_EQ(cached[1], scanned[1]) << "cached PatternMatch maximum";
     }
     for (vtkIdType i = 0; m && i < m->GetNumberOfTuples(); ++i)
       out.push_back(static_cast<int>(m->GetTuple1(i)));

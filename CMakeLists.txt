@@ -18,6 +18,22 @@ option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 
 include(CTest)
 
+# Sanitizers (bash setup.sh sanitize, in its own build folder): the core, the Filters module and
+# their tests are compiled with AddressSanitizer and UndefinedBehaviorSanitizer, and any UB
+# report aborts the test (-fno-sanitize-recover). ParaView's libraries stay uninstrumented, so
+# the pvpython, GUI, fuzz and benchmark folders are not built and the plugin (Qt dock) is left
+# out of `all`: only what GoogleTest drives runs sanitized (Testing/Sanitize).
+option(SONICVOLUME_SANITIZE
+  "Build the core, the Filters module and their tests with -fsanitize=address,undefined" OFF)
+if (SONICVOLUME_SANITIZE)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "SONICVOLUME_SANITIZE needs GCC or Clang")
+  endif ()
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
 # Layer 1: the plain C++17 core (no VTK).
 add_subdirectory(Filters/Core)
 
@@ -38,6 +54,10 @@ set(SONICVOLUME_PLUGIN_FILE
 
 # The pvpython helper package (legend, demo field).
 install(DIRECTORY Plugin/Python/sonicvolume DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+
+if (SONICVOLUME_SANITIZE AND TARGET SonicVolume)
+  set_target_properties(SonicVolume PROPERTIES EXCLUDE_FROM_ALL ON)
+endif ()
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

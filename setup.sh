@@ -4,14 +4,18 @@
 #   bash setup.sh test   install packages, build, run the whole test suite with ctest
 #   bash setup.sh build  install packages and build only
 #   bash setup.sh deps   install packages only
-# Environment: BUILD_DIR (default ./build), OUT_DIR (default ./out), JOBS (default nproc).
+#   bash setup.sh sanitize  install packages, build the core, the Filters module and their tests
+#                        with AddressSanitizer + UndefinedBehaviorSanitizer in build-sanitize/
+#                        and run them with ctest (any sanitizer report fails)
+# Environment: BUILD_DIR (default ./build), OUT_DIR (default ./out), JOBS (default nproc),
+# SANITIZE_BUILD_DIR (default ./build-sanitize).
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")"
 ACTION="${1:-build}"
 case "$ACTION" in
-  deps|build|demo|test) ;;
-  *) echo "usage: bash setup.sh [deps|build|demo|test]" >&2; exit 2 ;;
+  deps|build|demo|test|sanitize) ;;
+  *) echo "usage: bash setup.sh [deps|build|demo|test|sanitize]" >&2; exit 2 ;;
 esac
 BUILD_DIR="${BUILD_DIR:-$PWD/build}"
 OUT_DIR="${OUT_DIR:-$PWD/out}"
@@ -57,6 +61,21 @@ else
 fi
 
 [ "$ACTION" = deps ] && exit 0
+
+if [ "$ACTION" = sanitize ]; then
+  # A separate build folder: -fsanitize=address,undefined on the core, the Filters module and
+  # the Core/Filters GoogleTest executables only (ParaView's own libraries are not
+  # instrumented, so pvpython and GUI tests cannot run sanitized; the plugin is not built).
+  # -O1: the usual sanitizer level, quick to compile, still inlines. The sanitizers' options
+  # and the LeakSanitizer suppressions are compiled into the tests (Testing/Sanitize).
+  SANITIZE_BUILD_DIR="${SANITIZE_BUILD_DIR:-$PWD/build-sanitize}"
+  echo "setup.sh: configuring and building the sanitized tests in $SANITIZE_BUILD_DIR"
+  cmake -S . -B "$SANITIZE_BUILD_DIR" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+    -DCMAKE_C_FLAGS_DEBUG="-O1 -g" -DSONICVOLUME_SANITIZE=ON
+  cmake --build "$SANITIZE_BUILD_DIR" -j "$JOBS"
+  ctest --test-dir "$SANITIZE_BUILD_DIR" --output-on-failure -j "$JOBS"
+  exit 0
+fi
 
 echo "setup.sh: configuring and building in $BUILD_DIR"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release

@@ -3,6 +3,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+if (SONICVOLUME_SANITIZE)
+  # Only the GoogleTest layers, each executable with the sanitizers' default options and
+  # suppressions compiled in (Sanitize/SanitizerDefaults.cxx).
+  add_subdirectory(Sanitize)
+  link_libraries(SonicVolumeSanitizerDefaults)
+  add_subdirectory(Core)
+  add_subdirectory(Filters)
+  return ()
+endif ()
+
 add_subdirectory(Core)
 add_subdirectory(Filters)
 add_subdirectory(Fuzz)

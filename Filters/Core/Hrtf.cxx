@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -308,6 +309,15 @@ std::shared_ptr<const HrtfSource> OpenSofaHrtf(
     return nullptr;
   }
   auto source = std::make_shared<SofaHrtf>(easy, length, sampleRate, canonical.string());
+  // A file that changed (another size or modification time) replaces its older handles, so
+  // the cache holds one version per file and rate however often the file is rewritten; users
+  // of an old handle keep it alive until they let go.
+  for (auto it = Cache().begin(); it != Cache().end();)
+  {
+    const bool stale = std::get<0>(it->first) == std::get<0>(key) &&
+      (std::get<1>(it->first) != size || std::get<2>(it->first) != stamp);
+    it = stale ? Cache().erase(it) : std::next(it);
+  }
   Cache()[key] = source;
   return source;
 }

@@ -268,6 +268,13 @@ bool ParseNotePattern(const std::string& text, std::vector<int>& keys, std::stri
     long detail = 0;
     if (ParseNumber(token, number))
     {
+      if (number <= -1000000000L || number >= 1000000000L)
+      {
+        // ParseNumber saturates: name the token, not the saturated value.
+        error = "the number " + Quote(token) + where + " is out of range 0..127 (a MIDI key)";
+        keys.clear();
+        return false;
+      }
       if (number < 0 || number > 127)
       {
         error = "MIDI key " + std::to_string(number) + where + " is outside 0..127";

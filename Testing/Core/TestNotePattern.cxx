@@ -142,8 +142,12 @@ TEST(NotePatternParse, ErrorsNameTheTokenAndItsPosition)
   EXPECT_TRUE(Contains(e, "MIDI key 128 at token 1")) << e;
   e = ParseError("-1 60");
   EXPECT_TRUE(Contains(e, "MIDI key -1 at token 1")) << e;
+  // A number too large for any integer: named as written, not as its saturated value.
   e = ParseError("99999999999999999999");
-  EXPECT_TRUE(Contains(e, "is outside 0..127")) << e;
+  EXPECT_TRUE(Contains(e, "the number '99999999999999999999' at token 1 (character 1) is out of range 0..127")) << e;
+  EXPECT_FALSE(Contains(e, "1000000000")) << e;
+  e = ParseError("60 -99999999999999999999");
+  EXPECT_TRUE(Contains(e, "'-99999999999999999999' at token 2 (character 4) is out of range 0..127")) << e;
   e = ParseError("E4 G#9");
   EXPECT_TRUE(Contains(e, "note 'G#9' at token 2 (character 4) is MIDI key 128")) << e;
   e = ParseError("C12");

@@ -7,6 +7,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkTable.h"
 
+#include <algorithm>
 #include <vector>
 
 vtkStandardNewMacro(vtkMIDIFileWriter);
@@ -37,6 +38,23 @@ void vtkMIDIFileWriter::WriteData()
   {
     vtkErrorMacro("MIDI writer: the table lacks Onset, Duration, MIDIKey or Amplitude. Save "
                   "output 2 (the modes) of Ray Sonification.");
+    return;
+  }
+  // The rays the table holds: RayIndex must name one of them (a table without a RayIndex
+  // column is one ray, 0). An empty table is a ray without modes: only ray 0 exists then.
+  int lastRay = 0;
+  if (ray)
+  {
+    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+    {
+      lastRay = std::max(lastRay, static_cast<int>(ray->GetTuple1(r)));
+    }
+  }
+  if (this->RayIndex < 0 || this->RayIndex > lastRay)
+  {
+    vtkErrorMacro("MIDI writer: RayIndex " << this->RayIndex << " does not exist; the mode table "
+                                           << "holds ray" << (lastRay > 0 ? "s 0.." : " ")
+                                           << lastRay << ". Nothing written.");
     return;
   }
   std::vector<sonicvolume::Mode> modes;

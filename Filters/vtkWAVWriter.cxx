@@ -37,7 +37,14 @@ void vtkWAVWriter::WriteData()
   {
     rate = r->GetTuple1(0);
   }
-  if (!(rate >= 1.0 && rate < 1e7) || rate != std::floor(rate))
+  if (!(rate >= 1.0 && rate <= 9999999.0))
+  {
+    vtkErrorMacro("WAV writer: SampleRate " << rate
+                                            << " Hz is outside the range this writer accepts, "
+                                               "1 to 9999999 Hz (44100 or 48000 for ordinary players).");
+    return;
+  }
+  if (rate != std::floor(rate))
   {
     vtkErrorMacro("WAV writer: SampleRate " << rate << " is not a whole number of Hz.");
     return;

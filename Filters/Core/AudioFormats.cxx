@@ -768,24 +768,62 @@ bool WriteMidiFile(const std::string& path, const std::vector<Mode>& modes,
 
 // ---- atomic replacement -------------------------------------------------------------------
 
-bool WriteFileAtomically(const std::string& path, const std::vector<unsigned char>& bytes,
+namespace
+{
+// The file a path finally names: symbolic links of the last component followed (relative
+// targets against the link's folder), so that replacing the file keeps the links. A dangling
+// link names the file it points to (which is then created).
+std::string FollowLinks(const std::string& path)
+{
+  std::string p = path;
+  for (int hop = 0; hop < 40; ++hop) // the kernel's own limit on nested links
+  {
+    struct stat st;
+    if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode))
+    {
+      return p;
+    }
+    std::vector<char> buffer(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : 255) + 2);
+    const ssize_t n = ::readlink(p.c_str(), buffer.data(), buffer.size() - 1);
+    if (n <= 0)
+    {
+      return p;
+    }
+    std::string target(buffer.data(), static_cast<std::size_t>(n));
+    const std::size_t slash = p.find_last_of('/');
+    if (target[0] != '/' && slash != std::string::npos)
+    {
+      target = p.substr(0, slash + 1) + target;
+    }
+    p = target;
+  }
+  return p;
+}
+} // namespace
+
+bool WriteFileAtomically(const std::string& requested, const std::vector<unsigned char>& bytes,
   std::string& error)
 {
-  if (path.empty())
+  if (requested.empty())
   {
     error = "empty output path";
     return false;
   }
-  if (path.back() == '/')
+  if (requested.back() == '/')
   {
-    error = "output path '" + path + "' names a directory, not a file";
+    error = "output path '" + requested + "' names a directory, not a file";
     return false;
   }
+  // Through a symbolic link: replace the file it points to, not the link.
+  const std::string path = FollowLinks(requested);
   const std::size_t slash = path.find_last_of('/');
   const std::string dir =
     slash == std::string::npos ? std::string(".") : (slash == 0 ? std::string("/") : path.substr(0, slash));
 
-  std::string tmp = path + ".tmp-XXXXXX";
+  // A short temporary name in the same folder (the rename must not cross file systems): a
+  // suffix on the file's own name would make names near the 255-byte limit fail.
+  std::string tmp = (slash == std::string::npos ? std::string() : path.substr(0, slash + 1)) +
+    ".sonicvolume-XXXXXX";
   std::vector<char> name(tmp.begin(), tmp.end());
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());

@@ -979,6 +979,39 @@ TEST_F(AudioFormatsTest, AtomicWriteIntoMissingDirectoryFails)
   EXPECT_NE(error.find("names a directory"), std::string::npos) << error;
 }
 
+TEST_F(AudioFormatsTest, AtomicWriteThroughSymlinkWritesTheTarget)
+{
+  // A link (relative, absolute, a chain, dangling) stays a link; the file it names is written.
+  std::string error;
+  WriteBytes(Path("target.bin"), { 'o', 'l', 'd' });
+  fs::create_symlink("target.bin", Path("relative.lnk"));
+  fs::create_symlink(Path("relative.lnk"), Path("chain.lnk"));
+  ASSERT_TRUE(WriteFileAtomically(Path("relative.lnk"), { 1 }, error)) << error;
+  EXPECT_TRUE(fs::is_symlink(Path("relative.lnk")));
+  EXPECT_EQ(ReadBytes(Path("target.bin")), (Bytes{ 1 }));
+  ASSERT_TRUE(WriteFileAtomically(Path("chain.lnk"), { 2 }, error)) << error;
+  EXPECT_TRUE(fs::is_symlink(Path("chain.lnk")));
+  EXPECT_TRUE(fs::is_symlink(Path("relative.lnk")));
+  EXPECT_EQ(ReadBytes(Path("target.bin")), (Bytes{ 2 }));
+  fs::create_symlink("later.bin", Path("dangling.lnk"));
+  ASSERT_TRUE(WriteFileAtomically(Path("dangling.lnk"), { 3 }, error)) << error;
+  EXPECT_TRUE(fs::is_symlink(Path("dangling.lnk")));
+  EXPECT_EQ(ReadBytes(Path("later.bin")), (Bytes{ 3 }));
+  EXPECT_EQ(this->Listing(this->Dir),
+    (std::set<std::string>{ "target.bin", "relative.lnk", "chain.lnk", "dangling.lnk", "later.bin" }));
+}
+
+TEST_F(AudioFormatsTest, AtomicWriteLongFileName)
+{
+  // 255 bytes is the longest file name; the temporary name must not add to it.
+  std::string error;
+  const std::string name = std::string(251, 'a') + ".wav";
+  ASSERT_EQ(name.size(), 255u);
+  ASSERT_TRUE(WriteWav(Path(name), { { 0.25f } }, 48000, WavEncoding::PCM16, error)) << error;
+  EXPECT_TRUE(fs::is_regular_file(Path(name)));
+  EXPECT_EQ(this->Listing(this->Dir), (std::set<std::string>{ name }));
+}
+
 TEST_F(AudioFormatsTest, AtomicWriteRenameFailureLeavesTargetAndNoTempFile)
 {
   // The target is an existing (non-empty) directory: rename(2) of a file over it fails after

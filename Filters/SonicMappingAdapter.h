@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 class vtkDataArray;
 class vtkFieldData;
@@ -59,6 +60,20 @@ double ValueOf(vtkDataArray* array, vtkIdType t, int component);
 /// A view of image point data as the core's RegularGrid, for the exact march (no copy of the
 /// volume): direct reads for one-component float and double arrays, ValueOf otherwise.
 RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component);
+
+/// The exact march of p1 -> p2 (world points) through `grid` (GridOf(image, ...)), honouring
+/// the image's direction matrix: the ray is taken into the grid's axis-aligned frame with the
+/// image's physical-to-index transform, marched there, and the distances of the areas and of
+/// the report are scaled back to world distances along p1 -> p2.
+std::vector<ModalArea> MarchImage(vtkImageData* image, const RegularGrid& grid,
+  const ScaleMapping& mapping, const double p1[3], const double p2[3], MarchReport& report,
+  const ProgressCallback& progress = nullptr);
+
+/// Gives a fresh float, double or int array `tuples` tuples (of its number of components)
+/// without VTK's own allocation, which aborts the process on failure in builds without NDEBUG
+/// (Debian's): the memory comes from malloc and is handed over with SetArray. False, with the
+/// array left empty, when the memory cannot be had. Other array types: SetNumberOfTuples.
+bool AllocateTuples(vtkDataArray* array, vtkIdType tuples);
 
 /// Asks an input (its pipeline information) for its whole extent, when it is structured:
 /// for filters that need the whole field whatever the downstream request.

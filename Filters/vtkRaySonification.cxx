@@ -38,6 +38,7 @@
 #include "vtkTable.h"
 
 #include <algorithm>
+#include <new>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -48,6 +49,16 @@ vtkStandardNewMacro(vtkRaySonification);
 namespace
 {
 using sonicvolume::ModalArea;
+
+// The limits the proxy's XML states (RaySonification.xml), enforced here too for scripts.
+constexpr int MaximumRays = 4096;
+constexpr int MaximumMatrixColumns = 65536;
+
+// Sets the size of a fresh array; false when the memory could not be had.
+bool Allocate(vtkDataArray* array, vtkIdType tuples)
+{
+  return sonicvolume::adapter::AllocateTuples(array, tuples);
+}
 
 // One marched ray: its end points and its modal areas (distances from its Point1).
 struct MarchedRay
@@ -279,14 +290,23 @@ bool vtkRaySonification::DataBounds(
     int whole[6];
     inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
     vtkImageData* image = vtkImageData::SafeDownCast(input);
-    const double* origin = image->GetOrigin();
-    const double* spacing = image->GetSpacing();
+    // The eight corners of the whole extent through the image's index-to-physical transform
+    // (its direction matrix included).
     for (int a = 0; a < 3; ++a)
     {
-      const double lo = origin[a] + whole[2 * a] * spacing[a];
-      const double hi = origin[a] + whole[2 * a + 1] * spacing[a];
-      bounds[2 * a] = std::min(lo, hi);
-      bounds[2 * a + 1] = std::max(lo, hi);
+      bounds[2 * a] = std::numeric_limits<double>::infinity();
+      bounds[2 * a + 1] = -std::numeric_limits<double>::infinity();
+    }
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      double x[3];
+      image->TransformIndexToPhysicalPoint(whole[(corner & 1) ? 1 : 0], whole[(corner & 2) ? 3 : 2],
+        whole[(corner & 4) ? 5 : 4], x);
+      for (int a = 0; a < 3; ++a)
+      {
+        bounds[2 * a] = std::min(bounds[2 * a], x[a]);
+        bounds[2 * a + 1] = std::max(bounds[2 * a + 1], x[a]);
+      }
     }
   }
   else
@@ -426,7 +446,18 @@ vtkTypeBool vtkRaySonification::ProcessRequest(
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
   {
-    return this->RequestData(request, inputVector, outputVector);
+    // Every allocation that fails (std::bad_alloc from a growing vector) ends in an error,
+    // never in an abort of the user's ParaView.
+    try
+    {
+      return this->RequestData(request, inputVector, outputVector);
+    }
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("Ray Sonification: not enough memory for this request (an allocation failed); "
+                    "reduce its size.");
+      return 0;
+    }
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }
@@ -492,6 +523,18 @@ int vtkRaySonification::RequestUpdateExtent(
     !inInfo->Has(vtkDataObject::SPACING()) || !inInfo->Has(vtkDataObject::ORIGIN()))
   {
     return 1;
+  }
+  if (inInfo->Has(vtkDataObject::DIRECTION()))
+  {
+    // An oriented image: the sub-extent below assumes axis-aligned axes, so read it whole.
+    const double* direction = inInfo->Get(vtkDataObject::DIRECTION());
+    for (int e = 0; e < 9; ++e)
+    {
+      if (direction[e] != (e % 4 == 0 ? 1.0 : 0.0))
+      {
+        return 1;
+      }
+    }
   }
   double origin[3], spacing[3];
   inInfo->Get(vtkDataObject::ORIGIN(), origin);
@@ -622,9 +665,17 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
     vtkErrorMacro("Ray Sonification: " << error << ".");
     return false;
   }
-  if (this->NumberOfRays < 1)
+  if (this->NumberOfRays < 1 || this->NumberOfRays > MaximumRays)
   {
-    vtkErrorMacro("Ray Sonification: NumberOfRays must be at least 1.");
+    vtkErrorMacro("Ray Sonification: NumberOfRays must be in 1.." << MaximumRays << ", got "
+                                                                 << this->NumberOfRays << ".");
+    return false;
+  }
+  if (this->MatrixColumns < 1 || this->MatrixColumns > MaximumMatrixColumns)
+  {
+    vtkErrorMacro("Ray Sonification: MatrixColumns must be in 1.." << MaximumMatrixColumns
+                                                                  << ", got " << this->MatrixColumns
+                                                                  << ".");
     return false;
   }
   if (this->MarchMethod == FIXED_STEP && !(this->StepSize > 0.0 && std::isfinite(this->StepSize)))
@@ -677,7 +728,7 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
     sonicvolume::MarchReport report;
     if (exact && !localEmpty)
     {
-      ray.Areas = sonicvolume::MarchExact(
+      ray.Areas = sonicvolume::adapter::MarchImage(image,
         sonicvolume::adapter::GridOf(image, array, component), internal.Mapping, ray.P1, ray.P2, report, progress);
     }
     else if (!exact)
@@ -920,6 +971,35 @@ int vtkRaySonification::RequestData(
     durations[j] = this->TimeMode == SCAN_SPEED ? (ray.Exit - ray.Entry) / this->ScanSpeed
                                                 : this->TotalDuration;
   }
+  {
+    // Modes at or above the Nyquist frequency would alias to a wrong pitch: the synthesiser
+    // leaves them out. Say so, instead of silent audio without a word.
+    std::size_t sounding = 0, aboveNyquist = 0;
+    for (const auto& rayModes : modes)
+    {
+      for (const sonicvolume::Mode& m : rayModes)
+      {
+        if (m.key == sonicvolume::SilentKey || !(m.duration > 0.0) || m.amplitude == 0.0)
+        {
+          continue;
+        }
+        ++sounding;
+        if (m.frequency >= 0.5 * this->SampleRate)
+        {
+          ++aboveNyquist;
+        }
+      }
+    }
+    if (aboveNyquist > 0)
+    {
+      vtkWarningMacro("Ray Sonification: " << aboveNyquist << " of " << sounding
+                                           << " modes are at or above the Nyquist frequency ("
+                                           << 0.5 * this->SampleRate << " Hz at SampleRate "
+                                           << this->SampleRate << ") and are left out"
+                                           << (aboveNyquist == sounding ? "; the audio is silent" : "")
+                                           << ". Lower A4Frequency or the keys, or raise SampleRate.");
+    }
+  }
   if (!internal.Rays[0].Hit)
   {
     vtkWarningMacro("Ray Sonification: the ray from (" << this->Point1[0] << ", " << this->Point1[1]
@@ -943,6 +1023,7 @@ int vtkRaySonification::RequestData(
     };
     if (!sonicvolume::Synthesize(modes[j], durations[j], synth, samples, report, error, progress))
     {
+      std::vector<std::vector<float>>().swap(channels); // the message needs memory too
       vtkErrorMacro("Ray Sonification: " << error << ".");
       return 0;
     }
@@ -978,9 +1059,24 @@ int vtkRaySonification::RequestData(
   {
     length = std::max(length, c.size());
   }
+  const auto outOfMemory = [&](const std::string& what) {
+    // Give the memory back first: the message itself needs some.
+    std::vector<std::vector<float>>().swap(channels);
+    std::vector<float>().swap(left);
+    std::vector<float>().swap(right);
+    audio->Initialize();
+    vtkErrorMacro("Ray Sonification: not enough memory for the audio column " << what << " ("
+                                                                             << length
+                                                                             << " samples); use fewer rays, AudioForEachRay off, "
+                                                                                "or a shorter scan.");
+    return 0;
+  };
   vtkNew<vtkDoubleArray> timeColumn;
   timeColumn->SetName("Time");
-  timeColumn->SetNumberOfTuples(static_cast<vtkIdType>(length));
+  if (!Allocate(timeColumn, static_cast<vtkIdType>(length)))
+  {
+    return outOfMemory("Time");
+  }
   for (size_t n = 0; n < length; ++n)
   {
     timeColumn->SetValue(static_cast<vtkIdType>(n), static_cast<double>(n) / this->SampleRate);
@@ -989,12 +1085,16 @@ int vtkRaySonification::RequestData(
   auto addColumn = [audio, length](const char* name, const std::vector<float>& source) {
     vtkNew<vtkFloatArray> column;
     column->SetName(name);
-    column->SetNumberOfTuples(static_cast<vtkIdType>(length));
+    if (!Allocate(column, static_cast<vtkIdType>(length)))
+    {
+      return false;
+    }
     for (size_t n = 0; n < length; ++n)
     {
       column->SetValue(static_cast<vtkIdType>(n), n < source.size() ? source[n] : 0.0f);
     }
     audio->AddColumn(column);
+    return true;
   };
   for (size_t j = 0; j < channels.size() + (this->AudioForEachRay ? 1 : 0); ++j)
   {
@@ -1002,12 +1102,23 @@ int vtkRaySonification::RequestData(
     // (mono) follow.
     if (j == 0 && this->Spatialization != MONO)
     {
-      addColumn("Left", left);
-      addColumn("Right", right);
+      if (!addColumn("Left", left) || !addColumn("Right", right))
+      {
+        return outOfMemory("Left/Right");
+      }
     }
     else
     {
-      addColumn(j == 0 ? "Mono" : ("Ray" + std::to_string(j - 1)).c_str(), channels[j == 0 ? 0 : j - 1]);
+      const std::string name = j == 0 ? "Mono" : "Ray" + std::to_string(j - 1);
+      if (!addColumn(name.c_str(), channels[j == 0 ? 0 : j - 1]))
+      {
+        return outOfMemory(name);
+      }
+      // The samples are in the table now: give the vector's memory back for the next column.
+      if (j > 0)
+      {
+        std::vector<float>().swap(channels[j - 1]);
+      }
     }
     if (!this->AudioForEachRay)
     {
@@ -1145,7 +1256,12 @@ int vtkRaySonification::RequestData(
   matrix->SetOrigin(0.5 * internal.Rays[0].Length / columns, 0.0, 0.0);
   vtkNew<vtkIntArray> matrixKeys;
   matrixKeys->SetName("MIDIKey");
-  matrixKeys->SetNumberOfTuples(static_cast<vtkIdType>(columns) * rows);
+  if (!Allocate(matrixKeys, static_cast<vtkIdType>(columns) * rows))
+  {
+    vtkErrorMacro("Ray Sonification: not enough memory for the sound matrix (" << columns << " x "
+                                                                              << rows << ").");
+    return 0;
+  }
   for (int j = 0; j < rows; ++j)
   {
     const MarchedRay& ray = internal.Rays[j];

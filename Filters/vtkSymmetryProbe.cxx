@@ -29,6 +29,7 @@
 #include "vtkTable.h"
 
 #include <algorithm>
+#include <new>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -134,7 +135,18 @@ vtkTypeBool vtkSymmetryProbe::ProcessRequest(
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
   {
-    return this->RequestData(request, inputVector, outputVector);
+    // Every allocation that fails (std::bad_alloc from a growing vector) ends in an error,
+    // never in an abort of the user's ParaView.
+    try
+    {
+      return this->RequestData(request, inputVector, outputVector);
+    }
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("Symmetry Probe: not enough memory for this request (an allocation failed); "
+                    "reduce its size.");
+      return 0;
+    }
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }
@@ -346,8 +358,8 @@ int vtkSymmetryProbe::RequestData(
     this->UpdateProgress(0.3 + 0.3 * done);
     return !this->GetAbortExecute();
   };
-  const std::vector<sonicvolume::ModalArea> areasA = sonicvolume::MarchExact(grid, mapping, a1, a2, reportA, progressA);
-  const std::vector<sonicvolume::ModalArea> areasB = sonicvolume::MarchExact(grid, mapping, b1, b2, reportB, progressB);
+  const std::vector<sonicvolume::ModalArea> areasA = sonicvolume::adapter::MarchImage(image, grid, mapping, a1, a2, reportA, progressA);
+  const std::vector<sonicvolume::ModalArea> areasB = sonicvolume::adapter::MarchImage(image, grid, mapping, b1, b2, reportB, progressB);
   if (reportA.aborted || reportB.aborted)
   {
     return 0;
@@ -424,6 +436,31 @@ int vtkSymmetryProbe::RequestData(
   const double durationB = this->Timing == COMMON
     ? durationA
     : (this->TimeMode == SCAN_SPEED ? insideB / this->ScanSpeed : this->TotalDuration);
+  {
+    // Modes at or above the Nyquist frequency are left out by the synthesiser: say so.
+    std::size_t sounding = 0, aboveNyquist = 0;
+    for (const auto* sound : { &soundA, &soundB })
+    {
+      for (const sonicvolume::Mode& m : *sound)
+      {
+        if (m.key == sonicvolume::SilentKey || !(m.duration > 0.0) || m.amplitude == 0.0)
+        {
+          continue;
+        }
+        ++sounding;
+        aboveNyquist += m.frequency >= 0.5 * this->SampleRate ? 1 : 0;
+      }
+    }
+    if (aboveNyquist > 0)
+    {
+      vtkWarningMacro("Symmetry Probe: " << aboveNyquist << " of " << sounding
+                                         << " modes are at or above the Nyquist frequency ("
+                                         << 0.5 * this->SampleRate << " Hz at SampleRate "
+                                         << this->SampleRate << ") and are left out"
+                                         << (aboveNyquist == sounding ? "; the audio is silent" : "")
+                                         << ". Lower A4Frequency or raise SampleRate.");
+    }
+  }
   std::vector<float> left, right;
   sonicvolume::SynthReport synthA, synthB;
   auto synthProgress = [this](double done) {
@@ -453,7 +490,10 @@ int vtkSymmetryProbe::RequestData(
   const double limit = peak > this->PeakLevel ? this->PeakLevel / peak : 1.0;
   vtkNew<vtkDoubleArray> timeColumn;
   timeColumn->SetName("Time");
-  timeColumn->SetNumberOfTuples(static_cast<vtkIdType>(length));
+  if (!sonicvolume::adapter::AllocateTuples(timeColumn, static_cast<vtkIdType>(length)))
+  {
+    throw std::bad_alloc(); // VTK reported it; ProcessRequest turns it into an error
+  }
   for (std::size_t n = 0; n < length; ++n)
   {
     timeColumn->SetValue(static_cast<vtkIdType>(n), static_cast<double>(n) / this->SampleRate);
@@ -465,7 +505,10 @@ int vtkSymmetryProbe::RequestData(
   {
     vtkNew<vtkFloatArray> mono;
     mono->SetName("Mono");
-    mono->SetNumberOfTuples(static_cast<vtkIdType>(length));
+    if (!sonicvolume::adapter::AllocateTuples(mono, static_cast<vtkIdType>(length)))
+    {
+      throw std::bad_alloc();
+    }
     for (std::size_t n = 0; n < length; ++n)
     {
       mono->SetValue(static_cast<vtkIdType>(n), clamp(0.5 * (double(left[n]) + right[n]) * limit));
@@ -477,8 +520,11 @@ int vtkSymmetryProbe::RequestData(
     vtkNew<vtkFloatArray> l, r;
     l->SetName("Left");
     r->SetName("Right");
-    l->SetNumberOfTuples(static_cast<vtkIdType>(length));
-    r->SetNumberOfTuples(static_cast<vtkIdType>(length));
+    if (!sonicvolume::adapter::AllocateTuples(l, static_cast<vtkIdType>(length)) ||
+      !sonicvolume::adapter::AllocateTuples(r, static_cast<vtkIdType>(length)))
+    {
+      throw std::bad_alloc();
+    }
     for (std::size_t n = 0; n < length; ++n)
     {
       l->SetValue(static_cast<vtkIdType>(n), clamp(left[n] * limit));

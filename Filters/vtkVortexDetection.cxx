@@ -27,6 +27,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <new>
 #include <cmath>
 #include <set>
 #include <string>
@@ -99,7 +100,18 @@ vtkTypeBool vtkVortexDetection::ProcessRequest(
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
   {
-    return this->RequestData(request, inputVector, outputVector);
+    // Every allocation that fails (std::bad_alloc from a growing vector) ends in an error,
+    // never in an abort of the user's ParaView.
+    try
+    {
+      return this->RequestData(request, inputVector, outputVector);
+    }
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("Vortex Detection: not enough memory for this request (an allocation failed); "
+                    "reduce its size.");
+      return 0;
+    }
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }

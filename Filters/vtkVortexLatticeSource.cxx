@@ -1,5 +1,7 @@
 #include "vtkVortexLatticeSource.h"
 
+#include "SonicMappingAdapter.h"
+
 #include "VortexLattice.h"
 
 #include "vtkCellArray.h"
@@ -21,6 +23,7 @@
 #include "vtkStringArray.h"
 
 #include <cmath>
+#include <new>
 #include <string>
 
 vtkStandardNewMacro(vtkVortexLatticeSource);
@@ -44,7 +47,10 @@ vtkSmartPointer<vtkDataArray> MakeArray(bool doublePrecision, const char* name, 
   }
   a->SetName(name);
   a->SetNumberOfComponents(components);
-  a->SetNumberOfTuples(tuples);
+  if (!sonicvolume::adapter::AllocateTuples(a, tuples))
+  {
+    throw std::bad_alloc(); // VTK reported the failed allocation; ProcessRequest says why
+  }
   return a;
 }
 
@@ -81,7 +87,18 @@ vtkTypeBool vtkVortexLatticeSource::ProcessRequest(
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
   {
-    return this->RequestData(request, inputVector, outputVector);
+    // Every allocation that fails (std::bad_alloc from a growing vector) ends in an error,
+    // never in an abort of the user's ParaView.
+    try
+    {
+      return this->RequestData(request, inputVector, outputVector);
+    }
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("Vortex Lattice: not enough memory for this request (an allocation failed); "
+                    "reduce its size.");
+      return 0;
+    }
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }
@@ -195,9 +212,9 @@ int vtkVortexLatticeSource::RequestData(
   {
     return 0;
   }
-  if (this->NumberOfLayers < 1)
+  if (this->NumberOfLayers < 1 || this->NumberOfLayers > 4096) // the XML's range
   {
-    vtkErrorMacro("Vortex Lattice: NumberOfLayers must be at least 1, got " << this->NumberOfLayers << ".");
+    vtkErrorMacro("Vortex Lattice: NumberOfLayers must be in 1..4096, got " << this->NumberOfLayers << ".");
     return 0;
   }
   if (this->RelaxationSteps < 0)
@@ -351,9 +368,14 @@ int vtkVortexLatticeSource::RequestData(
   auto reim = MakeArray(dp, "psi", 2, total);
   auto current = MakeArray(dp, "J", 3, total);
   auto currentMagnitude = MakeArray(dp, "JMagnitude", 1, total);
+  vtkIdType nonFinite = 0;
   for (vtkIdType k = 0; k < plane; ++k)
   {
     const vx::Complex v = psi[static_cast<std::size_t>(k)];
+    if (!std::isfinite(std::norm(v)))
+    {
+      ++nonFinite;
+    }
     const double j3[3] = { jx[k], jy[k], 0.0 };
     const double ri[2] = { v.real(), v.imag() };
     for (int layer = 0; layer < layers; ++layer)
@@ -365,6 +387,14 @@ int vtkVortexLatticeSource::RequestData(
       current->SetTuple(id, j3);
       currentMagnitude->SetComponent(id, 0, std::hypot(jx[k], jy[k]));
     }
+  }
+  if (nonFinite > 0)
+  {
+    vtkWarningMacro("Vortex Lattice: " << nonFinite << " of " << plane
+                                       << " points of the plane have a non-finite psi2 (NaN or "
+                                          "Inf); check the parameters (e.g. RandomDisplacement "
+                                       << this->RandomDisplacement << ", MagneticField "
+                                       << this->MagneticField << ").");
   }
   vtkPointData* pd = image->GetPointData();
   pd->AddArray(psi2);

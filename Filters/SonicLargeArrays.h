@@ -43,18 +43,35 @@ vtkSmartPointer<ArrayT> NewLargeArray(const char* name, vtkIdType tuples)
   return array;
 }
 
-/// `kept` when it can be written again for `tuples` values (this holder has the only
-/// reference, so no earlier output still shows it, and the size matches), else a new large
-/// array, which is also stored in `kept`. Null when the memory cannot be had.
+/// Two arrays a filter keeps between executions. Two, because ParaView keeps the previous
+/// output alive until the new one replaces it (its post-filter behind every output port holds
+/// a shallow copy): the array of the execution before that is free again, so alternating
+/// between two never allocates, faults or zeroes fresh memory on re-execution.
 template <typename ArrayT>
-ArrayT* ReuseOrNewLargeArray(vtkSmartPointer<ArrayT>& kept, const char* name, vtkIdType tuples)
+using KeptArrays = vtkSmartPointer<ArrayT>[2];
+
+/// A kept array that can be written again for `tuples` values (only the holder references
+/// it, so no output still shows it, and the size matches), else a new large array, which
+/// replaces a kept one that is not free. Null when the memory cannot be had.
+template <typename ArrayT>
+ArrayT* ReuseOrNewLargeArray(KeptArrays<ArrayT>& kept, const char* name, vtkIdType tuples)
 {
-  if (!(kept && kept->GetReferenceCount() == 1 && kept->GetNumberOfTuples() == tuples &&
-        kept->GetNumberOfComponents() == 1))
+  for (vtkSmartPointer<ArrayT>& a : kept)
   {
-    kept = NewLargeArray<ArrayT>(name, tuples);
+    if (a && a->GetReferenceCount() == 1 && a->GetNumberOfTuples() == tuples &&
+      a->GetNumberOfComponents() == 1)
+    {
+      return a;
+    }
   }
-  return kept;
+  // Replace an empty slot, else one no output holds any more (of another size), else the
+  // older one (the caller's outputs still hold it; only this reference is dropped).
+  vtkSmartPointer<ArrayT>& slot = !kept[0] ? kept[0]
+    : !kept[1]                              ? kept[1]
+    : kept[0]->GetReferenceCount() == 1     ? kept[0]
+                                            : kept[1];
+  slot = NewLargeArray<ArrayT>(name, tuples);
+  return slot;
 }
 
 /// Hands the range [lo, hi] of a one-component array that was just filled (and Modified())

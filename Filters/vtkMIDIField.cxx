@@ -244,11 +244,11 @@ int vtkMIDIField::RequestData(
   }
   if (!this->ComputeScaleDegree)
   {
-    this->Degrees = nullptr;
+    this->Degrees[0] = this->Degrees[1] = nullptr;
   }
   if (!this->ComputeFrequency)
   {
-    this->Hz = nullptr;
+    this->Hz[0] = this->Hz[1] = nullptr;
   }
 
   const sonicvolume::BulkMapper mapper(mapping);

@@ -87,10 +87,11 @@ private:
   double MappedRange[2] = { 0.0, 0.0 };
   bool ComputeScaleDegree = false;
   bool ComputeFrequency = false;
-  // The last execution's output arrays, reused while no one else holds them.
-  vtkSmartPointer<vtkSignedCharArray> Degrees;
-  vtkSmartPointer<vtkSignedCharArray> Keys;
-  vtkSmartPointer<vtkDoubleArray> Hz;
+  // The last executions' output arrays, reused while no one else holds them (two of each:
+  // see sonicvolume::adapter::KeptArrays).
+  vtkSmartPointer<vtkSignedCharArray> Degrees[2];
+  vtkSmartPointer<vtkSignedCharArray> Keys[2];
+  vtkSmartPointer<vtkDoubleArray> Hz[2];
 };
 
 #endif

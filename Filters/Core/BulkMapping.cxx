@@ -70,29 +70,37 @@ template <typename T>
 inline __attribute__((always_inline)) void ClimbChunk(const T* __restrict v, int n,
   const Ladder<T>& ladder, std::int8_t* __restrict out, const ClimbTotals& totals)
 {
+  // Everything the loops read into locals first: `out` holds bytes, and a byte store may
+  // alias anything, so fields read through `ladder` would be reloaded after every store.
+  const T* const thresholds = ladder.thresholds;
+  const std::int32_t* const steps = ladder.steps;
+  const int count = ladder.count;
+  const std::int32_t base = ladder.base;
+  const std::int32_t below = ladder.below;
+  const std::int32_t above = ladder.above;
+  const T lo = ladder.lo;
+  const T hi = ladder.hi;
   alignas(64) std::int32_t acc[Chunk];
   for (int i = 0; i < n; ++i)
   {
-    acc[i] = ladder.base;
+    acc[i] = base;
   }
-  for (int t = 0; t < ladder.count; ++t)
+  for (int t = 0; t < count; ++t)
   {
-    const T threshold = ladder.thresholds[t];
-    const std::int32_t step = ladder.steps[t];
+    const T threshold = thresholds[t];
+    const std::int32_t step = steps[t];
     for (int i = 0; i < n; ++i)
     {
       acc[i] += v[i] >= threshold ? step : 0;
     }
   }
-  const T lo = ladder.lo;
-  const T hi = ladder.hi;
   std::int32_t outside = 0, odd = 0;
   std::int32_t lowest = 127, highest = -128;
   for (int i = 0; i < n; ++i)
   {
     const T f = v[i];
     const bool inside = (f >= lo) & (f <= hi); // false for NaN
-    const std::int32_t policy = f > hi ? ladder.above : ladder.below;
+    const std::int32_t policy = f > hi ? above : below;
     const std::int32_t result = inside ? acc[i] : policy;
     out[i] = static_cast<std::int8_t>(result);
     lowest = result < lowest ? result : lowest;

@@ -17,24 +17,29 @@
 // items = voxels, so items_per_second compares like with like):
 //   Memcpy/Input/4          memcpy of the 4 B/voxel input (64 MiB) into a buffer faulted in
 //                           before the loop.
-//   Memcpy/FilterBytes/20   memcpy of 20 B/voxel (320 MiB): the bytes the filter reads (4 B
-//                           float) plus writes (4 B ScaleDegree + 4 B MIDIKey + 8 B Frequency).
+//   Memcpy/FilterBytes/5    memcpy of 5 B/voxel (80 MiB): the bytes the filter reads (4 B
+//                           float) plus writes (the 1 B MIDIKey; ScaleDegree and Frequency
+//                           are off by default).
 //   MemcpyFreshDst/*        the same copies into a buffer malloc'ed and freed every iteration,
 //                           so each iteration pays the first-touch page faults, as the filter
 //                           does for its freshly allocated output arrays.
-//   FirstTouch/16           malloc 16 B/voxel (the filter's output size), write one byte per
-//                           4 KiB page, free: the page-fault cost alone.
+//   FirstTouch/1            malloc 1 B/voxel (the filter's default output size), write one
+//                           byte per 4 KiB page, free: the page-fault cost alone.
 //   Core/Degree             sonicvolume::ScaleMapping::Degree over the raw float buffer, one
 //                           thread, degrees into a pre-faulted int buffer: the core's cost.
 //   Core/Map                ScaleMapping::Map (degree, key, Hz) into pre-faulted buffers, one
 //                           thread: the filter's pass 2 without VTK, threads or allocation.
-//   Core/FiniteRange        finite min/max over the raw buffer, one thread: a replica of the
-//                           filter's pass 1 (the filter scans the data once for its range).
+//   Core/BulkKeys           sonicvolume::BulkMapper (the filter's inner loop) writing keys only
+//                           into a pre-faulted byte buffer, one thread: what Core/Map cost
+//                           per value before, vectorised.
+//   Core/FiniteRange        finite min/max over the raw buffer, one thread: what a range pass
+//                           costs (the filter now takes VTK's cached range instead).
 //   MIDIField/Update        vtkMIDIField::Modified() + Update() on the vtkImageData (the
 //                           filter's whole RequestData, allocation included), default output:
 //                           the 1 B/voxel MIDIKey only (ScaleDegree and Frequency off).
 #include "vtkMIDIField.h"
 
+#include "BulkMapping.h"
 #include "ScaleMapping.h"
 
 #include "vtkDataSet.h"
@@ -274,6 +279,23 @@ void BM_CoreMap(benchmark::State& state)
   SetVoxelCounters(state, field.Voxels);
 }
 
+void BM_CoreBulkKeys(benchmark::State& state)
+{
+  const Field& field = GetField();
+  const sonicvolume::ScaleMapping mapping = MajorTwoOctaves(field);
+  const sonicvolume::BulkMapper bulk(mapping);
+  std::vector<std::int8_t> keys(field.Voxels, 0);
+  for (auto _ : state)
+  {
+    sonicvolume::BulkCounts counts;
+    bulk.Map(field.Values.data(), static_cast<std::size_t>(field.Voxels),
+      sonicvolume::BulkTargets{ keys.data(), nullptr, nullptr }, counts);
+    benchmark::DoNotOptimize(keys.data());
+    benchmark::ClobberMemory();
+  }
+  SetVoxelCounters(state, field.Voxels);
+}
+
 void BM_CoreFiniteRange(benchmark::State& state)
 {
   const Field& field = GetField();
@@ -331,12 +353,13 @@ void Common(benchmark::internal::Benchmark* b)
 }
 
 BENCHMARK(BM_Memcpy)->Name("Memcpy/Input")->Arg(4)->Apply(Common);
-BENCHMARK(BM_Memcpy)->Name("Memcpy/FilterBytes")->Arg(20)->Apply(Common);
+BENCHMARK(BM_Memcpy)->Name("Memcpy/FilterBytes")->Arg(5)->Apply(Common);
 BENCHMARK(BM_MemcpyFreshDst)->Name("MemcpyFreshDst/Input")->Arg(4)->Apply(Common);
-BENCHMARK(BM_MemcpyFreshDst)->Name("MemcpyFreshDst/FilterBytes")->Arg(20)->Apply(Common);
-BENCHMARK(BM_FirstTouch)->Name("FirstTouch/Output")->Arg(16)->Apply(Common);
+BENCHMARK(BM_MemcpyFreshDst)->Name("MemcpyFreshDst/FilterBytes")->Arg(5)->Apply(Common);
+BENCHMARK(BM_FirstTouch)->Name("FirstTouch/Output")->Arg(1)->Apply(Common);
 BENCHMARK(BM_CoreDegree)->Name("Core/Degree")->Apply(Common);
 BENCHMARK(BM_CoreMap)->Name("Core/Map")->Apply(Common);
+BENCHMARK(BM_CoreBulkKeys)->Name("Core/BulkKeys")->Apply(Common);
 BENCHMARK(BM_CoreFiniteRange)->Name("Core/FiniteRange")->Apply(Common);
 BENCHMARK(BM_MIDIFieldUpdate)->Name("MIDIField/Update")->Apply(Common);
 

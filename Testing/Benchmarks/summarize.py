@@ -12,24 +12,25 @@ GOAL = 2.0
 # "memcpy of the same bytes". Memcpy/FilterBytes (every byte the filter reads or writes) is
 # the generous reading; both ratios are printed.
 STRICT = "Memcpy/Input/4"
-GENEROUS = "Memcpy/FilterBytes/20"
+GENEROUS = "Memcpy/FilterBytes/5"
 FILTER = "MIDIField/Update"
 
 ORDER = [
-    "Memcpy/Input/4", "Memcpy/FilterBytes/20", "MemcpyFreshDst/Input/4",
-    "MemcpyFreshDst/FilterBytes/20", "FirstTouch/Output/16", "Core/FiniteRange",
-    "Core/Degree", "Core/Map", "MIDIField/Update",
+    "Memcpy/Input/4", "Memcpy/FilterBytes/5", "MemcpyFreshDst/Input/4",
+    "MemcpyFreshDst/FilterBytes/5", "FirstTouch/Output/1", "Core/FiniteRange",
+    "Core/Degree", "Core/Map", "Core/BulkKeys", "MIDIField/Update",
 ]
 NOTES = {
     "Memcpy/Input/4": "memcpy of the 4 B/voxel field (pre-faulted destination)",
-    "Memcpy/FilterBytes/20": "memcpy of 20 B/voxel = what the filter reads + writes",
+    "Memcpy/FilterBytes/5": "memcpy of 5 B/voxel = what the filter reads + writes",
     "MemcpyFreshDst/Input/4": "as Memcpy/Input, destination malloc'ed each iteration",
-    "MemcpyFreshDst/FilterBytes/20": "as Memcpy/FilterBytes, destination malloc'ed each "
+    "MemcpyFreshDst/FilterBytes/5": "as Memcpy/FilterBytes, destination malloc'ed each "
                                      "iteration",
-    "FirstTouch/Output/16": "malloc 16 B/voxel, touch 1 byte per 4 KiB page, free",
-    "Core/FiniteRange": "finite min/max, raw buffer, 1 thread (replica of pass 1)",
+    "FirstTouch/Output/1": "malloc 1 B/voxel, touch 1 byte per 4 KiB page, free",
+    "Core/FiniteRange": "finite min/max, raw buffer, 1 thread (a range pass)",
     "Core/Degree": "ScaleMapping::Degree, raw buffer, 1 thread",
     "Core/Map": "ScaleMapping::Map to 3 pre-faulted buffers, 1 thread",
+    "Core/BulkKeys": "BulkMapper keys only (the filter's loop), 1 thread",
     "MIDIField/Update": "vtkMIDIField Modified() + Update()",
 }
 
@@ -79,7 +80,7 @@ def cpp_table(config, data):
     generous = medians[FILTER] / medians[GENEROUS]
     lines += ["",
               "Goal (MIDIField within %gx of memcpy of the 4 B/voxel field): **%s** -- %.1fx "
-              "(%s). Against the memcpy of all 20 B/voxel the filter touches: %.2fx (%s)." % (
+              "(%s). Against the memcpy of all 5 B/voxel the filter touches: %.2fx (%s)." % (
                   GOAL, "met" if strict <= GOAL else "missed", strict,
                   "%.1fx over the goal" % (strict / GOAL) if strict > GOAL else "within",
                   generous,

@@ -606,3 +606,43 @@ TEST(MIDIField, CachedOutputRangesEqualAFreshScan)
     }
   }
 }
+
+// Re-executions reuse the filter's kept key arrays only when no output holds them: an output
+// someone kept (as ParaView's post-filter keeps the previous one) must never change, and with
+// one output held the filter alternates between two arrays instead of allocating.
+TEST(MIDIField, KeptArraysAreReusedOnlyWhenNoOutputHoldsThem)
+{
+  auto values = vtkSmartPointer<vtkFloatArray>::New();
+  values->SetName("f");
+  for (int i = 0; i < 1000; ++i)
+  {
+    values->InsertNextValue(static_cast<float>(i % 100));
+  }
+  auto image = RampImage(values);
+  FilterRun run;
+  const auto keysNow = [&]() {
+    run.Filter->Update();
+    return vtkSignedCharArray::SafeDownCast(
+      vtkDataSet::SafeDownCast(run.Filter->GetOutputDataObject(0))->GetPointData()->GetArray("MIDIKey"));
+  };
+  run.Execute(image, "f", vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  vtkSmartPointer<vtkSignedCharArray> held = keysNow(); // like ParaView's post-filter
+  const std::vector<int> heldValues = Keys(
+    vtkDataSet::SafeDownCast(run.Filter->GetOutputDataObject(0))->GetPointData());
+  std::vector<vtkSignedCharArray*> seen;
+  for (int tonic : { 62, 64, 65, 67 })
+  {
+    run.Filter->GetMapping()->SetTonicKey(tonic);
+    vtkSignedCharArray* keys = keysNow();
+    EXPECT_NE(keys, held.Get()) << "wrote into an array an earlier output still holds";
+    EXPECT_EQ(keys->GetValue(0), tonic);
+    seen.push_back(keys);
+  }
+  // The held array is untouched, and with it held the filter alternated between two others.
+  for (vtkIdType i = 0; i < held->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(held->GetValue(i), heldValues[static_cast<std::size_t>(i)]) << i;
+  }
+  EXPECT_EQ(seen[0], seen[1]) << "nothing held the previous output: its array is reused";
+  EXPECT_EQ(seen[2], seen[3]);
+}

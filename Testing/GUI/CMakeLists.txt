@@ -22,6 +22,13 @@ endif ()
 
 get_filename_component(_sonicvolume_plugin_dir "${SONICVOLUME_PLUGIN_FILE}" DIRECTORY)
 set(_sonicvolume_gui_test_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
+
+# Time limit of each GUI test: a client takes about 5 s on an idle machine, but 48-58 s was
+# measured for GUI.MIDIFieldFromMenu on this 2-core machine at a load of about 8 (ctest under
+# nice -n 19 beside other builds), and a limit of 60 s then failed every GUI test of a full
+# ctest -j2 run. 180 s still stops a hung client; a missing widget stops it after 5 s anyway
+# (TIMEOUT_AFTER_MATCH below).
+set(_sonicvolume_gui_timeout 180)
 file(MAKE_DIRECTORY "${_sonicvolume_gui_test_dir}")
 
 # Threshold: ParaView's image metric (vtkImageDifference: per-pixel tolerance, 2-pixel shift
@@ -52,8 +59,7 @@ function (sonicvolume_add_gui_test name threshold)
         --exit)
   set_tests_properties(GUI.${name} PROPERTIES
     LABELS "GUI"
-    # About 5 s here; a hung client must not block the suite.
-    TIMEOUT 60
+    TIMEOUT ${_sonicvolume_gui_timeout}
     # QtTesting reports a missing widget and may then wait forever; stop 5 s after that.
     TIMEOUT_AFTER_MATCH "5;Couldn't find object"
     ${ARGN})
@@ -95,7 +101,7 @@ add_test(NAME GUI.DockPlaysThroughOpenAL
 set_tests_properties(GUI.DockPlaysThroughOpenAL PROPERTIES
   LABELS "GUI"
   ENVIRONMENT "ALSOFT_CONF=${CMAKE_CURRENT_BINARY_DIR}/alsoft-wave.conf"
-  TIMEOUT 60
+  TIMEOUT ${_sonicvolume_gui_timeout}
   TIMEOUT_AFTER_MATCH "5;Couldn't find object"
  
   FIXTURES_REQUIRED sonicvolume_play_clean
@@ -107,7 +113,7 @@ add_test(NAME GUI.DockPlaysThroughOpenAL.Check
     "${CMAKE_CURRENT_BINARY_DIR}/played_check")
 set_tests_properties(GUI.DockPlaysThroughOpenAL.Check PROPERTIES
   LABELS "GUI"
-  TIMEOUT 60
+  TIMEOUT ${_sonicvolume_gui_timeout}
   FIXTURES_REQUIRED sonicvolume_played)
 
 # State files: part 1 makes a ray in the dock, snaps it to z and saves the state; part 2 starts a
@@ -120,7 +126,7 @@ add_test(NAME GUI.DockStateRoundTrip.Save
       "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockStateSave.xml"
       "--test-directory=${_sonicvolume_gui_test_dir}" --exit)
 set_tests_properties(GUI.DockStateRoundTrip.Save PROPERTIES
-  LABELS "GUI" TIMEOUT 60 TIMEOUT_AFTER_MATCH "5;Couldn't find object"
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object"
   FIXTURES_SETUP sonicvolume_state_saved)
 add_test(NAME GUI.DockStateRoundTrip
   COMMAND ${_sonicvolume_with_xvfb}
@@ -132,5 +138,5 @@ add_test(NAME GUI.DockStateRoundTrip
       --test-threshold=10
       "--test-directory=${_sonicvolume_gui_test_dir}" --exit)
 set_tests_properties(GUI.DockStateRoundTrip PROPERTIES
-  LABELS "GUI" TIMEOUT 60 TIMEOUT_AFTER_MATCH "5;Couldn't find object"
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object"
   FIXTURES_REQUIRED sonicvolume_state_saved)

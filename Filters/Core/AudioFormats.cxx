@@ -383,6 +383,12 @@ bool ReadWav(const std::string& path, std::vector<std::vector<float>>& channels,
       " bytes but the file has " + std::to_string(fileSize);
     return false;
   }
+  if (riffEnd < 12)
+  {
+    error = who + "the RIFF header declares " + std::to_string(riffEnd) +
+      " bytes, less than its own 12-byte header: corrupt file";
+    return false;
+  }
   const std::size_t end = static_cast<std::size_t>(riffEnd); // bytes after the RIFF are ignored
 
   bool haveFmt = false;

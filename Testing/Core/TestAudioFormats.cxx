@@ -487,6 +487,19 @@ protected:
   Bytes Good;
 };
 
+// Found by the WAV reader's fuzz target: a RIFF size below the 4-byte form tag made the chunk
+// loop's remaining-bytes count wrap around and read past the buffer.
+TEST_F(ReadWavErrors, RiffSizeSmallerThanItsOwnHeader)
+{
+  for (unsigned char size : { 0, 3 })
+  {
+    Bytes b = this->Good;
+    b[4] = size;
+    b[5] = b[6] = b[7] = 0;
+    ExpectFailure(b, "less than its own 12-byte header");
+  }
+}
+
 TEST_F(ReadWavErrors, MissingFile)
 {
   std::vector<std::vector<float>> ch;

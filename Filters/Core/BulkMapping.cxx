@@ -272,9 +272,7 @@ void BulkMapper::MapAny(
   const bool needDegrees = out.degrees || out.frequencies;
   alignas(64) std::int8_t scratch[Chunk];
 
-  std::int64_t notInRange = 0, nonFinite = 0;
-  int minKey = 127, maxKey = -128, minDegree = 127, maxDegree = -128;
-  double minHz = 1e300, maxHz = -1e300;
+  BulkCounts part; // locals of this call: the loops need not reload through `counts`
   int sinkMin = 127, sinkMax = -128;
   for (std::size_t begin = 0; begin < n; begin += Chunk)
   {
@@ -284,15 +282,16 @@ void BulkMapper::MapAny(
     bool counted = false;
     if (out.keys)
     {
-      Climb(v, m, keyLadder, out.keys + begin, { &notInRange, &nonFinite, &minKey, &maxKey });
+      Climb(v, m, keyLadder, out.keys + begin,
+        { &part.notInRange, &part.nonFinite, &part.minKey, &part.maxKey });
       counted = true;
     }
     if (needDegrees)
     {
       std::int8_t* degrees = out.degrees ? out.degrees + begin : scratch;
       Climb(v, m, degreeLadder, degrees,
-        { counted ? nullptr : &notInRange, counted ? nullptr : &nonFinite,
-          out.degrees ? &minDegree : &sinkMin, out.degrees ? &maxDegree : &sinkMax });
+        { counted ? nullptr : &part.notInRange, counted ? nullptr : &part.nonFinite,
+          out.degrees ? &part.minDegree : &sinkMin, out.degrees ? &part.maxDegree : &sinkMax });
       counted = true;
       if (out.frequencies)
       {
@@ -303,25 +302,16 @@ void BulkMapper::MapAny(
           f[i] = d < 0 ? 0.0
                        : (continuous ? mapping.ContinuousFrequency(static_cast<double>(v[i]))
                                      : hz[static_cast<std::size_t>(d)]);
-          minHz = std::min(minHz, f[i]);
-          maxHz = std::max(maxHz, f[i]);
+          part.minHz = std::min(part.minHz, f[i]);
+          part.maxHz = std::max(part.maxHz, f[i]);
         }
       }
     }
     if (!counted)
     {
-      Climb(v, m, keyLadder, scratch, { &notInRange, &nonFinite, &sinkMin, &sinkMax });
+      Climb(v, m, keyLadder, scratch, { &part.notInRange, &part.nonFinite, &sinkMin, &sinkMax });
     }
   }
-  BulkCounts part;
-  part.notInRange = notInRange;
-  part.nonFinite = nonFinite;
-  part.minKey = minKey;
-  part.maxKey = maxKey;
-  part.minDegree = minDegree;
-  part.maxDegree = maxDegree;
-  part.minHz = minHz;
-  part.maxHz = maxHz;
   counts.Merge(part);
 }
 

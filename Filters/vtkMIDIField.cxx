@@ -226,8 +226,8 @@ int vtkMIDIField::RequestData(
   this->MappedRange[1] = range[1];
 
   const vtkIdType numTuples = scalars->GetNumberOfTuples();
-  // Only what the scene asked for, each array reused from the previous execution while no
-  // one else holds it (the previous output let go of them in ShallowCopy above).
+  // Only what the scene asked for, each array one of the two kept from earlier executions
+  // when no output holds it any more (see KeptArrays), else new on huge pages.
   using sonicvolume::adapter::ReuseOrNewLargeArray;
   vtkSignedCharArray* keys = ReuseOrNewLargeArray(this->Keys, "MIDIKey", numTuples);
   vtkSignedCharArray* degrees = this->ComputeScaleDegree

@@ -286,6 +286,11 @@ int vtkSymmetryProbe::RequestData(
     vtkErrorMacro("Symmetry Probe: the input is empty.");
     return 0;
   }
+  if (this->Resolution < 1 || this->Resolution > 1000000) // the XML's range
+  {
+    vtkErrorMacro("Symmetry Probe: Resolution must be in 1..1000000, got " << this->Resolution << ".");
+    return 0;
+  }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
   if (!array || association != vtkDataObject::FIELD_ASSOCIATION_POINTS)

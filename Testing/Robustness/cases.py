@@ -532,6 +532,13 @@ v.UpdatePipeline()
 p = SymmetryProbe(Input=v, Scalars=["POINTS", "psi2"], Point1=[1000, 1000, 0], Point2=[1001, 1000, 0])
 p.UpdatePipeline()
 ''', errors=["misses the data"], any_warning=True)
+case("SymmetryProbe.HugeResolution", '''
+v = VortexLattice()
+v.UpdatePipeline()
+p = SymmetryProbe(Input=v, Scalars=["POINTS", "psi2"], Point1=[1, 5, 0], Point2=[18, 5, 0], RayMode="Mirror")
+p.Resolution = 2000000000
+p.UpdatePipeline()
+''', errors=["Resolution must be in 1..1000000"])
 case("SymmetryProbe.RotatedImage", '''
 v = np.fromfunction(lambda k, j, i: np.cos(0.3 * i) + 0.2 * j, (1, 20, 40))
 src = image(v, direction=[0, -1, 0, 1, 0, 0, 0, 0, 1])

@@ -7,6 +7,7 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 
+#include <cstdint>
 #include <cstdlib>
 
 #include <sys/mman.h>
@@ -35,6 +36,25 @@ void* AllocateLarge(std::size_t bytes)
   {
     // Advice only: without transparent huge pages the memory is still good.
     madvise(memory, rounded, MADV_HUGEPAGE);
+  }
+#endif
+  return memory;
+}
+
+void* AllocateLargeZeroed(std::size_t bytes)
+{
+  void* memory = std::calloc(bytes, 1);
+#ifdef MADV_HUGEPAGE
+  constexpr std::size_t hugePage = std::size_t(2) << 20;
+  if (memory && bytes >= 2 * hugePage)
+  {
+    // The 2 MiB-aligned interior of the block: advice only, and only where it can apply.
+    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(memory) + hugePage - 1) / hugePage * hugePage;
+    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(memory) + bytes) / hugePage * hugePage;
+    if (end > begin)
+    {
+      madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    }
   }
 #endif
   return memory;

@@ -25,14 +25,21 @@ namespace adapter
 /// advised from 4 MiB up, plain malloc below. Null when the memory cannot be had.
 void* AllocateLarge(std::size_t bytes);
 
+/// `bytes` of zeroed memory to be released with free(): calloc, whose large blocks are fresh
+/// mappings the kernel zeroes on first touch (no pass writing zeros), with huge pages advised
+/// on their aligned interior. Null when the memory cannot be had.
+void* AllocateLargeZeroed(std::size_t bytes);
+
 /// A one-component AOS array of `tuples` values named `name` on memory from AllocateLarge,
 /// freed by the array itself. Null (nothing allocated) when the memory cannot be had.
+/// With `zeroed`, every value starts at 0 (AllocateLargeZeroed).
 template <typename ArrayT>
-vtkSmartPointer<ArrayT> NewLargeArray(const char* name, vtkIdType tuples)
+vtkSmartPointer<ArrayT> NewLargeArray(const char* name, vtkIdType tuples, bool zeroed = false)
 {
   using ValueT = typename ArrayT::ValueType;
   const std::size_t count = static_cast<std::size_t>(tuples > 0 ? tuples : 0);
-  void* memory = AllocateLarge((count > 0 ? count : 1) * sizeof(ValueT));
+  const std::size_t bytes = (count > 0 ? count : 1) * sizeof(ValueT);
+  void* memory = zeroed ? AllocateLargeZeroed(bytes) : AllocateLarge(bytes);
   if (!memory)
   {
     return nullptr;

@@ -1206,15 +1206,15 @@ int vtkNotePatternQuery::RequestData(
     this->KeptMarks = nullptr;
     if (markType == VTK_UNSIGNED_CHAR)
     {
-      marks = sonicvolume::adapter::NewLargeArray<vtkUnsignedCharArray>("PatternMatch", numTuples);
+      marks = sonicvolume::adapter::NewLargeArray<vtkUnsignedCharArray>("PatternMatch", numTuples, true);
     }
     else if (markType == VTK_UNSIGNED_SHORT)
     {
-      marks = sonicvolume::adapter::NewLargeArray<vtkUnsignedShortArray>("PatternMatch", numTuples);
+      marks = sonicvolume::adapter::NewLargeArray<vtkUnsignedShortArray>("PatternMatch", numTuples, true);
     }
     else
     {
-      marks = sonicvolume::adapter::NewLargeArray<vtkIntArray>("PatternMatch", numTuples);
+      marks = sonicvolume::adapter::NewLargeArray<vtkIntArray>("PatternMatch", numTuples, true);
     }
   }
   if (!marks)
@@ -1222,7 +1222,9 @@ int vtkNotePatternQuery::RequestData(
     vtkErrorMacro("Note Pattern Query: cannot allocate PatternMatch for " << numTuples << " values.");
     return 0;
   }
-  const bool clearAll = !reuse || this->MarksAllDirty;
+  // A new array starts zeroed (untouched pages); a reused one is cleared where it was marked,
+  // or wholly when its marks were not recorded.
+  const bool clearAll = reuse && this->MarksAllDirty;
   this->MarksAllDirty = !axisScan; // line scans do not record their runs
   vtkIdType markedSamples = 0, largestId = 0; // for the range of PatternMatch
   const auto writeMarks = [&](auto* mark) {
@@ -1231,7 +1233,7 @@ int vtkNotePatternQuery::RequestData(
     {
       vtkSMPTools::Fill(mark, mark + numTuples, MarkT(0));
     }
-    else
+    else if (reuse)
     {
       for (const auto& run : this->MarkedRuns)
       {

@@ -195,26 +195,27 @@ case("Ray.TooManyMatrixColumns", RAMP + RAY + '''
 ray.MatrixColumns = 100000
 ray.UpdatePipeline()
 ''', errors=["MatrixColumns must be in 1..65536"])
-# 20 minutes of audio per ray (230 MB each) for 48 rays under a 3 GiB address space: the
-# per-ray columns cannot all be had. Rays that miss keep the synthesis cheap (silence).
+# 20 minutes of audio per ray (230 MB of samples each) under a 2 GiB address space (pvpython
+# itself takes about 1.1 GiB): the per-ray columns cannot all be had, first in the synthesis,
+# then in the audio table. Rays that miss keep the synthesis cheap (silence).
 case("Ray.AudioColumnsOutOfMemory", RAMP + RAY + '''
 ray.Point1 = [100, 100, 100]
 ray.Point2 = [101, 100, 100]
-ray.NumberOfRays = 48
+ray.NumberOfRays = 8
 ray.SweepVector = [0, 1, 0]
 ray.AudioForEachRay = 1
 ray.TotalDuration = 1200
 ray.UpdatePipeline()
-''', errors=["memory"], any_warning=True, address_space=3 * 1024 ** 3)
+''', errors=["memory"], any_warning=True, address_space=2 * 1024 ** 3)
 case("Ray.AudioTableOutOfMemory", RAMP + RAY + '''
 ray.Point1 = [100, 100, 100]
 ray.Point2 = [101, 100, 100]
-ray.NumberOfRays = 5
+ray.NumberOfRays = 2
 ray.SweepVector = [0, 1, 0]
 ray.AudioForEachRay = 1
 ray.TotalDuration = 1200
 ray.UpdatePipeline()
-''', errors=["memory"], any_warning=True, address_space=int(2.6 * 1024 ** 3))
+''', errors=["memory"], any_warning=True, address_space=2 * 1024 ** 3)
 case("Ray.MaximumDuration", RAMP + RAY + '''
 ray.TotalDuration = 1e6
 ray.UpdatePipeline()

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 
@@ -680,6 +681,13 @@ bool ReadMidiNoteKeys(const std::vector<unsigned char>& bytes, std::vector<int>&
 bool ReadMidiFileNoteKeys(const std::string& path, std::vector<int>& keys, std::string& error)
 {
   keys.clear();
+  std::error_code status;
+  if (std::filesystem::is_directory(path, status))
+  {
+    // A folder opens as a stream whose size reads as 2^63 - 1: say what it is instead.
+    error = "'" + path + "' is a folder, not a MIDI file";
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in)
   {

@@ -876,3 +876,15 @@ TEST(GatherRays, EqualsThePlainTransposition)
     }
   }
 }
+
+// Issue 11: a folder given as the pattern file was reported as a 9223372036854775807-byte file.
+TEST(ReadMidiFileNoteKeys, AFolderIsNamedAsAFolder)
+{
+  const std::string folder = ::testing::TempDir();
+  std::vector<int> keys = { 1 };
+  std::string error;
+  EXPECT_FALSE(ReadMidiFileNoteKeys(folder, keys, error));
+  EXPECT_NE(error.find("is a folder, not a MIDI file"), std::string::npos) << error;
+  EXPECT_EQ(error.find("9223372036854775807"), std::string::npos) << error;
+  EXPECT_TRUE(keys.empty());
+}

@@ -144,12 +144,13 @@ public:
 
   ///@{
   /// EXACT (default) or TRANSPOSED; Tolerance in semitones (0..127, default 0) per note or
-  /// per interval; MinimumRunLength in samples (>= 1, default 1: every run counts).
+  /// per interval; MinimumRunLength in samples (1..64, clamped as the XML states; default 1:
+  /// every run counts).
   vtkSetClampMacro(MatchMode, int, EXACT, TRANSPOSED);
   vtkGetMacro(MatchMode, int);
   vtkSetClampMacro(Tolerance, int, 0, 127);
   vtkGetMacro(Tolerance, int);
-  vtkSetClampMacro(MinimumRunLength, int, 1, VTK_INT_MAX);
+  vtkSetClampMacro(MinimumRunLength, int, 1, 64); // the XML's range
   vtkGetMacro(MinimumRunLength, int);
   ///@}
 

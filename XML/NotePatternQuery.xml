@@ -159,7 +159,7 @@
           Runs shorter than this many samples are ignored, to skip one-voxel flickers: they are
           dropped before matching, and the runs they separated merge when they share a key
           (60 60 62 60 60 with 2 is one run of 60). A match then covers the dropped samples
-          inside it. 1 (default): every run counts.
+          inside it. 1 (default): every run counts; at most 64 (larger values are clamped).
         </Documentation>
       </IntVectorProperty>
 

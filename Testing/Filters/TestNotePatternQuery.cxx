@@ -822,3 +822,13 @@ TEST(NotePatternQuery, AbortStopsCleanly)
   EXPECT_GE(abort->Calls, 1);
   EXPECT_TRUE(q.Log->HasWarning("aborted")) << q.Log->All();
 }
+
+// Issue 11: the limits the XML states hold in C++ too (Minimum Run Length 1..64).
+TEST(NotePatternQuery, MinimumRunLengthIsClampedToTheXMLRange)
+{
+  vtkNew<vtkNotePatternQuery> q;
+  q->SetMinimumRunLength(1000);
+  EXPECT_EQ(q->GetMinimumRunLength(), 64);
+  q->SetMinimumRunLength(-5);
+  EXPECT_EQ(q->GetMinimumRunLength(), 1);
+}

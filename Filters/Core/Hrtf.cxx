@@ -6,13 +6,17 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <limits>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -251,6 +255,66 @@ private:
 };
 } // namespace
 
+namespace
+{
+// mysofa_open on its own thread, waited for at most `seconds`. libmysofa 1.3 loops forever on
+// some malformed files (Testing/Fuzz/reproducers/sofa-libmysofa-hang.sofa): rather than hang
+// ParaView, the caller gets an error and the thread is left to finish (or spin) on its own,
+// closing whatever it eventually opens.
+struct PendingOpen
+{
+  std::mutex Mutex;
+  std::condition_variable Done;
+  bool Finished = false;
+  bool Abandoned = false;
+  MYSOFA_EASY* Easy = nullptr;
+  int Length = 0;
+  int Error = 0;
+};
+
+double SofaOpenTimeout()
+{
+  const char* text = std::getenv("SONICVOLUME_SOFA_TIMEOUT"); // seconds; tests shorten it
+  const double seconds = text ? std::atof(text) : 0.0;
+  return seconds > 0.0 ? seconds : 20.0;
+}
+
+MYSOFA_EASY* OpenWithTimeout(
+  const std::string& path, float rate, int& length, int& err, double seconds, bool& timedOut)
+{
+  auto pending = std::make_shared<PendingOpen>();
+  std::thread([pending, path, rate]() {
+    int n = 0, e = 0;
+    MYSOFA_EASY* easy = mysofa_open(path.c_str(), rate, &n, &e);
+    std::lock_guard<std::mutex> lock(pending->Mutex);
+    if (pending->Abandoned)
+    {
+      if (easy)
+      {
+        mysofa_close(easy);
+      }
+      return;
+    }
+    pending->Easy = easy;
+    pending->Length = n;
+    pending->Error = e;
+    pending->Finished = true;
+    pending->Done.notify_one();
+  }).detach();
+  std::unique_lock<std::mutex> lock(pending->Mutex);
+  timedOut = !pending->Done.wait_for(lock, std::chrono::duration<double>(seconds),
+    [&pending] { return pending->Finished; });
+  if (timedOut)
+  {
+    pending->Abandoned = true;
+    return nullptr;
+  }
+  length = pending->Length;
+  err = pending->Error;
+  return pending->Easy;
+}
+} // namespace
+
 std::shared_ptr<const HrtfSource> OpenSofaHrtf(
   const std::string& path, double sampleRate, std::string& error)
 {
@@ -291,8 +355,19 @@ std::shared_ptr<const HrtfSource> OpenSofaHrtf(
   int length = 0;
   int err = 0;
   ++OpenCount;
-  MYSOFA_EASY* easy =
-    mysofa_open(canonical.c_str(), static_cast<float>(sampleRate), &length, &err);
+  bool timedOut = false;
+  const double timeout = SofaOpenTimeout();
+  MYSOFA_EASY* easy = OpenWithTimeout(
+    canonical.string(), static_cast<float>(sampleRate), length, err, timeout, timedOut);
+  if (timedOut)
+  {
+    std::ostringstream message;
+    message << "libmysofa did not finish reading HRTF file '" << path << "' within " << timeout
+            << " s: the file is malformed (libmysofa loops on some broken files); choose "
+               "another SOFA file";
+    error = message.str();
+    return nullptr;
+  }
   if (!easy || err != MYSOFA_OK)
   {
     if (easy)

@@ -30,6 +30,7 @@ target_link_libraries(SonicVolumeCoreTestBinaural PRIVATE
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/binaural-tmp")
 target_compile_definitions(SonicVolumeCoreTestBinaural PRIVATE
   SONIC_DEFAULT_SOFA="/usr/share/libmysofa/default.sofa"
+  SONIC_HANG_SOFA="${PROJECT_SOURCE_DIR}/Testing/Fuzz/reproducers/sofa-libmysofa-hang.sofa"
   SONIC_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/binaural-tmp")
 gtest_discover_tests(SonicVolumeCoreTestBinaural TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 

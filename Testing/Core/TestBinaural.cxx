@@ -12,8 +12,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -722,4 +724,27 @@ TEST(SofaErrors, MissingTruncatedAndForeignFilesGiveClearErrors)
   EXPECT_FALSE(OpenSofaHrtf(SONIC_TEST_TMP, Fs, error)); // a directory
   EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
   EXPECT_FALSE(OpenSofaHrtf(SONIC_DEFAULT_SOFA, 0.0, error));
+}
+
+// libmysofa 1.3 loops forever on some malformed files (found by the SOFA fuzz target): opening
+// one must end in an error after the timeout, not hang ParaView. The reproducer is the fuzz
+// input without its first byte (the fuzzer's sample-rate selector).
+TEST(SofaHrtf, AFileLibmysofaLoopsOnGivesAnErrorAfterTheTimeout)
+{
+  std::ifstream in(SONIC_HANG_SOFA, std::ios::binary);
+  ASSERT_TRUE(in) << SONIC_HANG_SOFA;
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  const std::string path = std::string(SONIC_TEST_TMP) + "/libmysofa-hang.sofa";
+  std::ofstream(path, std::ios::binary).write(bytes.data() + 1, static_cast<std::streamsize>(bytes.size() - 1));
+  setenv("SONICVOLUME_SOFA_TIMEOUT", "1", 1);
+  const auto start = std::chrono::steady_clock::now();
+  std::string error;
+  EXPECT_FALSE(OpenSofaHrtf(path, 44100.0, error));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  unsetenv("SONICVOLUME_SOFA_TIMEOUT");
+  EXPECT_NE(error.find("did not finish reading"), std::string::npos) << error;
+  EXPECT_LT(seconds, 10.0);
+  // A good file still opens afterwards (the stuck reader holds no lock).
+  EXPECT_TRUE(OpenSofaHrtf(SONIC_DEFAULT_SOFA, 44100.0, error)) << error;
 }

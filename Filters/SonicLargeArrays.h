@@ -13,6 +13,7 @@
 #include "vtkType.h"
 
 #include <cstddef>
+#include <new>
 
 class vtkDataArray;
 
@@ -87,6 +88,24 @@ ArrayT* ReuseOrNewLargeArray(KeptArrays<ArrayT>& kept, const char* name, vtkIdTy
 /// ~22 ns per value for a signed char range, more than the filter spent writing it. Does
 /// nothing when lo > hi (an empty array) or the array has several components.
 void SetKnownRange(vtkDataArray* array, double lo, double hi);
+
+/// requestData() with a failed allocation (std::bad_alloc from a growing vector) turned into
+/// a VTK error of `filter`, named `label`, and 0: never an abort of the user's ParaView. For
+/// the ProcessRequest of every filter that allocates by request size.
+template <typename RequestDataT>
+int ReportingOutOfMemory(vtkObject* filter, const char* label, RequestDataT&& requestData)
+{
+  try
+  {
+    return requestData();
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorWithObjectMacro(filter, << label << ": not enough memory for this request (an "
+                                    << "allocation failed); reduce its size.");
+    return 0;
+  }
+}
 
 } // namespace adapter
 } // namespace sonicvolume

@@ -4,6 +4,7 @@
 #include "RayMarch.h"
 #include "ScaleMapping.h"
 #include "SonicAllCoresScope.h"
+#include "SonicLargeArrays.h"
 #include "SonicMappingAdapter.h"
 #include "SymmetryProbe.h"
 
@@ -135,18 +136,8 @@ vtkTypeBool vtkSymmetryProbe::ProcessRequest(
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
   {
-    // Every allocation that fails (std::bad_alloc from a growing vector) ends in an error,
-    // never in an abort of the user's ParaView.
-    try
-    {
-      return this->RequestData(request, inputVector, outputVector);
-    }
-    catch (const std::bad_alloc&)
-    {
-      vtkErrorMacro("Symmetry Probe: not enough memory for this request (an allocation failed); "
-                    "reduce its size.");
-      return 0;
-    }
+    return sonicvolume::adapter::ReportingOutOfMemory(this, "Symmetry Probe",
+      [&] { return this->RequestData(request, inputVector, outputVector); });
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }

@@ -1,5 +1,6 @@
 #include "vtkVortexDetection.h"
 
+#include "SonicLargeArrays.h"
 #include "SonicMappingAdapter.h"
 
 #include "VortexDetection.h"
@@ -100,18 +101,8 @@ vtkTypeBool vtkVortexDetection::ProcessRequest(
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
   {
-    // Every allocation that fails (std::bad_alloc from a growing vector) ends in an error,
-    // never in an abort of the user's ParaView.
-    try
-    {
-      return this->RequestData(request, inputVector, outputVector);
-    }
-    catch (const std::bad_alloc&)
-    {
-      vtkErrorMacro("Vortex Detection: not enough memory for this request (an allocation failed); "
-                    "reduce its size.");
-      return 0;
-    }
+    return sonicvolume::adapter::ReportingOutOfMemory(this, "Vortex Detection",
+      [&] { return this->RequestData(request, inputVector, outputVector); });
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }

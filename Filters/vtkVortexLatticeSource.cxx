@@ -1,5 +1,6 @@
 #include "vtkVortexLatticeSource.h"
 
+#include "SonicLargeArrays.h"
 #include "SonicMappingAdapter.h"
 
 #include "VortexLattice.h"
@@ -87,18 +88,8 @@ vtkTypeBool vtkVortexLatticeSource::ProcessRequest(
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
   {
-    // Every allocation that fails (std::bad_alloc from a growing vector) ends in an error,
-    // never in an abort of the user's ParaView.
-    try
-    {
-      return this->RequestData(request, inputVector, outputVector);
-    }
-    catch (const std::bad_alloc&)
-    {
-      vtkErrorMacro("Vortex Lattice: not enough memory for this request (an allocation failed); "
-                    "reduce its size.");
-      return 0;
-    }
+    return sonicvolume::adapter::ReportingOutOfMemory(this, "Vortex Lattice",
+      [&] { return this->RequestData(request, inputVector, outputVector); });
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }

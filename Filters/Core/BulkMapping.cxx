@@ -200,6 +200,12 @@ BulkMapper::BulkMapper(const ScaleMapping& mapping)
       this->DegreeBelow = this->DegreeAbove = SilentDegree;
       break;
   }
+
+  // The register lookup, where this processor has it and the guess is proven within a degree.
+  this->LookupPossible = lookup::Available() &&
+    lookup::Prepare(this->ThresholdsF, keys, this->LoF, this->HiF, this->KeyBelow,
+      this->KeyAbove, this->DegreeBelow, this->DegreeAbove, this->Lookup);
+  this->RegisterLookup = this->LookupPossible;
 }
 
 void BulkMapper::Map(
@@ -269,8 +275,12 @@ void BulkMapper::MapAny(
     this->DegreeBelow, this->DegreeAbove };
   const bool continuous = mapping.IsContinuous();
   const std::vector<double>& hz = mapping.Frequencies();
+  // Degrees are computed when asked for or when frequencies are (they are looked up by
+  // degree); keys when asked for, or when nothing is (the counts still ride along).
+  alignas(64) std::int8_t degreeScratch[Chunk];
+  alignas(64) std::int8_t keyScratch[Chunk];
   const bool needDegrees = out.degrees || out.frequencies;
-  alignas(64) std::int8_t scratch[Chunk];
+  const bool needKeys = out.keys || !needDegrees;
 
   BulkCounts part; // locals of this call: the loops need not reload through `counts`
   int sinkMin = 127, sinkMax = -128;
@@ -278,38 +288,59 @@ void BulkMapper::MapAny(
   {
     const int m = static_cast<int>(std::min<std::size_t>(Chunk, n - begin));
     const T* v = values + begin;
-    // The counts ride along with the first ladder that runs.
-    bool counted = false;
-    if (out.keys)
+    std::int8_t* const keys = needKeys ? (out.keys ? out.keys + begin : keyScratch) : nullptr;
+    std::int8_t* const degrees =
+      needDegrees ? (out.degrees ? out.degrees + begin : degreeScratch) : nullptr;
+    bool mapped = false;
+    if constexpr (isFloat)
     {
-      Climb(v, m, keyLadder, out.keys + begin,
-        { &part.notInRange, &part.nonFinite, &part.minKey, &part.maxKey });
-      counted = true;
-    }
-    if (needDegrees)
-    {
-      std::int8_t* degrees = out.degrees ? out.degrees + begin : scratch;
-      Climb(v, m, degreeLadder, degrees,
-        { counted ? nullptr : &part.notInRange, counted ? nullptr : &part.nonFinite,
-          out.degrees ? &part.minDegree : &sinkMin, out.degrees ? &part.maxDegree : &sinkMax });
-      counted = true;
-      if (out.frequencies)
+      if (this->RegisterLookup)
       {
-        double* f = out.frequencies + begin;
-        for (int i = 0; i < m; ++i)
+        lookup::Totals chunk;
+        lookup::MapChunk(v, m, this->Lookup, keys, degrees, chunk);
+        part.notInRange += chunk.notInRange;
+        part.nonFinite += chunk.nonFinite;
+        if (out.keys)
         {
-          const int d = degrees[i];
-          f[i] = d < 0 ? 0.0
-                       : (continuous ? mapping.ContinuousFrequency(static_cast<double>(v[i]))
-                                     : hz[static_cast<std::size_t>(d)]);
-          part.minHz = std::min(part.minHz, f[i]);
-          part.maxHz = std::max(part.maxHz, f[i]);
+          part.minKey = std::min(part.minKey, chunk.minKey);
+          part.maxKey = std::max(part.maxKey, chunk.maxKey);
         }
+        if (out.degrees)
+        {
+          part.minDegree = std::min(part.minDegree, chunk.minDegree);
+          part.maxDegree = std::max(part.maxDegree, chunk.maxDegree);
+        }
+        mapped = true;
       }
     }
-    if (!counted)
+    if (!mapped)
     {
-      Climb(v, m, keyLadder, scratch, { &part.notInRange, &part.nonFinite, &sinkMin, &sinkMax });
+      // The counts ride along with the first ladder that runs.
+      if (keys)
+      {
+        Climb(v, m, keyLadder, keys,
+          { &part.notInRange, &part.nonFinite, out.keys ? &part.minKey : &sinkMin,
+            out.keys ? &part.maxKey : &sinkMax });
+      }
+      if (degrees)
+      {
+        Climb(v, m, degreeLadder, degrees,
+          { keys ? nullptr : &part.notInRange, keys ? nullptr : &part.nonFinite,
+            out.degrees ? &part.minDegree : &sinkMin, out.degrees ? &part.maxDegree : &sinkMax });
+      }
+    }
+    if (out.frequencies)
+    {
+      double* f = out.frequencies + begin;
+      for (int i = 0; i < m; ++i)
+      {
+        const int d = degrees[i];
+        f[i] = d < 0 ? 0.0
+                     : (continuous ? mapping.ContinuousFrequency(static_cast<double>(v[i]))
+                                   : hz[static_cast<std::size_t>(d)]);
+        part.minHz = std::min(part.minHz, f[i]);
+        part.maxHz = std::max(part.maxHz, f[i]);
+      }
     }
   }
   counts.Merge(part);

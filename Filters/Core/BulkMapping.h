@@ -9,10 +9,14 @@
 // data-dependent index and no branch, so they vectorise, and float fields are compared as
 // floats against thresholds rounded up to float (for a float f, f >= T exactly when f >= the
 // smallest float >= T), so nothing is converted to double. Scales with more degrees than
-// MaxComparedDegrees use the scalar ScaleMapping::Map per value instead.
+// MaxComparedDegrees use the scalar ScaleMapping::Map per value instead. On processors with
+// AVX-512, float fields of scales with up to lookup::MaxDegrees degrees skip the ladder: the
+// degree is guessed, corrected by one from thresholds looked up in registers, and proven
+// exact once per mapping (BulkMappingLookup.h); mappings the proof rejects keep the ladder.
 #ifndef SonicVolume_BulkMapping_h
 #define SonicVolume_BulkMapping_h
 
+#include "BulkMappingLookup.h"
 #include "ScaleMapping.h"
 
 #include <cstddef>
@@ -60,6 +64,12 @@ public:
   /// False when the scale has more than MaxComparedDegrees degrees (scalar path).
   bool IsVectorized() const { return this->Vectorized; }
 
+  /// True when float arrays go through the register lookup (on by default where it can).
+  bool UsesRegisterLookup() const { return this->RegisterLookup; }
+  /// Switches the register lookup off (or back on where it can run): for the tests and the
+  /// benchmarks, which compare it with the ladder.
+  void SetRegisterLookup(bool on) { this->RegisterLookup = on && this->LookupPossible; }
+
 private:
   template <typename T>
   void MapAny(const T* values, std::size_t n, const BulkTargets& out, BulkCounts& counts) const;
@@ -77,6 +87,9 @@ private:
   std::int32_t TonicKey = 0;
   std::int32_t KeyBelow = 0, KeyAbove = 0;       // the policy's key below / above the range
   std::int32_t DegreeBelow = 0, DegreeAbove = 0; // (NaN counts as below)
+  lookup::Tables Lookup;
+  bool LookupPossible = false;
+  bool RegisterLookup = false;
 };
 
 } // namespace sonicvolume

@@ -6,6 +6,8 @@ add_library(SonicVolumeCore STATIC
   AudioFormats.h
   BulkMapping.cxx
   BulkMapping.h
+  BulkMappingLookup.cxx
+  BulkMappingLookup.h
   Binaural.cxx
   Binaural.h
   Hrtf.cxx

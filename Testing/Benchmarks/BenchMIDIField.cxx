@@ -30,6 +30,7 @@
 //   Core/Map                ScaleMapping::Map (degree, key, Hz) into pre-faulted buffers, one
 //                           thread: the filter's pass 2 without VTK, threads or allocation.
 //   Core/BulkKeys           sonicvolume::BulkMapper (the filter's inner loop) writing keys only
+//   Core/BulkKeysLadder     the same with the register lookup switched off (compare ladder)
 //                           into a pre-faulted byte buffer, one thread: what Core/Map cost
 //                           per value before, vectorised.
 //   Core/FiniteRange        finite min/max over the raw buffer, one thread: what a range pass
@@ -279,11 +280,15 @@ void BM_CoreMap(benchmark::State& state)
   SetVoxelCounters(state, field.Voxels);
 }
 
+// Arg 1: the default path (the register lookup where the processor has AVX-512); arg 0: the
+// compare ladder alone, the path before it and on other processors.
 void BM_CoreBulkKeys(benchmark::State& state)
 {
   const Field& field = GetField();
   const sonicvolume::ScaleMapping mapping = MajorTwoOctaves(field);
-  const sonicvolume::BulkMapper bulk(mapping);
+  sonicvolume::BulkMapper bulk(mapping);
+  bulk.SetRegisterLookup(state.range(0) != 0);
+  state.SetLabel(bulk.UsesRegisterLookup() ? "register lookup" : "compare ladder");
   std::vector<std::int8_t> keys(field.Voxels, 0);
   for (auto _ : state)
   {
@@ -359,7 +364,8 @@ BENCHMARK(BM_MemcpyFreshDst)->Name("MemcpyFreshDst/FilterBytes")->Arg(5)->Apply(
 BENCHMARK(BM_FirstTouch)->Name("FirstTouch/Output")->Arg(1)->Apply(Common);
 BENCHMARK(BM_CoreDegree)->Name("Core/Degree")->Apply(Common);
 BENCHMARK(BM_CoreMap)->Name("Core/Map")->Apply(Common);
-BENCHMARK(BM_CoreBulkKeys)->Name("Core/BulkKeys")->Apply(Common);
+BENCHMARK(BM_CoreBulkKeys)->Name("Core/BulkKeys")->Arg(1)->Apply(Common);
+BENCHMARK(BM_CoreBulkKeys)->Name("Core/BulkKeysLadder")->Arg(0)->Apply(Common);
 BENCHMARK(BM_CoreFiniteRange)->Name("Core/FiniteRange")->Apply(Common);
 BENCHMARK(BM_MIDIFieldUpdate)->Name("MIDIField/Update")->Apply(Common);
 

@@ -66,10 +66,15 @@ std::vector<T> Probes(const ScaleMapping& m, std::size_t randomCount)
   return v;
 }
 
+// Once with the register lookup (where this processor has it) and once with the compare
+// ladder alone: both must equal Map.
+
 template <typename T>
-void ExpectSameAsMap(const ScaleMapping& m, const std::vector<T>& values, const char* what)
+bool ExpectSameAsMapOnePath(
+  const ScaleMapping& m, const std::vector<T>& values, const std::string& what, bool lookup)
 {
-  const BulkMapper bulk(m);
+  BulkMapper bulk(m);
+  bulk.SetRegisterLookup(lookup);
   const std::size_t n = values.size();
   std::vector<std::int8_t> keys(n, 99), degrees(n, 99);
   std::vector<double> hz(n, -1.0);
@@ -116,6 +121,28 @@ void ExpectSameAsMap(const ScaleMapping& m, const std::vector<T>& values, const 
   bulk.Map(values.data(), n, BulkTargets{ keysOnly.data(), nullptr, nullptr }, counts2);
   EXPECT_EQ(keysOnly, keys) << what;
   EXPECT_EQ(counts2.notInRange, counts.notInRange) << what;
+  EXPECT_EQ(counts2.minKey, counts.minKey) << what;
+  EXPECT_EQ(counts2.maxKey, counts.maxKey) << what;
+
+  // Degrees alone, and nothing at all (the counts only).
+  std::vector<std::int8_t> degreesOnly(n, 99);
+  BulkCounts counts3, counts4;
+  bulk.Map(values.data(), n, BulkTargets{ nullptr, degreesOnly.data(), nullptr }, counts3);
+  EXPECT_EQ(degreesOnly, degrees) << what;
+  EXPECT_EQ(counts3.minDegree, counts.minDegree) << what;
+  EXPECT_EQ(counts3.maxDegree, counts.maxDegree) << what;
+  bulk.Map(values.data(), n, BulkTargets{}, counts4);
+  EXPECT_EQ(counts4.notInRange, counts.notInRange) << what;
+  EXPECT_EQ(counts4.nonFinite, counts.nonFinite) << what;
+  return bulk.UsesRegisterLookup();
+}
+
+// Returns whether the register lookup mapped the values.
+template <typename T>
+bool ExpectSameAsMap(const ScaleMapping& m, const std::vector<T>& values, const char* what)
+{
+  ExpectSameAsMapOnePath(m, values, std::string(what) + " (ladder)", false);
+  return ExpectSameAsMapOnePath(m, values, std::string(what) + " (lookup where it runs)", true);
 }
 
 struct Case
@@ -141,7 +168,11 @@ TEST(BulkMapping, EqualsScaleMappingForEveryScalePolicyAndType)
       ASSERT_TRUE(BulkMapper(m).IsVectorized());
       const std::string what = std::string(ScaleName(c.scale)) + " [" + std::to_string(c.lo) +
         ", " + std::to_string(c.hi) + "] " + OutsideRangeName(policy);
-      ExpectSameAsMap(m, Probes<float>(m, 5000), (what + " float").c_str());
+      // Ordinary ranges: the lookup's proof accepts them (so the thresholds and their ulps
+      // above went through the lookup, where the processor has it).
+      EXPECT_EQ(ExpectSameAsMap(m, Probes<float>(m, 5000), (what + " float").c_str()),
+        sonicvolume::lookup::Available())
+        << what;
       ExpectSameAsMap(m, Probes<double>(m, 5000), (what + " double").c_str());
     }
   }
@@ -189,6 +220,29 @@ TEST(BulkMapping, ChunkTailsAndOffsetsAreMapped)
   }
 }
 
+// Ranges only a few floats wide, off the float grid: several thresholds round to one float and
+// the guess from the rounded range can be two degrees off. The lookup's proof must either hold
+// (then its keys are exact) or reject the mapping (then the ladder maps it); either way every
+// key equals Map's.
+TEST(BulkMapping, FloatNarrowRangesAgreeWithMap)
+{
+  int rejected = 0, accepted = 0;
+  for (double lo : { 1e6 + 0.03, 1e6 + 0.01, 3.0e7 + 1.3, -2.5e5 - 0.004 })
+  {
+    for (double width : { 0.2, 0.5, 1.0, 3.0, 10.0 })
+    {
+      const ScaleMapping m = Make(Scale::Chromatic, 2, 40, lo, lo + width, OutsideRange::Silent);
+      const std::string what = "narrow [" + std::to_string(lo) + ", +" + std::to_string(width) + "]";
+      (ExpectSameAsMap(m, Probes<float>(m, 3000), what.c_str()) ? accepted : rejected) += 1;
+    }
+  }
+  if (sonicvolume::lookup::Available())
+  {
+    EXPECT_GT(accepted, 0); // the lookup's keys were checked on some narrow ranges
+    EXPECT_GT(rejected, 0); // and its proof turned others down
+  }
+}
+
 // Issue 11: ranges whose width overflows, or is too narrow to divide, crashed the mapping.
 TEST(ScaleMappingExtremeRanges, AnyFiniteRangeGivesValidDegrees)
 {
@@ -198,6 +252,7 @@ TEST(ScaleMappingExtremeRanges, AnyFiniteRangeGivesValidDegrees)
     double lo, hi;
   } ranges[] = { { -big, big }, { -1.7e308, 1.7e308 }, { (37.0 - 157.0) * 1.4e306, (277.0 - 157.0) * 1.4e306 },
     { 0.0, 1e-322 }, { 1e-322, 3e-322 }, { -4.9e-324, 4.9e-324 }, { 37.0 * 1e-322, 300.0 * 1e-322 } };
+  int rejected = 0;
   for (const auto& r : ranges)
   {
     for (OutsideRange policy : { OutsideRange::Tonic, OutsideRange::Clamp, OutsideRange::Silent })
@@ -232,8 +287,15 @@ TEST(ScaleMappingExtremeRanges, AnyFiniteRangeGivesValidDegrees)
         EXPECT_TRUE(std::isfinite(m.ContinuousFrequency(f)));
       }
       ExpectSameAsMap(m, Probes<double>(m, 2000), "extreme double");
-      ExpectSameAsMap(m, Probes<float>(m, 2000), "extreme float");
+      rejected += !ExpectSameAsMap(m, Probes<float>(m, 2000), "extreme float");
     }
+  }
+  // These ranges overflow the lookup's guess (hi - lo is Inf as a float) or are a few floats
+  // wide or empty as floats: its proof must reject them (they agreed with Map above through
+  // the ladder). A proof that accepted them gives wrong keys here.
+  if (sonicvolume::lookup::Available())
+  {
+    EXPECT_GT(rejected, 0);
   }
 }
 

@@ -97,7 +97,7 @@ if (fuzz_ok)
     ARGS -runs=20000 -max_total_time=30 -max_len=4096
          -dict=${CMAKE_CURRENT_SOURCE_DIR}/NotePattern.dict)
   sonicvolume_add_fuzzer(NAME Mapping
-    SOURCES BulkMapping.cxx ScaleMapping.cxx
+    SOURCES BulkMapping.cxx BulkMappingLookup.cxx ScaleMapping.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-mapping"
     ARGS -runs=20000 -max_total_time=20 -max_len=2048)
   sonicvolume_add_fuzzer(NAME WavReader

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <vector>
@@ -50,6 +51,18 @@ void Require(bool condition)
 extern "C" const char* __lsan_default_suppressions()
 {
   return "leak:libmysofa.so\n";
+}
+
+// libmysofa 1.3.1 never returns from mysofa_open on some malformed files (reproducers/), and
+// the smoke run finds such inputs from the seeds within seconds. OpenSofaHrtf gives up on them
+// after SONICVOLUME_SOFA_TIMEOUT seconds (20 by default); here 1 s, well inside libFuzzer's
+// 10 s per input, so that such an input is checked as what it is for a user (an error with a
+// message) instead of failing the run as a libFuzzer timeout. The abandoned libmysofa thread
+// spins until the process ends; a smoke run is short enough for that.
+extern "C" int LLVMFuzzerInitialize(int*, char***)
+{
+  ::setenv("SONICVOLUME_SOFA_TIMEOUT", "1", 0); // an explicit setting wins
+  return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)

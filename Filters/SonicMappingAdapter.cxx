@@ -40,6 +40,8 @@ bool Configure(vtkMIDIMapping* settings, double lo, double hi, ScaleMapping& map
   p.rangeMax = hi;
   p.outside = static_cast<OutsideRange>(settings->GetOutsideRange());
   p.continuousPitch = settings->GetContinuousPitch();
+  p.topNote = settings->GetTopNote() == vtkMIDIMapping::CLOSING_OCTAVE ? TopNote::ClosingOctave
+                                                                       : TopNote::TopDegree;
   return mapping.Configure(p, error);
 }
 
@@ -252,6 +254,10 @@ void RecordMapping(const ScaleMapping& mapping, const char* sourceArray, int com
   if (p.continuousPitch)
   {
     AddValue<int, vtkIntArray>(fd, "MIDI_ContinuousPitch", 1);
+  }
+  if (p.topNote == TopNote::ClosingOctave)
+  {
+    AddValue<int, vtkIntArray>(fd, "MIDI_ClosingOctave", 1); // the last degree is f_max alone
   }
   vtkNew<vtkDoubleArray> range;
   range->SetName("MIDI_Range");

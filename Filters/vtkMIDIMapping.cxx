@@ -40,4 +40,5 @@ void vtkMIDIMapping::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VectorMode: " << this->VectorMode << "\n";
   os << indent << "Component: " << this->Component << "\n";
   os << indent << "ContinuousPitch: " << this->ContinuousPitch << "\n";
+  os << indent << "TopNote: " << this->TopNote << "\n";
 }

@@ -39,6 +39,11 @@ public:
     CLAMP,
     SILENT
   };
+  enum TopNoteRule
+  {
+    TOP_DEGREE = 0,
+    CLOSING_OCTAVE = 1
+  };
   enum VectorModeType
   {
     MAGNITUDE = 0,
@@ -110,6 +115,16 @@ public:
   vtkBooleanMacro(ContinuousPitch, bool);
   ///@}
 
+  ///@{
+  /// Which note f = f_max gets. TOP_DEGREE (default): the top degree N-1, like the values just
+  /// below it, so every degree covers an interval of the same width. CLOSING_OCTAVE: the
+  /// paper's n = floor((f - f_min)/dd) = N, the note that closes the octave (C6 for two octaves
+  /// from C4), reached by f = f_max alone: an extra degree, and Clamp sends values above the
+  /// range to it. Every other value keeps its key.
+  vtkSetClampMacro(TopNote, int, TOP_DEGREE, CLOSING_OCTAVE);
+  vtkGetMacro(TopNote, int);
+  ///@}
+
   /// "key;name;key;name;..." for every degree of the current settings, for a categorical
   /// colour legend (ParaView's Annotations). The keys do not depend on the data. Empty when
   /// the settings are invalid.
@@ -134,6 +149,7 @@ private:
   int VectorMode = MAGNITUDE;
   int Component = 0;
   bool ContinuousPitch = false;
+  int TopNote = TOP_DEGREE;
   std::string LegendAnnotations;
 };
 

@@ -902,6 +902,8 @@ int vtkRaySonification::RequestData(
                                                       : sonicvolume::AmplitudeModel::Absorption;
   amplitude.initialAmplitude = this->InitialAmplitude;
   amplitude.absorption = this->Absorption;
+  amplitude.origin = this->AbsorptionOrigin == RAY_START ? sonicvolume::AmplitudeModel::RayStart
+                                                         : sonicvolume::AmplitudeModel::DataEntry;
   if (this->AmplitudeMode == COMPOSITING)
   {
     if (!this->ScalarOpacityFunction || this->ScalarOpacityFunction->GetSize() == 0)
@@ -921,7 +923,8 @@ int vtkRaySonification::RequestData(
   sonicvolume::SynthParameters synth;
   synth.sampleRate = this->SampleRate;
   synth.envelope = this->Envelope == PAPER ? sonicvolume::SynthParameters::Paper
-                                           : sonicvolume::SynthParameters::NonOverlapping;
+    : (this->Envelope == EXPONENTIAL_IN_TIME ? sonicvolume::SynthParameters::ExponentialInTime
+                                             : sonicvolume::SynthParameters::NonOverlapping);
   synth.decayLevel = this->DecayLevel;
   synth.attack = this->Attack;
   synth.release = this->Release;
@@ -1289,6 +1292,7 @@ void vtkRaySonification::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SampleRate: " << this->SampleRate << "\n";
   os << indent << "AmplitudeMode: " << this->AmplitudeMode << "\n";
   os << indent << "Envelope: " << this->Envelope << "\n";
+  os << indent << "AbsorptionOrigin: " << this->AbsorptionOrigin << "\n";
   os << indent << "Spatialization: " << this->Spatialization << "\n";
   os << indent << "HRTFFile: " << (this->HRTFFile ? this->HRTFFile : "(none)") << "\n";
   os << indent << "ListenerMode: " << this->ListenerMode << "\n";

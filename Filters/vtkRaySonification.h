@@ -87,8 +87,14 @@ public:
   };
   enum Envelopes
   {
-    PAPER = 0,
-    NON_OVERLAPPING = 1
+    EXPONENTIAL_IN_TIME = 0, // exp(-dur_i (t - t_i)), seconds (formerly named Paper)
+    NON_OVERLAPPING = 1,
+    PAPER = 2 // the paper's exp(dur_i (D_i - d)), dur_i and d along the ray in world units
+  };
+  enum AbsorptionOrigins
+  {
+    DATA_ENTRY = 0, // D_i from where the ray enters the data
+    RAY_START = 1   // D_i from Point1, as the paper
   };
   enum Normalizations
   {
@@ -168,7 +174,9 @@ public:
   ///@}
 
   ///@{
-  /// ABSORPTION (default): A_i = InitialAmplitude * exp(-Absorption * D_i), D_i from the entry.
+  /// ABSORPTION (default): A_i = InitialAmplitude * exp(-Absorption * D_i), D_i from the entry
+  /// (AbsorptionOrigin DATA_ENTRY, default) or from Point1 (RAY_START, the paper's). Default
+  /// Absorption 0.05 per world unit: audible on the demo field (its 24-unit ray ends 10 dB down).
   /// COMPOSITING: front-to-back compositing of ScalarOpacityFunction (the kind of function
   /// ParaView's volume rendering uses; share it to make sound and image agree) per
   /// OpacityUnitDistance.
@@ -178,6 +186,8 @@ public:
   vtkGetMacro(InitialAmplitude, double);
   vtkSetMacro(Absorption, double);
   vtkGetMacro(Absorption, double);
+  vtkSetClampMacro(AbsorptionOrigin, int, DATA_ENTRY, RAY_START);
+  vtkGetMacro(AbsorptionOrigin, int);
   void SetScalarOpacityFunction(vtkPiecewiseFunction* function);
   vtkPiecewiseFunction* GetScalarOpacityFunction();
   vtkSetMacro(OpacityUnitDistance, double);
@@ -185,9 +195,10 @@ public:
   ///@}
 
   ///@{
-  /// Envelope: PAPER exp(-dur_i (t - t_i)), or NON_OVERLAPPING (default): each mode has decayed
-  /// to DecayLevel by the next onset. Attack and Release ramps in seconds.
-  vtkSetClampMacro(Envelope, int, PAPER, NON_OVERLAPPING);
+  /// Envelope: NON_OVERLAPPING (default): each mode has decayed to DecayLevel by the next onset;
+  /// PAPER: the paper's exp(dur_i (D_i - d)) along the ray in world units; EXPONENTIAL_IN_TIME:
+  /// exp(-dur_i (t - t_i)) in seconds. Attack and Release ramps in seconds.
+  vtkSetClampMacro(Envelope, int, EXPONENTIAL_IN_TIME, PAPER);
   vtkGetMacro(Envelope, int);
   vtkSetMacro(DecayLevel, double);
   vtkGetMacro(DecayLevel, double);
@@ -305,7 +316,8 @@ private:
   double SampleRate = 48000.0;
   int AmplitudeMode = ABSORPTION;
   double InitialAmplitude = 1.0;
-  double Absorption = 0.0;
+  double Absorption = 0.05;
+  int AbsorptionOrigin = DATA_ENTRY;
   vtkSmartPointer<vtkPiecewiseFunction> ScalarOpacityFunction;
   double OpacityUnitDistance = 1.0;
   int Envelope = NON_OVERLAPPING;

@@ -383,6 +383,8 @@ int vtkSymmetryProbe::RequestData(
   amplitude.mode = sonicvolume::AmplitudeModel::Absorption;
   amplitude.initialAmplitude = this->InitialAmplitude;
   amplitude.absorption = this->Absorption;
+  amplitude.origin = this->AbsorptionOrigin == RAY_START ? sonicvolume::AmplitudeModel::RayStart
+                                                         : sonicvolume::AmplitudeModel::DataEntry;
   std::vector<sonicvolume::Mode> ownA, ownB;
   if (!sonicvolume::BuildModes(areasA, mapping, reportA.entry, reportA.exit, time, amplitude, ownA, error) ||
     !sonicvolume::BuildModes(areasB, mapping, reportB.entry, reportB.exit, time, amplitude, ownB, error))
@@ -415,7 +417,8 @@ int vtkSymmetryProbe::RequestData(
   sonicvolume::SynthParameters synth;
   synth.sampleRate = this->SampleRate;
   synth.envelope = this->Envelope == PAPER ? sonicvolume::SynthParameters::Paper
-                                           : sonicvolume::SynthParameters::NonOverlapping;
+    : (this->Envelope == EXPONENTIAL_IN_TIME ? sonicvolume::SynthParameters::ExponentialInTime
+                                             : sonicvolume::SynthParameters::NonOverlapping);
   synth.decayLevel = this->DecayLevel;
   synth.attack = this->Attack;
   synth.release = this->Release;

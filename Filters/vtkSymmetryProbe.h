@@ -74,8 +74,14 @@ public:
   };
   enum Envelopes
   {
-    PAPER = 0,
-    NON_OVERLAPPING = 1
+    EXPONENTIAL_IN_TIME = 0, // exp(-dur_i (t - t_i)), seconds (formerly named Paper)
+    NON_OVERLAPPING = 1,
+    PAPER = 2 // the paper's exp(dur_i (D_i - d)), dur_i and d along the ray in world units
+  };
+  enum AbsorptionOrigins
+  {
+    DATA_ENTRY = 0, // D_i from where the ray enters the data
+    RAY_START = 1   // D_i from Point1, as the paper
   };
 
   ///@{
@@ -136,7 +142,8 @@ public:
   ///@{
   /// The audio, as in Ray Sonification: TOTAL_DURATION (default 3 s for ray A's part inside the
   /// data) or SCAN_SPEED; SampleRate (48000); absorption A_i = InitialAmplitude exp(-Absorption
-  /// D_i); NON_OVERLAPPING (default) or PAPER envelope with DecayLevel; Attack and Release
+  /// D_i, D_i from the entry or, AbsorptionOrigin RAY_START, from the ray's start);
+  /// NON_OVERLAPPING (default, with DecayLevel), PAPER or EXPONENTIAL_IN_TIME envelope; Attack and Release
   /// ramps; PeakLevel the largest sample (0.891); MaximumDuration the memory bound (s).
   vtkSetClampMacro(TimeMode, int, SCAN_SPEED, TOTAL_DURATION);
   vtkGetMacro(TimeMode, int);
@@ -150,7 +157,9 @@ public:
   vtkGetMacro(InitialAmplitude, double);
   vtkSetMacro(Absorption, double);
   vtkGetMacro(Absorption, double);
-  vtkSetClampMacro(Envelope, int, PAPER, NON_OVERLAPPING);
+  vtkSetClampMacro(AbsorptionOrigin, int, DATA_ENTRY, RAY_START);
+  vtkGetMacro(AbsorptionOrigin, int);
+  vtkSetClampMacro(Envelope, int, EXPONENTIAL_IN_TIME, PAPER);
   vtkGetMacro(Envelope, int);
   vtkSetMacro(DecayLevel, double);
   vtkGetMacro(DecayLevel, double);
@@ -215,6 +224,7 @@ private:
   double SampleRate = 48000.0;
   double InitialAmplitude = 1.0;
   double Absorption = 0.0;
+  int AbsorptionOrigin = DATA_ENTRY;
   int Envelope = NON_OVERLAPPING;
   double DecayLevel = 1e-3;
   double Attack = 0.005;

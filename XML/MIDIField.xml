@@ -60,6 +60,7 @@
           <Property name="UseCustomRange"/>
           <Property name="CustomRange"/>
           <Property name="OutsideRange"/>
+          <Property name="TopNote"/>
           <Property name="ContinuousPitch"/>
         </ExposedProperties>
       </SubProxy>

@@ -146,6 +146,22 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="TopNote" label="Top Note" command="SetTopNote"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Top Degree"/>
+          <Entry value="1" text="Closing Octave"/>
+        </EnumerationDomain>
+        <Documentation>
+          Which note f = f_max gets. Top Degree (default): the top degree N - 1, like the values
+          just below it, so that every degree covers an interval of the same width. Closing
+          Octave: the paper's n = floor((f - f_min)/dd) = N, the note that closes the octave
+          (C6 for two octaves of C major from C4), reached by f = f_max alone; it is an extra
+          degree (the legend shows it, Clamp sends values above the range to it). Every other
+          value keeps its key.
+        </Documentation>
+      </IntVectorProperty>
+
     </Proxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

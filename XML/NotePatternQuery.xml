@@ -82,6 +82,7 @@
           <Property name="UseCustomRange"/>
           <Property name="CustomRange"/>
           <Property name="OutsideRange"/>
+          <Property name="TopNote"/>
         </ExposedProperties>
       </SubProxy>
 

@@ -57,6 +57,7 @@
           <Property name="UseCustomRange"/>
           <Property name="CustomRange"/>
           <Property name="OutsideRange"/>
+          <Property name="TopNote"/>
           <Property name="ContinuousPitch"/>
         </ExposedProperties>
       </SubProxy>
@@ -191,7 +192,7 @@
           <Entry value="1" text="Compositing"/>
         </EnumerationDomain>
         <Documentation>
-          Absorption (the paper): A_i = Initial Amplitude x exp(-Absorption x D_i), D_i the distance from the entry point. Compositing: front-to-back compositing (paper eq. 3) of the Scalar Opacity Function, the same kind of function volume rendering uses, so that sound and image can share one transfer function; each modal area contributes its opacity over its length times the transparency in front of it.
+          Absorption (the paper): A_i = Initial Amplitude x exp(-Absorption x D_i), D_i the distance from the Absorption Origin (the data entry point by default, Point1 as in the paper). Compositing: front-to-back compositing (paper eq. 3) of the Scalar Opacity Function, the same kind of function volume rendering uses, so that sound and image can share one transfer function; each modal area contributes its opacity over its length times the transparency in front of it.
         </Documentation>
       </IntVectorProperty>
 
@@ -201,15 +202,28 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="Absorption" command="SetAbsorption" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="Absorption" command="SetAbsorption" number_of_elements="1" default_values="0.05">
         <DoubleRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AmplitudeMode" value="0"/>
         </Hints>
         <Documentation>
-          The absorption coefficient m, per world unit (Absorption mode).
+          The absorption coefficient m, per world unit (Absorption mode). Default 0.05: audible on the demo field, whose 24-unit scan ray ends about 10 dB below where it starts (exp(-0.05 x 24) = 0.30); for data measured in other units scale it by 1 / (typical ray length / 24), and 0 turns absorption off.
         </Documentation>
       </DoubleVectorProperty>
+
+      <IntVectorProperty name="AbsorptionOrigin" label="Absorption Origin" command="SetAbsorptionOrigin" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Data Entry"/>
+          <Entry value="1" text="Ray Start"/>
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AmplitudeMode" value="0"/>
+        </Hints>
+        <Documentation>
+          Where D_i of A_i = A_ini exp(-m D_i) is measured from. Data Entry (default): where the ray enters the data, so the first mode always has the Initial Amplitude wherever Point1 lies. Ray Start: Point1, as the paper's D_i (a ray that starts outside the data is quieter from its first mode on).
+        </Documentation>
+      </IntVectorProperty>
 
       <ProxyProperty name="ScalarOpacityFunction" label="Scalar Opacity Function" command="SetScalarOpacityFunction">
         <ProxyGroupDomain name="groups">
@@ -237,11 +251,12 @@
 
       <IntVectorProperty name="Envelope" command="SetEnvelope" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="Paper"/>
+          <Entry value="0" text="Exponential In Time"/>
           <Entry value="1" text="Non Overlapping"/>
+          <Entry value="2" text="Paper"/>
         </EnumerationDomain>
         <Documentation>
-          Decay of each mode. Paper: exp(-dur_i (t - t_i)) with times in seconds, as in the paper. Non Overlapping (default): each mode has decayed to Decay Level by the next onset, so modes do not significantly overlap (the paper's tuning).
+          Decay of each mode. Non Overlapping (default): env_i = exp(-k_i (t - t_i)) with k_i such that each mode has decayed to Decay Level by the next onset, so modes do not significantly overlap (the paper's tuning). Paper: the paper's env_i = exp(dur_i (D_i - d)) with dur_i = D_(i+1) - D_i and d measured along the ray in world units (d - D_i = v (t - t_i), v the scan speed in world units per second); with the paper's envelope a mode is typically still sounding at the next onset. Exponential In Time (formerly named Paper): exp(-dur_i (t - t_i)) with dur_i and t in seconds, equal to Paper only at 1 world unit per second.
         </Documentation>
       </IntVectorProperty>
 
@@ -404,6 +419,7 @@
         <Property name="AmplitudeMode"/>
         <Property name="InitialAmplitude"/>
         <Property name="Absorption"/>
+        <Property name="AbsorptionOrigin"/>
         <Property name="ScalarOpacityFunction"/>
         <Property name="OpacityUnitDistance"/>
       </PropertyGroup>

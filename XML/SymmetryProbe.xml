@@ -76,6 +76,7 @@
           <Property name="UseCustomRange"/>
           <Property name="CustomRange"/>
           <Property name="OutsideRange"/>
+          <Property name="TopNote"/>
         </ExposedProperties>
       </SubProxy>
 
@@ -262,17 +263,27 @@
 
       <DoubleVectorProperty name="Absorption" command="SetAbsorption" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>The absorption m per world unit: A_i = A_ini exp(-m D_i), D_i from the entry point.</Documentation>
+        <Documentation>The absorption m per world unit: A_i = A_ini exp(-m D_i), D_i from the Absorption Origin. Default 0: both rays of a pair are heard at their own level, so only the pitch tells them apart.</Documentation>
       </DoubleVectorProperty>
+
+      <IntVectorProperty name="AbsorptionOrigin" label="Absorption Origin" command="SetAbsorptionOrigin" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Data Entry"/>
+          <Entry value="1" text="Ray Start"/>
+        </EnumerationDomain>
+        <Documentation>Where D_i is measured from: the ray's entry into the data (default) or its start point, as the paper.</Documentation>
+      </IntVectorProperty>
 
       <IntVectorProperty name="Envelope" command="SetEnvelope" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="Paper"/>
+          <Entry value="0" text="Exponential In Time"/>
           <Entry value="1" text="Non Overlapping"/>
+          <Entry value="2" text="Paper"/>
         </EnumerationDomain>
         <Documentation>
-          Paper: exp(-dur_i (t - t_i)); Non Overlapping (default): each mode has decayed to Decay
-          Level at the next onset.
+          Non Overlapping (default): each mode has decayed to Decay Level at the next onset.
+          Paper: exp(dur_i (D_i - d)), dur_i and d along the ray in world units, as the paper.
+          Exponential In Time: exp(-dur_i (t - t_i)) in seconds (formerly named Paper).
         </Documentation>
       </IntVectorProperty>
 
@@ -365,6 +376,7 @@
         <Property name="SampleRate"/>
         <Property name="InitialAmplitude"/>
         <Property name="Absorption"/>
+        <Property name="AbsorptionOrigin"/>
         <Property name="Envelope"/>
         <Property name="DecayLevel"/>
         <Property name="Attack"/>

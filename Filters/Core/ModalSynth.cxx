@@ -12,16 +12,19 @@
 //    onset; the last one to the exit's time. Equal starts give a duration of 0 (no sound).
 //  - Silent areas (key == SilentKey) keep their onset and duration, get amplitude 0 and
 //    frequency 0. For Compositing they are transparent (they have no degree, so no opacity).
-//  - Absorption: A_i = A_ini * exp(-m * (D_i - entry)), D_i = the area's start. An area at
-//    the entry point gets A_ini whatever m is. Compositing does not apply m (the opacity
-//    function is the whole amplitude model there).
+//  - Absorption: A_i = A_ini * exp(-m * (D_i - entry)), D_i = the area's start, with origin
+//    DataEntry (an area at the entry point gets A_ini whatever m is); A_i = A_ini *
+//    exp(-m * D_i), D_i from Point1, with origin RayStart (the paper's). Compositing does
+//    not apply m (the opacity function is the whole amplitude model there).
 //  - Any amplitude below 1e-30 is flushed to exactly 0 (no denormals downstream).
 //
 // Synthesize
 //  - N = ceil(totalDuration * sampleRate). Mode i starts at sample n0 = ceil(t_i * fs) with
 //    M_i(n) = sin(2 pi f_i (n / fs - t_i)): phase 0 at the exact (fractional) onset time.
-//  - env_i(tau) = exp(-k_i tau), tau = t - t_i: Paper k_i = dur_i (numerically, 1/s),
-//    NonOverlapping k_i = -ln(decayLevel) / dur_i.
+//  - env_i(tau) = exp(-k_i tau), tau = t - t_i: ExponentialInTime k_i = dur_i (numerically,
+//    1/s), NonOverlapping k_i = -ln(decayLevel) / dur_i, Paper k_i = durationDistance * v
+//    (from exp(dur_i (D_i - d)) with d - D_i = v tau, v the mode's distancePerSecond). A
+//    mode whose k_i is not a finite number >= 0 is skipped.
 //  - Life: a mode lives until env_i = tailLevel, or until the end of the buffer (time N / fs),
 //    whichever comes first; L_i is that life in seconds. The gain is
 //      att(tau) * rel(tau) * env_i(tau),
@@ -256,8 +259,19 @@ bool MakeVoice(const Mode& mode, const Context& ctx, Voice& v)
   v.cr = std::cos(TwoPi * v.rh);
   v.sr = std::sin(TwoPi * v.rh);
 
-  const double k = p.envelope == SynthParameters::Paper ? mode.duration
-                                                        : -std::log(p.decayLevel) / mode.duration;
+  double k = -std::log(p.decayLevel) / mode.duration;
+  if (p.envelope == SynthParameters::ExponentialInTime)
+  {
+    k = mode.duration;
+  }
+  else if (p.envelope == SynthParameters::Paper)
+  {
+    k = mode.durationDistance * mode.distancePerSecond;
+  }
+  if (!(std::isfinite(k) && k >= 0.0))
+  {
+    return false; // a hand-made mode with a NaN or negative distance: it cannot sound
+  }
   v.kps = k / fs;
   v.q = std::exp(-v.kps);
   v.amp = amp;
@@ -386,6 +400,11 @@ bool BuildModes(const std::vector<ModalArea>& areas, const ScaleMapping& mapping
           "the absorption coefficient m must be finite and >= 0 (got " + Str(amplitude.absorption) +
             ")");
       }
+      if (amplitude.origin != AmplitudeModel::DataEntry && amplitude.origin != AmplitudeModel::RayStart)
+      {
+        return Fail(error,
+          "unknown absorption origin " + std::to_string(static_cast<int>(amplitude.origin)));
+      }
       break;
     case AmplitudeModel::Compositing:
       if (!ValidateOpacity(amplitude.opacity, error))
@@ -471,7 +490,8 @@ bool BuildModes(const std::vector<ModalArea>& areas, const ScaleMapping& mapping
       if (amplitude.mode == AmplitudeModel::Absorption)
       {
         // m * distance may overflow to +inf: exp(-inf) = 0, never NaN (m and distance >= 0).
-        amp = a0 * std::exp(-(m * (start - entry)));
+        const double absorbed = amplitude.origin == AmplitudeModel::RayStart ? start : start - entry;
+        amp = a0 * std::exp(-(m * absorbed));
       }
       else
       {
@@ -495,8 +515,18 @@ bool BuildModes(const std::vector<ModalArea>& areas, const ScaleMapping& mapping
   {
     const double next = i + 1 < modes.size() ? modes[i + 1].onset : totalSeconds;
     modes[i].duration = std::max(0.0, next - modes[i].onset);
+    const double here = std::min(std::max(modes[i].distance, entry), exit);
+    const double nextStart =
+      i + 1 < modes.size() ? std::min(std::max(modes[i + 1].distance, entry), exit) : exit;
+    modes[i].durationDistance = std::max(0.0, nextStart - here);
+    modes[i].distancePerSecond = DistancePerSecond(time, entry, exit);
   }
   return true;
+}
+
+double DistancePerSecond(const TimeMapping& time, double entry, double exit)
+{
+  return time.mode == TimeMapping::ScanSpeed ? time.speed : (exit - entry) / time.totalDuration;
 }
 
 bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const SynthParameters& params,
@@ -523,7 +553,8 @@ bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const Synt
     return Fail(error,
       "the sample limit must be positive (got " + std::to_string(params.maxSamples) + ")");
   }
-  if (params.envelope != SynthParameters::Paper && params.envelope != SynthParameters::NonOverlapping)
+  if (params.envelope != SynthParameters::ExponentialInTime &&
+    params.envelope != SynthParameters::NonOverlapping && params.envelope != SynthParameters::Paper)
   {
     return Fail(error, "unknown envelope " + std::to_string(static_cast<int>(params.envelope)));
   }
@@ -536,6 +567,7 @@ bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const Synt
   {
     return Fail(error, "the decay level must be in (0, 1) (got " + Str(params.decayLevel) + ")");
   }
+
   if (!(std::isfinite(params.attack) && params.attack >= 0.0) ||
     !(std::isfinite(params.release) && params.release >= 0.0))
   {

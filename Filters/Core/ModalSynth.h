@@ -27,6 +27,9 @@ struct Mode
   double frequency = 0.0; // Hz
   double onset = 0.0;     // t_i in seconds from the start of the audio (the ray's entry point)
   double duration = 0.0;  // dur_i in seconds (time to the next mode's onset)
+  double durationDistance = 0.0; // dur_i along the ray: D_k - D_i, D_k the next mode's start
+                                 // (the exit for the last), world units: the paper's dur_i
+  double distancePerSecond = 1.0; // v of the mode's ray (DistancePerSecond): d - D_i = v (t - t_i)
   double amplitude = 0.0; // A_i
 };
 
@@ -42,6 +45,10 @@ struct TimeMapping
   double totalDuration = 5.0;
 };
 
+/// v, the world units of ray per second of audio (d - D_i = v (t - t_i)) for a ray inside the
+/// data over [entry, exit]: the scan speed, or (exit - entry) / totalDuration.
+double DistancePerSecond(const TimeMapping& time, double entry, double exit);
+
 /// Piecewise-linear opacity function of the scalar value, as ParaView's volume rendering
 /// uses: (x, alpha) points, sorted by x, alpha in [0, 1] per `unitDistance` of ray.
 struct OpacityFunction
@@ -56,9 +63,15 @@ struct AmplitudeModel
 {
   enum Mode
   {
-    Absorption = 0,   // A_i = A_ini * exp(-m * D_i), D_i from the entry point (the paper)
+    Absorption = 0,   // A_i = A_ini * exp(-m * D_i) (the paper), D_i from `origin`
     Compositing = 1   // front-to-back compositing of the opacity function (eq. 3)
   } mode = Absorption;
+  /// Where the absorbed distance D_i is measured from.
+  enum Origin
+  {
+    DataEntry = 0, // where the ray enters the data: the first mode always gets A_ini
+    RayStart = 1   // the ray's start point (Point1), as the paper's D_i
+  } origin = DataEntry;
   double initialAmplitude = 1.0; // A_ini
   double absorption = 0.0;       // m, per world unit
   OpacityFunction opacity;       // for Compositing
@@ -79,8 +92,12 @@ struct SynthParameters
   double sampleRate = 48000.0; // 44100 or 48000 (any positive rate is accepted)
   enum Envelope
   {
-    Paper = 0,          // env_i = exp(-dur_i * (t - t_i)), t and dur_i in seconds
-    NonOverlapping = 1  // env_i = exp(-k_i (t - t_i)), k_i set so env_i(t_i + dur_i) = decayLevel
+    ExponentialInTime = 0, // env_i = exp(-dur_i (t - t_i)), dur_i and t in seconds (this was
+                           // called "Paper"; it equals the paper's only at 1 world unit/s)
+    NonOverlapping = 1,    // env_i = exp(-k_i (t - t_i)), k_i set so env_i(t_i + dur_i) = decayLevel
+    Paper = 2              // the paper's env_i = exp(dur_i (D_i - d)), dur_i = D_k - D_i and d
+                           // in world units along the ray: d - D_i = v (t - t_i), so
+                           // env_i = exp(-durationDistance * distancePerSecond * (t - t_i))
   } envelope = NonOverlapping;
   double decayLevel = 1e-3;   // level a NonOverlapping mode has reached at the next onset
   double attack = 0.005;      // raised-cosine attack ramp, seconds (shortened for short modes)

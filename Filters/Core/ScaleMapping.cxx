@@ -174,7 +174,8 @@ bool ScaleMapping::Configure(const MappingParameters& params, std::string& error
 
   const int perOctave = static_cast<int>(this->StepPattern.size());
   const long long degrees = static_cast<long long>(perOctave) * params.octaves;
-  // The top degree is N-1: one step below the closing octave note.
+  // The top degree is N-1: one step below the closing octave note, which TopNote::ClosingOctave
+  // adds as degree N.
   long long key = params.tonicKey;
   std::vector<int> keys;
   for (long long n = 0; n < degrees; ++n)
@@ -188,6 +189,22 @@ bool ScaleMapping::Configure(const MappingParameters& params, std::string& error
     }
     keys.push_back(static_cast<int>(key));
     key += this->StepPattern[n % perOctave];
+  }
+  const int continuousTopKey = keys.back();
+  if (params.topNote == TopNote::ClosingOctave)
+  {
+    if (key > 127)
+    {
+      error = "the closing octave note (Top Note: Closing Octave) would be key " +
+        std::to_string(key) + ", past MIDI key 127; lower Octaves or TonicKey";
+      return false;
+    }
+    keys.push_back(static_cast<int>(key));
+  }
+  else if (params.topNote != TopNote::TopDegree)
+  {
+    error = "unknown TopNote " + std::to_string(static_cast<int>(params.topNote));
+    return false;
   }
 
   // Every key's frequency must be a finite, positive number of Hz (A4 = 1e308 would make the
@@ -209,7 +226,8 @@ bool ScaleMapping::Configure(const MappingParameters& params, std::string& error
   this->Params = params;
   this->DegreeKeys = std::move(keys);
   this->DegreeFrequencies = std::move(frequencies);
-  this->LastDegree = static_cast<int>(degrees) - 1;
+  this->LastDegree = static_cast<int>(this->DegreeKeys.size()) - 1; // N-1, or N with the closing note
+  this->ContinuousTopKey = continuousTopKey;
   this->Degenerate = !(params.rangeMax > params.rangeMin);
   // The width overflows for ranges such as [-1e308, 1e308]; it is a denormal (or rounds to
   // one) for ranges such as [0, 1e-320]. Neither may produce Inf or NaN thresholds.
@@ -221,7 +239,7 @@ bool ScaleMapping::Configure(const MappingParameters& params, std::string& error
     const double perUnit = static_cast<double>(degrees) / span;
     this->DegreesPerUnit = std::isfinite(perUnit) ? perUnit : 0.0; // 0: always search
   }
-  this->Thresholds.resize(degrees + 1);
+  this->Thresholds.resize(this->DegreeKeys.size() + 1);
   for (long long n = 0; n <= degrees; ++n)
   {
     const double a = static_cast<double>(n) / static_cast<double>(degrees);
@@ -233,6 +251,7 @@ bool ScaleMapping::Configure(const MappingParameters& params, std::string& error
   }
   this->Thresholds[0] = params.rangeMin;
   this->Thresholds[degrees] = params.rangeMax;
+  this->Thresholds.back() = params.rangeMax; // the closing note's interval is [f_max, f_max]
   return true;
 }
 
@@ -298,7 +317,7 @@ double ScaleMapping::ContinuousKey(double f) const
   // Halved when the width overflows a double (a range such as [-1e308, 1e308]).
   const bool finiteSpan = std::isfinite(hi - lo);
   const double t = finiteSpan ? (v - lo) / (hi - lo) : (0.5 * v - 0.5 * lo) / (0.5 * hi - 0.5 * lo);
-  return k0 + (this->DegreeKeys.back() - k0) * t;
+  return k0 + (this->ContinuousTopKey - k0) * t;
 }
 
 double ScaleMapping::ContinuousFrequency(double f) const

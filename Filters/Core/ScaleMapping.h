@@ -36,6 +36,14 @@ enum class OutsideRange : int
   Silent = 2  // degree -1, key -1, frequency 0: no sound
 };
 
+/// Which note f = f_max gets.
+enum class TopNote : int
+{
+  TopDegree = 0,    // degree N-1, like the values just below it (every degree equally wide)
+  ClosingOctave = 1 // the paper's n = floor((f - f_min) / dd) = N: the tonic an octave (or
+                    // Octaves octaves) up, reached by f = f_max alone, as an extra degree N
+};
+
 /// Sentinels written for Silent values.
 constexpr int SilentDegree = -1;
 constexpr int SilentKey = -1;
@@ -75,6 +83,7 @@ struct MappingParameters
   /// Continuous pitch (default off): Note::frequency follows the value itself instead of the
   /// degree's key (see ScaleMapping::ContinuousKey); degree and key stay quantised.
   bool continuousPitch = false;
+  TopNote topNote = TopNote::TopDegree;
 };
 
 /// One mapped value.
@@ -88,9 +97,12 @@ struct Note
 /// The value -> degree -> key -> Hz mapping.
 ///
 /// Degrees: N = steps-per-octave * octaves. Degree n covers [f_min + n*dd, f_min + (n+1)*dd)
-/// with dd = (f_max - f_min)/N, so every degree has the same width. The top degree N-1 is
-/// closed on the right: f = f_max maps to degree N-1, not to an extra degree N that only the
-/// single value f_max could reach.
+/// with dd = (f_max - f_min)/N, so every degree has the same width. By default the top degree
+/// N-1 is closed on the right: f = f_max maps to degree N-1, not to an extra degree N that
+/// only the single value f_max could reach. TopNote::ClosingOctave adds that degree N (the
+/// paper's floor rule): its key closes the octave, its interval is [f_max, f_max], and
+/// NumberOfDegrees() is N + 1. Clamp sends values above the range to it; continuous pitch
+/// still ends at degree N-1's key.
 ///
 /// A range with f_max == f_min (a constant field) is accepted as degenerate: every finite
 /// value maps to the tonic and IsDegenerate() is true so the caller can warn.
@@ -186,9 +198,11 @@ private:
   std::vector<int> StepPattern;
   std::vector<int> DegreeKeys;
   std::vector<double> DegreeFrequencies;
-  std::vector<double> Thresholds; // N + 1 values, Thresholds[N] == f_max
+  std::vector<double> Thresholds; // N + 1 values, Thresholds[N] == f_max (one more, also
+                                  // f_max, with the closing octave note)
   double DegreesPerUnit = 0.0;
   int LastDegree = 0;
+  int ContinuousTopKey = 0; // the key continuous pitch reaches at f_max (degree N-1's)
   bool Degenerate = false;
 };
 

@@ -561,7 +561,7 @@ TEST(Synthesize, EnvelopesFollowTheirFormulas)
   // release) against A exp(-k tau) sin(2 pi f tau), tau = n/fs - t_i. Gain is 1 (Limit with a
   // quiet signal), so the only difference is the float rounding: 2^-24 relative, plus 1e-12.
   const double fs = 44100.0, f = 523.25, onset = 0.0123, dur = 0.5, A = 0.3;
-  for (auto envelope : { SynthParameters::Paper, SynthParameters::NonOverlapping })
+  for (auto envelope : { SynthParameters::ExponentialInTime, SynthParameters::NonOverlapping })
   {
     SynthParameters p;
     p.sampleRate = fs;
@@ -570,7 +570,7 @@ TEST(Synthesize, EnvelopesFollowTheirFormulas)
     SynthReport report;
     const auto x = Render({ MakeMode(onset, dur, f, A) }, 1.0, p, &report);
     EXPECT_EQ(report.gain, 1.0);
-    const double k = envelope == SynthParameters::Paper ? dur : -std::log(0.01) / dur;
+    const double k = envelope == SynthParameters::ExponentialInTime ? dur : -std::log(0.01) / dur;
     double worst = 0.0;
     for (std::int64_t n = OnsetSample(onset + 0.006, fs); n < OnsetSample(onset + 0.45, fs); ++n)
     {
@@ -655,7 +655,7 @@ TEST(Synthesize, NoClippingAndPeakNormalisation)
     modes.push_back(MakeMode(0.01 * i, 0.01, KeyToFrequency(40 + i % 60), 1.0));
   }
   SynthParameters p;
-  p.envelope = SynthParameters::Paper;
+  p.envelope = SynthParameters::ExponentialInTime;
   p.normalization = SynthParameters::Limit;
   SynthReport report;
   auto x = Render(modes, 4.0, p, &report);
@@ -858,7 +858,7 @@ TEST(Synthesize, OscillatorDriftAfterTenMillionSamples)
   {
     const double f = KeyToFrequency(key);
     SynthParameters p;
-    p.envelope = SynthParameters::Paper;
+    p.envelope = SynthParameters::ExponentialInTime;
     p.sampleRate = fs;
     SynthReport report;
     const auto x = Render({ MakeMode(onset, dur, f, A) }, (last + 1000) / fs, p, &report);

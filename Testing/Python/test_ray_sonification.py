@@ -93,7 +93,7 @@ check(max(abs(t - o) for (_, t), o in zip(notes, onset)) < 1.0 / 960, "MIDI note
 
 # Changing only an audio setting re-renders without a new march.
 ray.UpdatePipeline()
-ray.Absorption = 0.05
+ray.Absorption = 0.2  # not the default (0.05)
 ray.UpdatePipeline()
 audio2 = dsa.WrapDataObject(servermanager.Fetch(ray, idx=0))
 check(not np.array_equal(np.asarray(audio2.RowData["Mono"]), mono), "absorption changed nothing")

@@ -362,8 +362,7 @@ def main():
     ray.Scalars = ["POINTS", "psi2"]
     ray.Point1 = [0.0, 0.0, 5.0]
     ray.Point2 = [23.75, 0.0, 5.0]
-    ray.TotalDuration = 6.0
-    ray.Absorption = 0.02
+    ray.TotalDuration = 6.0  # the default Absorption (0.05 per unit) ends this ray 10 dB down
     SaveData(os.path.join(args.outdir, "demo_ray.wav"), proxy=OutputPort(ray, 0))
     SaveData(os.path.join(args.outdir, "demo_ray.mid"), proxy=OutputPort(ray, 2))
 

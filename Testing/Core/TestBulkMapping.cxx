@@ -243,6 +243,51 @@ TEST(BulkMapping, FloatNarrowRangesAgreeWithMap)
   }
 }
 
+// Issue 17: Top Note Closing Octave maps f = f_max alone to the closing octave key (C6 for two
+// octaves of C major from C4, the paper's floor rule) and every other value as the default
+// rule does; the bulk paths agree with Map on it too.
+TEST(BulkMapping, ClosingOctaveChangesOnlyTheTopValue)
+{
+  for (OutsideRange policy : { OutsideRange::Tonic, OutsideRange::Clamp, OutsideRange::Silent })
+  {
+    const ScaleMapping plain = Make(Scale::Major, 2, 60, -1.0, 3.0, policy);
+    MappingParameters p = plain.Parameters();
+    p.topNote = TopNote::ClosingOctave;
+    ScaleMapping closing;
+    std::string error;
+    ASSERT_TRUE(closing.Configure(p, error)) << error;
+    EXPECT_EQ(closing.NumberOfDegrees(), plain.NumberOfDegrees() + 1);
+    EXPECT_EQ(closing.Map(3.0).key, 84); // C6
+    EXPECT_EQ(plain.Map(3.0).key, 83);   // B5, today's rule
+    int compared = 0;
+    for (double f : Probes<double>(plain, 4000))
+    {
+      if (f == 3.0 || (policy == OutsideRange::Clamp && f > 3.0))
+      {
+        continue; // f_max, and (Clamp) values above it: they go to the top note, now C6
+      }
+      ASSERT_EQ(closing.Map(f).key, plain.Map(f).key) << "f = " << f;
+      ++compared;
+    }
+    EXPECT_GT(compared, 3000);
+    if (policy == OutsideRange::Clamp)
+    {
+      EXPECT_EQ(closing.Map(7.0).key, 84);
+    }
+    ExpectSameAsMap(closing, Probes<float>(closing, 3000), "closing octave float");
+    ExpectSameAsMap(closing, Probes<double>(closing, 3000), "closing octave double");
+  }
+  // A closing note past key 127 is refused with a message.
+  MappingParameters high;
+  high.tonicKey = 116; // G#8: the top degree is key 127, the closing note would be 128
+  high.octaves = 1;
+  high.topNote = TopNote::ClosingOctave;
+  ScaleMapping m;
+  std::string error;
+  EXPECT_FALSE(m.Configure(high, error));
+  EXPECT_NE(error.find("closing octave"), std::string::npos) << error;
+}
+
 // Issue 11: ranges whose width overflows, or is too narrow to divide, crashed the mapping.
 TEST(ScaleMappingExtremeRanges, AnyFiniteRangeGivesValidDegrees)
 {

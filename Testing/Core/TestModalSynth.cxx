@@ -339,6 +339,37 @@ TEST(BuildModes, AbsorptionAmplitudes)
   }
 }
 
+// Issue 17: the paper's A_i = A_ini exp(-m D_i) with D_i from the ray's start point, on a ray
+// that starts outside the data (entry 2.5 from Point1): even the first mode is absorbed.
+TEST(BuildModes, AbsorptionFromTheRayStart)
+{
+  const ScaleMapping mapping = DefaultMapping();
+  const double entry = 2.5, exit = 10.0;
+  const std::vector<double> starts = { 2.5, 3.0, 6.0, 9.5 };
+  const auto areas = Chain(starts, { 60, 62, 64, 65 }, exit);
+  AmplitudeModel amp;
+  amp.initialAmplitude = 0.8;
+  amp.absorption = 0.3;
+  amp.origin = AmplitudeModel::RayStart;
+  std::vector<Mode> modes;
+  std::string error;
+  ASSERT_TRUE(BuildModes(areas, mapping, entry, exit, TimeMapping{}, amp, modes, error)) << error;
+  for (std::size_t i = 0; i < starts.size(); ++i)
+  {
+    const double expected = 0.8 * std::exp(-0.3 * starts[i]); // D_i from Point1
+    EXPECT_NEAR(modes[i].amplitude, expected, 4e-16 * expected) << i;
+  }
+  EXPECT_LT(modes[0].amplitude, 0.8 * 0.48); // exp(-0.75) = 0.47: absorbed before the data
+  // Data Entry on the same ray: the first mode is not absorbed, the others by D_i - entry.
+  amp.origin = AmplitudeModel::DataEntry;
+  ASSERT_TRUE(BuildModes(areas, mapping, entry, exit, TimeMapping{}, amp, modes, error)) << error;
+  EXPECT_EQ(modes[0].amplitude, 0.8);
+  EXPECT_NEAR(modes[2].amplitude, 0.8 * std::exp(-0.3 * (6.0 - entry)), 1e-15);
+  amp.origin = static_cast<AmplitudeModel::Origin>(7);
+  EXPECT_FALSE(BuildModes(areas, mapping, entry, exit, TimeMapping{}, amp, modes, error));
+  EXPECT_NE(error.find("absorption origin"), std::string::npos) << error;
+}
+
 TEST(BuildModes, CompositingThreeAreasByHand)
 {
   // 7 degrees (C major, one octave) over [0, 7]: degree n covers [n, n + 1), centre n + 0.5.
@@ -581,6 +612,87 @@ TEST(Synthesize, EnvelopesFollowTheirFormulas)
     }
     EXPECT_LE(worst, 1.0) << "envelope " << envelope;
   }
+}
+
+// Issue 17: the Paper envelope is the paper's env_i = exp(dur_i (D_i - d)), with dur_i = D_k - D_i
+// and d in world units along the ray, at any scan speed: d = entry + v t for the sample time t.
+// Modes overlap under it (a mode still sounds at the next onset), so each sample is compared
+// with the sum of every started mode, A_i sin(2 pi f_i (t - t_i)) exp(dur_i (D_i - d)), with no
+// attack, release or tail cut. The envelope itself is checked against that formula to 1e-9;
+// the samples to their float rounding (2^-24 of the sum of |terms|, plus 1e-12).
+TEST(Synthesize, PaperEnvelopeIsTheDistanceFormulaAtEveryScanSpeed)
+{
+  const ScaleMapping mapping = DefaultMapping();
+  const double entry = 1.0, exit = 4.0, fs = 8000.0;
+  const std::vector<double> starts = { 1.0, 1.7, 2.2, 3.1 };
+  const auto areas = Chain(starts, { 60, 64, 67, 72 }, exit);
+  AmplitudeModel amp;
+  amp.initialAmplitude = 0.2;
+  double paperVsTimeAtSpeed4 = 0.0;
+  for (double speed : { 0.5, 1.0, 4.0 })
+  {
+    TimeMapping time;
+    time.mode = TimeMapping::ScanSpeed;
+    time.speed = speed;
+    std::vector<Mode> modes;
+    std::string error;
+    ASSERT_TRUE(BuildModes(areas, mapping, entry, exit, time, amp, modes, error)) << error;
+    for (std::size_t i = 0; i < modes.size(); ++i)
+    {
+      const double next = i + 1 < starts.size() ? starts[i + 1] : exit;
+      EXPECT_NEAR(modes[i].durationDistance, next - starts[i], 1e-15) << i; // dur_i = D_k - D_i
+      EXPECT_EQ(modes[i].distancePerSecond, speed);
+    }
+    SynthParameters p;
+    p.sampleRate = fs;
+    p.envelope = SynthParameters::Paper;
+    p.attack = 0.0;
+    p.release = 0.0;
+    p.tailLevel = 0.0;
+    const double total = (exit - entry) / speed;
+    SynthReport report;
+    const auto x = Render(modes, total, p, &report);
+    ASSERT_EQ(report.gain, 1.0);
+    p.envelope = SynthParameters::ExponentialInTime;
+    const auto inTime = Render(modes, total, p);
+    double worst = 0.0, worstEnvelope = 0.0, timeDiff = 0.0;
+    for (std::size_t n = 0; n < x.size(); ++n)
+    {
+      const double t = n / fs;
+      const double d = entry + speed * t; // where the ray is at time t
+      double expected = 0.0, magnitude = 0.0;
+      for (std::size_t i = 0; i < modes.size(); ++i)
+      {
+        if (static_cast<std::int64_t>(n) < OnsetSample(modes[i].onset, fs))
+        {
+          continue;
+        }
+        const double dur = (i + 1 < starts.size() ? starts[i + 1] : exit) - starts[i];
+        const double paper = std::exp(dur * (starts[i] - d)); // the paper's envelope
+        const double tau = t - modes[i].onset;
+        // What the synthesiser uses per mode, exp(-durationDistance * v * tau): the same number.
+        const double used = std::exp(-modes[i].durationDistance * modes[i].distancePerSecond * tau);
+        worstEnvelope = std::max(worstEnvelope, std::fabs(used - paper) / paper);
+        const double term = modes[i].amplitude * std::sin(2.0 * Pi * modes[i].frequency * tau) * paper;
+        expected += term;
+        magnitude += std::fabs(term);
+      }
+      worst = std::max(worst, std::fabs(x[n] - expected) / (std::ldexp(magnitude, -24) + 1e-12));
+      timeDiff = std::max(timeDiff, std::fabs(static_cast<double>(inTime[n]) - x[n]));
+    }
+    EXPECT_LE(worstEnvelope, 1e-9) << "speed " << speed;
+    EXPECT_LE(worst, 2.0) << "speed " << speed;
+    if (speed == 1.0)
+    {
+      EXPECT_LE(timeDiff, 1e-6) << "at 1 world unit per second the two envelopes agree";
+    }
+    if (speed == 4.0)
+    {
+      paperVsTimeAtSpeed4 = timeDiff;
+    }
+  }
+  // Negative control: the envelope in seconds is audibly different at speed 4 (16x the exponent).
+  EXPECT_GT(paperVsTimeAtSpeed4, 0.05);
 }
 
 TEST(Synthesize, AttackAndReleaseRampsAvoidClicks)

@@ -11,6 +11,13 @@ add_test(NAME Python.RaySonification
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/ray_output")
 set_tests_properties(Python.RaySonification PROPERTIES TIMEOUT 120)
 
+# Issue 17: the Paper preset (sonicvolume.apply_paper_preset) through the pipeline and a state file.
+add_test(NAME Python.PaperPreset
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_paper_preset.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/Plugin/Python"
+          "${CMAKE_CURRENT_BINARY_DIR}/paper_preset_output")
+set_tests_properties(Python.PaperPreset PROPERTIES TIMEOUT 120)
+
 # Distributed: serial pvbatch against mpiexec -np 2 pvbatch with the data split across ranks.
 find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
 find_program(MPIEXEC_PROGRAM NAMES mpiexec mpirun REQUIRED)

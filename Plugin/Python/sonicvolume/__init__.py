@@ -108,3 +108,7 @@ from .audio import (close, listen_from_camera, pause, play, player, playing, pos
                     resume, seek, stop)
 __all__ += ["play", "stop", "pause", "resume", "seek", "position", "playing", "player", "close",
             "listen_from_camera"]
+
+# The paper's choices in one step (sonicvolume/paper_preset.py).
+from .paper_preset import PAPER_SETTINGS, apply_paper_preset, is_paper_preset  # noqa: E402
+__all__ += ["PAPER_SETTINGS", "apply_paper_preset", "is_paper_preset"]

@@ -240,14 +240,7 @@ def fig5(midi, outdir):
     extent = info.GetExtent()
     found = check_fig5_matches(query, midi, extent[5] - extent[4] + 1)
 
-    view = CreateView("RenderView")
-    view.ViewSize = [1024, 614]
-    view.OrientationAxesVisibility = 0
-    view.Background = [0.08, 0.08, 0.1]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
+    view = dark_view([1024, 614])
     # The field: its bottom slice (z = 0) coloured by note with the piano legend, translucent.
     bottom = Show(midi, view)
     bottom.SetRepresentationType("Slice")
@@ -336,6 +329,19 @@ def fig5(midi, outdir):
     return found
 
 
+def dark_view(size):
+    """A render view of the given size on the demo's dark background, no orientation axes."""
+    view = CreateView("RenderView")
+    view.ViewSize = size
+    view.OrientationAxesVisibility = 0
+    view.Background = [0.08, 0.08, 0.1]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    return view
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("outdir", nargs="?", default="out")
@@ -366,14 +372,7 @@ def main():
     SaveData(os.path.join(args.outdir, "demo_ray.wav"), proxy=OutputPort(ray, 0))
     SaveData(os.path.join(args.outdir, "demo_ray.mid"), proxy=OutputPort(ray, 2))
 
-    view = CreateView("RenderView")
-    view.ViewSize = [1024, 768]
-    view.OrientationAxesVisibility = 0
-    view.Background = [0.08, 0.08, 0.1]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
+    view = dark_view([1024, 768])
     display = Show(midi, view)
     display.SetRepresentationType("Volume")
     lut = sonicvolume.apply_piano_legend(midi, view)

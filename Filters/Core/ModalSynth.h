@@ -67,7 +67,7 @@ struct AmplitudeModel
     Compositing = 1   // front-to-back compositing of the opacity function (eq. 3)
   } mode = Absorption;
   /// Where the absorbed distance D_i is measured from.
-  enum Origin
+  enum Origin : int
   {
     DataEntry = 0, // where the ray enters the data: the first mode always gets A_ini
     RayStart = 1   // the ray's start point (Point1), as the paper's D_i

@@ -365,7 +365,7 @@ TEST(BuildModes, AbsorptionFromTheRayStart)
   ASSERT_TRUE(BuildModes(areas, mapping, entry, exit, TimeMapping{}, amp, modes, error)) << error;
   EXPECT_EQ(modes[0].amplitude, 0.8);
   EXPECT_NEAR(modes[2].amplitude, 0.8 * std::exp(-0.3 * (6.0 - entry)), 1e-15);
-  amp.origin = static_cast<AmplitudeModel::Origin>(7);
+  amp.origin = static_cast<AmplitudeModel::Origin>(7); // valid: the enum is based on int
   EXPECT_FALSE(BuildModes(areas, mapping, entry, exit, TimeMapping{}, amp, modes, error));
   EXPECT_NE(error.find("absorption origin"), std::string::npos) << error;
 }

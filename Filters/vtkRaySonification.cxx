@@ -968,29 +968,15 @@ int vtkRaySonification::RequestData(
   {
     // Modes at or above the Nyquist frequency would alias to a wrong pitch: the synthesiser
     // leaves them out. Say so, instead of silent audio without a word.
-    std::size_t sounding = 0, aboveNyquist = 0;
+    sonicvolume::NyquistCount nyquist;
     for (const auto& rayModes : modes)
     {
-      for (const sonicvolume::Mode& m : rayModes)
-      {
-        if (m.key == sonicvolume::SilentKey || !(m.duration > 0.0) || m.amplitude == 0.0)
-        {
-          continue;
-        }
-        ++sounding;
-        if (m.frequency >= 0.5 * this->SampleRate)
-        {
-          ++aboveNyquist;
-        }
-      }
+      sonicvolume::CountAboveNyquist(rayModes, this->SampleRate, nyquist);
     }
-    if (aboveNyquist > 0)
+    const std::string message = sonicvolume::NyquistMessage(nyquist, this->SampleRate);
+    if (!message.empty())
     {
-      vtkWarningMacro("Ray Sonification: " << aboveNyquist << " of " << sounding
-                                           << " modes are at or above the Nyquist frequency ("
-                                           << 0.5 * this->SampleRate << " Hz at SampleRate "
-                                           << this->SampleRate << ") and are left out"
-                                           << (aboveNyquist == sounding ? "; the audio is silent" : "")
+      vtkWarningMacro("Ray Sonification: " << message
                                            << ". Lower A4Frequency or the keys, or raise SampleRate.");
     }
   }

@@ -437,27 +437,13 @@ int vtkSymmetryProbe::RequestData(
     : (this->TimeMode == SCAN_SPEED ? insideB / this->ScanSpeed : this->TotalDuration);
   {
     // Modes at or above the Nyquist frequency are left out by the synthesiser: say so.
-    std::size_t sounding = 0, aboveNyquist = 0;
-    for (const auto* sound : { &soundA, &soundB })
+    sonicvolume::NyquistCount nyquist;
+    sonicvolume::CountAboveNyquist(soundA, this->SampleRate, nyquist);
+    sonicvolume::CountAboveNyquist(soundB, this->SampleRate, nyquist);
+    const std::string message = sonicvolume::NyquistMessage(nyquist, this->SampleRate);
+    if (!message.empty())
     {
-      for (const sonicvolume::Mode& m : *sound)
-      {
-        if (m.key == sonicvolume::SilentKey || !(m.duration > 0.0) || m.amplitude == 0.0)
-        {
-          continue;
-        }
-        ++sounding;
-        aboveNyquist += m.frequency >= 0.5 * this->SampleRate ? 1 : 0;
-      }
-    }
-    if (aboveNyquist > 0)
-    {
-      vtkWarningMacro("Symmetry Probe: " << aboveNyquist << " of " << sounding
-                                         << " modes are at or above the Nyquist frequency ("
-                                         << 0.5 * this->SampleRate << " Hz at SampleRate "
-                                         << this->SampleRate << ") and are left out"
-                                         << (aboveNyquist == sounding ? "; the audio is silent" : "")
-                                         << ". Lower A4Frequency or raise SampleRate.");
+      vtkWarningMacro("Symmetry Probe: " << message << ". Lower A4Frequency or raise SampleRate.");
     }
   }
   std::vector<float> left, right;

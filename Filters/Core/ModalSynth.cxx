@@ -511,6 +511,7 @@ bool BuildModes(const std::vector<ModalArea>& areas, const ScaleMapping& mapping
     }
     mode.amplitude = FlushTiny(amp);
   }
+  const double distancePerSecond = DistancePerSecond(time, entry, exit); // one per ray
   for (std::size_t i = 0; i < modes.size(); ++i)
   {
     const double next = i + 1 < modes.size() ? modes[i + 1].onset : totalSeconds;
@@ -519,9 +520,36 @@ bool BuildModes(const std::vector<ModalArea>& areas, const ScaleMapping& mapping
     const double nextStart =
       i + 1 < modes.size() ? std::min(std::max(modes[i + 1].distance, entry), exit) : exit;
     modes[i].durationDistance = std::max(0.0, nextStart - here);
-    modes[i].distancePerSecond = DistancePerSecond(time, entry, exit);
+    modes[i].distancePerSecond = distancePerSecond;
   }
   return true;
+}
+
+void CountAboveNyquist(const std::vector<Mode>& modes, double sampleRate, NyquistCount& count)
+{
+  for (const Mode& m : modes)
+  {
+    if (m.key == SilentKey || !(m.duration > 0.0) || m.amplitude == 0.0)
+    {
+      continue;
+    }
+    ++count.sounding;
+    count.above += m.frequency >= 0.5 * sampleRate ? 1 : 0;
+  }
+}
+
+std::string NyquistMessage(const NyquistCount& count, double sampleRate)
+{
+  if (count.above == 0)
+  {
+    return std::string();
+  }
+  std::ostringstream message;
+  message << count.above << " of " << count.sounding
+          << " modes are at or above the Nyquist frequency (" << 0.5 * sampleRate
+          << " Hz at SampleRate " << sampleRate << ") and are left out"
+          << (count.above == count.sounding ? "; the audio is silent" : "");
+  return message.str();
 }
 
 double DistancePerSecond(const TimeMapping& time, double entry, double exit)

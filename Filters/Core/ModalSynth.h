@@ -121,6 +121,20 @@ struct SynthReport
   bool aborted = false;
 };
 
+/// Modes that would sound (a key, a positive duration and amplitude), and how many of them are
+/// at or above the Nyquist frequency sampleRate / 2, which Synthesize leaves out: they would
+/// alias to a wrong pitch. The filters warn with NyquistMessage instead of silent audio.
+struct NyquistCount
+{
+  std::size_t sounding = 0;
+  std::size_t above = 0;
+};
+/// Adds the modes of one sound to `count`.
+void CountAboveNyquist(const std::vector<Mode>& modes, double sampleRate, NyquistCount& count);
+/// "A of S modes are at or above the Nyquist frequency (X Hz at SampleRate R) and are left
+/// out" (and "; the audio is silent" when A == S); empty when no mode is.
+std::string NyquistMessage(const NyquistCount& count, double sampleRate);
+
 /// Renders the modes to `samples` (mono, length ceil(total duration * sampleRate)).
 /// Returns false with a message when the buffer would exceed maxSamples or parameters are
 /// invalid. Every output sample is finite and |x| <= peakLevel.

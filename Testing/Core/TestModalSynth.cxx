@@ -695,6 +695,27 @@ TEST(Synthesize, PaperEnvelopeIsTheDistanceFormulaAtEveryScanSpeed)
   EXPECT_GT(paperVsTimeAtSpeed4, 0.05);
 }
 
+// The filters' warning about modes the synthesiser leaves out: only modes that would sound
+// count, and a silent result says so.
+TEST(Synthesize, NyquistCountAndMessage)
+{
+  std::vector<Mode> modes = { MakeMode(0.0, 0.1, 440.0, 0.5), MakeMode(0.1, 0.1, 600.0, 0.5),
+    MakeMode(0.2, 0.1, 900.0, 0.5), MakeMode(0.3, 0.0, 900.0, 0.5),
+    MakeMode(0.4, 0.1, 900.0, 0.0), MakeMode(0.5, 0.1, 900.0, 0.5, SilentKey) };
+  NyquistCount count;
+  CountAboveNyquist(modes, 1000.0, count); // Nyquist 500 Hz
+  EXPECT_EQ(count.sounding, 3u);           // no duration, no amplitude, silent key: not counted
+  EXPECT_EQ(count.above, 2u);
+  EXPECT_EQ(NyquistMessage(count, 1000.0),
+    "2 of 3 modes are at or above the Nyquist frequency (500 Hz at SampleRate 1000) and are left out");
+  NyquistCount all;
+  CountAboveNyquist({ modes[1] }, 1000.0, all);
+  CountAboveNyquist({ modes[2] }, 1000.0, all); // counts add up over sounds
+  EXPECT_EQ(NyquistMessage(all, 1000.0).substr(0, 8), "2 of 2 m");
+  EXPECT_NE(NyquistMessage(all, 1000.0).find("; the audio is silent"), std::string::npos);
+  EXPECT_EQ(NyquistMessage(NyquistCount{ 3, 0 }, 1000.0), "");
+}
+
 TEST(Synthesize, AttackAndReleaseRampsAvoidClicks)
 {
   const double fs = 48000.0;

@@ -36,6 +36,14 @@ assert len(a["Mono" if "Mono" in a else "Left"]) > 0
 '''
 
 
+def query_case(name, pattern, **expect):
+    """A Note Pattern Query case on the Wavelet: `pattern` is the Pattern as Python source."""
+    case(name, '''
+q = NotePatternQuery(Input=Wavelet(), Scalars=["POINTS", "RTData"], Pattern=%s)
+q.UpdatePipeline()
+''' % pattern, **expect)
+
+
 # ---- MIDI Field -----------------------------------------------------------------------------
 case("MIDIField.OverflowingRange", OVERFLOW + '''
 m = MIDIField(Input=c, Scalars=["POINTS", "f"])
@@ -426,34 +434,13 @@ mp = MaskPoints(Input=Wavelet(), OnRatio=3, GenerateVertices=0, MaximumNumberofP
 q = NotePatternQuery(Input=mp, Scalars=["POINTS", "RTData"], Pattern="C4 E4 G4")
 q.UpdatePipeline()
 ''', errors=["has points but no cells"])
-case("Query.HugeNumber", '''
-q = NotePatternQuery(Input=Wavelet(), Scalars=["POINTS", "RTData"], Pattern="99999999999999999999")
-q.UpdatePipeline()
-''', errors=["'99999999999999999999' at token 1 (character 1) is out of range 0..127"], absent=["1000000000"])
-case("Query.KeyOutOfRange", '''
-q = NotePatternQuery(Input=Wavelet(), Scalars=["POINTS", "RTData"], Pattern="60 200")
-q.UpdatePipeline()
-''', errors=["MIDI key 200 at token 2"])
-case("Query.UnknownNote", '''
-q = NotePatternQuery(Input=Wavelet(), Scalars=["POINTS", "RTData"], Pattern="C4 H4")
-q.UpdatePipeline()
-''', errors=["unknown note 'H4' at token 2"])
-case("Query.NoOctave", '''
-q = NotePatternQuery(Input=Wavelet(), Scalars=["POINTS", "RTData"], Pattern="C4 E")
-q.UpdatePipeline()
-''', errors=["has no octave"])
-case("Query.EmptyPattern", '''
-q = NotePatternQuery(Input=Wavelet(), Scalars=["POINTS", "RTData"], Pattern=" ,; ")
-q.UpdatePipeline()
-''', any_error=True)
-case("Query.BinaryPattern", '''
-q = NotePatternQuery(Input=Wavelet(), Scalars=["POINTS", "RTData"], Pattern="C4 \\x01\\xff\\xfe")
-q.UpdatePipeline()
-''', errors=["at token 2"])
-case("Query.MixedAccidentals", '''
-q = NotePatternQuery(Input=Wavelet(), Scalars=["POINTS", "RTData"], Pattern="C#b4")
-q.UpdatePipeline()
-''', errors=["mixes sharps and flats"])
+query_case("Query.HugeNumber", '"99999999999999999999"', errors=["'99999999999999999999' at token 1 (character 1) is out of range 0..127"], absent=["1000000000"])
+query_case("Query.KeyOutOfRange", '"60 200"', errors=["MIDI key 200 at token 2"])
+query_case("Query.UnknownNote", '"C4 H4"', errors=["unknown note 'H4' at token 2"])
+query_case("Query.NoOctave", '"C4 E"', errors=["has no octave"])
+query_case("Query.EmptyPattern", '" ,; "', any_error=True)
+query_case("Query.BinaryPattern", '"C4 \\x01\\xff\\xfe"', errors=["at token 2"])
+query_case("Query.MixedAccidentals", '"C#b4"', errors=["mixes sharps and flats"])
 case("Query.BrokenMIDIFile", '''
 path = os.path.join(W, "broken.mid")
 open(path, "wb").write(b"MThd\\x00\\x00\\x00\\x06\\x00\\x00\\x00\\x01\\x03\\xc0MTrk\\xff\\xff\\xff\\xff")

@@ -34,8 +34,11 @@ if (SONICVOLUME_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 
-# Layer 1: the plain C++17 core (no VTK).
+# Layer 1: plain C++17 libraries, no VTK: the core (pure computation), the audio libraries
+# (file formats; playback through OpenAL) and the superconductor case study.
 add_subdirectory(Filters/Core)
+add_subdirectory(Filters/Audio)
+add_subdirectory(Filters/Superconductor)
 
 # Layers 2-4: the VTK module SonicVolume::Filters, its XML proxies and the plugin.
 paraview_plugin_scan(

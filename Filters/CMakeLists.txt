@@ -1,4 +1,6 @@
-# The VTK module SonicVolume::Filters: thin vtkAlgorithm adapters over SonicVolume::Core.
+# The VTK module SonicVolume::Filters: thin vtkAlgorithm adapters over the plain C++ libraries
+# SonicVolume::Core (Filters/Core), SonicVolume::Audio and SonicVolume::Playback (Filters/Audio)
+# and SonicVolume::Superconductor (Filters/Superconductor).
 set(classes
   vtkMIDIField
   vtkMIDIFileWriter
@@ -19,6 +21,7 @@ vtk_module_add_module(SonicVolume::Filters
   SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicMappingAdapter.cxx
   PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicMappingAdapter.h)
 
-# The core is linked privately: no VTK consumer sees its headers through this module.
-vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Core)
-vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Playback)
+# The plain libraries are linked privately: no VTK consumer sees their headers through this
+# module.
+vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Core SonicVolume::Audio
+  SonicVolume::Playback SonicVolume::Superconductor)

@@ -1,5 +1,6 @@
 #include "vtkNotePatternQuery.h"
 
+#include "MidiFileReader.h"
 #include "NotePattern.h"
 #include "ScaleMapping.h"
 #include "SonicAllCoresScope.h"

@@ -1,7 +1,7 @@
 #include "vtkRaySonification.h"
 
 #include "Binaural.h"
-#include "Hrtf.h"
+#include "SofaHrtf.h"
 #include "ModalSynth.h"
 #include "RayMarch.h"
 #include "ScaleMapping.h"

@@ -1,4 +1,4 @@
-# Tests mirror the layers: Core (GoogleTest, no VTK), Filters (VTK-level), Python (pvpython),
+# Tests mirror the layers: Core, Audio and Superconductor (GoogleTest, no VTK), Filters (VTK-level), Python (pvpython),
 # GUI (the real ParaView client under Xvfb). Benchmarks build here but are not tests.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -9,11 +9,15 @@ if (SONICVOLUME_SANITIZE)
   add_subdirectory(Sanitize)
   link_libraries(SonicVolumeSanitizerDefaults)
   add_subdirectory(Core)
+  add_subdirectory(Audio)
+  add_subdirectory(Superconductor)
   add_subdirectory(Filters)
   return ()
 endif ()
 
 add_subdirectory(Core)
+add_subdirectory(Audio)
+add_subdirectory(Superconductor)
 add_subdirectory(Filters)
 add_subdirectory(Fuzz)
 add_subdirectory(Python)

@@ -3,7 +3,8 @@
 //
 // Directions are in the listener's frame with the SOFA convention: +x front, +y left, +z up
 // (Binaural.h converts world positions). Two sources share one interface:
-//  - a SOFA file read through libmysofa (measured HRTFs, e.g. MIT KEMAR, Debian's default);
+//  - a SOFA file read through libmysofa (measured HRTFs, e.g. MIT KEMAR, Debian's default):
+//    file I/O, so it lives in the audio library (Filters/Audio/SofaHrtf.h);
 //  - a synthetic spherical head generated here, with exact Woodworth delays and a known,
 //    frequency-independent level difference: ground truth for tests.
 #ifndef SonicVolume_Hrtf_h
@@ -36,17 +37,9 @@ public:
   virtual std::string Description() const = 0;
 };
 
-/// Opens a SOFA file through libmysofa (mysofa_open: checks it, resamples it to
-/// `sampleRate`, normalises its loudness, builds its lookup tree). That takes about 0.35 s,
-/// so handles are cached for the whole process per (canonical path, file size, modification
-/// time, sample rate), guarded by a mutex; a changed file is opened again. libmysofa's
-/// per-handle scratch buffer is guarded by a per-handle lock. Returns null with a clear
-/// message for a missing, unreadable or invalid file, or a rate outside [8 kHz, 384 kHz].
-std::shared_ptr<const HrtfSource> OpenSofaHrtf(
-  const std::string& path, double sampleRate, std::string& error);
-
-/// How many times OpenSofaHrtf called mysofa_open in this process (a test hook for the cache).
-int SofaOpenCount();
+/// `in` as a unit vector; a zero or non-finite direction counts as straight ahead, +x
+/// (libmysofa returns NaN for (0, 0, 0)). For every HrtfSource's GetFilter.
+void SafeDirection(const double in[3], double out[3]);
 
 /// Parameters of the synthetic spherical head.
 struct SphericalHeadParameters

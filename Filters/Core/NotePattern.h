@@ -1,7 +1,8 @@
 // SonicVolume core: musical queries (paper section 3.4.3, Fig. 5). Plain C++17, no VTK.
 //
-//   pattern text or .mid file  ->  MIDI keys  ->  matched against the run-length encoded key
-//   sequence of a scan ray (a modal area counts once however long it is)
+//   pattern text  ->  MIDI keys  ->  matched against the run-length encoded key sequence of a
+//   scan ray (a modal area counts once however long it is). Keys from a .mid file come from
+//   Filters/Audio/MidiFileReader.h.
 //
 // As in the paper only the key of each note counts: velocities and durations are ignored.
 //
@@ -54,27 +55,6 @@ std::string KeysToNoteNames(const std::vector<int>& keys);
 /// differ in key, so a repeated note could never match exactly or transposed; returns the
 /// number of keys removed.
 std::size_t CollapseRepeatedKeys(std::vector<int>& keys);
-
-// ---------------------------------------------------------------------------------------------
-// Standard MIDI Files
-
-/// The note-on keys of a Standard MIDI File, in order of time. Formats 0 and 1: the tracks'
-/// notes merged by absolute tick (ties: lower track first, then file order); format 2 (each
-/// track an independent sequence): track after track. A note-on with velocity 0 is a note-off
-/// and is skipped. Handles variable-length quantities, running status (cancelled by meta and
-/// sysex events, as the standard says), meta and sysex events (skipped), extra header bytes
-/// and unknown chunk types (skipped). Returns false with a message for anything that is not
-/// a well-formed file: no "MThd", a truncated chunk or event, a malformed variable-length
-/// quantity, a data byte without a running status, a data byte >= 0x80, a status byte the
-/// file format does not allow, fewer track chunks than the header announces, or no note-on
-/// event at all.
-bool ReadMidiNoteKeys(const unsigned char* bytes, std::size_t size, std::vector<int>& keys,
-  std::string& error);
-bool ReadMidiNoteKeys(const std::vector<unsigned char>& bytes, std::vector<int>& keys,
-  std::string& error);
-
-/// ReadMidiNoteKeys on the contents of a file (at most 256 MiB).
-bool ReadMidiFileNoteKeys(const std::string& path, std::vector<int>& keys, std::string& error);
 
 // ---------------------------------------------------------------------------------------------
 // Run-length encoding of a ray

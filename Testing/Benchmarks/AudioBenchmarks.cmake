@@ -5,7 +5,7 @@ find_package(benchmark REQUIRED)
 add_executable(SonicVolumeAudioBenchmarks BenchBinaural.cxx)
 target_link_libraries(SonicVolumeAudioBenchmarks
   PRIVATE
-    SonicVolume::Core
+    SonicVolume::Audio
     PkgConfig::SONIC_OPENAL
     benchmark::benchmark)
 

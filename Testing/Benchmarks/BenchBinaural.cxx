@@ -10,7 +10,7 @@
 // and at the end, in one run, the ratio of the two. Usage:
 //   SonicVolumeAudioBenchmarks [--audio_seconds=10] [google benchmark flags]
 #include "Binaural.h"
-#include "Hrtf.h"
+#include "SofaHrtf.h"
 
 #include <AL/al.h>
 #include <AL/alc.h>

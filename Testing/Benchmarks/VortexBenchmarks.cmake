@@ -8,7 +8,7 @@ add_executable(SonicVolumeVortexBenchmarks BenchVortex.cxx)
 target_link_libraries(SonicVolumeVortexBenchmarks
   PRIVATE
     SonicVolume::Filters
-    SonicVolume::Core   # the core detection is timed alone too (Filters links it privately)
+    SonicVolume::Superconductor   # the core detection is timed alone too (Filters links it privately)
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonExecutionModel

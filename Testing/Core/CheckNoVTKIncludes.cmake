@@ -1,4 +1,4 @@
-# Fails when any source in CORE_DIR includes a VTK header (vtk*.h or a vtk/ path).
+# Fails when any source in CORE_DIR (a plain C++ library folder) includes a VTK header (vtk*.h or a vtk/ path).
 file(GLOB_RECURSE sources "${CORE_DIR}/*.h" "${CORE_DIR}/*.hxx" "${CORE_DIR}/*.cxx" "${CORE_DIR}/*.cpp" "${CORE_DIR}/*.txx")
 if (NOT sources)
   message(FATAL_ERROR "no core sources found under ${CORE_DIR}")
@@ -11,7 +11,7 @@ foreach (source IN LISTS sources)
   endif ()
 endforeach ()
 if (offenders)
-  message(FATAL_ERROR "Filters/Core must stay free of VTK, but:\n${offenders}")
+  message(FATAL_ERROR "${CORE_DIR} must stay free of VTK, but:\n${offenders}")
 endif ()
 list(LENGTH sources count)
-message(STATUS "checked ${count} core sources: no VTK include")
+message(STATUS "checked ${count} sources in ${CORE_DIR}: no VTK include")

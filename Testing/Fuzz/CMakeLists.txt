@@ -42,12 +42,14 @@ else ()
 endif ()
 
 if (fuzz_ok)
-  set(core "${PROJECT_SOURCE_DIR}/Filters/Core")
+  # The plain C++ libraries' folders: SOURCES are given relative to Filters/.
+  set(plain "${PROJECT_SOURCE_DIR}/Filters")
+  set(plain_includes -I "${plain}/Core" -I "${plain}/Audio" -I "${plain}/Superconductor")
   set(fuzz_work_root "${CMAKE_CURRENT_BINARY_DIR}/fuzz-work")
 
-  # sonicvolume_add_fuzzer(NAME <name> SOURCES <core .cxx...> [LIBS <-l...>] CORPUS <folder>
+  # sonicvolume_add_fuzzer(NAME <name> SOURCES <Core/... or Audio/... .cxx...> [LIBS <-l...>] CORPUS <folder>
   #   [TEST_NAME <ctest name>] [ARGS <extra libFuzzer options>] [FRESH])
-  # builds Fuzz<name> from Fuzz<name>.cxx and the core sources, and adds the ctest pair
+  # builds Fuzz<name> from Fuzz<name>.cxx and those library sources, and adds the ctest pair
   # Fuzz.<TEST_NAME>.Prepare (work folders; FRESH: the work corpus emptied first, so every
   # smoke run starts from the committed seeds alone) and Fuzz.<TEST_NAME>.Smoke (the bounded
   # run). Smoke runs use a fixed -seed, so a fresh checkout mutates the same inputs each time
@@ -60,12 +62,12 @@ if (fuzz_ok)
     set(fuzzer "${CMAKE_CURRENT_BINARY_DIR}/Fuzz${F_NAME}")
     set(sources "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz${F_NAME}.cxx")
     foreach (src IN LISTS F_SOURCES)
-      list(APPEND sources "${core}/${src}")
+      list(APPEND sources "${plain}/${src}")
     endforeach ()
-    file(GLOB core_headers "${core}/*.h")
+    file(GLOB core_headers "${plain}/Core/*.h" "${plain}/Audio/*.h")
     add_custom_command(
       OUTPUT "${fuzzer}"
-      COMMAND "${SONICVOLUME_CLANGXX}" ${fuzz_flags} -I "${core}" -I "${CMAKE_CURRENT_SOURCE_DIR}"
+      COMMAND "${SONICVOLUME_CLANGXX}" ${fuzz_flags} ${plain_includes} -I "${CMAKE_CURRENT_SOURCE_DIR}"
               ${sources} ${F_LIBS} -o "${fuzzer}"
       DEPENDS ${sources} ${core_headers} "${CMAKE_CURRENT_SOURCE_DIR}/FuzzTempFile.h"
       COMMENT "Building the libFuzzer target Fuzz${F_NAME} with clang++"
@@ -92,21 +94,22 @@ if (fuzz_ok)
 
   # The note-pattern target keeps its test names and its flat seed folder corpus/.
   sonicvolume_add_fuzzer(NAME NotePattern TEST_NAME NotePattern
-    SOURCES NotePattern.cxx ScaleMapping.cxx
+    SOURCES Core/NotePattern.cxx Core/ScaleMapping.cxx Audio/MidiFileReader.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus"
     ARGS -runs=20000 -max_total_time=30 -max_len=4096
          -dict=${CMAKE_CURRENT_SOURCE_DIR}/NotePattern.dict)
   sonicvolume_add_fuzzer(NAME Mapping
-    SOURCES BulkMapping.cxx BulkMappingLookup.cxx ScaleMapping.cxx
+    SOURCES Core/BulkMapping.cxx Core/BulkMappingLookup.cxx Core/ScaleMapping.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-mapping"
     ARGS -runs=20000 -max_total_time=20 -max_len=2048)
   sonicvolume_add_fuzzer(NAME WavReader
-    SOURCES AudioFormats.cxx
+    SOURCES Audio/AudioFormats.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-wav"
     ARGS -runs=20000 -max_total_time=20 -max_len=8192
          -dict=${CMAKE_CURRENT_SOURCE_DIR}/Wav.dict)
   sonicvolume_add_fuzzer(NAME MidiWriter
-    SOURCES AudioFormats.cxx NotePattern.cxx ScaleMapping.cxx
+    SOURCES Audio/AudioFormats.cxx Audio/MidiFileReader.cxx Core/NotePattern.cxx
+            Core/ScaleMapping.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-midiwriter"
     ARGS -runs=5000 -max_total_time=20 -max_len=4096)
   # libmysofa parses the whole HDF5 file on every run (tens of milliseconds even for the 18 KB
@@ -114,7 +117,7 @@ if (fuzz_ok)
   # (reproducers/sofa-libmysofa-hang.sofa, see README.md), which a long run finds; the smoke
   # run starts from the seeds alone each time, so its inputs stay the ones checked here.
   sonicvolume_add_fuzzer(NAME Sofa FRESH
-    SOURCES Hrtf.cxx
+    SOURCES Core/Hrtf.cxx Audio/SofaHrtf.cxx
     LIBS -lmysofa
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-sofa"
     ARGS -runs=300 -max_total_time=20 -max_len=65536)

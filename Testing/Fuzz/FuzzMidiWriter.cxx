@@ -1,6 +1,6 @@
 // libFuzzer target for the Standard MIDI File writer round trip: random modes and writer
 // parameters -> sonicvolume::WriteMidiFile (Filters/Core/AudioFormats.h) to a file in a
-// private temporary folder -> sonicvolume::ReadMidiFileNoteKeys (NotePattern.h, the reader
+// private temporary folder -> sonicvolume::ReadMidiFileNoteKeys (MidiFileReader.h, the reader
 // Note Pattern Query uses) -> compared with the notes the modes should give. Built with
 // clang++ -fsanitize=fuzzer,address,undefined (Testing/Fuzz/CMakeLists.txt); a crash, a
 // sanitizer report or a broken invariant (__builtin_trap) fails.
@@ -15,6 +15,7 @@
 // with a message.
 #include "AudioFormats.h"
 #include "FuzzTempFile.h"
+#include "MidiFileReader.h"
 #include "NotePattern.h"
 
 #include <fuzzer/FuzzedDataProvider.h>

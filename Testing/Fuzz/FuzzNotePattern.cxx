@@ -11,6 +11,7 @@
 //   2  keys and pattern   RunLengthEncode invariants; NotePatternMatcher::Find equals the
 //                         naive matcher for both modes and the tolerance encoded in the input.
 //   3  one note name      ParseNoteName: success => 0..127 and KeyName round trip.
+#include "MidiFileReader.h"
 #include "NotePattern.h"
 #include "ScaleMapping.h"
 

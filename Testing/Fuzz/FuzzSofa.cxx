@@ -18,7 +18,7 @@
 // (netCDF-4); Debian's 1.1 MB MIT KEMAR file (/usr/share/libmysofa/default.sofa) can be added
 // as a further corpus folder for long runs.
 #include "FuzzTempFile.h"
-#include "Hrtf.h"
+#include "SofaHrtf.h"
 
 #include <cmath>
 #include <cstddef>

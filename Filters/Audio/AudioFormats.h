@@ -1,4 +1,4 @@
-// SonicVolume core: file formats for the sonification. Plain C++17, no VTK.
+// SonicVolume audio: file formats for the sonification. Plain C++17, no VTK.
 //  - WAV (RIFF): 16-bit PCM or 32-bit IEEE float, any channel count, interleaved.
 //  - Standard MIDI File (format 0): the mode sequence as note on/off events.
 // Files are written atomically: to a temporary file in the same folder, then renamed, so a

@@ -1,4 +1,4 @@
-// SonicVolume core: vortex detection, lattice analysis and scan guidance (see
+// SonicVolume superconductor: vortex detection, lattice analysis and scan guidance (see
 // VortexDetection.h).
 #include "VortexDetection.h"
 

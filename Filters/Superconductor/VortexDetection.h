@@ -1,4 +1,4 @@
-// SonicVolume core: finding vortices in a superconductor's order parameter and measuring the
+// SonicVolume superconductor: finding vortices in a superconductor's order parameter and measuring the
 // lattice they form; the scan guidance of the paper (section 4.2, Fig. 7) that suggests ROIs
 // and pairs of rays for the symmetry probe.
 //

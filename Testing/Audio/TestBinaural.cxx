@@ -6,7 +6,7 @@
 // SOFA files. Ground truth is analytic or independent (a direct convolution in double
 // precision); every tolerance says why. No timing assertions.
 #include "Binaural.h"
-#include "Hrtf.h"
+#include "SofaHrtf.h"
 
 #include <fftw3.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// SonicVolume core: WAV and Standard MIDI File writers, a WAV reader, and atomic file
+// SonicVolume audio: WAV and Standard MIDI File writers, a WAV reader, and atomic file
 // replacement. Plain C++17 plus POSIX (mkstemp, fsync, rename); no VTK.
 //
 // Every multi-byte field is written byte by byte in the byte order its format prescribes

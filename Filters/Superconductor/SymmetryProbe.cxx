@@ -1,4 +1,4 @@
-// SonicVolume core: comparing two scan rays (see SymmetryProbe.h).
+// SonicVolume superconductor: comparing two scan rays (see SymmetryProbe.h).
 #include "SymmetryProbe.h"
 
 #include <algorithm>

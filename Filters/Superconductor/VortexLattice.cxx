@@ -1,4 +1,4 @@
-// SonicVolume core: vortex lattice models and the TDGL relaxation (see VortexLattice.h).
+// SonicVolume superconductor: vortex lattice models and the TDGL relaxation (see VortexLattice.h).
 //
 // Implementation notes
 //  - The LLL sum is separable on a grid: psi(x_i, y_j) = sum_n G_n(x_i) E_n(y_j) with the real

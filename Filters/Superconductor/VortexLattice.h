@@ -1,4 +1,4 @@
-// SonicVolume core: model fields of a type-II superconductor's vortex lattice with known
+// SonicVolume superconductor: model fields of a type-II superconductor's vortex lattice with known
 // answers (paper section 4, the notes in ../shared/notes/vortex-models.md).
 //
 // Units: lengths in the coherence length xi, b = B / B_c2, one flux quantum = 2 pi, so a

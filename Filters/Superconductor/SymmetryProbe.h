@@ -1,4 +1,4 @@
-// SonicVolume core: comparing two scan rays that should see equal fields (paper section 4.2:
+// SonicVolume superconductor: comparing two scan rays that should see equal fields (paper section 4.2:
 // "we shoot two rays to the field areas that are supposed to be equal; the small differences
 // in the field symmetry will sound like a non-perfect unison").
 //

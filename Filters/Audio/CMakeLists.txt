@@ -1,0 +1,34 @@
+# The audio libraries: what reads and writes files and what plays sound, over the core's
+# samples and modes. Plain C++17, no VTK, like the core.
+find_package(PkgConfig REQUIRED)
+
+# SonicVolume::Audio: file formats. WAV and Standard MIDI File writers and the WAV reader
+# (AudioFormats), the .mid reader for queries (MidiFileReader), measured HRTFs from SOFA files
+# through libmysofa (SofaHrtf).
+pkg_check_modules(SONIC_MYSOFA REQUIRED IMPORTED_TARGET GLOBAL libmysofa)
+add_library(SonicVolumeAudio STATIC
+  AudioFormats.cxx
+  AudioFormats.h
+  MidiFileReader.cxx
+  MidiFileReader.h
+  SofaHrtf.cxx
+  SofaHrtf.h)
+add_library(SonicVolume::Audio ALIAS SonicVolumeAudio)
+target_include_directories(SonicVolumeAudio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(SonicVolumeAudio PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(SonicVolumeAudio PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+target_link_libraries(SonicVolumeAudio PUBLIC SonicVolume::Core PRIVATE PkgConfig::SONIC_MYSOFA)
+
+# SonicVolume::Playback: the OpenAL Soft player (AudioPlayer), its own library so that only
+# what plays sound links OpenAL.
+find_package(Threads REQUIRED)
+pkg_check_modules(SONIC_OPENAL REQUIRED IMPORTED_TARGET GLOBAL openal)
+add_library(SonicVolumePlayback STATIC
+  AudioPlayer.cxx
+  AudioPlayer.h)
+add_library(SonicVolume::Playback ALIAS SonicVolumePlayback)
+target_include_directories(SonicVolumePlayback PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_features(SonicVolumePlayback PUBLIC cxx_std_17)
+set_target_properties(SonicVolumePlayback PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(SonicVolumePlayback PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+target_link_libraries(SonicVolumePlayback PRIVATE PkgConfig::SONIC_OPENAL Threads::Threads)

@@ -1,0 +1,34 @@
+// SonicVolume audio: reading the note-on keys of Standard MIDI Files, so that a note-pattern
+// query can be played in from a .mid file (NotePattern.h parses typed patterns). Plain C++17,
+// no VTK.
+#ifndef SonicVolume_MidiFileReader_h
+#define SonicVolume_MidiFileReader_h
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace sonicvolume
+{
+
+/// The note-on keys of a Standard MIDI File, in order of time. Formats 0 and 1: the tracks'
+/// notes merged by absolute tick (ties: lower track first, then file order); format 2 (each
+/// track an independent sequence): track after track. A note-on with velocity 0 is a note-off
+/// and is skipped. Handles variable-length quantities, running status (cancelled by meta and
+/// sysex events, as the standard says), meta and sysex events (skipped), extra header bytes
+/// and unknown chunk types (skipped). Returns false with a message for anything that is not
+/// a well-formed file: no "MThd", a truncated chunk or event, a malformed variable-length
+/// quantity, a data byte without a running status, a data byte >= 0x80, a status byte the
+/// file format does not allow, fewer track chunks than the header announces, or no note-on
+/// event at all.
+bool ReadMidiNoteKeys(const unsigned char* bytes, std::size_t size, std::vector<int>& keys,
+  std::string& error);
+bool ReadMidiNoteKeys(const std::vector<unsigned char>& bytes, std::vector<int>& keys,
+  std::string& error);
+
+/// ReadMidiNoteKeys on the contents of a file (at most 256 MiB).
+bool ReadMidiFileNoteKeys(const std::string& path, std::vector<int>& keys, std::string& error);
+
+} // namespace sonicvolume
+
+#endif

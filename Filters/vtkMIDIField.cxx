@@ -5,6 +5,7 @@
 #include "SonicAllCoresScope.h"
 #include "SonicLargeArrays.h"
 #include "SonicMappingAdapter.h"
+#include "SonicMappingHolder.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkCellData.h"
@@ -108,7 +109,7 @@ const typename ArrayT::ValueType* ContiguousValues(vtkDataArray* array, int comp
 } // namespace
 
 vtkMIDIField::vtkMIDIField()
-  : Mapping(vtkSmartPointer<vtkMIDIMapping>::New())
+  : Mapping(new sonicvolume::adapter::MappingHolder)
 {
   // Default input array: the active point scalars.
   this->SetInputArrayToProcess(
@@ -119,26 +120,25 @@ vtkMIDIField::~vtkMIDIField() = default;
 
 void vtkMIDIField::SetMapping(vtkMIDIMapping* mapping)
 {
-  if (mapping && mapping != this->Mapping)
+  if (this->Mapping->Set(mapping))
   {
-    this->Mapping = mapping;
     this->Modified();
   }
 }
 
 vtkMIDIMapping* vtkMIDIField::GetMapping()
 {
-  return this->Mapping;
+  return this->Mapping->Get();
 }
 
 vtkMTimeType vtkMIDIField::GetMTime()
 {
-  return std::max(this->Superclass::GetMTime(), this->Mapping->GetMTime());
+  return this->Mapping->MTime(this->Superclass::GetMTime());
 }
 
 const char* vtkMIDIField::GetLegendAnnotations()
 {
-  return this->Mapping->GetLegendAnnotations();
+  return this->Mapping->LegendAnnotations();
 }
 
 int vtkMIDIField::RequestData(
@@ -181,7 +181,7 @@ int vtkMIDIField::RequestData(
   }
   std::string error;
   int component = -1;
-  if (!sonicvolume::adapter::SelectComponent(this->Mapping, scalars, component, error))
+  if (!sonicvolume::adapter::SelectComponent(this->GetMapping(), scalars, component, error))
   {
     vtkErrorMacro("MIDI Field: " << error << ".");
     return 0;
@@ -189,35 +189,28 @@ int vtkMIDIField::RequestData(
 
   // The value range: the data's finite range, or the user's.
   double range[2];
-  if (this->Mapping->GetUseCustomRange())
+  using RangeSource = sonicvolume::adapter::MappingHolder::RangeSource;
+  RangeSource source = RangeSource::Data;
+  if (!this->Mapping->ResolveRange(scalars, component, nullptr, range, source, error))
   {
-    this->Mapping->GetCustomRange(range);
-    if (!(std::isfinite(range[0]) && std::isfinite(range[1]) && range[1] > range[0]))
-    {
-      vtkErrorMacro("MIDI Field: the custom range must satisfy min < max with finite values; got ["
-        << range[0] << ", " << range[1] << "].");
-      return 0;
-    }
+    vtkErrorMacro("MIDI Field: " << error << ".");
+    return 0;
   }
-  else
+  if (source == RangeSource::NoFiniteValue)
   {
-    if (!sonicvolume::adapter::FiniteRange(scalars, component, range))
-    {
-      // Not one finite value: map them all by the policy around a nominal range.
-      vtkWarningMacro("MIDI Field: '" << scalars->GetName()
-                                      << "' has no finite value; every value follows the "
-                                         "OutsideRange policy.");
-      range[0] = range[1] = 0.0;
-    }
-    else if (range[0] == range[1])
-    {
-      vtkWarningMacro("MIDI Field: '" << scalars->GetName() << "' is constant (" << range[0]
-                                      << "); every value maps to the tonic.");
-    }
+    // Not one finite value: map them all by the policy around a nominal range.
+    vtkWarningMacro("MIDI Field: '" << scalars->GetName()
+                                    << "' has no finite value; every value follows the "
+                                       "OutsideRange policy.");
+  }
+  else if (source == RangeSource::Data && range[0] == range[1])
+  {
+    vtkWarningMacro("MIDI Field: '" << scalars->GetName() << "' is constant (" << range[0]
+                                    << "); every value maps to the tonic.");
   }
 
   sonicvolume::ScaleMapping mapping;
-  if (!sonicvolume::adapter::Configure(this->Mapping, range[0], range[1], mapping, error))
+  if (!this->Mapping->Configure(range[0], range[1], mapping, error))
   {
     vtkErrorMacro("MIDI Field: " << error << ".");
     return 0;
@@ -344,5 +337,5 @@ void vtkMIDIField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeScaleDegree: " << this->ComputeScaleDegree << "\n";
   os << indent << "ComputeFrequency: " << this->ComputeFrequency << "\n";
   os << indent << "Mapping:\n";
-  this->Mapping->PrintSelf(os, indent.GetNextIndent());
+  this->GetMapping()->PrintSelf(os, indent.GetNextIndent());
 }

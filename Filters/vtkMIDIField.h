@@ -31,9 +31,18 @@
 #include "vtkDataSetAlgorithm.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <memory> // for std::unique_ptr
+
 class vtkDoubleArray;
 class vtkMIDIMapping;
 class vtkSignedCharArray;
+namespace sonicvolume
+{
+namespace adapter
+{
+class MappingHolder;
+}
+}
 
 class SONICVOLUMEFILTERS_EXPORT vtkMIDIField : public vtkDataSetAlgorithm
 {
@@ -83,7 +92,8 @@ private:
   vtkMIDIField(const vtkMIDIField&) = delete;
   void operator=(const vtkMIDIField&) = delete;
 
-  vtkSmartPointer<vtkMIDIMapping> Mapping;
+  // The mapping, held as in every mapped filter (SonicMappingHolder.h).
+  std::unique_ptr<sonicvolume::adapter::MappingHolder> Mapping;
   double MappedRange[2] = { 0.0, 0.0 };
   bool ComputeScaleDegree = false;
   bool ComputeFrequency = false;

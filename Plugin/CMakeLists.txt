@@ -9,6 +9,32 @@ paraview_plugin_add_dock_window(
   INTERFACES dock_interfaces
   SOURCES dock_sources)
 
+# The filters' proxies: the shared MIDI mapping block (XML/MIDIMappingSubProxy.xml.in) is put
+# into each filter that maps values to notes, so the mapping is written once. Continuous Pitch
+# is exposed where the mapping sets the pitch: MIDI Field's Frequency and Ray Sonification's
+# modes. Symmetry Probe has its own Continuous Pitch (default on: a mistuned unison needs a
+# continuous pitch) that overrides the mapping's, and Note Pattern Query matches keys only.
+set(_sonic_xml_in "${CMAKE_CURRENT_SOURCE_DIR}/../XML")
+set(_sonic_xml_out "${CMAKE_CURRENT_BINARY_DIR}/xml")
+file(READ "${_sonic_xml_in}/MIDIMappingSubProxy.xml.in" _sonic_mapping_block)
+string(REGEX REPLACE "\n$" "" _sonic_mapping_block "${_sonic_mapping_block}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  "${_sonic_xml_in}/MIDIMappingSubProxy.xml.in")
+set(_sonic_pitch_exposed "          <Property name=\"ContinuousPitch\"/>")
+set(_sonic_pitch_own "          <!-- Continuous Pitch: the probe's own property, default on -->")
+set(_sonic_pitch_none "          <!-- no Continuous Pitch: the query matches keys only -->")
+set(_sonic_mapped_xml)
+foreach (pair IN ITEMS MIDIField:exposed NotePatternQuery:none RaySonification:exposed
+    SymmetryProbe:own)
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 name)
+  list(GET pair 1 pitch)
+  set(SONICVOLUME_MAPPING_PITCH "${_sonic_pitch_${pitch}}")
+  string(CONFIGURE "${_sonic_mapping_block}" SONICVOLUME_MAPPING_SUBPROXY @ONLY)
+  configure_file("${_sonic_xml_in}/${name}.xml.in" "${_sonic_xml_out}/${name}.xml" @ONLY)
+  list(APPEND _sonic_mapped_xml "${_sonic_xml_out}/${name}.xml")
+endforeach ()
+
 paraview_add_plugin(SonicVolume
   VERSION "0.1"
   MODULES SonicVolume::Filters
@@ -28,11 +54,8 @@ paraview_add_plugin(SonicVolume
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIField.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/NotePatternQuery.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/RaySonification.xml"
+    ${_sonic_mapped_xml}
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SymmetryProbe.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VortexDetection.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VortexLattice.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")

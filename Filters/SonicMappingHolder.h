@@ -1,0 +1,69 @@
+// Private to the SonicVolume::Filters module: how a filter holds its MIDI mapping. The four
+// filters that map values to notes (MIDI Field, Ray Sonification, Note Pattern Query, Symmetry
+// Probe) each own one MappingHolder; their SetMapping / GetMapping / GetLegendAnnotations /
+// GetMTime are one-line forwards to it (the client-server wrappers need those methods on each
+// filter class, whose VTK superclasses differ, so a shared base class cannot carry them), and
+// they resolve the value range the same way. The proxies share one XML block for the mapping
+// (XML/MIDIMappingSubProxy.xml.in).
+#ifndef SonicMappingHolder_h
+#define SonicMappingHolder_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+
+class vtkDataArray;
+class vtkMIDIMapping;
+class vtkMultiProcessController;
+
+namespace sonicvolume
+{
+struct ScaleMapping;
+
+namespace adapter
+{
+
+class MappingHolder
+{
+public:
+  /// Starts with a fresh vtkMIDIMapping, so Get() is never null.
+  MappingHolder();
+  ~MappingHolder();
+
+  /// Takes `mapping` (the proxy's Mapping subproxy); a null or the same mapping is ignored.
+  /// True when the mapping changed, so the filter marks itself modified.
+  bool Set(vtkMIDIMapping* mapping);
+  vtkMIDIMapping* Get() const { return this->Mapping; }
+  /// "key;name;..." of every note of the current settings (vtkMIDIMapping's legend).
+  const char* LegendAnnotations() const;
+  /// The later of `own` (the filter's Superclass::GetMTime()) and the mapping's MTime.
+  vtkMTimeType MTime(vtkMTimeType own) const;
+
+  /// Where ResolveRange took the range from.
+  enum class RangeSource
+  {
+    Custom,       // the mapping's CustomRange
+    Data,         // the finite range of the array (over every rank)
+    NoFiniteValue // not one finite value anywhere: [0, 0], every value follows OutsideRange
+  };
+  /// The value range to map: the custom range (false, with `error`, unless both ends are finite
+  /// and min < max), else the finite range of `array`'s mapped value (`component`, -1 for the
+  /// magnitude) reduced over every rank of `controller` (null: this process alone; `array` may
+  /// be null on a rank without data).
+  bool ResolveRange(vtkDataArray* array, int component, vtkMultiProcessController* controller,
+    double range[2], RangeSource& source, std::string& error) const;
+  /// The core mapping for the range [lo, hi] (adapter::Configure with this mapping's settings).
+  bool Configure(double lo, double hi, ScaleMapping& mapping, std::string& error) const;
+
+private:
+  MappingHolder(const MappingHolder&) = delete;
+  MappingHolder& operator=(const MappingHolder&) = delete;
+
+  vtkSmartPointer<vtkMIDIMapping> Mapping;
+};
+
+} // namespace adapter
+} // namespace sonicvolume
+
+#endif

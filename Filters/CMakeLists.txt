@@ -18,9 +18,9 @@ list(APPEND classes vtkSymmetryProbe vtkVortexDetection vtkVortexLatticeSource)
 
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
-  SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicMappingAdapter.cxx
+  SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicFieldAccess.cxx
     SonicMappingHolder.cxx
-  PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicMappingAdapter.h
+  PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicFieldAccess.h
     SonicMappingHolder.h)
 
 # The plain libraries are linked privately: no VTK consumer sees their headers through this

@@ -1,8 +1,15 @@
 #include "SonicMappingHolder.h"
 
-#include "SonicMappingAdapter.h"
+#include "SonicFieldAccess.h"
+#include "ScaleMapping.h"
 
 #include "vtkCommunicator.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkStringArray.h"
 #include "vtkMIDIMapping.h"
 #include "vtkMultiProcessController.h"
 
@@ -15,6 +22,90 @@ namespace sonicvolume
 {
 namespace adapter
 {
+
+bool SelectComponent(vtkMIDIMapping* settings, vtkDataArray* array, int& component,
+  std::string& error)
+{
+  const int numComps = array->GetNumberOfComponents();
+  component = -1;
+  if (numComps == 1)
+  {
+    component = 0;
+  }
+  else if (settings->GetVectorMode() == vtkMIDIMapping::COMPONENT)
+  {
+    component = settings->GetComponent();
+    if (component < 0 || component >= numComps)
+    {
+      error = "Component " + std::to_string(component) + " does not exist; '" +
+        std::string(array->GetName() ? array->GetName() : "") + "' has " +
+        std::to_string(numComps) + " components";
+      return false;
+    }
+  }
+  return true;
+}
+
+namespace
+{
+template <typename T, typename ArrayT>
+void AddValue(vtkFieldData* fd, const char* name, const T& value)
+{
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+} // namespace
+
+void RecordMapping(const ScaleMapping& mapping, const char* sourceArray, int component,
+  vtkFieldData* fd)
+{
+  const MappingParameters& p = mapping.Parameters();
+  AddValue<std::string, vtkStringArray>(fd, "MIDI_Scale", ScaleName(p.scale));
+  AddValue<std::string, vtkStringArray>(fd, "MIDI_OutsideRange", OutsideRangeName(p.outside));
+  AddValue<std::string, vtkStringArray>(fd, "MIDI_SourceArray", sourceArray ? sourceArray : "");
+  AddValue<int, vtkIntArray>(fd, "MIDI_TonicKey", p.tonicKey);
+  AddValue<int, vtkIntArray>(fd, "MIDI_Octaves", p.octaves);
+  AddValue<int, vtkIntArray>(fd, "MIDI_Component", component);
+  AddValue<double, vtkDoubleArray>(fd, "MIDI_A4Frequency", p.a4Hz);
+  if (p.continuousPitch)
+  {
+    AddValue<int, vtkIntArray>(fd, "MIDI_ContinuousPitch", 1);
+  }
+  if (p.topNote == TopNote::ClosingOctave)
+  {
+    AddValue<int, vtkIntArray>(fd, "MIDI_ClosingOctave", 1); // the last degree is f_max alone
+  }
+  vtkNew<vtkDoubleArray> range;
+  range->SetName("MIDI_Range");
+  range->InsertNextValue(p.rangeMin);
+  range->InsertNextValue(p.rangeMax);
+  fd->AddArray(range);
+  vtkNew<vtkIntArray> steps;
+  steps->SetName("MIDI_ScaleSteps");
+  for (int s : mapping.Steps())
+  {
+    steps->InsertNextValue(s);
+  }
+  fd->AddArray(steps);
+  vtkNew<vtkIntArray> keys;
+  keys->SetName("MIDI_Keys");
+  vtkNew<vtkStringArray> names;
+  names->SetName("MIDI_NoteNames");
+  vtkNew<vtkDoubleArray> thresholds;
+  thresholds->SetName("MIDI_Thresholds");
+  for (int n = 0; n < mapping.NumberOfDegrees(); ++n)
+  {
+    keys->InsertNextValue(mapping.Keys()[n]);
+    names->InsertNextValue(KeyName(mapping.Keys()[n]));
+    thresholds->InsertNextValue(mapping.Threshold(n));
+  }
+  thresholds->InsertNextValue(mapping.Threshold(mapping.NumberOfDegrees()));
+  fd->AddArray(keys);
+  fd->AddArray(names);
+  fd->AddArray(thresholds);
+}
 
 MappingHolder::MappingHolder()
   : Mapping(vtkSmartPointer<vtkMIDIMapping>::New())
@@ -87,7 +178,7 @@ bool MappingHolder::ResolveRange(vtkDataArray* array, int component,
 
 bool MappingHolder::Configure(double lo, double hi, ScaleMapping& mapping, std::string& error) const
 {
-  return adapter::Configure(this->Mapping, lo, hi, mapping, error);
+  return this->Mapping->ToCore(lo, hi, mapping, error);
 }
 
 } // namespace adapter

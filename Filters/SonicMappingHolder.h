@@ -3,7 +3,8 @@
 // Probe) each own one MappingHolder; their SetMapping / GetMapping / GetLegendAnnotations /
 // GetMTime are one-line forwards to it (the client-server wrappers need those methods on each
 // filter class, whose VTK superclasses differ, so a shared base class cannot carry them), and
-// they resolve the value range the same way. The proxies share one XML block for the mapping
+// they resolve the value range, select the mapped component and record the mapping in their
+// outputs the same way. The proxies share one XML block for the mapping
 // (XML/MIDIMappingSubProxy.xml.in).
 #ifndef SonicMappingHolder_h
 #define SonicMappingHolder_h
@@ -14,15 +15,25 @@
 #include <string>
 
 class vtkDataArray;
+class vtkFieldData;
 class vtkMIDIMapping;
 class vtkMultiProcessController;
 
 namespace sonicvolume
 {
-struct ScaleMapping;
+class ScaleMapping;
 
 namespace adapter
 {
+
+/// Which component of `array` the settings map: 0..n-1, or -1 for the magnitude. False with
+/// a message when the chosen component does not exist. One-component arrays always give 0.
+bool SelectComponent(vtkMIDIMapping* settings, vtkDataArray* array, int& component,
+  std::string& error);
+
+/// Adds the MIDI_* arrays that record the mapping to `fieldData`.
+void RecordMapping(const ScaleMapping& mapping, const char* sourceArray, int component,
+  vtkFieldData* fieldData);
 
 class MappingHolder
 {
@@ -53,7 +64,7 @@ public:
   /// be null on a rank without data).
   bool ResolveRange(vtkDataArray* array, int component, vtkMultiProcessController* controller,
     double range[2], RangeSource& source, std::string& error) const;
-  /// The core mapping for the range [lo, hi] (adapter::Configure with this mapping's settings).
+  /// The core mapping for the range [lo, hi] (vtkMIDIMapping::ToCore).
   bool Configure(double lo, double hi, ScaleMapping& mapping, std::string& error) const;
 
 private:

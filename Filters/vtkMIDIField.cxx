@@ -4,7 +4,7 @@
 #include "ScaleMapping.h"
 #include "SonicAllCoresScope.h"
 #include "SonicLargeArrays.h"
-#include "SonicMappingAdapter.h"
+#include "SonicFieldAccess.h"
 #include "SonicMappingHolder.h"
 
 #include "vtkArrayDispatch.h"

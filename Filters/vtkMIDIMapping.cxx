@@ -1,6 +1,6 @@
 #include "vtkMIDIMapping.h"
 
-#include "SonicMappingAdapter.h"
+#include "ScaleMapping.h"
 
 #include "vtkObjectFactory.h"
 
@@ -14,7 +14,7 @@ const char* vtkMIDIMapping::GetLegendAnnotations()
   sonicvolume::ScaleMapping mapping;
   std::string error;
   this->LegendAnnotations.clear();
-  if (sonicvolume::adapter::Configure(this, 0.0, 1.0, mapping, error))
+  if (this->ToCore(0.0, 1.0, mapping, error))
   {
     std::ostringstream out;
     for (size_t n = 0; n < mapping.Keys().size(); ++n)
@@ -24,6 +24,29 @@ const char* vtkMIDIMapping::GetLegendAnnotations()
     this->LegendAnnotations = out.str();
   }
   return this->LegendAnnotations.c_str();
+}
+
+bool vtkMIDIMapping::ToCore(
+  double lo, double hi, sonicvolume::ScaleMapping& mapping, std::string& error)
+{
+  sonicvolume::MappingParameters p;
+  p.scale = static_cast<sonicvolume::Scale>(this->GetScale());
+  if (p.scale == sonicvolume::Scale::Custom &&
+    !sonicvolume::ParseSteps(
+      this->GetCustomSteps() ? this->GetCustomSteps() : "", p.customSteps, error))
+  {
+    return false;
+  }
+  p.octaves = this->GetOctaves();
+  p.tonicKey = this->GetTonicKey();
+  p.a4Hz = this->GetA4Frequency();
+  p.rangeMin = lo;
+  p.rangeMax = hi;
+  p.outside = static_cast<sonicvolume::OutsideRange>(this->GetOutsideRange());
+  p.continuousPitch = this->GetContinuousPitch();
+  p.topNote = this->GetTopNote() == CLOSING_OCTAVE ? sonicvolume::TopNote::ClosingOctave
+                                                  : sonicvolume::TopNote::TopDegree;
+  return mapping.Configure(p, error);
 }
 
 void vtkMIDIMapping::PrintSelf(ostream& os, vtkIndent indent)

@@ -15,6 +15,13 @@
 
 #include <string> // for std::string
 
+#ifndef __VTK_WRAP__
+namespace sonicvolume
+{
+class ScaleMapping;
+}
+#endif
+
 class SONICVOLUMEFILTERS_EXPORT vtkMIDIMapping : public vtkObject
 {
 public:
@@ -129,6 +136,14 @@ public:
   /// colour legend (ParaView's Annotations). The keys do not depend on the data. Empty when
   /// the settings are invalid.
   const char* GetLegendAnnotations();
+
+#ifndef __VTK_WRAP__
+  /// The core mapping of these settings for the value range [lo, hi]: the one place where
+  /// vtkMIDIMapping's settings become sonicvolume::MappingParameters. False with a message
+  /// for invalid settings (malformed custom steps, keys past 127, ...). Not wrapped: the core
+  /// type is C++ only.
+  bool ToCore(double lo, double hi, sonicvolume::ScaleMapping& mapping, std::string& error);
+#endif
 
 protected:
   vtkMIDIMapping() = default;

@@ -5,7 +5,8 @@
 #include "ScaleMapping.h"
 #include "SonicAllCoresScope.h"
 #include "SonicLargeArrays.h"
-#include "SonicMappingAdapter.h"
+#include "SonicFieldAccess.h"
+#include "SonicMappingHolder.h"
 
 #include "vtkAOSDataArrayTemplate.h"
 #include "vtkArrayDispatch.h"
@@ -1006,7 +1007,7 @@ int vtkNotePatternQuery::RequestData(
       vtkWarningMacro("Note Pattern Query: '" << arrayName << "' is constant (" << range[0]
                                               << "); every value maps to the tonic.");
     }
-    if (!sonicvolume::adapter::Configure(this->Mapping, range[0], range[1], mapping, error))
+    if (!this->Mapping->ToCore(range[0], range[1], mapping, error))
     {
       vtkErrorMacro("Note Pattern Query: " << error << ".");
       return 0;

@@ -7,7 +7,8 @@
 #include "ScaleMapping.h"
 #include "SonicAllCoresScope.h"
 #include "SonicLargeArrays.h"
-#include "SonicMappingAdapter.h"
+#include "SonicFieldAccess.h"
+#include "SonicMappingHolder.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -651,7 +652,7 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
       range[0] = range[1] = 0.0;
     }
   }
-  if (!sonicvolume::adapter::Configure(this->Mapping, range[0], range[1], internal.Mapping, error))
+  if (!this->Mapping->ToCore(range[0], range[1], internal.Mapping, error))
   {
     vtkErrorMacro("Ray Sonification: " << error << ".");
     return false;

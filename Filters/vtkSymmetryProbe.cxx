@@ -5,7 +5,8 @@
 #include "ScaleMapping.h"
 #include "SonicAllCoresScope.h"
 #include "SonicLargeArrays.h"
-#include "SonicMappingAdapter.h"
+#include "SonicFieldAccess.h"
+#include "SonicMappingHolder.h"
 #include "SymmetryProbe.h"
 
 #include "vtkCellArray.h"
@@ -312,7 +313,7 @@ int vtkSymmetryProbe::RequestData(
     return 0;
   }
   sonicvolume::ScaleMapping mapping;
-  if (!sonicvolume::adapter::Configure(this->Mapping, range[0], range[1], mapping, error))
+  if (!this->Mapping->ToCore(range[0], range[1], mapping, error))
   {
     vtkErrorMacro("Symmetry Probe: " << error << ".");
     return 0;

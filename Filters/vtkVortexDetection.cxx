@@ -1,7 +1,7 @@
 #include "vtkVortexDetection.h"
 
 #include "SonicLargeArrays.h"
-#include "SonicMappingAdapter.h"
+#include "SonicFieldAccess.h"
 
 #include "VortexDetection.h"
 #include "VortexLattice.h"

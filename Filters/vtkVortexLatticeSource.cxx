@@ -1,7 +1,7 @@
 #include "vtkVortexLatticeSource.h"
 
 #include "SonicLargeArrays.h"
-#include "SonicMappingAdapter.h"
+#include "SonicFieldAccess.h"
 
 #include "VortexLattice.h"
 

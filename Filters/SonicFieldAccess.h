@@ -1,7 +1,9 @@
-// Private to the SonicVolume::Filters module: the glue between vtkMIDIMapping / VTK arrays
-// and the core's ScaleMapping, shared by every filter that maps values to notes.
-#ifndef SonicMappingAdapter_h
-#define SonicMappingAdapter_h
+// Private to the SonicVolume::Filters module: how the filters view VTK data for the plain C++
+// libraries: a mapped value of a tuple, image point data as the core's RegularGrid, the exact
+// march of an image (its direction matrix honoured), finite ranges, whole-extent requests and
+// output arrays allocated without aborting the process.
+#ifndef SonicFieldAccess_h
+#define SonicFieldAccess_h
 
 #include "RayMarch.h"
 #include "ScaleMapping.h"
@@ -9,14 +11,11 @@
 #include "vtkType.h"
 
 #include <cmath>
-#include <string>
 #include <vector>
 
 class vtkDataArray;
-class vtkFieldData;
 class vtkImageData;
 class vtkInformation;
-class vtkMIDIMapping;
 
 namespace sonicvolume
 {
@@ -42,16 +41,6 @@ inline double ScalarOf(const TupleRangeT& tuples, vtkIdType t, int component)
   }
   return std::sqrt(sum);
 }
-
-/// Core parameters from the settings for the value range [lo, hi]. False with a message
-/// when the settings are invalid (malformed custom steps, keys past 127, ...).
-bool Configure(vtkMIDIMapping* settings, double lo, double hi, ScaleMapping& mapping,
-  std::string& error);
-
-/// Which component of `array` the settings map: 0..n-1, or -1 for the magnitude. False with
-/// a message when the chosen component does not exist. One-component arrays always give 0.
-bool SelectComponent(vtkMIDIMapping* settings, vtkDataArray* array, int& component,
-  std::string& error);
 
 /// The value of tuple t that is mapped (one component or the magnitude), through the
 /// generic vtkDataArray API: for the few values a ray needs, not for whole-array loops.
@@ -83,10 +72,6 @@ void RequestWholeExtent(vtkInformation* inInfo);
 /// cached range of the array: computed once per modification of the array, free after that.
 /// Returns false when there is no finite value.
 bool FiniteRange(vtkDataArray* array, int component, double range[2]);
-
-/// Adds the MIDI_* arrays that record the mapping to `fieldData`.
-void RecordMapping(const ScaleMapping& mapping, const char* sourceArray, int component,
-  vtkFieldData* fieldData);
 
 } // namespace adapter
 } // namespace sonicvolume

@@ -26,6 +26,16 @@ const char* vtkMIDIMapping::GetLegendAnnotations()
   return this->LegendAnnotations.c_str();
 }
 
+std::string vtkMIDIMapping::KeyName(int key)
+{
+  return sonicvolume::KeyName(key);
+}
+
+double vtkMIDIMapping::KeyToFrequency(double key, double a4Frequency)
+{
+  return sonicvolume::KeyToFrequency(key, a4Frequency);
+}
+
 void vtkMIDIMapping::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

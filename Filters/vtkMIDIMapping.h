@@ -130,6 +130,15 @@ public:
   /// the settings are invalid.
   const char* GetLegendAnnotations();
 
+  ///@{
+  /// Key helpers for user interfaces (e.g. the Sonification dock's labels), so they need not
+  /// link the core: the note name of a MIDI key in scientific pitch notation (60 -> "C4",
+  /// 61 -> "C#4"; "-" outside 0..127) and its equal-temperament frequency in Hz,
+  /// a4Frequency * 2^((key - 69) / 12).
+  static std::string KeyName(int key);
+  static double KeyToFrequency(double key, double a4Frequency = 440.0);
+  ///@}
+
 protected:
   vtkMIDIMapping() = default;
   ~vtkMIDIMapping() override = default;

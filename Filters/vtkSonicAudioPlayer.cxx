@@ -1,6 +1,8 @@
 #include "vtkSonicAudioPlayer.h"
 
 #include "AudioPlayer.h"
+#include "ModalSynth.h"
+#include "ScaleMapping.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -269,6 +271,108 @@ const char* vtkSonicAudioPlayer::GetDeviceName()
   return this->DeviceNameCache.c_str();
 }
 
+void vtkSonicAudioPlayer::AddNoteKey(int key)
+{
+  this->NoteKeys.push_back(key);
+  this->Modified();
+}
+
+void vtkSonicAudioPlayer::ClearNoteKeys()
+{
+  if (!this->NoteKeys.empty())
+  {
+    this->NoteKeys.clear();
+    this->Modified();
+  }
+}
+
+int vtkSonicAudioPlayer::GetNoteKey(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->NoteKeys.size()) ? this->NoteKeys[i] : -1;
+}
+
+void vtkSonicAudioPlayer::SetNoteDuration(double seconds)
+{
+  if (seconds != this->NoteDuration)
+  {
+    this->NoteDuration = seconds;
+    this->Modified();
+  }
+}
+
+void vtkSonicAudioPlayer::SetNoteA4Frequency(double hz)
+{
+  if (hz != this->NoteA4Frequency)
+  {
+    this->NoteA4Frequency = hz;
+    this->Modified();
+  }
+}
+
+bool vtkSonicAudioPlayer::PlayNotes()
+{
+  this->LastError.clear();
+  if (this->NoteKeys.empty())
+  {
+    return this->Fail("no notes to play: give NoteKeys (MIDI keys, e.g. 60 64 67).");
+  }
+  for (int key : this->NoteKeys)
+  {
+    if (key < 0 || key > 127)
+    {
+      return this->Fail("the note key " + std::to_string(key) + " is outside MIDI 0..127.");
+    }
+  }
+  const double seconds = this->NoteDuration;
+  if (!(seconds > 0.0 && seconds <= 60.0))
+  {
+    return this->Fail("NoteDuration must be in (0, 60] seconds.");
+  }
+  if (!(this->NoteA4Frequency > 0.0 && std::isfinite(this->NoteA4Frequency)))
+  {
+    return this->Fail("NoteA4Frequency must be a positive frequency.");
+  }
+  std::vector<sonicvolume::Mode> modes;
+  for (size_t i = 0; i < this->NoteKeys.size(); ++i)
+  {
+    sonicvolume::Mode mode;
+    mode.key = this->NoteKeys[i];
+    mode.frequency = sonicvolume::KeyToFrequency(this->NoteKeys[i], this->NoteA4Frequency);
+    mode.onset = static_cast<double>(i) * seconds;
+    mode.duration = seconds;
+    mode.amplitude = 0.5;
+    modes.push_back(mode);
+  }
+  sonicvolume::SynthParameters params;
+  params.sampleRate = 48000.0;
+  std::vector<float> samples;
+  sonicvolume::SynthReport report;
+  std::string error;
+  if (!sonicvolume::Synthesize(
+        modes, seconds * static_cast<double>(modes.size()), params, samples, report, error))
+  {
+    return this->Fail(error + ".");
+  }
+  if (!this->EnsureDevice(params.sampleRate))
+  {
+    return false;
+  }
+  Internals& internal = *this->Internal;
+  if (!internal.Player.SetAudio(samples, {}, params.sampleRate, error))
+  {
+    return this->Fail(error + ".");
+  }
+  // The notes replace the loaded table: the next Play loads the table again.
+  internal.Table = nullptr;
+  internal.Rate = params.sampleRate;
+  this->Channels = "Notes";
+  if (!internal.Player.Play(error))
+  {
+    return this->Fail(error + ".");
+  }
+  return true;
+}
+
 bool vtkSonicAudioPlayer::RenderLoopback(float* out, int frames)
 {
   std::string error;
@@ -286,5 +390,12 @@ void vtkSonicAudioPlayer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Loop: " << this->Loop << "\n";
   os << indent << "Gain: " << this->Gain << "\n";
   os << indent << "Channels: " << this->Channels << "\n";
+  os << indent << "NoteKeys:";
+  for (int key : this->NoteKeys)
+  {
+    os << " " << key;
+  }
+  os << "\n" << indent << "NoteDuration: " << this->NoteDuration << "\n";
+  os << indent << "NoteA4Frequency: " << this->NoteA4Frequency << "\n";
   os << indent << "LastError: " << this->LastError << "\n";
 }

@@ -13,6 +13,10 @@
  * fetches the audio table from the server and hands it over. The commands Play, Pause, Stop
  * and Seek, and the information Position/Duration/Playing/LastError, are proxy properties.
  *
+ * PlayNotes synthesises a list of MIDI keys (NoteKeys, NoteDuration, NoteA4Frequency) with
+ * the core and plays them the same way: the Sonification dock previews piano keys and matched
+ * patterns through it, so the GUI and pvpython have one way to play.
+ *
  * Streaming happens on a worker thread (SonicVolume::Playback), so no call blocks. The device
  * is opened at the first Play: with no sound card, Play fails, reports a clear error
  * (vtkErrorMacro and LastError) and nothing else happens; WAV export is unaffected.
@@ -25,6 +29,7 @@
 
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkTable;
 
@@ -79,6 +84,26 @@ public:
   /// The opened device's name ("" when none is open).
   const char* GetDeviceName();
 
+  ///@{
+  /// Note preview (the dock's piano keys and matched patterns, or a script): PlayNotes()
+  /// synthesises NoteKeys one after the other, NoteDuration seconds each (default 0.6), with
+  /// the core's modal synthesis (equal temperament from NoteA4Frequency, default 440 Hz; each
+  /// note amplitude 0.5, decaying to -60 dB by the next onset; mono, 48 kHz) and plays them
+  /// through the same device, Loop and Gain as a table. It replaces what was playing; the
+  /// next Play() loads the input table again. Position, Duration and State then describe the
+  /// notes. False, with LastError, when there is no key, a key outside 0..127, a duration
+  /// outside (0, 60] s, or no audio device.
+  void AddNoteKey(int key);
+  void ClearNoteKeys();
+  int GetNumberOfNoteKeys() const { return static_cast<int>(this->NoteKeys.size()); }
+  int GetNoteKey(int i) const;
+  void SetNoteDuration(double seconds);
+  double GetNoteDuration() const { return this->NoteDuration; }
+  void SetNoteA4Frequency(double hz);
+  double GetNoteA4Frequency() const { return this->NoteA4Frequency; }
+  bool PlayNotes();
+  ///@}
+
   /// Loopback device only: renders `frames` frames of interleaved stereo float (tests).
   bool RenderLoopback(float* out, int frames);
 
@@ -98,6 +123,9 @@ private:
   bool LoadTable();
 
   std::string Device;
+  std::vector<int> NoteKeys;
+  double NoteDuration = 0.6;
+  double NoteA4Frequency = 440.0;
   int Loop = 0;
   double Gain = 1.0;
   std::string Channels;

@@ -42,6 +42,26 @@
         <Documentation>Stops and closes the audio device (the next Play opens it again).</Documentation>
       </Property>
 
+      <IntVectorProperty name="NoteKeys" command="AddNoteKey" clean_command="ClearNoteKeys"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="0">
+        <Documentation>
+          The MIDI keys (0-127, 60 = C4) that Play Notes synthesises and plays one after the other, e.g. a piano key or a matched note pattern.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="NoteDuration" command="SetNoteDuration" number_of_elements="1" default_values="0.6">
+        <DoubleRangeDomain name="range" min="0.001" max="60"/>
+        <Documentation>Seconds each note of Play Notes lasts (its onset is the previous note's end).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NoteA4Frequency" command="SetNoteA4Frequency" number_of_elements="1" default_values="440">
+        <DoubleRangeDomain name="range" min="1"/>
+        <Documentation>Frequency of A4 (MIDI 69) for the equal temperament of Play Notes, in Hz.</Documentation>
+      </DoubleVectorProperty>
+      <Property name="PlayNotes" command="PlayNotes">
+        <Documentation>
+          Synthesises Note Keys with SonicVolume's modal synthesis (a decaying sine per note, amplitude 0.5, mono at 48 kHz; each note has decayed to -60 dB when the next starts) and plays them through the same device, Loop and Gain. It replaces what was playing; Position, Duration and State then describe the notes, and the next Play loads the input table again. Failures (no keys, a key outside 0-127, no device) are in Last Error.
+        </Documentation>
+      </Property>
+
       <DoubleVectorProperty name="Seek" command="Seek" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Moves the playing position to this many seconds from the start (playing or paused stays so).</Documentation>
@@ -65,7 +85,7 @@
       </IntVectorProperty>
       <StringVectorProperty name="Channels" command="GetChannels" information_only="1" number_of_elements="1">
         <SimpleStringInformationHelper/>
-        <Documentation>The column(s) playing: Left,Right or Mono (or another column name).</Documentation>
+        <Documentation>The column(s) playing: Left,Right or Mono (or another column name), or Notes after Play Notes.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="LastError" command="GetLastError" information_only="1" number_of_elements="1">
         <SimpleStringInformationHelper/>

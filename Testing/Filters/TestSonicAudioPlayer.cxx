@@ -1,7 +1,9 @@
 // VTK-level tests of vtkSonicAudioPlayer on OpenAL's loopback device: a spatialised Ray
 // Sonification table plays its Left and Right columns bit for bit, a mono table plays Mono on
 // both channels, and a missing table, a table without audio or a device that does not exist
-// give clear errors. The player core itself is tested in Testing/Core/TestAudioPlayer.cxx.
+// give clear errors; PlayNotes sounds each previewed MIDI key at its frequency (the DFT peak of
+// each note's slot within 1 Hz) in turn. The player core itself is tested in Testing/Core/TestAudioPlayer.cxx.
+#include "vtkMIDIMapping.h"
 #include "vtkRaySonification.h"
 #include "vtkSonicAudioPlayer.h"
 
@@ -17,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -43,6 +47,40 @@ std::vector<float> Render(vtkSonicAudioPlayer* player, int frames)
   std::vector<float> out(2 * static_cast<size_t>(frames));
   EXPECT_TRUE(player->RenderLoopback(out.data(), frames)) << player->GetLastError();
   return out;
+}
+// The frequency in [lo, hi] Hz with the largest Hann-windowed DFT magnitude of x (rate 48 kHz),
+// searched on a 0.1 Hz grid: a brute-force DFT, fine for a few thousand samples.
+double PeakFrequency(const std::vector<double>& x, double lo, double hi)
+{
+  const double pi = 3.14159265358979323846;
+  const size_t n = x.size();
+  std::vector<double> w(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    w[i] = x[i] * (0.5 - 0.5 * std::cos(2.0 * pi * static_cast<double>(i) / static_cast<double>(n - 1)));
+  }
+  double best = lo, bestPower = -1.0;
+  for (double f = lo; f <= hi; f += 0.1)
+  {
+    // Rotating phasor: cheap and accurate enough over 14400 samples.
+    const double step = 2.0 * pi * f / 48000.0;
+    const double cs = std::cos(step), sn = std::sin(step);
+    double c = 1.0, s = 0.0, re = 0.0, im = 0.0;
+    for (size_t i = 0; i < n; ++i)
+    {
+      re += w[i] * c;
+      im -= w[i] * s;
+      const double c2 = c * cs - s * sn;
+      s = s * cs + c * sn;
+      c = c2;
+    }
+    if (re * re + im * im > bestPower)
+    {
+      bestPower = re * re + im * im;
+      best = f;
+    }
+  }
+  return best;
 }
 } // namespace
 
@@ -157,4 +195,81 @@ TEST(SonicAudioPlayer, ClearErrors)
   EXPECT_EQ(out[0], 0.25f);
   EXPECT_NEAR(player->GetDuration(), 100 / 44100.0, 1e-12);
   EXPECT_STREQ(player->GetLastError(), "");
+}
+
+TEST(SonicAudioPlayer, PlayNotesSoundsEachKeyAtItsFrequency)
+{
+  (void)ConfigureOpenAL;
+  vtkNew<vtkSonicAudioPlayer> player;
+  vtkNew<Errors> errors;
+  player->AddObserver(vtkCommand::ErrorEvent, errors);
+  player->SetDevice("loopback");
+  EXPECT_FALSE(player->PlayNotes());
+  EXPECT_NE(std::string(player->GetLastError()).find("no notes"), std::string::npos);
+  player->AddNoteKey(128);
+  EXPECT_FALSE(player->PlayNotes());
+  EXPECT_NE(std::string(player->GetLastError()).find("outside MIDI"), std::string::npos);
+  player->ClearNoteKeys();
+
+  // A4 then E5 (an interval a listener hears at once), 0.3 s each.
+  const int keys[2] = { 69, 76 };
+  for (int key : keys)
+  {
+    player->AddNoteKey(key);
+  }
+  EXPECT_EQ(player->GetNumberOfNoteKeys(), 2);
+  EXPECT_EQ(player->GetNoteKey(1), 76);
+  player->SetNoteDuration(0.3);
+  ASSERT_TRUE(player->PlayNotes()) << player->GetLastError();
+  EXPECT_STREQ(player->GetLastError(), "");
+  EXPECT_STREQ(player->GetChannels(), "Notes");
+  EXPECT_EQ(player->GetPlaying(), 1);
+  EXPECT_NEAR(player->GetDuration(), 0.6, 1.0 / 48000);
+  const int frames = static_cast<int>(0.6 * 48000);
+  const std::vector<float> out = Render(player, frames + 480);
+  EXPECT_EQ(player->GetPlaying(), 0) << "stops after the last note";
+  double peak = 0.0;
+  for (int i = 0; i < frames; ++i)
+  {
+    ASSERT_EQ(out[2 * i], out[2 * i + 1]) << "mono on both channels, frame " << i;
+    peak = std::max(peak, static_cast<double>(std::abs(out[2 * i])));
+  }
+  EXPECT_GT(peak, 0.3) << "audible";
+  EXPECT_LE(peak, 0.5 + 1e-6) << "each note at amplitude 0.5";
+  for (int n = 0; n < 2; ++n)
+  {
+    // The note's slot without its first and last 10 ms (attack, release).
+    std::vector<double> slot;
+    for (int i = n * 14400 + 480; i < (n + 1) * 14400 - 480; ++i)
+    {
+      slot.push_back(out[2 * i]);
+    }
+    const double expected = vtkMIDIMapping::KeyToFrequency(keys[n]);
+    EXPECT_NEAR(PeakFrequency(slot, 200.0, 1000.0), expected, 1.0)
+      << vtkMIDIMapping::KeyName(keys[n]) << " (" << expected << " Hz)";
+  }
+  EXPECT_NEAR(vtkMIDIMapping::KeyToFrequency(69), 440.0, 1e-12);
+  EXPECT_NEAR(vtkMIDIMapping::KeyToFrequency(76, 432.0), 432.0 * std::pow(2.0, 7.0 / 12.0), 1e-9);
+  EXPECT_EQ(vtkMIDIMapping::KeyName(60), "C4");
+  EXPECT_EQ(vtkMIDIMapping::KeyName(61), "C#4");
+
+  // Play after the notes loads the table again: a constant 0.25 plays.
+  vtkNew<vtkTable> table;
+  vtkNew<vtkFloatArray> mono;
+  mono->SetName("Mono");
+  mono->SetNumberOfTuples(100);
+  mono->FillValue(0.25f);
+  table->AddColumn(mono);
+  vtkNew<vtkDoubleArray> rate;
+  rate->SetName("SampleRate");
+  rate->InsertNextValue(48000.0);
+  table->GetFieldData()->AddArray(rate);
+  player->SetInputData(table);
+  ASSERT_TRUE(player->Play()) << player->GetLastError();
+  EXPECT_STREQ(player->GetChannels(), "Mono");
+  EXPECT_EQ(Render(player, 10)[0], 0.25f);
+  // And the same notes again replace it.
+  ASSERT_TRUE(player->PlayNotes()) << player->GetLastError();
+  EXPECT_NEAR(player->GetDuration(), 0.6, 1.0 / 48000);
+  EXPECT_EQ(errors->Messages.size(), 2u);
 }

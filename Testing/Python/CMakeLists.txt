@@ -55,6 +55,17 @@ add_test(NAME Python.AudioPlayback.batch
 set_tests_properties(Python.AudioPlayback.batch PROPERTIES TIMEOUT 120
   ENVIRONMENT "ALSOFT_CONF=/dev/null")
 
+# The note preview through the AudioPlayer proxy (PlayNotes, as the dock's piano plays it):
+# OpenAL's wave-file backend, 0.6 s in real time, the spectral peak of each note checked.
+file(WRITE "${_sonic_play_dir}/alsoft-notes.conf"
+  "[general]\ndrivers=wave\nchannels=stereo\nsample-type=float32\nfrequency=48000\nhrtf=false\n"
+  "[wave]\nfile=${_sonic_play_dir}/notes.wav\n")
+add_test(NAME Python.PlayNotes
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_play_notes.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/Plugin/Python" "${_sonic_play_dir}")
+set_tests_properties(Python.PlayNotes PROPERTIES TIMEOUT 120
+  ENVIRONMENT "ALSOFT_CONF=${_sonic_play_dir}/alsoft-notes.conf")
+
 # Superconductor case study (issue 6): Vortex Lattice, Vortex Detection and Symmetry Probe from
 # pvpython, the pair as WAV, and the demo state Data/vortex_demo.pvsm.
 add_test(NAME Python.Vortex

@@ -104,9 +104,9 @@ def apply_piano_legend(midi_source, view=None, array="MIDIKey", show_bar=True):
 
 
 # Playback on the client and the camera as listener (sonicvolume/audio.py).
-from .audio import (close, listen_from_camera, pause, play, player, playing, position,  # noqa: E402
-                    resume, seek, stop)
-__all__ += ["play", "stop", "pause", "resume", "seek", "position", "playing", "player", "close",
+from .audio import (close, listen_from_camera, pause, play, play_notes, player, playing,  # noqa: E402
+                    position, resume, seek, stop)
+__all__ += ["play", "play_notes", "stop", "pause", "resume", "seek", "position", "playing", "player", "close",
             "listen_from_camera"]
 
 # The paper's choices in one step (sonicvolume/paper_preset.py).

@@ -6,6 +6,7 @@
     sonicvolume.play(ray)                    # plays the Audio output on this machine
     sonicvolume.position()                   # seconds being heard now (a cursor)
     sonicvolume.stop()
+    sonicvolume.play_notes([60, 64, 67])     # previews MIDI keys (what the dock's piano does)
 
 The sound plays on the client, where the listener is: play() fetches the audio table from the
 server (in client-server sessions too) and hands it to a client-only AudioPlayer proxy
@@ -17,7 +18,7 @@ import math
 import sys
 import time
 
-__all__ = ["play", "stop", "pause", "resume", "seek", "position", "playing", "player", "close",
+__all__ = ["play", "play_notes", "stop", "pause", "resume", "seek", "position", "playing", "player", "close",
            "listen_from_camera"]
 
 _PLAYER = None
@@ -90,6 +91,38 @@ def play(source, port=0, loop=False, gain=1.0, wait=False, device="", timeout=No
     if wait and not loop:
         duration = _info("Duration")
         deadline = time.time() + (timeout if timeout is not None else duration + 5.0)
+        while _info("Playing") and time.time() < deadline:
+            time.sleep(0.02)
+    return p
+
+
+def play_notes(keys, seconds=0.6, a4=440.0, wait=False, device=""):
+    """Plays MIDI `keys` one after the other, `seconds` each (A4 = `a4` Hz), synthesised by the
+    AudioPlayer proxy's PlayNotes: the same preview the Sonification dock plays for a piano
+    key or a matched pattern. Returns the AudioPlayer proxy, or None after printing why
+    nothing plays (pvbatch, no audio device, a key outside 0..127)."""
+    from paraview import servermanager
+    pm = servermanager.vtkProcessModule
+    if pm.GetProcessType() == pm.PROCESS_BATCH:
+        _say("pvbatch plays no sound (batch runs have no listener).")
+        return None
+    p = player()
+    sm = p.SMProxy
+    sm.GetProperty("Device").SetElement(0, device or "")
+    keys = [int(k) for k in keys]
+    prop = sm.GetProperty("NoteKeys")
+    prop.SetNumberOfElements(len(keys))
+    for i, k in enumerate(keys):
+        prop.SetElement(i, k)
+    sm.GetProperty("NoteDuration").SetElement(0, float(seconds))
+    sm.GetProperty("NoteA4Frequency").SetElement(0, float(a4))
+    sm.UpdateVTKObjects()
+    error = _command("PlayNotes")
+    if error:
+        _say("cannot play the notes: %s" % error)
+        return None
+    if wait:
+        deadline = time.time() + float(seconds) * len(keys) + 5.0
         while _info("Playing") and time.time() < deadline:
             time.sleep(0.02)
     return p

@@ -25,6 +25,8 @@ paraview_add_plugin(SonicVolume
     pqSonificationTransport.h
     pqSymmetryPanel.cxx
     pqSymmetryPanel.h
+    pqTransportPanel.cxx
+    pqTransportPanel.h
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"
@@ -57,6 +59,6 @@ target_link_libraries(SonicVolume
     ParaView::pqCore
     ParaView::RemotingServerManager
     ParaView::RemotingViews
-    Qt5::Widgets
-    SonicVolume::Core
-    SonicVolume::Playback)
+    Qt5::Widgets)
+# No SonicVolume core library: the dock plays, previews notes and names keys through the
+# SonicVolume::Filters module (the AudioPlayer proxy, vtkMIDIMapping), as pvpython does.

@@ -4,6 +4,7 @@
 #include "pqSonificationTransport.h"
 #include "pqNoteQueryPanel.h"
 #include "pqSymmetryPanel.h"
+#include "pqTransportPanel.h"
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
@@ -30,10 +31,7 @@
 #include "vtkSMTransferFunctionProxy.h"
 #include "vtkScalarsToColors.h"
 
-#include <QCheckBox>
 #include <QDoubleSpinBox>
-#include <QShortcut>
-#include <QSlider>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -45,7 +43,6 @@
 #include <QVBoxLayout>
 
 #include <cmath>
-#include <functional>
 
 namespace
 {
@@ -98,7 +95,9 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   auto* layout = new QVBoxLayout(body);
   this->Transport = new pqSonificationTransport(this);
   layout->addWidget(this->buildRaysSection());
-  layout->addWidget(this->buildTransportSection());
+  this->TransportPanel = new pqTransportPanel(this->Transport, &AllRays, [this]() { return this->selectedRay(); }, body);
+  this->TransportPanel->installShortcuts(this->parentWidget() ? this->parentWidget() : this);
+  layout->addWidget(this->TransportPanel);
   layout->addWidget(this->buildLegendSection());
   this->Query = new pqNoteQueryPanel(this->Transport, body);
   layout->addWidget(this->Query);
@@ -108,6 +107,7 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   this->Status->setObjectName("Status");
   this->Status->setWordWrap(true);
   layout->addWidget(this->Status);
+  QObject::connect(this->TransportPanel, &pqTransportPanel::status, this->Status, &QLabel::setText);
   QObject::connect(this->Query, &pqNoteQueryPanel::status, this->Status, &QLabel::setText);
   QObject::connect(symmetry, &pqSymmetryPanel::status, this->Status, &QLabel::setText);
   layout->addStretch(1);
@@ -220,83 +220,6 @@ QWidget* pqSonificationDock::buildRaysSection()
   QObject::connect(this->MatrixColumns, &QSpinBox::editingFinished, this,
     &pqSonificationDock::onParallelSettingsChanged);
   layout->addWidget(parallel);
-  return box;
-}
-
-QWidget* pqSonificationDock::buildTransportSection()
-{
-  auto* box = new QGroupBox(tr("Transport"));
-  box->setObjectName("Transport");
-  auto* layout = new QVBoxLayout(box);
-  auto* buttons = new QHBoxLayout();
-  this->PlayButton = new QPushButton(tr("Play"), box);
-  this->PlayButton->setObjectName("Play");
-  this->PauseButton = new QPushButton(tr("Pause"), box);
-  this->PauseButton->setObjectName("Pause");
-  this->StopButton = new QPushButton(tr("Stop"), box);
-  this->StopButton->setObjectName("Stop");
-  this->Loop = new QCheckBox(tr("Loop"), box);
-  this->Loop->setObjectName("Loop");
-  this->ListenAtCamera = new QCheckBox(tr("Listen at the camera"), box);
-  this->ListenAtCamera->setObjectName("ListenAtCamera");
-  this->ListenAtCamera->setChecked(true);
-  this->ListenAtCamera->setToolTip(tr("On Play, spatialised rays (Stereo Pan, HRTF) hear the scan "
-                                      "from the active view's camera: position, focal direction and "
-                                      "view-up go into their Listener properties."));
-  for (QWidget* w : { static_cast<QWidget*>(this->PlayButton), static_cast<QWidget*>(this->PauseButton),
-         static_cast<QWidget*>(this->StopButton), static_cast<QWidget*>(this->Loop) })
-  {
-    buttons->addWidget(w);
-  }
-  layout->addLayout(buttons);
-  layout->addWidget(this->ListenAtCamera);
-  auto* form = new QFormLayout();
-  this->Gain = new QSlider(Qt::Horizontal, box);
-  this->Gain->setObjectName("Gain");
-  this->Gain->setRange(0, 100);
-  this->Gain->setValue(80);
-  form->addRow(tr("Gain"), this->Gain);
-  this->Duration = new QDoubleSpinBox(box);
-  this->Duration->setObjectName("ScanDuration");
-  this->Duration->setRange(0.001, 1200.0);
-  this->Duration->setDecimals(3);
-  this->Duration->setSuffix(" s");
-  this->Duration->setToolTip(tr("Total Duration of the selected ray's scan (its proxy property)"));
-  form->addRow(tr("Scan duration"), this->Duration);
-  layout->addLayout(form);
-  this->PositionLabel = new QLabel(tr("stopped"), box);
-  this->PositionLabel->setObjectName("Position");
-  layout->addWidget(this->PositionLabel);
-  auto* hint = new QLabel(tr("Keys: Ctrl+Shift+P play/pause, Ctrl+Shift+S stop, Ctrl+Shift+Right/Left "
-                             "next/previous mode."),
-    box);
-  hint->setWordWrap(true);
-  layout->addWidget(hint);
-
-  QObject::connect(this->PlayButton, &QPushButton::clicked, this, &pqSonificationDock::play);
-  QObject::connect(this->PauseButton, &QPushButton::clicked, this, &pqSonificationDock::pause);
-  QObject::connect(this->StopButton, &QPushButton::clicked, this, &pqSonificationDock::stop);
-  QObject::connect(this->Loop, &QCheckBox::toggled, this->Transport, &pqSonificationTransport::setLoop);
-  QObject::connect(this->Gain, &QSlider::valueChanged, this,
-    [this](int v) { this->Transport->setGain(v / 100.0); });
-  QObject::connect(this->Duration, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
-    [this](double) { this->onDurationChanged(); });
-  QObject::connect(this->Transport, &pqSonificationTransport::stateChanged, this,
-    &pqSonificationDock::onTransportStateChanged);
-  QObject::connect(this->Transport, &pqSonificationTransport::positionChanged, this,
-    [this](double t) { this->PositionLabel->setText(tr("%1 s").arg(t, 0, 'f', 2)); });
-
-  // Keyboard-only use, application-wide while the dock exists.
-  QWidget* window = this->parentWidget() ? this->parentWidget() : this;
-  auto shortcut = [this, window](const char* keys, std::function<void()> f) {
-    auto* s = new QShortcut(QKeySequence(tr(keys)), window);
-    s->setContext(Qt::ApplicationShortcut);
-    QObject::connect(s, &QShortcut::activated, this, f);
-  };
-  shortcut("Ctrl+Shift+P", [this]() { this->Transport->isPlaying() ? this->pause() : this->play(); });
-  shortcut("Ctrl+Shift+S", [this]() { this->stop(); });
-  shortcut("Ctrl+Shift+Right", [this]() { this->stepMode(+1); });
-  shortcut("Ctrl+Shift+Left", [this]() { this->stepMode(-1); });
   return box;
 }
 
@@ -451,10 +374,8 @@ void pqSonificationDock::onRaySelectionChanged()
     {
       this->Sweep[a]->setValue(vtkSMPropertyHelper(proxy, "SweepVector").GetAsDouble(a));
     }
-    this->Duration->setValue(vtkSMPropertyHelper(proxy, "TotalDuration").GetAsDouble());
   }
-  this->Duration->setEnabled(has);
-  this->CurrentMode = -1;
+  this->TransportPanel->setRay(ray);
   this->Updating = false;
   this->refreshLegend();
 }
@@ -597,76 +518,6 @@ void pqSonificationDock::refreshLegend()
   this->Piano->setKeys(keys);
 }
 
-void pqSonificationDock::play()
-{
-  // Audible rays: the soloed ones if any, else every ray that is not muted.
-  QList<pqPipelineSource*> rays, solo;
-  for (pqPipelineSource* ray : AllRays())
-  {
-    vtkSMProxy* proxy = ray->getProxy();
-    const bool muted = vtkSMPropertyHelper(proxy, "Muted").GetAsInt() != 0;
-    const bool soloed = vtkSMPropertyHelper(proxy, "Solo").GetAsInt() != 0;
-    if (soloed)
-    {
-      solo.push_back(ray);
-    }
-    else if (!muted)
-    {
-      rays.push_back(ray);
-    }
-  }
-  if (!solo.isEmpty())
-  {
-    rays = solo;
-  }
-  // The selected ray leads: the cursor follows it.
-  if (pqPipelineSource* selected = this->selectedRay())
-  {
-    if (rays.removeOne(selected))
-    {
-      rays.prepend(selected);
-    }
-  }
-  if (this->ListenAtCamera->isChecked())
-  {
-    this->listenAtCamera(rays);
-  }
-  if (!this->Transport->play(rays, this->Loop->isChecked(), this->Gain->value() / 100.0))
-  {
-    this->Status->setText(this->Transport->errorString());
-  }
-}
-
-void pqSonificationDock::pause()
-{
-  this->Transport->pause();
-}
-
-void pqSonificationDock::stop()
-{
-  this->Transport->stop();
-  this->CurrentMode = -1;
-}
-
-void pqSonificationDock::stepMode(int direction)
-{
-  pqPipelineSource* ray = this->selectedRay();
-  if (!ray)
-  {
-    this->Status->setText(tr("Select a ray to step through its modes."));
-    return;
-  }
-  const int count = this->Transport->numberOfModes(ray);
-  if (count == 0)
-  {
-    this->Status->setText(tr("%1 has no modes.").arg(ray->getSMName()));
-    return;
-  }
-  this->CurrentMode = std::min(std::max(this->CurrentMode + direction, 0), count - 1);
-  const QString text = this->Transport->playMode(ray, this->CurrentMode);
-  this->Status->setText(tr("Mode %1 of %2: %3").arg(this->CurrentMode + 1).arg(count).arg(text));
-}
-
 void pqSonificationDock::onPianoKey(int midi)
 {
   this->Piano->setHighlightedKey(midi);
@@ -677,58 +528,5 @@ void pqSonificationDock::onPianoKey(int midi)
   if (!this->Transport->playNote(midi))
   {
     this->Status->setText(this->Transport->errorString());
-  }
-}
-
-void pqSonificationDock::onDurationChanged()
-{
-  pqPipelineSource* ray = this->selectedRay();
-  if (ray && !this->Updating &&
-    vtkSMPropertyHelper(ray->getProxy(), "TotalDuration").GetAsDouble() != this->Duration->value())
-  {
-    vtkSMPropertyHelper(ray->getProxy(), "TotalDuration").Set(this->Duration->value());
-    this->applyAndRender(ray);
-  }
-}
-
-void pqSonificationDock::onTransportStateChanged()
-{
-  const bool playing = this->Transport->isPlaying();
-  this->PlayButton->setEnabled(!playing);
-  this->PauseButton->setEnabled(playing);
-  if (!playing)
-  {
-    this->PositionLabel->setText(tr("stopped"));
-  }
-}
-
-void pqSonificationDock::listenAtCamera(const QList<pqPipelineSource*>& rays)
-{
-  auto* view = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
-  if (!view)
-  {
-    return;
-  }
-  vtkCamera* camera = view->getRenderViewProxy()->GetActiveCamera();
-  double position[3], forward[3], up[3];
-  camera->GetPosition(position);
-  camera->GetDirectionOfProjection(forward);
-  camera->GetViewUp(up);
-  for (pqPipelineSource* ray : rays)
-  {
-    vtkSMProxy* proxy = ray->getProxy();
-    if (!proxy->GetProperty("ListenerMode") ||
-      vtkSMPropertyHelper(proxy, "Spatialization").GetAsInt() == 0)
-    {
-      continue; // mono: nothing to place
-    }
-    // An audio-only change: the ray re-synthesises without re-marching.
-    vtkSMPropertyHelper(proxy, "ListenerMode").Set(1);
-    vtkSMPropertyHelper(proxy, "ListenerPosition").Set(position, 3);
-    vtkSMPropertyHelper(proxy, "ListenerForward").Set(forward, 3);
-    vtkSMPropertyHelper(proxy, "ListenerUp").Set(up, 3);
-    proxy->UpdateVTKObjects();
-    ray->updatePipeline();
-    ray->setModifiedState(pqProxy::UNMODIFIED);
   }
 }

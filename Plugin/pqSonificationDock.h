@@ -1,5 +1,6 @@
-// The "Sonification" dock: scan rays, the piano legend and (as the parts land) transport,
-// note-pattern queries and the symmetry probe. It only drives proxies (so state files and
+// The "Sonification" dock: scan rays and the piano legend, with the transport
+// (pqTransportPanel), note-pattern queries (pqNoteQueryPanel) and the symmetry probe
+// (pqSymmetryPanel) as their own panels. It only drives proxies (so state files and
 // Python trace record what it does) and calls client-side playback.
 #ifndef pqSonificationDock_h
 #define pqSonificationDock_h
@@ -12,8 +13,7 @@ class pqPropertyWidget;
 class pqPianoKeyboardWidget;
 class pqSonificationTransport;
 class pqNoteQueryPanel;
-class QCheckBox;
-class QSlider;
+class pqTransportPanel;
 class QListWidget;
 class QListWidgetItem;
 class QLabel;
@@ -49,13 +49,6 @@ public Q_SLOTS:
   /// the data; axis 3 = along the view direction through the focal point.
   void snapRay(int axis);
 
-  /// Transport: plays every audible ray (muted left out, solo respected) with a cursor.
-  void play();
-  void pause();
-  void stop();
-  /// Steps the cursor to the next (+1) or previous (-1) mode of the selected ray and plays it.
-  void stepMode(int direction);
-
 protected Q_SLOTS:
   void refreshRayList();
   void onRaySelectionChanged();
@@ -64,18 +57,12 @@ protected Q_SLOTS:
   void onParallelSettingsChanged();
   void refreshLegend();
   void onPianoKey(int midi);
-  void onDurationChanged();
-  void onTransportStateChanged();
 
 private:
   QWidget* buildRaysSection();
   QWidget* buildLegendSection();
-  QWidget* buildTransportSection();
   void showLineWidget(pqPipelineSource* ray);
   void applyAndRender(pqPipelineSource* ray);
-  /// Puts the listener of the spatialised rays at the active view's camera (position, focal
-  /// direction, view-up) through their explicit listener properties.
-  void listenAtCamera(const QList<pqPipelineSource*>& rays);
 
   QListWidget* RayList = nullptr;
   QVBoxLayout* LineWidgetHolder = nullptr;
@@ -87,15 +74,7 @@ private:
   QLabel* Status = nullptr;
   pqSonificationTransport* Transport = nullptr;
   pqNoteQueryPanel* Query = nullptr;
-  QPushButton* PlayButton = nullptr;
-  QPushButton* PauseButton = nullptr;
-  QPushButton* StopButton = nullptr;
-  QCheckBox* Loop = nullptr;
-  QCheckBox* ListenAtCamera = nullptr;
-  QSlider* Gain = nullptr;
-  QDoubleSpinBox* Duration = nullptr;
-  QLabel* PositionLabel = nullptr;
-  int CurrentMode = -1;
+  pqTransportPanel* TransportPanel = nullptr;
   bool Updating = false;
 };
 

@@ -1,16 +1,21 @@
 #include "pqSonificationTransport.h"
 
-#include "AudioPlayer.h"
-#include "ModalSynth.h"
-#include "ScaleMapping.h"
-
 #include "pqActiveObjects.h"
+#include "pqApplicationCore.h"
 #include "pqPipelineSource.h"
 #include "pqRenderView.h"
+#include "pqServer.h"
+#include "pqServerManagerModel.h"
 
 #include "vtkActor.h"
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkMIDIMapping.h"
+#include "vtkNew.h"
 #include "vtkPVDataMover.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -20,44 +25,39 @@
 #include "vtkSMRenderViewProxy.h"
 #include "vtkSMSessionProxyManager.h"
 #include "vtkSMSourceProxy.h"
-#include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTable.h"
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <vector>
 
 namespace
 {
 // Left and right channels of an audio table: Left/Right when spatialised, else Mono twice.
-bool Channels(vtkTable* table, std::vector<float>& left, std::vector<float>& right, double& rate)
+bool Channels(vtkTable* table, vtkDataArray*& left, vtkDataArray*& right, double& rate)
 {
   auto column = [table](const char* name) {
     return vtkDataArray::SafeDownCast(table->GetColumnByName(name));
   };
-  vtkDataArray* l = column("Left");
-  vtkDataArray* r = column("Right");
-  if (!l || !r)
+  left = column("Left");
+  right = column("Right");
+  if (!left || !right)
   {
-    l = r = column("Mono");
+    left = right = column("Mono");
   }
   vtkDataArray* sr = vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("SampleRate"));
-  if (!l || !sr)
+  if (!left || !sr || sr->GetNumberOfTuples() < 1)
   {
     return false;
   }
   rate = sr->GetTuple1(0);
-  left.resize(l->GetNumberOfTuples());
-  right.resize(r->GetNumberOfTuples());
-  for (vtkIdType n = 0; n < l->GetNumberOfTuples(); ++n)
-  {
-    left[n] = static_cast<float>(l->GetTuple1(n));
-    right[n] = static_cast<float>(r->GetTuple1(n));
-  }
   return true;
 }
+
+// The player reports its failures in LastError, which the dock shows in its status line; an
+// observer keeps them out of ParaView's output window, as before the proxy played.
+void IgnoreError(vtkObject*, unsigned long, void*, void*) {}
 } // namespace
 
 pqSonificationTransport::pqSonificationTransport(QObject* parent)
@@ -65,6 +65,8 @@ pqSonificationTransport::pqSonificationTransport(QObject* parent)
 {
   this->Timer.setInterval(33); // ~30 Hz cursor
   QObject::connect(&this->Timer, &QTimer::timeout, this, &pqSonificationTransport::tick);
+  QObject::connect(pqApplicationCore::instance()->getServerManagerModel(),
+    &pqServerManagerModel::preServerRemoved, this, &pqSonificationTransport::forgetPlayer);
 }
 
 pqSonificationTransport::~pqSonificationTransport()
@@ -75,32 +77,83 @@ pqSonificationTransport::~pqSonificationTransport()
     this->Cursor->Delete();
     this->CursorSource->Delete();
   }
+  // Releasing the proxy deletes the vtkSonicAudioPlayer, which stops and closes the device.
 }
 
-bool pqSonificationTransport::ensureDevice()
+vtkSMProxy* pqSonificationTransport::player()
 {
-  if (this->Player && this->Player->IsOpen())
+  if (this->Player)
   {
-    return true;
+    return this->Player;
   }
-  if (this->DeviceTried)
+  pqServer* server = pqActiveObjects::instance().activeServer();
+  if (!server)
+  {
+    this->Error = tr("No session to play in.");
+    return nullptr;
+  }
+  this->Player.TakeReference(server->proxyManager()->NewProxy("sonicvolume_players", "AudioPlayer"));
+  if (!this->Player)
+  {
+    this->Error = tr("The AudioPlayer proxy is missing (is the SonicVolume plugin loaded?).");
+    return nullptr;
+  }
+  this->Player->UpdateVTKObjects();
+  if (auto* object = vtkObject::SafeDownCast(this->Player->GetClientSideObject()))
+  {
+    vtkNew<vtkCallbackCommand> ignore;
+    ignore->SetCallback(&IgnoreError);
+    this->ErrorObserver = object->AddObserver(vtkCommand::ErrorEvent, ignore);
+  }
+  return this->Player;
+}
+
+void pqSonificationTransport::forgetPlayer(pqServer*)
+{
+  if (this->Player)
+  {
+    this->Timer.stop();
+    this->Player->InvokeCommand("Close");
+    this->Player = nullptr;
+  }
+}
+
+bool pqSonificationTransport::command(const char* name)
+{
+  vtkSMProxy* p = this->player();
+  if (!p)
   {
     return false;
   }
-  this->DeviceTried = true;
-  this->Player.reset(new sonicvolume::AudioPlayer);
-  std::string error;
-  if (!this->Player->Open(sonicvolume::PlaybackDevice(), error))
+  p->InvokeCommand(name);
+  p->UpdatePropertyInformation(p->GetProperty("LastError"));
+  const QString error = vtkSMPropertyHelper(p, "LastError").GetAsString();
+  if (!error.isEmpty())
   {
-    this->Error = QString::fromStdString(error);
+    this->Error = error;
     return false;
   }
   return true;
 }
 
-bool pqSonificationTransport::isPlaying() const
+bool pqSonificationTransport::isPlaying()
 {
-  return this->Player && this->Player->IsPlaying();
+  if (!this->Player)
+  {
+    return false;
+  }
+  this->Player->UpdatePropertyInformation(this->Player->GetProperty("Playing"));
+  return vtkSMPropertyHelper(this->Player, "Playing").GetAsInt() != 0;
+}
+
+double pqSonificationTransport::position()
+{
+  if (!this->Player)
+  {
+    return 0.0;
+  }
+  this->Player->UpdatePropertyInformation(this->Player->GetProperty("Position"));
+  return vtkSMPropertyHelper(this->Player, "Position").GetAsDouble();
 }
 
 vtkTable* pqSonificationTransport::fetchTable(pqPipelineSource* source, int port)
@@ -136,6 +189,26 @@ vtkTable* pqSonificationTransport::fetchTable(pqPipelineSource* source, int port
   return nullptr;
 }
 
+bool pqSonificationTransport::readScan(vtkTable* audio)
+{
+  vtkFieldData* fd = audio ? audio->GetFieldData() : nullptr;
+  auto array = [fd](const char* name, int components) {
+    vtkDataArray* a = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+    return a && a->GetNumberOfComponents() == components && a->GetNumberOfTuples() > 0 ? a : nullptr;
+  };
+  vtkDataArray* entry = array("ScanEntry", 3);
+  vtkDataArray* exit = array("ScanExit", 3);
+  vtkDataArray* duration = array("ScanDuration", 1);
+  this->HasScan = entry && exit && duration;
+  if (this->HasScan)
+  {
+    entry->GetTuple(0, this->Entry);
+    exit->GetTuple(0, this->Exit);
+    this->ScanSeconds = duration->GetTuple1(0);
+  }
+  return this->HasScan;
+}
+
 bool pqSonificationTransport::play(const QList<pqPipelineSource*>& rays, bool loop, double gain)
 {
   if (rays.isEmpty())
@@ -143,19 +216,22 @@ bool pqSonificationTransport::play(const QList<pqPipelineSource*>& rays, bool lo
     this->Error = tr("No audible ray: create one, or unmute.");
     return false;
   }
-  if (!this->ensureDevice())
+  vtkSMProxy* p = this->player();
+  if (!p)
   {
     return false;
   }
-  // Mix the rays (each already limited below full scale) at 1/sqrt(n) to keep the sum bounded.
-  std::vector<float> left, right;
+  // One ray plays its own table; several are mixed here at 1/sqrt(n) (each is already limited
+  // below full scale) to keep the sum bounded, into a table with the first ray's field data.
+  vtkSmartPointer<vtkTable> audio;
+  vtkSmartPointer<vtkFloatArray> left, right;
   double rate = 0.0;
   const float scale = 1.0f / std::sqrt(static_cast<float>(rays.size()));
   for (int r = 0; r < rays.size(); ++r)
   {
     vtkSmartPointer<vtkTable> table;
     table.TakeReference(fetchTable(rays[r], 0));
-    std::vector<float> l, rr;
+    vtkDataArray *l = nullptr, *rr = nullptr;
     double rayRate = 0.0;
     if (!table || !Channels(table, l, rr, rayRate))
     {
@@ -165,65 +241,56 @@ bool pqSonificationTransport::play(const QList<pqPipelineSource*>& rays, bool lo
     if (r == 0)
     {
       rate = rayRate;
-      left.assign(l.size(), 0.0f);
-      right.assign(l.size(), 0.0f);
-      // The cursor's path: the first ray's scan through the data.
-      vtkSmartPointer<vtkTable> modes;
-      modes.TakeReference(fetchTable(rays[r], 2));
-      this->ScanSeconds = static_cast<double>(l.size()) / rayRate;
-      vtkSMPropertyHelper p1(rays[r]->getProxy(), "Point1"), p2(rays[r]->getProxy(), "Point2");
-      double a[3], b[3];
-      p1.Get(a, 3);
-      p2.Get(b, 3);
-      const double length = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
-        (b[2] - a[2]) * (b[2] - a[2]));
-      double entry = 0.0, exit = length;
-      vtkDataArray* d = modes ? vtkDataArray::SafeDownCast(modes->GetColumnByName("Distance")) : nullptr;
-      vtkDataArray* len = modes ? vtkDataArray::SafeDownCast(modes->GetColumnByName("Length")) : nullptr;
-      if (d && len && d->GetNumberOfTuples() > 0)
+      this->readScan(table); // the cursor's path: the first ray's sound source
+      if (rays.size() == 1)
       {
-        const vtkIdType last = d->GetNumberOfTuples() - 1;
-        entry = d->GetTuple1(0);
-        exit = d->GetTuple1(last) + len->GetTuple1(last);
+        audio = table;
+        break;
       }
-      for (int c = 0; c < 3; ++c)
-      {
-        this->Entry[c] = a[c] + (b[c] - a[c]) * (length > 0 ? entry / length : 0.0);
-        this->Exit[c] = a[c] + (b[c] - a[c]) * (length > 0 ? exit / length : 0.0);
-      }
+      audio = vtkSmartPointer<vtkTable>::New();
+      audio->GetFieldData()->ShallowCopy(table->GetFieldData());
+      left = vtkSmartPointer<vtkFloatArray>::New();
+      right = vtkSmartPointer<vtkFloatArray>::New();
+      left->SetName("Left");
+      right->SetName("Right");
+      audio->AddColumn(left);
+      audio->AddColumn(right);
     }
     else if (rayRate != rate)
     {
       this->Error = tr("Rays with different sample rates cannot be mixed.");
       return false;
     }
-    if (l.size() > left.size())
+    const vtkIdType n = l->GetNumberOfTuples();
+    for (vtkIdType i = left->GetNumberOfTuples(); i < n; ++i)
     {
-      left.resize(l.size(), 0.0f);
-      right.resize(l.size(), 0.0f);
+      left->InsertNextValue(0.0f);
+      right->InsertNextValue(0.0f);
     }
-    for (size_t n = 0; n < l.size(); ++n)
+    for (vtkIdType i = 0; i < n; ++i)
     {
-      left[n] += scale * l[n];
-      right[n] += scale * rr[n];
+      left->SetValue(i, left->GetValue(i) + scale * static_cast<float>(l->GetTuple1(i)));
+      right->SetValue(i, right->GetValue(i) + scale * static_cast<float>(rr->GetTuple1(i)));
     }
   }
-  std::string error;
-  if (!this->Player->SetAudio(left, right, rate, error))
+  vtkSMPropertyHelper(p, "Loop").Set(loop ? 1 : 0);
+  vtkSMPropertyHelper(p, "Gain").Set(gain);
+  p->UpdateVTKObjects();
+  // The player lives on the client (processes="client"), where the fetched table is.
+  auto* algorithm = vtkAlgorithm::SafeDownCast(p->GetClientSideObject());
+  if (!algorithm)
   {
-    this->Error = QString::fromStdString(error);
+    this->Error = tr("The AudioPlayer proxy has no client-side player.");
     return false;
   }
-  this->Player->SetLoop(loop);
-  this->Player->SetGain(gain);
+  algorithm->SetInputDataObject(0, audio);
   this->StopAt = -1.0;
-  if (!this->Player->Play(error))
+  if (!this->command("Play"))
   {
-    this->Error = QString::fromStdString(error);
     return false;
   }
   this->View = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
-  this->showCursor(true);
+  this->showCursor(this->HasScan);
   this->Timer.start();
   Q_EMIT this->stateChanged();
   return true;
@@ -233,7 +300,7 @@ void pqSonificationTransport::pause()
 {
   if (this->Player)
   {
-    this->Player->Pause();
+    this->command("Pause");
     Q_EMIT this->stateChanged();
   }
 }
@@ -242,7 +309,7 @@ void pqSonificationTransport::stop()
 {
   if (this->Player)
   {
-    this->Player->Stop();
+    this->command("Stop");
   }
   this->Timer.stop();
   this->showCursor(false);
@@ -253,7 +320,8 @@ void pqSonificationTransport::setLoop(bool loop)
 {
   if (this->Player)
   {
-    this->Player->SetLoop(loop);
+    vtkSMPropertyHelper(this->Player, "Loop").Set(loop ? 1 : 0);
+    this->Player->UpdateVTKObjects();
   }
 }
 
@@ -261,45 +329,24 @@ void pqSonificationTransport::setGain(double gain)
 {
   if (this->Player)
   {
-    this->Player->SetGain(gain);
+    vtkSMPropertyHelper(this->Player, "Gain").Set(gain);
+    this->Player->UpdateVTKObjects();
   }
-}
-
-double pqSonificationTransport::position() const
-{
-  return this->Player ? this->Player->Position() : 0.0;
 }
 
 bool pqSonificationTransport::playNotes(const QVector<int>& keys, double seconds, double a4)
 {
-  if (!this->ensureDevice())
+  vtkSMProxy* p = this->player();
+  if (!p)
   {
     return false;
   }
-  std::vector<sonicvolume::Mode> modes;
-  for (int i = 0; i < keys.size(); ++i)
-  {
-    sonicvolume::Mode mode;
-    mode.key = keys[i];
-    mode.frequency = sonicvolume::KeyToFrequency(keys[i], a4);
-    mode.onset = i * seconds;
-    mode.duration = seconds;
-    mode.amplitude = 0.5;
-    modes.push_back(mode);
-  }
-  sonicvolume::SynthParameters params;
-  params.sampleRate = 48000.0;
-  std::vector<float> samples;
-  sonicvolume::SynthReport report;
-  std::string error;
-  if (!sonicvolume::Synthesize(modes, seconds * keys.size(), params, samples, report, error) ||
-    !this->Player->SetAudio(samples, {}, params.sampleRate, error) || !this->Player->Play(error))
-  {
-    this->Error = QString::fromStdString(error);
-    return false;
-  }
+  vtkSMPropertyHelper(p, "NoteKeys").Set(keys.data(), static_cast<unsigned int>(keys.size()));
+  vtkSMPropertyHelper(p, "NoteDuration").Set(seconds);
+  vtkSMPropertyHelper(p, "NoteA4Frequency").Set(a4);
+  p->UpdateVTKObjects();
   this->StopAt = -1.0;
-  return true;
+  return this->command("PlayNotes");
 }
 
 int pqSonificationTransport::numberOfModes(pqPipelineSource* ray) const
@@ -321,28 +368,36 @@ QString pqSonificationTransport::playMode(pqPipelineSource* ray, int index)
     vtkDataArray* a = vtkDataArray::SafeDownCast(modes->GetColumnByName(name));
     return a ? a->GetTuple1(index) : 0.0;
   };
-  const double onset = value("Onset"), duration = value("Duration"), distance = value("Distance");
+  const double onset = value("Onset"), duration = value("Duration");
   const int key = static_cast<int>(value("MIDIKey"));
-  double a[3], b[3];
-  vtkSMPropertyHelper(ray->getProxy(), "Point1").Get(a, 3);
-  vtkSMPropertyHelper(ray->getProxy(), "Point2").Get(b, 3);
-  const double length = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
-    (b[2] - a[2]) * (b[2] - a[2]));
-  double x[3];
-  for (int c = 0; c < 3; ++c)
+  // Hear it: the ray's audio from the mode's onset for its duration. play() reads where the
+  // sound source is from the audio's field data, even when there is no device.
+  double gain = 1.0;
+  if (vtkSMProxy* p = this->player())
   {
-    x[c] = a[c] + (b[c] - a[c]) * (length > 0 ? distance / length : 0.0);
+    gain = vtkSMPropertyHelper(p, "Gain").GetAsDouble();
   }
-  QString text = tr("%1 at (%2, %3, %4), %5 s")
-                   .arg(QString::fromStdString(sonicvolume::KeyName(key)))
-                   .arg(x[0], 0, 'g', 4)
-                   .arg(x[1], 0, 'g', 4)
-                   .arg(x[2], 0, 'g', 4)
-                   .arg(onset, 0, 'f', 2);
-  // Hear it: the ray's audio from the mode's onset for its duration.
-  if (this->ensureDevice() && this->play({ ray }, false, this->Player->GetGain()))
+  const bool heard = this->play({ ray }, false, gain);
+  QString where;
+  if (this->HasScan)
   {
-    this->Player->Seek(onset);
+    // The sound source at the mode's onset: linear from ScanEntry to ScanExit in time.
+    const double f = this->ScanSeconds > 0 ? std::min(std::max(onset / this->ScanSeconds, 0.0), 1.0) : 0.0;
+    double x[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      x[c] = this->Entry[c] + f * (this->Exit[c] - this->Entry[c]);
+    }
+    where = tr(" at (%1, %2, %3)").arg(x[0], 0, 'g', 4).arg(x[1], 0, 'g', 4).arg(x[2], 0, 'g', 4);
+  }
+  QString text = tr("%1%2, %3 s")
+                   .arg(QString::fromStdString(vtkMIDIMapping::KeyName(key)))
+                   .arg(where)
+                   .arg(onset, 0, 'f', 2);
+  if (heard)
+  {
+    vtkSMPropertyHelper(this->Player, "Seek").Set(onset);
+    this->Player->UpdateProperty("Seek", 1); // forced: seeking twice to the same time works
     this->StopAt = onset + duration;
   }
   else
@@ -350,8 +405,8 @@ QString pqSonificationTransport::playMode(pqPipelineSource* ray, int index)
     text += tr(" (no audio device)");
   }
   this->View = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
-  this->showCursor(true);
-  this->placeCursor(this->ScanSeconds > 0 ? onset / this->ScanSeconds : 0.0);
+  this->showCursor(this->HasScan);
+  this->placeCursor(onset);
   return text;
 }
 
@@ -359,20 +414,18 @@ void pqSonificationTransport::tick()
 {
   if (!this->Player)
   {
+    this->Timer.stop();
     return;
   }
-  const double t = this->Player->Position();
+  const double t = this->position();
   if (this->StopAt >= 0.0 && t >= this->StopAt)
   {
-    this->Player->Pause();
+    this->command("Pause");
     this->StopAt = -1.0;
   }
-  if (this->ScanSeconds > 0)
-  {
-    this->placeCursor(t / this->ScanSeconds);
-  }
+  this->placeCursor(t);
   Q_EMIT this->positionChanged(t);
-  if (!this->Player->IsPlaying() && this->StopAt < 0.0)
+  if (!this->isPlaying() && this->StopAt < 0.0)
   {
     this->Timer.stop();
     Q_EMIT this->stateChanged();
@@ -409,12 +462,14 @@ void pqSonificationTransport::showCursor(bool show)
   this->View->render();
 }
 
-void pqSonificationTransport::placeCursor(double fraction)
+void pqSonificationTransport::placeCursor(double seconds)
 {
-  if (!this->View || !this->Cursor)
+  if (!this->View || !this->Cursor || !this->HasScan)
   {
     return;
   }
+  // The sound source moves linearly from ScanEntry (t = 0) to ScanExit (t = ScanDuration).
+  double fraction = this->ScanSeconds > 0 ? seconds / this->ScanSeconds : 0.0;
   fraction = std::min(std::max(fraction, 0.0), 1.0);
   double x[3], length2 = 0.0;
   for (int c = 0; c < 3; ++c)

@@ -1,8 +1,12 @@
-// Client-side playback for the Sonification dock: fetches the audio of the rays to the client
-// (ParaView's DataMover, so it works in client-server too), mixes the audible rays, plays them
-// through OpenAL (sonicvolume::AudioPlayer), and moves a cursor along the ray in the render
-// view in step with what is heard. Also plays single notes (the piano) and single modes (the
-// keyboard stepping).
+// Client-side playback for the Sonification dock, through the session's AudioPlayer proxy
+// (vtkSonicAudioPlayer, XML/SonicPlayback.xml), the same player pvpython's sonicvolume.play()
+// uses: one way to play. It fetches the audio of the rays to the client (ParaView's DataMover,
+// so it works in client-server too), mixes the audible rays, hands the table to the player and
+// drives it with proxy commands (Play, Pause, Stop, Seek, PlayNotes) and properties (Loop,
+// Gain, NoteKeys), reading Position/Playing/LastError back. A cursor moves along the ray in
+// the render view in step with what is heard: from the audio's field data ScanEntry (t = 0)
+// to ScanExit (t = ScanDuration), at the player's Position. Also plays notes (the piano, a
+// matched pattern) through the player's PlayNotes, and single modes (keyboard stepping).
 #ifndef pqSonificationTransport_h
 #define pqSonificationTransport_h
 
@@ -12,17 +16,15 @@
 #include <QTimer>
 #include <QVector>
 
-#include <memory>
+#include "vtkSmartPointer.h"
 
 class pqPipelineSource;
 class pqRenderView;
+class pqServer;
 class vtkActor;
+class vtkSMProxy;
 class vtkSphereSource;
 class vtkTable;
-namespace sonicvolume
-{
-class AudioPlayer;
-}
 
 class pqSonificationTransport : public QObject
 {
@@ -31,10 +33,11 @@ public:
   explicit pqSonificationTransport(QObject* parent = nullptr);
   ~pqSonificationTransport() override;
 
-  /// Opens the default device once; false (and errorString()) when there is none.
-  bool ensureDevice();
+  /// The AudioPlayer proxy of the active session (created on first use, not registered, so
+  /// state files do not hold it); nullptr without a session or the plugin's XML.
+  vtkSMProxy* player();
   QString errorString() const { return this->Error; }
-  bool isPlaying() const;
+  bool isPlaying();
 
   /// The rays to hear together (muted ones already left out by the caller); the cursor
   /// follows the first.
@@ -43,12 +46,13 @@ public:
   void stop();
   void setLoop(bool loop);
   void setGain(double gain);
-  /// Seconds into the current audio.
-  double position() const;
+  /// Seconds into the current audio (the player's Position).
+  double position();
 
   /// One short note at `midi` (A4 = `a4`), e.g. a piano key.
   bool playNote(int midi, double a4 = 440.0) { return this->playNotes({ midi }, 0.6, a4); }
-  /// Notes one after the other, `seconds` each (e.g. a matched pattern).
+  /// Notes one after the other, `seconds` each (e.g. a matched pattern): the player's
+  /// PlayNotes.
   bool playNotes(const QVector<int>& keys, double seconds, double a4 = 440.0);
   /// Mode `index` of `ray`: seeks to its onset, plays its duration, puts the cursor there.
   /// Returns a description "E4 at (x, y, z), 1.20 s" for the dock, or "" on failure.
@@ -65,17 +69,23 @@ Q_SIGNALS:
 
 private Q_SLOTS:
   void tick();
+  void forgetPlayer(pqServer* server);
 
 private:
-  void placeCursor(double fraction);
+  /// Invokes a command of the player; false (and Error = its LastError) when it failed.
+  bool command(const char* name);
+  /// Takes ScanEntry/ScanExit/ScanDuration from an audio table; false when it has none.
+  bool readScan(vtkTable* audio);
+  void placeCursor(double seconds);
   void showCursor(bool show);
 
-  std::unique_ptr<sonicvolume::AudioPlayer> Player;
-  bool DeviceTried = false;
+  vtkSmartPointer<vtkSMProxy> Player;
+  unsigned long ErrorObserver = 0;
   QString Error;
   QTimer Timer;
   double StopAt = -1.0; // stop when a single mode has been heard
-  // Where the first ray's scan enters and leaves the data, and how long its audio lasts.
+  // The first ray's sound source: from Entry (t = 0) to Exit (t = ScanSeconds).
+  bool HasScan = false;
   double Entry[3] = { 0, 0, 0 };
   double Exit[3] = { 0, 0, 0 };
   double ScanSeconds = 0.0;

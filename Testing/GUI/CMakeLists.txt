@@ -116,6 +116,35 @@ set_tests_properties(GUI.DockPlaysThroughOpenAL.Check PROPERTIES
   TIMEOUT ${_sonicvolume_gui_timeout}
   FIXTURES_REQUIRED sonicvolume_played)
 
+# The note preview from the dock: a click on the piano legend plays the key through the
+# AudioPlayer proxy's PlayNotes (the one way to play); OpenAL's wave-file backend records it and
+# check_previewed_note.py finds its spectral peak at a key of the legend. Same fixture steps.
+set(_sonicvolume_previewed_wave "${_sonicvolume_gui_test_dir}/DockPreviewsPianoKey.wav")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/alsoft-preview.conf"
+  "[general]\ndrivers=wave\n[wave]\nfile=${_sonicvolume_previewed_wave}\n")
+add_test(NAME GUI.DockPreviewsPianoKey.Clean
+  COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_previewed_wave}")
+set_tests_properties(GUI.DockPreviewsPianoKey.Clean PROPERTIES FIXTURES_SETUP sonicvolume_preview_clean)
+add_test(NAME GUI.DockPreviewsPianoKey
+  COMMAND ${_sonicvolume_with_xvfb}
+    "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
+      "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockPreviewsPianoKey.xml" --exit)
+set_tests_properties(GUI.DockPreviewsPianoKey PROPERTIES
+  LABELS "GUI"
+  ENVIRONMENT "ALSOFT_CONF=${CMAKE_CURRENT_BINARY_DIR}/alsoft-preview.conf"
+  TIMEOUT ${_sonicvolume_gui_timeout}
+  TIMEOUT_AFTER_MATCH "5;Couldn't find object"
+  FIXTURES_REQUIRED sonicvolume_preview_clean
+  FIXTURES_SETUP sonicvolume_previewed)
+add_test(NAME GUI.DockPreviewsPianoKey.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_previewed_note.py"
+    "${_sonicvolume_previewed_wave}")
+set_tests_properties(GUI.DockPreviewsPianoKey.Check PROPERTIES
+  LABELS "GUI"
+  TIMEOUT ${_sonicvolume_gui_timeout}
+  FIXTURES_REQUIRED sonicvolume_previewed)
+
 # State files: part 1 makes a ray in the dock, snaps it to z and saves the state; part 2 starts a
 # new client with --state on that file and compares its view (the restored ray along z) with the
 # baseline, after selecting the ray in the dock's list.

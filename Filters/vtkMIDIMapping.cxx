@@ -49,6 +49,16 @@ bool vtkMIDIMapping::ToCore(
   return mapping.Configure(p, error);
 }
 
+std::string vtkMIDIMapping::KeyName(int key)
+{
+  return sonicvolume::KeyName(key);
+}
+
+double vtkMIDIMapping::KeyToFrequency(double key, double a4Frequency)
+{
+  return sonicvolume::KeyToFrequency(key, a4Frequency);
+}
+
 void vtkMIDIMapping::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

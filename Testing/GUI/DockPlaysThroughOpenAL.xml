@@ -1,7 +1,7 @@
 <?xml version="1.0" ?>
 <!-- GUI playback test: Wavelet, New Ray in the Sonification dock, scan duration 0.5 s, Play,
-     then 20 no-op events (QtTesting waits at least 100 ms after each, so about 2 s pass while
-     OpenAL plays), then Stop. OpenAL runs on its wave-file backend (ALSOFT_CONF set by ctest), so
+     then a 2 s pause (QtTesting's "pause" keeps the event loop running while OpenAL plays), then
+     Stop. OpenAL runs on its wave-file backend (ALSOFT_CONF set by ctest), so
      what was played lands in a file that check_played_wave.py compares with the ray audio. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuSources" />
@@ -10,25 +10,6 @@
   <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/ScanRays/NewRay" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/ScanDuration" command="set_double" arguments="0.5" />
   <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Play" command="activate" arguments="" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
+  <pqevent object="pqClientMainWindow" command="pause" arguments="2000" />
   <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Stop" command="activate" arguments="" />
 </pqevents>

@@ -1,6 +1,6 @@
 <?xml version="1.0" ?>
 <!-- GUI note preview test: Wavelet, New Ray in the Sonification dock, a click on the piano
-     legend, then 15 no-op events (QtTesting waits at least 100 ms after each) while the 0.6 s
+     legend, then a 1.5 s pause (QtTesting's "pause" keeps the event loop running) while the 0.6 s
      note plays through the AudioPlayer proxy's PlayNotes on OpenAL's wave-file backend
      (ALSOFT_CONF set by ctest); check_previewed_note.py analyses the file. -->
 <pqevents>
@@ -10,19 +10,5 @@
   <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/ScanRays/NewRay" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/PianoLegend/PianoKeyboard" command="mousePress" arguments="1,1,0,60,20" />
   <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/PianoLegend/PianoKeyboard" command="mouseRelease" arguments="1,0,0,60,20" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Loop" command="set_boolean" arguments="false" />
+  <pqevent object="pqClientMainWindow" command="pause" arguments="1500" />
 </pqevents>

@@ -16,8 +16,10 @@ list(APPEND classes vtkSymmetryProbe vtkVortexDetection vtkVortexLatticeSource)
 
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
-  SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicMappingAdapter.cxx
-  PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicMappingAdapter.h)
+  SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicMappingAdapter.cxx SonicQueryOutputs.cxx
+    SonicQueryScan.cxx
+  PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicMappingAdapter.h SonicQueryOutputs.h
+    SonicQueryScan.h)
 
 # The core is linked privately: no VTK consumer sees its headers through this module.
 vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Core)

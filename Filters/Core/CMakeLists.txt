@@ -16,6 +16,8 @@ add_library(SonicVolumeCore STATIC
   ModalSynth.h
   NotePattern.cxx
   NotePattern.h
+  PatternScan.cxx
+  PatternScan.h
   RayMarch.cxx
   RayMarch.h
   ScaleMapping.cxx

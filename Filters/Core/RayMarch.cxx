@@ -377,8 +377,23 @@ bool ClipSegmentToBox(const double p1[3], const double p2[3], const double bound
   {
     return false; // a point, not a segment: at most one point in the box
   }
+  const double direction[3] = { p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2] };
   double lo = 0.0;
   double hi = 1.0;
+  if (!ClipLineToBox(p1, direction, bounds, lo, hi))
+  {
+    return false;
+  }
+  t0 = lo;
+  t1 = hi;
+  return true;
+}
+
+bool ClipLineToBox(const double origin[3], const double direction[3], const double bounds[6],
+  double& t0, double& t1)
+{
+  double lo = t0;
+  double hi = t1;
   for (int axis = 0; axis < 3; ++axis)
   {
     const double bmin = bounds[2 * axis];
@@ -387,19 +402,17 @@ bool ClipSegmentToBox(const double p1[3], const double p2[3], const double bound
     {
       return false;
     }
-    const double origin = p1[axis];
-    const double direction = p2[axis] - p1[axis];
-    if (direction == 0.0)
+    if (direction[axis] == 0.0)
     {
       // Parallel to this slab: inside it (faces included) or a miss.
-      if (origin < bmin || origin > bmax)
+      if (origin[axis] < bmin || origin[axis] > bmax)
       {
         return false;
       }
       continue;
     }
-    double ta = (bmin - origin) / direction;
-    double tb = (bmax - origin) / direction;
+    double ta = (bmin - origin[axis]) / direction[axis];
+    double tb = (bmax - origin[axis]) / direction[axis];
     if (ta > tb)
     {
       std::swap(ta, tb);

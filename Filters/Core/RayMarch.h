@@ -44,6 +44,12 @@ struct ModalArea
 bool ClipSegmentToBox(const double p1[3], const double p2[3], const double bounds[6], double& t0,
   double& t1);
 
+/// The same for the line origin + t direction: narrows [t0, t1] (in/out, the part of the line
+/// of interest) to the part inside the box. On a miss (or a single point) returns false and
+/// leaves t0, t1 unchanged. ClipSegmentToBox is this line clipping with [0, 1].
+bool ClipLineToBox(const double origin[3], const double direction[3], const double bounds[6],
+  double& t0, double& t1);
+
 /// A regular grid (vtkImageData-like): point (i, j, k) sits at origin + (i, j, k) * spacing.
 /// `value(i, j, k)` returns the scalar at a point (NaN allowed). Dimensions of 1 along an axis
 /// are allowed (2D and 1D grids): that axis is then not interpolated.

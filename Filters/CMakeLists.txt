@@ -19,9 +19,9 @@ list(APPEND classes vtkSymmetryProbe vtkVortexDetection vtkVortexLatticeSource)
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
   SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicFieldAccess.cxx
-    SonicMappingHolder.cxx
+    SonicMappingHolder.cxx SonicQueryOutputs.cxx SonicQueryScan.cxx
   PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicFieldAccess.h
-    SonicMappingHolder.h)
+    SonicMappingHolder.h SonicQueryOutputs.h SonicQueryScan.h)
 
 # The plain libraries are linked privately: no VTK consumer sees their headers through this
 # module.

@@ -17,7 +17,9 @@ list(APPEND classes vtkSymmetryProbe vtkVortexDetection vtkVortexLatticeSource)
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
   SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicMappingAdapter.cxx
-  PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicMappingAdapter.h)
+    SonicFieldSampler.cxx SonicScanOutputs.cxx SonicScanParallel.cxx
+  PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicMappingAdapter.h
+    SonicFieldSampler.h SonicScanOutputs.h SonicScanParallel.h)
 
 # The core is linked privately: no VTK consumer sees its headers through this module.
 vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Core)

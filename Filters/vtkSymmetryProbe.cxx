@@ -2,37 +2,31 @@
 
 #include "ModalSynth.h"
 #include "RayMarch.h"
+#include "RayScan.h"
 #include "ScaleMapping.h"
 #include "SonicAllCoresScope.h"
+#include "SonicFieldSampler.h"
 #include "SonicLargeArrays.h"
 #include "SonicMappingAdapter.h"
+#include "SonicScanOutputs.h"
 #include "SymmetryProbe.h"
 
-#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
-#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
 #include "vtkMIDIMapping.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkStringArray.h"
 #include "vtkTable.h"
 
 #include <algorithm>
-#include <new>
+#include <array>
 #include <cmath>
-#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkSymmetryProbe);
@@ -40,36 +34,191 @@ vtkStandardNewMacro(vtkSymmetryProbe);
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 
-
-// The mode sounding at time t (onset <= t < onset + duration), or -1.
-int ModeAt(const std::vector<sonicvolume::Mode>& modes, double t)
+// The mapping of both rays: the custom range or the array's finite range, with the probe's
+// own continuous-pitch choice. False with a message.
+bool ProbeMapping(vtkSymmetryProbe* self, vtkDataArray* array, int component,
+  sonicvolume::ScaleMapping& mapping)
 {
-  auto it = std::upper_bound(modes.begin(), modes.end(), t,
-    [](double time, const sonicvolume::Mode& m) { return time < m.onset; });
-  if (it == modes.begin())
+  std::string error;
+  double range[2];
+  vtkMIDIMapping* settings = self->GetMapping();
+  if (settings->GetUseCustomRange())
   {
-    return -1;
+    settings->GetCustomRange(range);
+    if (!(std::isfinite(range[0]) && std::isfinite(range[1]) && range[1] > range[0]))
+    {
+      vtkErrorWithObjectMacro(
+        self, "Symmetry Probe: the custom range must satisfy min < max with finite values.");
+      return false;
+    }
   }
-  --it;
-  return t < it->onset + it->duration ? static_cast<int>(it - modes.begin()) : -1;
+  else if (!sonicvolume::adapter::FiniteRange(array, component, range))
+  {
+    vtkErrorWithObjectMacro(self, "Symmetry Probe: '" << (array->GetName() ? array->GetName() : "")
+                                                      << "' has no finite value.");
+    return false;
+  }
+  if (!sonicvolume::adapter::Configure(settings, range[0], range[1], mapping, error))
+  {
+    vtkErrorWithObjectMacro(self, "Symmetry Probe: " << error << ".");
+    return false;
+  }
+  if (mapping.IsContinuous() != self->GetContinuousPitch())
+  {
+    sonicvolume::MappingParameters p = mapping.Parameters();
+    p.continuousPitch = self->GetContinuousPitch();
+    mapping.Configure(p, error);
+  }
+  if (mapping.IsDegenerate())
+  {
+    vtkWarningWithObjectMacro(self, "Symmetry Probe: the field is constant; both rays sound the tonic.");
+  }
+  return true;
 }
 
-vtkSmartPointer<vtkDoubleArray> DoubleColumn(const char* name)
+void ReadModeSettings(
+  vtkSymmetryProbe* self, sonicvolume::TimeMapping& time, sonicvolume::AmplitudeModel& amplitude)
 {
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  return a;
+  time.mode = self->GetTimeMode() == vtkSymmetryProbe::SCAN_SPEED
+    ? sonicvolume::TimeMapping::ScanSpeed
+    : sonicvolume::TimeMapping::TotalDuration;
+  time.speed = self->GetScanSpeed();
+  time.totalDuration = self->GetTotalDuration();
+  amplitude.mode = sonicvolume::AmplitudeModel::Absorption;
+  amplitude.initialAmplitude = self->GetInitialAmplitude();
+  amplitude.absorption = self->GetAbsorption();
+  amplitude.origin = self->GetAbsorptionOrigin() == vtkSymmetryProbe::RAY_START
+    ? sonicvolume::AmplitudeModel::RayStart
+    : sonicvolume::AmplitudeModel::DataEntry;
 }
 
-vtkSmartPointer<vtkIntArray> IntColumn(const char* name)
+// Both channels are synthesised to peak 1 at most; the pair is limited together afterwards.
+bool ReadSynthSettings(vtkSymmetryProbe* self, sonicvolume::SynthParameters& synth)
 {
-  auto a = vtkSmartPointer<vtkIntArray>::New();
-  a->SetName(name);
-  return a;
+  const int envelope = self->GetEnvelope();
+  synth.sampleRate = self->GetSampleRate();
+  synth.envelope = envelope == vtkSymmetryProbe::PAPER
+    ? sonicvolume::SynthParameters::Paper
+    : (envelope == vtkSymmetryProbe::EXPONENTIAL_IN_TIME
+          ? sonicvolume::SynthParameters::ExponentialInTime
+          : sonicvolume::SynthParameters::NonOverlapping);
+  synth.decayLevel = self->GetDecayLevel();
+  synth.attack = self->GetAttack();
+  synth.release = self->GetRelease();
+  synth.normalization = sonicvolume::SynthParameters::Limit;
+  synth.peakLevel = 1.0;
+  if (!(self->GetMaximumDuration() > 0.0) || !(self->GetSampleRate() > 0.0) ||
+    !(self->GetPeakLevel() > 0.0 && self->GetPeakLevel() <= 1.0))
+  {
+    vtkErrorWithObjectMacro(self, "Symmetry Probe: SampleRate and MaximumDuration must be "
+                                  "positive and PeakLevel in (0, 1].");
+    return false;
+  }
+  synth.maxSamples =
+    static_cast<std::int64_t>(std::ceil(self->GetMaximumDuration() * self->GetSampleRate()));
+  return true;
+}
+
+std::array<double, 6> Ends(const double p1[3], const double p2[3])
+{
+  return { p1[0], p1[1], p1[2], p2[0], p2[1], p2[2] };
+}
+
+// Both rays must cross the data; a difference in length or in the part inside is a warning.
+bool CheckRays(vtkSymmetryProbe* self, const sonicvolume::ScanRay& rayA, const sonicvolume::ScanRay& rayB)
+{
+  if (!rayA.hit || !rayB.hit)
+  {
+    vtkErrorWithObjectMacro(self, "Symmetry Probe: ray " << (rayA.hit ? "B" : "A") << " misses the data.");
+    return false;
+  }
+  const double lengthA = rayA.length, lengthB = rayB.length;
+  const double insideA = rayA.exit - rayA.entry, insideB = rayB.exit - rayB.entry;
+  if (std::fabs(lengthA - lengthB) > 1e-9 * std::max(lengthA, lengthB) ||
+    std::fabs(rayA.entry - rayB.entry) > 1e-9 * lengthA || std::fabs(insideA - insideB) > 1e-9 * lengthA)
+  {
+    vtkWarningWithObjectMacro(self, "Symmetry Probe: the rays differ in length or in the part inside the data (A: "
+      << insideA << " from " << rayA.entry << ", B: " << insideB << " from " << rayB.entry
+      << "); the comparison covers what both see.");
+  }
+  return true;
+}
+
+// Modes: each ray's own areas (in the scan), and what sounds: with common timing B on A's areas.
+bool SoundingModes(vtkSymmetryProbe* self, sonicvolume::RayScan& scan,
+  const sonicvolume::RegularGrid& grid, std::vector<std::vector<sonicvolume::Mode>>& sound)
+{
+  std::string error;
+  const sonicvolume::ScaleMapping& mapping = scan.Mapping();
+  const sonicvolume::ScanRay& rayA = scan.Rays()[0];
+  const sonicvolume::ScanRay& rayB = scan.Rays()[1];
+  sonicvolume::TimeMapping time;
+  sonicvolume::AmplitudeModel amplitude;
+  ReadModeSettings(self, time, amplitude);
+  if (!scan.BuildModes(time, amplitude, error))
+  {
+    vtkErrorWithObjectMacro(self, "Symmetry Probe: " << error << ".");
+    return false;
+  }
+  const std::vector<sonicvolume::Mode>& ownA = scan.Modes()[0];
+  const std::vector<sonicvolume::Mode>& ownB = scan.Modes()[1];
+  sound.assign(2, std::vector<sonicvolume::Mode>());
+  if (self->GetTiming() == vtkSymmetryProbe::COMMON)
+  {
+    // Both from the same exact integrals over A's intervals, so that equal fields give equal
+    // pitches to round-off.
+    const std::vector<double> meansA =
+      sonicvolume::AreaMeans(grid, rayA.p1, rayA.p2, rayA.areas, mapping, error);
+    const std::vector<double> meansB =
+      sonicvolume::AreaMeans(grid, rayB.p1, rayB.p2, rayA.areas, mapping, error);
+    if (!error.empty())
+    {
+      vtkErrorWithObjectMacro(self, "Symmetry Probe: " << error << ".");
+      return false;
+    }
+    sound[0] = sonicvolume::CommonTimingModes(ownA, meansA, mapping);
+    sound[1] = sonicvolume::CommonTimingModes(ownA, meansB, mapping);
+  }
+  else
+  {
+    sound[0] = ownA;
+    sound[1] = ownB;
+  }
+  return true;
+}
+
+// Modes at or above the Nyquist frequency are left out by the synthesiser: say so.
+void WarnAboveNyquist(vtkSymmetryProbe* self, const std::vector<std::vector<sonicvolume::Mode>>& sound)
+{
+  const double rate = self->GetSampleRate();
+  sonicvolume::NyquistCount nyquist;
+  sonicvolume::CountAboveNyquist(sound[0], rate, nyquist);
+  sonicvolume::CountAboveNyquist(sound[1], rate, nyquist);
+  const std::string message = sonicvolume::NyquistMessage(nyquist, rate);
+  if (!message.empty())
+  {
+    vtkWarningWithObjectMacro(self, "Symmetry Probe: " << message << ". Lower A4Frequency or raise SampleRate.");
+  }
+}
+
+// What sounds gives cents and beats; each ray's own areas give onsets and notes.
+sonicvolume::ProbeSummary Combined(
+  const sonicvolume::ProbeSummary& soundSummary, const sonicvolume::ProbeSummary& ownSummary)
+{
+  sonicvolume::ProbeSummary summary = soundSummary;
+  summary.maxAbsOnsetShift = ownSummary.maxAbsOnsetShift;
+  summary.sameKeys = ownSummary.sameKeys;
+  summary.unpairedA = ownSummary.unpairedA;
+  summary.unpairedB = ownSummary.unpairedB;
+  if (!ownSummary.sameKeys)
+  {
+    summary.paired = ownSummary.paired;
+  }
+  return summary;
 }
 } // namespace
+
 
 vtkSymmetryProbe::vtkSymmetryProbe()
   : Mapping(vtkSmartPointer<vtkMIDIMapping>::New())
@@ -291,365 +440,92 @@ int vtkSymmetryProbe::RequestData(
   }
   std::string error;
   int component = 0;
+  sonicvolume::ScaleMapping mapping;
   if (!sonicvolume::adapter::SelectComponent(this->Mapping, array, component, error))
   {
     vtkErrorMacro("Symmetry Probe: " << error << ".");
     return 0;
   }
-  double range[2];
-  if (this->Mapping->GetUseCustomRange())
+  double a1[3], a2[3], b1[3], b2[3];
+  if (!ProbeMapping(this, array, component, mapping) || !this->RayB(inputVector, a1, a2, b1, b2))
   {
-    this->Mapping->GetCustomRange(range);
-    if (!(std::isfinite(range[0]) && std::isfinite(range[1]) && range[1] > range[0]))
-    {
-      vtkErrorMacro("Symmetry Probe: the custom range must satisfy min < max with finite values.");
-      return 0;
-    }
-  }
-  else if (!sonicvolume::adapter::FiniteRange(array, component, range))
-  {
-    vtkErrorMacro("Symmetry Probe: '" << (array->GetName() ? array->GetName() : "") << "' has no finite value.");
     return 0;
-  }
-  sonicvolume::ScaleMapping mapping;
-  if (!sonicvolume::adapter::Configure(this->Mapping, range[0], range[1], mapping, error))
-  {
-    vtkErrorMacro("Symmetry Probe: " << error << ".");
-    return 0;
-  }
-  if (mapping.IsContinuous() != this->ContinuousPitch)
-  {
-    sonicvolume::MappingParameters p = mapping.Parameters();
-    p.continuousPitch = this->ContinuousPitch;
-    mapping.Configure(p, error);
-  }
-  if (mapping.IsDegenerate())
-  {
-    vtkWarningMacro("Symmetry Probe: the field is constant; both rays sound the tonic.");
   }
 
-  double a1[3], a2[3], b1[3], b2[3];
-  if (!this->RayB(inputVector, a1, a2, b1, b2))
-  {
-    return 0;
-  }
-  const double lengthA = std::sqrt((a2[0] - a1[0]) * (a2[0] - a1[0]) + (a2[1] - a1[1]) * (a2[1] - a1[1]) +
-    (a2[2] - a1[2]) * (a2[2] - a1[2]));
-  const double lengthB = std::sqrt((b2[0] - b1[0]) * (b2[0] - b1[0]) + (b2[1] - b1[1]) * (b2[1] - b1[1]) +
-    (b2[2] - b1[2]) * (b2[2] - b1[2]));
-  if (!(lengthA > 0.0) || !(lengthB > 0.0) || !std::isfinite(lengthA) || !std::isfinite(lengthB))
+  // March both rays with the core scan (quantised areas; continuous frequencies from means).
+  sonicvolume::RayScan scan;
+  scan.SetMapping(mapping);
+  if (!scan.SetRays({ Ends(a1, a2), Ends(b1, b2) }, error))
   {
     vtkErrorMacro("Symmetry Probe: each ray needs two distinct finite end points.");
     return 0;
   }
-
-  // March both rays (quantised areas; continuous frequencies from their means).
-  const sonicvolume::RegularGrid grid = sonicvolume::adapter::GridOf(image, array, component);
-  sonicvolume::MarchReport reportA, reportB;
-  auto progressA = [this](double done) {
-    this->UpdateProgress(0.3 * done);
-    return !this->GetAbortExecute();
-  };
-  auto progressB = [this](double done) {
-    this->UpdateProgress(0.3 + 0.3 * done);
-    return !this->GetAbortExecute();
-  };
-  const std::vector<sonicvolume::ModalArea> areasA = sonicvolume::adapter::MarchImage(image, grid, mapping, a1, a2, reportA, progressA);
-  const std::vector<sonicvolume::ModalArea> areasB = sonicvolume::adapter::MarchImage(image, grid, mapping, b1, b2, reportB, progressB);
-  if (reportA.aborted || reportB.aborted)
+  const sonicvolume::GridField field = sonicvolume::adapter::ImageField(image, array, component);
+  for (std::size_t j = 0; j < 2; ++j)
   {
-    return 0;
-  }
-  if (!reportA.hit || !reportB.hit)
-  {
-    vtkErrorMacro("Symmetry Probe: ray " << (reportA.hit ? "B" : "A") << " misses the data.");
-    return 0;
-  }
-  const double insideA = reportA.exit - reportA.entry, insideB = reportB.exit - reportB.entry;
-  if (std::fabs(lengthA - lengthB) > 1e-9 * std::max(lengthA, lengthB) ||
-    std::fabs(reportA.entry - reportB.entry) > 1e-9 * lengthA || std::fabs(insideA - insideB) > 1e-9 * lengthA)
-  {
-    vtkWarningMacro("Symmetry Probe: the rays differ in length or in the part inside the data (A: "
-      << insideA << " from " << reportA.entry << ", B: " << insideB << " from " << reportB.entry
-      << "); the comparison covers what both see.");
-  }
-
-  // Modes: each ray's own areas, and B on A's areas (common timing).
-  sonicvolume::TimeMapping time;
-  time.mode = this->TimeMode == SCAN_SPEED ? sonicvolume::TimeMapping::ScanSpeed : sonicvolume::TimeMapping::TotalDuration;
-  time.speed = this->ScanSpeed;
-  time.totalDuration = this->TotalDuration;
-  sonicvolume::AmplitudeModel amplitude;
-  amplitude.mode = sonicvolume::AmplitudeModel::Absorption;
-  amplitude.initialAmplitude = this->InitialAmplitude;
-  amplitude.absorption = this->Absorption;
-  amplitude.origin = this->AbsorptionOrigin == RAY_START ? sonicvolume::AmplitudeModel::RayStart
-                                                         : sonicvolume::AmplitudeModel::DataEntry;
-  std::vector<sonicvolume::Mode> ownA, ownB;
-  if (!sonicvolume::BuildModes(areasA, mapping, reportA.entry, reportA.exit, time, amplitude, ownA, error) ||
-    !sonicvolume::BuildModes(areasB, mapping, reportB.entry, reportB.exit, time, amplitude, ownB, error))
-  {
-    vtkErrorMacro("Symmetry Probe: " << error << ".");
-    return 0;
-  }
-  std::vector<sonicvolume::Mode> soundA, soundB;
-  if (this->Timing == COMMON)
-  {
-    // Both from the same exact integrals over A's intervals, so that equal fields give equal
-    // pitches to round-off.
-    const std::vector<double> meansA = sonicvolume::AreaMeans(grid, a1, a2, areasA, mapping, error);
-    const std::vector<double> meansB = sonicvolume::AreaMeans(grid, b1, b2, areasA, mapping, error);
-    if (!error.empty())
+    auto progress = [this, j](double done) {
+      this->UpdateProgress(0.3 * (j + done));
+      return !this->GetAbortExecute();
+    };
+    if (!scan.MarchExact(j, field, progress))
     {
-      vtkErrorMacro("Symmetry Probe: " << error << ".");
-      return 0;
+      return 0; // aborted
     }
-    soundA = sonicvolume::CommonTimingModes(ownA, meansA, mapping);
-    soundB = sonicvolume::CommonTimingModes(ownA, meansB, mapping);
   }
-  else
+  const sonicvolume::ScanRay& rayA = scan.Rays()[0];
+  const sonicvolume::ScanRay& rayB = scan.Rays()[1];
+  if (!CheckRays(this, rayA, rayB))
   {
-    soundA = ownA;
-    soundB = ownB;
+    return 0;
   }
+
+  // Modes: each ray's own areas, and (common timing) B on A's areas.
+  std::vector<std::vector<sonicvolume::Mode>> sound;
+  if (!SoundingModes(this, scan, field.grid, sound))
+  {
+    return 0;
+  }
+  const std::vector<sonicvolume::Mode>& ownA = scan.Modes()[0];
+  const std::vector<sonicvolume::Mode>& ownB = scan.Modes()[1];
 
   // Audio: one gain for both channels.
   sonicvolume::SynthParameters synth;
-  synth.sampleRate = this->SampleRate;
-  synth.envelope = this->Envelope == PAPER ? sonicvolume::SynthParameters::Paper
-    : (this->Envelope == EXPONENTIAL_IN_TIME ? sonicvolume::SynthParameters::ExponentialInTime
-                                             : sonicvolume::SynthParameters::NonOverlapping);
-  synth.decayLevel = this->DecayLevel;
-  synth.attack = this->Attack;
-  synth.release = this->Release;
-  synth.normalization = sonicvolume::SynthParameters::Limit;
-  synth.peakLevel = 1.0;
-  if (!(this->MaximumDuration > 0.0) || !(this->SampleRate > 0.0) ||
-    !(this->PeakLevel > 0.0 && this->PeakLevel <= 1.0))
+  if (!ReadSynthSettings(this, synth))
   {
-    vtkErrorMacro("Symmetry Probe: SampleRate and MaximumDuration must be positive and PeakLevel in (0, 1].");
     return 0;
   }
-  synth.maxSamples = static_cast<std::int64_t>(std::ceil(this->MaximumDuration * this->SampleRate));
-  const double durationA = this->TimeMode == SCAN_SPEED ? insideA / this->ScanSpeed : this->TotalDuration;
-  const double durationB = this->Timing == COMMON
-    ? durationA
-    : (this->TimeMode == SCAN_SPEED ? insideB / this->ScanSpeed : this->TotalDuration);
-  {
-    // Modes at or above the Nyquist frequency are left out by the synthesiser: say so.
-    sonicvolume::NyquistCount nyquist;
-    sonicvolume::CountAboveNyquist(soundA, this->SampleRate, nyquist);
-    sonicvolume::CountAboveNyquist(soundB, this->SampleRate, nyquist);
-    const std::string message = sonicvolume::NyquistMessage(nyquist, this->SampleRate);
-    if (!message.empty())
-    {
-      vtkWarningMacro("Symmetry Probe: " << message << ". Lower A4Frequency or raise SampleRate.");
-    }
-  }
-  std::vector<float> left, right;
-  sonicvolume::SynthReport synthA, synthB;
+  const double durationA = scan.Durations()[0];
+  const double durationB = this->Timing == COMMON ? durationA : scan.Durations()[1];
+  WarnAboveNyquist(this, sound);
+  std::vector<std::vector<float>> channels;
+  std::vector<sonicvolume::SynthReport> reports;
   auto synthProgress = [this](double done) {
     this->UpdateProgress(0.6 + 0.3 * done);
     return !this->GetAbortExecute();
   };
-  if (!sonicvolume::Synthesize(soundA, durationA, synth, left, synthA, error, synthProgress) ||
-    !sonicvolume::Synthesize(soundB, durationB, synth, right, synthB, error, synthProgress))
+  if (!sonicvolume::SynthesizeRays(
+        sound, { durationA, durationB }, synth, channels, reports, error, synthProgress))
   {
     vtkErrorMacro("Symmetry Probe: " << error << ".");
     return 0;
   }
-  const std::size_t length = std::max(left.size(), right.size());
-  left.resize(length, 0.0f);
-  right.resize(length, 0.0f);
-  // Undo the per-channel limiting, then limit the pair (or the mix) as one.
-  const double common = std::min(synthA.gain, synthB.gain);
-  const float ga = static_cast<float>(common / synthA.gain), gb = static_cast<float>(common / synthB.gain);
-  double peak = 0.0;
-  for (std::size_t n = 0; n < length; ++n)
-  {
-    left[n] *= ga;
-    right[n] *= gb;
-    peak = std::max(peak, this->PlayMode == MIXED ? 0.5 * std::fabs(double(left[n]) + right[n])
-                                                   : std::max(std::fabs(double(left[n])), std::fabs(double(right[n]))));
-  }
-  const double limit = peak > this->PeakLevel ? this->PeakLevel / peak : 1.0;
-  vtkNew<vtkDoubleArray> timeColumn;
-  timeColumn->SetName("Time");
-  if (!sonicvolume::adapter::AllocateTuples(timeColumn, static_cast<vtkIdType>(length)))
-  {
-    throw std::bad_alloc(); // VTK reported it; ProcessRequest turns it into an error
-  }
-  for (std::size_t n = 0; n < length; ++n)
-  {
-    timeColumn->SetValue(static_cast<vtkIdType>(n), static_cast<double>(n) / this->SampleRate);
-  }
-  audio->AddColumn(timeColumn);
-  const float cap = static_cast<float>(this->PeakLevel);
-  auto clamp = [cap](double x) { return static_cast<float>(std::max(-double(cap), std::min(double(cap), x))); };
-  if (this->PlayMode == MIXED)
-  {
-    vtkNew<vtkFloatArray> mono;
-    mono->SetName("Mono");
-    if (!sonicvolume::adapter::AllocateTuples(mono, static_cast<vtkIdType>(length)))
-    {
-      throw std::bad_alloc();
-    }
-    for (std::size_t n = 0; n < length; ++n)
-    {
-      mono->SetValue(static_cast<vtkIdType>(n), clamp(0.5 * (double(left[n]) + right[n]) * limit));
-    }
-    audio->AddColumn(mono);
-  }
-  else
-  {
-    vtkNew<vtkFloatArray> l, r;
-    l->SetName("Left");
-    r->SetName("Right");
-    if (!sonicvolume::adapter::AllocateTuples(l, static_cast<vtkIdType>(length)) ||
-      !sonicvolume::adapter::AllocateTuples(r, static_cast<vtkIdType>(length)))
-    {
-      throw std::bad_alloc();
-    }
-    for (std::size_t n = 0; n < length; ++n)
-    {
-      l->SetValue(static_cast<vtkIdType>(n), clamp(left[n] * limit));
-      r->SetValue(static_cast<vtkIdType>(n), clamp(right[n] * limit));
-    }
-    audio->AddColumn(l);
-    audio->AddColumn(r);
-  }
-  vtkNew<vtkDoubleArray> rate;
-  rate->SetName("SampleRate");
-  rate->InsertNextValue(this->SampleRate);
-  audio->GetFieldData()->AddArray(rate);
+  sonicvolume::adapter::WriteProbeAudio(audio, channels[0], channels[1], reports[0].gain,
+    reports[1].gain, this->PlayMode == MIXED, this->PeakLevel, this->SampleRate);
+  const std::size_t length = channels[0].size();
 
   // Comparisons: what sounds (cents, beats) and each ray's own areas (onsets, notes).
   sonicvolume::ProbeSummary soundSummary, ownSummary;
-  const std::vector<sonicvolume::ModePairing> soundPairs = sonicvolume::CompareModes(soundA, soundB, soundSummary, this->Timing == COMMON);
+  const std::vector<sonicvolume::ModePairing> soundPairs =
+    sonicvolume::CompareModes(sound[0], sound[1], soundSummary, this->Timing == COMMON);
   const std::vector<sonicvolume::ModePairing> ownPairs = sonicvolume::CompareModes(ownA, ownB, ownSummary);
-  sonicvolume::ProbeSummary summary = soundSummary;
-  summary.maxAbsOnsetShift = ownSummary.maxAbsOnsetShift;
-  summary.sameKeys = ownSummary.sameKeys;
-  summary.unpairedA = ownSummary.unpairedA;
-  summary.unpairedB = ownSummary.unpairedB;
-  if (!ownSummary.sameKeys)
-  {
-    summary.paired = ownSummary.paired;
-  }
+  const sonicvolume::ProbeSummary summary = Combined(soundSummary, ownSummary);
   this->Summary = sonicvolume::SummaryText(summary);
   this->MaximumCents = summary.maxAbsCents;
   this->RmsCents = summary.rmsCents;
-
-  // Output 2: per mode pair.
-  {
-    std::vector<double> shiftOfA(ownA.size(), NaN);
-    for (const sonicvolume::ModePairing& p : ownPairs)
-    {
-      if (p.a >= 0 && p.b >= 0)
-      {
-        shiftOfA[p.a] = p.onsetShift;
-      }
-    }
-    auto pair = IntColumn("Pair");
-    auto onsetA = DoubleColumn("OnsetA"), onsetB = DoubleColumn("OnsetB");
-    auto durA = DoubleColumn("DurationA"), durB = DoubleColumn("DurationB");
-    auto keyA = IntColumn("KeyA"), keyB = IntColumn("KeyB");
-    auto fA = DoubleColumn("FrequencyA"), fB = DoubleColumn("FrequencyB");
-    auto cents = DoubleColumn("Cents"), beat = DoubleColumn("BeatFrequency"), shift = DoubleColumn("OnsetShift");
-    int index = 0;
-    for (const sonicvolume::ModePairing& p : soundPairs)
-    {
-      const sonicvolume::Mode* ma = p.a >= 0 ? &soundA[p.a] : nullptr;
-      const sonicvolume::Mode* mb = p.b >= 0 ? &soundB[p.b] : nullptr;
-      pair->InsertNextValue(index++);
-      onsetA->InsertNextValue(ma ? ma->onset : NaN);
-      onsetB->InsertNextValue(mb ? mb->onset : NaN);
-      durA->InsertNextValue(ma ? ma->duration : NaN);
-      durB->InsertNextValue(mb ? mb->duration : NaN);
-      keyA->InsertNextValue(ma ? ma->key : sonicvolume::SilentKey);
-      keyB->InsertNextValue(mb ? mb->key : sonicvolume::SilentKey);
-      fA->InsertNextValue(ma ? ma->frequency : 0.0);
-      fB->InsertNextValue(mb ? mb->frequency : 0.0);
-      cents->InsertNextValue(p.cents);
-      beat->InsertNextValue(p.beat);
-      // With common timing A's sounding modes are A's own; with own timing likewise.
-      shift->InsertNextValue(p.a >= 0 && p.a < static_cast<int>(shiftOfA.size()) ? shiftOfA[p.a] : NaN);
-    }
-    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ pair, onsetA, onsetB, durA,
-           durB, keyA, keyB, fA, fB, cents, beat, shift })
-    {
-      perMode->AddColumn(a);
-    }
-    vtkFieldData* fd = perMode->GetFieldData();
-    vtkNew<vtkStringArray> text;
-    text->SetName("SymmetrySummary");
-    text->InsertNextValue(this->Summary);
-    fd->AddArray(text);
-    const std::pair<const char*, double> values[] = { { "MaximumCents", summary.maxAbsCents },
-      { "RmsCents", summary.rmsCents }, { "MaximumBeat", summary.maxBeat },
-      { "MaximumOnsetShift", summary.maxAbsOnsetShift } };
-    for (const auto& v : values)
-    {
-      vtkNew<vtkDoubleArray> a;
-      a->SetName(v.first);
-      a->InsertNextValue(v.second);
-      fd->AddArray(a);
-    }
-    vtkNew<vtkIntArray> same;
-    same->SetName("SameNotes");
-    same->InsertNextValue(summary.sameKeys ? 1 : 0);
-    fd->AddArray(same);
-    sonicvolume::adapter::RecordMapping(mapping, array->GetName(), component, fd);
-    audio->GetFieldData()->AddArray(text);
-  }
-
-  // Output 1: per time.
-  {
-    const int rows = std::max(1, this->Resolution);
-    const double total = static_cast<double>(length) / this->SampleRate;
-    auto t = DoubleColumn("Time"), fA = DoubleColumn("FrequencyA"), fB = DoubleColumn("FrequencyB"),
-         cents = DoubleColumn("Cents"), beat = DoubleColumn("BeatFrequency");
-    auto kA = IntColumn("KeyA"), kB = IntColumn("KeyB"), both = IntColumn("BothSounding");
-    for (int r = 0; r < rows; ++r)
-    {
-      const double tr = (r + 0.5) / rows * total;
-      const int ia = ModeAt(soundA, tr), ib = ModeAt(soundB, tr);
-      const double fa = ia >= 0 && soundA[ia].key != sonicvolume::SilentKey ? soundA[ia].frequency : 0.0;
-      const double fb = ib >= 0 && soundB[ib].key != sonicvolume::SilentKey ? soundB[ib].frequency : 0.0;
-      const bool sounding = fa > 0.0 && fb > 0.0;
-      t->InsertNextValue(tr);
-      fA->InsertNextValue(fa);
-      fB->InsertNextValue(fb);
-      cents->InsertNextValue(sounding ? 1200.0 * std::log2(fb / fa) : 0.0);
-      beat->InsertNextValue(sounding ? std::fabs(fa - fb) : 0.0);
-      kA->InsertNextValue(ia >= 0 ? soundA[ia].key : sonicvolume::SilentKey);
-      kB->InsertNextValue(ib >= 0 ? soundB[ib].key : sonicvolume::SilentKey);
-      both->InsertNextValue(sounding ? 1 : 0);
-    }
-    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ t, fA, fB, cents, beat, kA, kB, both })
-    {
-      perTime->AddColumn(a);
-    }
-    perTime->GetFieldData()->PassData(perMode->GetFieldData());
-  }
-
-  // Output 3: the rays.
-  {
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> lines;
-    const vtkIdType ra[2] = { points->InsertNextPoint(a1), points->InsertNextPoint(a2) };
-    const vtkIdType rb[2] = { points->InsertNextPoint(b1), points->InsertNextPoint(b2) };
-    lines->InsertNextCell(2, ra);
-    lines->InsertNextCell(2, rb);
-    raysOut->SetPoints(points);
-    raysOut->SetLines(lines);
-    auto member = IntColumn("Member");
-    member->InsertNextValue(0);
-    member->InsertNextValue(1);
-    raysOut->GetCellData()->AddArray(member);
-    raysOut->GetCellData()->SetActiveScalars("Member");
-  }
+  sonicvolume::adapter::WriteProbeComparison(perTime, perMode, audio, sound[0], sound[1],
+    soundPairs, ownPairs, ownA.size(), summary, this->Summary, std::max(1, this->Resolution),
+    static_cast<double>(length) / this->SampleRate, mapping, array->GetName(), component);
+  sonicvolume::adapter::WriteProbeRays(raysOut, rayA, rayB);
   this->UpdateProgress(1.0);
   return 1;
 }

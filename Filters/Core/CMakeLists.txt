@@ -18,6 +18,8 @@ add_library(SonicVolumeCore STATIC
   NotePattern.h
   RayMarch.cxx
   RayMarch.h
+  RayScan.cxx
+  RayScan.h
   ScaleMapping.cxx
   ScaleMapping.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)

@@ -18,10 +18,12 @@ list(APPEND classes vtkSymmetryProbe vtkVortexDetection vtkVortexLatticeSource)
 
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
-  SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicFieldAccess.cxx
-    SonicMappingHolder.cxx SonicQueryOutputs.cxx SonicQueryScan.cxx
-  PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicFieldAccess.h
-    SonicMappingHolder.h SonicQueryOutputs.h SonicQueryScan.h)
+  SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicFieldAccess.cxx SonicFieldSampler.cxx
+    SonicMappingHolder.cxx SonicQueryOutputs.cxx SonicQueryScan.cxx SonicScanOutputs.cxx
+    SonicScanParallel.cxx
+  PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicFieldAccess.h SonicFieldSampler.h
+    SonicMappingHolder.h SonicQueryOutputs.h SonicQueryScan.h SonicScanOutputs.h
+    SonicScanParallel.h)
 
 # The plain libraries are linked privately: no VTK consumer sees their headers through this
 # module.

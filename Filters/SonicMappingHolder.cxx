@@ -124,6 +124,11 @@ bool MappingHolder::Set(vtkMIDIMapping* mapping)
   return true;
 }
 
+vtkMIDIMapping* MappingHolder::Get() const
+{
+  return this->Mapping;
+}
+
 const char* MappingHolder::LegendAnnotations() const
 {
   return this->Mapping->GetLegendAnnotations();

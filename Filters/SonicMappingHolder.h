@@ -45,7 +45,7 @@ public:
   /// Takes `mapping` (the proxy's Mapping subproxy); a null or the same mapping is ignored.
   /// True when the mapping changed, so the filter marks itself modified.
   bool Set(vtkMIDIMapping* mapping);
-  vtkMIDIMapping* Get() const { return this->Mapping; }
+  vtkMIDIMapping* Get() const;
   /// "key;name;..." of every note of the current settings (vtkMIDIMapping's legend).
   const char* LegendAnnotations() const;
   /// The later of `own` (the filter's Superclass::GetMTime()) and the mapping's MTime.

@@ -20,6 +20,8 @@ add_library(SonicVolumeCore STATIC
   PatternScan.h
   RayMarch.cxx
   RayMarch.h
+  RayScan.cxx
+  RayScan.h
   ScaleMapping.cxx
   ScaleMapping.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)

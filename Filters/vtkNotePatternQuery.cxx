@@ -66,8 +66,8 @@ struct KeySelection
   std::string ArrayName;
 };
 
-bool SelectKeys(vtkMIDIMapping* settings, int keySource, vtkDataArray* array, KeySelection& keys,
-  std::vector<std::string>& warnings, std::string& error)
+bool SelectKeys(const sonicvolume::adapter::MappingHolder& holder, int keySource,
+  vtkDataArray* array, KeySelection& keys, std::vector<std::string>& warnings, std::string& error)
 {
   keys.ArrayName = array->GetName() ? array->GetName() : "";
   const std::string& name = keys.ArrayName;
@@ -92,35 +92,31 @@ bool SelectKeys(vtkMIDIMapping* settings, int keySource, vtkDataArray* array, Ke
     rule.component = 0;
     return true;
   }
-  if (!sonicvolume::adapter::SelectComponent(settings, array, rule.component, error))
+  if (!sonicvolume::adapter::SelectComponent(holder.Get(), array, rule.component, error))
   {
     error += ".";
     return false;
   }
   double range[2];
-  std::ostringstream os;
-  if (settings->GetUseCustomRange())
+  using RangeSource = sonicvolume::adapter::MappingHolder::RangeSource;
+  RangeSource source = RangeSource::Data;
+  if (!holder.ResolveRange(array, rule.component, nullptr, range, source, error))
   {
-    settings->GetCustomRange(range);
-    if (!(std::isfinite(range[0]) && std::isfinite(range[1]) && range[1] > range[0]))
-    {
-      os << "the custom range must satisfy min < max with finite values; got [" << range[0]
-         << ", " << range[1] << "].";
-      error = os.str();
-      return false;
-    }
+    error += ".";
+    return false;
   }
-  else if (!sonicvolume::adapter::FiniteRange(array, rule.component, range))
+  if (source == RangeSource::NoFiniteValue)
   {
-    warnings.push_back("'" + name + "' has no finite value; every value follows the OutsideRange policy.");
-    range[0] = range[1] = 0.0;
+    warnings.push_back(
+      "'" + name + "' has no finite value; every value follows the OutsideRange policy.");
   }
-  else if (range[0] == range[1])
+  else if (source == RangeSource::Data && range[0] == range[1])
   {
+    std::ostringstream os;
     os << "'" << name << "' is constant (" << range[0] << "); every value maps to the tonic.";
     warnings.push_back(os.str());
   }
-  if (!settings->ToCore(range[0], range[1], keys.Mapping, error))
+  if (!holder.Configure(range[0], range[1], keys.Mapping, error))
   {
     error += ".";
     return false;
@@ -179,7 +175,7 @@ sonicvolume::adapter::QueryScanSettings ScanSettingsOf(vtkNotePatternQuery* self
 } // namespace
 
 vtkNotePatternQuery::vtkNotePatternQuery()
-  : Mapping(vtkSmartPointer<vtkMIDIMapping>::New())
+  : Mapping(new sonicvolume::adapter::MappingHolder)
 {
   this->SetNumberOfOutputPorts(3);
   this->SetInputArrayToProcess(
@@ -190,21 +186,20 @@ vtkNotePatternQuery::~vtkNotePatternQuery() = default;
 
 void vtkNotePatternQuery::SetMapping(vtkMIDIMapping* mapping)
 {
-  if (mapping && mapping != this->Mapping)
+  if (this->Mapping->Set(mapping))
   {
-    this->Mapping = mapping;
     this->Modified();
   }
 }
 
 vtkMIDIMapping* vtkNotePatternQuery::GetMapping()
 {
-  return this->Mapping;
+  return this->Mapping->Get();
 }
 
 vtkMTimeType vtkNotePatternQuery::GetMTime()
 {
-  return std::max(this->Superclass::GetMTime(), this->Mapping->GetMTime());
+  return this->Mapping->MTime(this->Superclass::GetMTime());
 }
 
 int vtkNotePatternQuery::FillOutputPortInformation(int port, vtkInformation* info)
@@ -307,7 +302,7 @@ int vtkNotePatternQuery::RequestData(
   }
   const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
   KeySelection keys;
-  if (!report(SelectKeys(this->Mapping, this->KeySource, array, keys, warnings, error)))
+  if (!report(SelectKeys(*this->Mapping, this->KeySource, array, keys, warnings, error)))
   {
     return 0;
   }
@@ -382,5 +377,5 @@ void vtkNotePatternQuery::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Interpolation: " << this->Interpolation << "\n";
   os << indent << "NumberOfMatches: " << this->NumberOfMatches << "\n";
   os << indent << "Mapping:\n";
-  this->Mapping->PrintSelf(os, indent.GetNextIndent());
+  this->GetMapping()->PrintSelf(os, indent.GetNextIndent());
 }

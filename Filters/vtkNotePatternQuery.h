@@ -77,11 +77,19 @@
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <array>  // for std::array
+#include <memory> // for std::unique_ptr
 #include <string> // for std::string
 #include <vector> // for std::vector
 
 class vtkDataArray;
 class vtkMIDIMapping;
+namespace sonicvolume
+{
+namespace adapter
+{
+class MappingHolder;
+}
+}
 
 class SONICVOLUMEFILTERS_EXPORT vtkNotePatternQuery : public vtkDataSetAlgorithm
 {
@@ -197,7 +205,8 @@ private:
   vtkNotePatternQuery(const vtkNotePatternQuery&) = delete;
   void operator=(const vtkNotePatternQuery&) = delete;
 
-  vtkSmartPointer<vtkMIDIMapping> Mapping;
+  // The mapping, held as in every mapped filter (SonicMappingHolder.h).
+  std::unique_ptr<sonicvolume::adapter::MappingHolder> Mapping;
   int KeySource = AUTO;
   int PatternSource = TEXT;
   std::string Pattern = "C4 E4 G4";

@@ -53,47 +53,6 @@ using sonicvolume::adapter::ParallelController;
 constexpr int MaximumRays = 4096;
 constexpr int MaximumMatrixColumns = 65536;
 
-// The value range: custom, or the data's finite range over every piece (a collective call in
-// parallel).
-bool ValueRange(vtkRaySonification* self, vtkDataArray* array, int component,
-  vtkMultiProcessController* controller, const std::string& arrayName, double range[2])
-{
-  vtkMIDIMapping* mapping = self->GetMapping();
-  range[0] = std::numeric_limits<double>::infinity();
-  range[1] = -std::numeric_limits<double>::infinity();
-  if (mapping->GetUseCustomRange())
-  {
-    mapping->GetCustomRange(range);
-    if (!(std::isfinite(range[0]) && std::isfinite(range[1]) && range[1] > range[0]))
-    {
-      vtkErrorWithObjectMacro(self, "Ray Sonification: the custom range must satisfy min < max "
-                                    "with finite values; got ["
-          << range[0] << ", " << range[1] << "].");
-      return false;
-    }
-    return true;
-  }
-  if (array)
-  {
-    sonicvolume::adapter::FiniteRange(array, component, range);
-  }
-  if (controller)
-  {
-    double local[2] = { range[0], -range[1] }, global[2];
-    controller->AllReduce(local, global, 2, vtkCommunicator::MIN_OP);
-    range[0] = global[0];
-    range[1] = -global[1];
-  }
-  if (!(range[0] <= range[1]))
-  {
-    vtkWarningWithObjectMacro(self, "Ray Sonification: '" << arrayName
-                                      << "' has no finite value; the whole ray follows "
-                                         "the OutsideRange policy.");
-    range[0] = range[1] = 0.0;
-  }
-  return true;
-}
-
 // The audio settings of the filter as the core's parameters. False with a message.
 bool ReadSoundSettings(vtkRaySonification* self, sonicvolume::TimeMapping& time,
   sonicvolume::AmplitudeModel& amplitude, sonicvolume::SynthParameters& synth)
@@ -208,7 +167,7 @@ struct vtkRaySonification::Internals
 };
 
 vtkRaySonification::vtkRaySonification()
-  : Mapping(vtkSmartPointer<vtkMIDIMapping>::New())
+  : Mapping(new sonicvolume::adapter::MappingHolder)
   , Internal(new Internals)
 {
   this->SetNumberOfInputPorts(1);
@@ -232,21 +191,20 @@ bool vtkRaySonification::DataBounds(
 
 void vtkRaySonification::SetMapping(vtkMIDIMapping* mapping)
 {
-  if (mapping && mapping != this->Mapping)
+  if (this->Mapping->Set(mapping))
   {
-    this->Mapping = mapping;
     this->MarchModified();
   }
 }
 
 vtkMIDIMapping* vtkRaySonification::GetMapping()
 {
-  return this->Mapping;
+  return this->Mapping->Get();
 }
 
 const char* vtkRaySonification::GetLegendAnnotations()
 {
-  return this->Mapping->GetLegendAnnotations();
+  return this->Mapping->LegendAnnotations();
 }
 
 void vtkRaySonification::SetScalarOpacityFunction(vtkPiecewiseFunction* function)
@@ -265,7 +223,7 @@ vtkPiecewiseFunction* vtkRaySonification::GetScalarOpacityFunction()
 
 vtkMTimeType vtkRaySonification::GetMTime()
 {
-  vtkMTimeType t = std::max(this->Superclass::GetMTime(), this->Mapping->GetMTime());
+  vtkMTimeType t = this->Mapping->MTime(this->Superclass::GetMTime());
   if (this->ScalarOpacityFunction)
   {
     t = std::max(t, this->ScalarOpacityFunction->GetMTime());
@@ -400,7 +358,7 @@ int vtkRaySonification::RequestUpdateExtent(
   }
   // ...or, with a custom range and a single piece, only the sub-extent the rays cross (with
   // the data's own range the whole extent must be read to know that range).
-  if (!this->Mapping->GetUseCustomRange() || pieces > 1 ||
+  if (!this->GetMapping()->GetUseCustomRange() || pieces > 1 ||
     !inInfo->Has(vtkDataObject::SPACING()) || !inInfo->Has(vtkDataObject::ORIGIN()))
   {
     return 1;
@@ -453,19 +411,30 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
   }
   std::string error;
   int component = 0;
-  if (array && !sonicvolume::adapter::SelectComponent(this->Mapping, array, component, error))
+  if (array && !sonicvolume::adapter::SelectComponent(this->GetMapping(), array, component, error))
   {
     vtkErrorMacro("Ray Sonification: " << error << ".");
     return false;
   }
   internal.ArrayName = array && array->GetName() ? array->GetName() : "";
+  // The value range: custom, or the data's finite range over every piece (a collective call
+  // in parallel).
   double range[2];
-  sonicvolume::ScaleMapping mapping;
-  if (!ValueRange(this, array, component, controller, internal.ArrayName, range))
+  using RangeSource = sonicvolume::adapter::MappingHolder::RangeSource;
+  RangeSource source = RangeSource::Data;
+  if (!this->Mapping->ResolveRange(array, component, controller, range, source, error))
   {
+    vtkErrorMacro("Ray Sonification: " << error << ".");
     return false;
   }
-  if (!this->Mapping->ToCore(range[0], range[1], mapping, error))
+  if (source == RangeSource::NoFiniteValue)
+  {
+    vtkWarningMacro("Ray Sonification: '" << internal.ArrayName
+                                          << "' has no finite value; the whole ray follows "
+                                             "the OutsideRange policy.");
+  }
+  sonicvolume::ScaleMapping mapping;
+  if (!this->Mapping->Configure(range[0], range[1], mapping, error))
   {
     vtkErrorMacro("Ray Sonification: " << error << ".");
     return false;
@@ -579,7 +548,7 @@ int vtkRaySonification::RequestData(
   // Re-march only when the data, the mapping or a march parameter changed.
   Internals& internal = *this->Internal;
   const bool needMarch = !internal.Valid || input->GetMTime() != this->LastInputMTime ||
-    this->Mapping->GetMTime() > this->LastMarchTime ||
+    this->GetMapping()->GetMTime() > this->LastMarchTime ||
     this->MarchParametersTime > this->LastMarchTime;
   if (needMarch)
   {
@@ -693,5 +662,5 @@ void vtkRaySonification::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ReferenceDistance: " << this->ReferenceDistance << "\n";
   os << indent << "NumberOfMarches: " << this->NumberOfMarches << "\n";
   os << indent << "Mapping:\n";
-  this->Mapping->PrintSelf(os, indent.GetNextIndent());
+  this->GetMapping()->PrintSelf(os, indent.GetNextIndent());
 }

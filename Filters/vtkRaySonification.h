@@ -61,6 +61,13 @@
 
 class vtkDataSet;
 class vtkMIDIMapping;
+namespace sonicvolume
+{
+namespace adapter
+{
+class MappingHolder;
+}
+}
 class vtkPiecewiseFunction;
 
 class SONICVOLUMEFILTERS_EXPORT vtkRaySonification : public vtkAlgorithm
@@ -301,7 +308,8 @@ private:
   bool March(vtkDataSet* input, vtkInformationVector** inputVector);
   bool DataBounds(vtkDataSet* input, vtkInformationVector** inputVector, double bounds[6]);
 
-  vtkSmartPointer<vtkMIDIMapping> Mapping;
+  // The mapping, held as in every mapped filter (SonicMappingHolder.h).
+  std::unique_ptr<sonicvolume::adapter::MappingHolder> Mapping;
   double Point1[3] = { 0.0, 0.0, 0.0 };
   double Point2[3] = { 1.0, 0.0, 0.0 };
   int MarchMethod = EXACT;

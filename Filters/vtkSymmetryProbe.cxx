@@ -38,29 +38,25 @@ constexpr double Pi = 3.14159265358979323846;
 
 // The mapping of both rays: the custom range or the array's finite range, with the probe's
 // own continuous-pitch choice. False with a message.
-bool ProbeMapping(vtkSymmetryProbe* self, vtkDataArray* array, int component,
-  sonicvolume::ScaleMapping& mapping)
+bool ProbeMapping(vtkSymmetryProbe* self, const sonicvolume::adapter::MappingHolder& holder,
+  vtkDataArray* array, int component, sonicvolume::ScaleMapping& mapping)
 {
   std::string error;
   double range[2];
-  vtkMIDIMapping* settings = self->GetMapping();
-  if (settings->GetUseCustomRange())
+  using RangeSource = sonicvolume::adapter::MappingHolder::RangeSource;
+  RangeSource source = RangeSource::Data;
+  if (!holder.ResolveRange(array, component, nullptr, range, source, error))
   {
-    settings->GetCustomRange(range);
-    if (!(std::isfinite(range[0]) && std::isfinite(range[1]) && range[1] > range[0]))
-    {
-      vtkErrorWithObjectMacro(
-        self, "Symmetry Probe: the custom range must satisfy min < max with finite values.");
-      return false;
-    }
+    vtkErrorWithObjectMacro(self, "Symmetry Probe: " << error << ".");
+    return false;
   }
-  else if (!sonicvolume::adapter::FiniteRange(array, component, range))
+  if (source == RangeSource::NoFiniteValue)
   {
     vtkErrorWithObjectMacro(self, "Symmetry Probe: '" << (array->GetName() ? array->GetName() : "")
                                                       << "' has no finite value.");
     return false;
   }
-  if (!settings->ToCore(range[0], range[1], mapping, error))
+  if (!holder.Configure(range[0], range[1], mapping, error))
   {
     vtkErrorWithObjectMacro(self, "Symmetry Probe: " << error << ".");
     return false;
@@ -222,7 +218,7 @@ sonicvolume::ProbeSummary Combined(
 
 
 vtkSymmetryProbe::vtkSymmetryProbe()
-  : Mapping(vtkSmartPointer<vtkMIDIMapping>::New())
+  : Mapping(new sonicvolume::adapter::MappingHolder)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(4);
@@ -234,26 +230,25 @@ vtkSymmetryProbe::~vtkSymmetryProbe() = default;
 
 void vtkSymmetryProbe::SetMapping(vtkMIDIMapping* mapping)
 {
-  if (mapping && mapping != this->Mapping)
+  if (this->Mapping->Set(mapping))
   {
-    this->Mapping = mapping;
     this->Modified();
   }
 }
 
 vtkMIDIMapping* vtkSymmetryProbe::GetMapping()
 {
-  return this->Mapping;
+  return this->Mapping->Get();
 }
 
 const char* vtkSymmetryProbe::GetLegendAnnotations()
 {
-  return this->Mapping->GetLegendAnnotations();
+  return this->Mapping->LegendAnnotations();
 }
 
 vtkMTimeType vtkSymmetryProbe::GetMTime()
 {
-  return std::max(this->Superclass::GetMTime(), this->Mapping->GetMTime());
+  return this->Mapping->MTime(this->Superclass::GetMTime());
 }
 
 int vtkSymmetryProbe::FillInputPortInformation(int port, vtkInformation* info)
@@ -442,13 +437,14 @@ int vtkSymmetryProbe::RequestData(
   std::string error;
   int component = 0;
   sonicvolume::ScaleMapping mapping;
-  if (!sonicvolume::adapter::SelectComponent(this->Mapping, array, component, error))
+  if (!sonicvolume::adapter::SelectComponent(this->GetMapping(), array, component, error))
   {
     vtkErrorMacro("Symmetry Probe: " << error << ".");
     return 0;
   }
   double a1[3], a2[3], b1[3], b2[3];
-  if (!ProbeMapping(this, array, component, mapping) || !this->RayB(inputVector, a1, a2, b1, b2))
+  if (!ProbeMapping(this, *this->Mapping, array, component, mapping) ||
+    !this->RayB(inputVector, a1, a2, b1, b2))
   {
     return 0;
   }

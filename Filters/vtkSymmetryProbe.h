@@ -39,9 +39,17 @@
 #include "vtkAlgorithm.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <memory> // for std::unique_ptr
 #include <string> // for std::string
 
 class vtkMIDIMapping;
+namespace sonicvolume
+{
+namespace adapter
+{
+class MappingHolder;
+}
+}
 
 class SONICVOLUMEFILTERS_EXPORT vtkSymmetryProbe : public vtkAlgorithm
 {
@@ -203,7 +211,8 @@ private:
 
   bool RayB(vtkInformationVector** inputVector, double a1[3], double a2[3], double b1[3], double b2[3]);
 
-  vtkSmartPointer<vtkMIDIMapping> Mapping;
+  // The mapping, held as in every mapped filter (SonicMappingHolder.h).
+  std::unique_ptr<sonicvolume::adapter::MappingHolder> Mapping;
   bool ContinuousPitch = true;
   int RayMode = ROTATION;
   double Point1[3] = { 0.0, 0.0, 0.0 };

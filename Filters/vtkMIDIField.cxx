@@ -141,6 +141,148 @@ const char* vtkMIDIField::GetLegendAnnotations()
   return this->Mapping->LegendAnnotations();
 }
 
+namespace
+{
+// Maps values [0, n) of `scalars` with `worker`, in chunks so that ParaView sees progress and
+// can abort a long mapping. False when aborted (part of the outputs is then unwritten).
+bool MapInChunks(vtkMIDIField* self, MapWorker& worker, vtkDataArray* scalars, int component)
+{
+  const vtkIdType numTuples = scalars->GetNumberOfTuples();
+  const float* floats = ContiguousValues<vtkFloatArray>(scalars, component);
+  const double* doubles = ContiguousValues<vtkDoubleArray>(scalars, component);
+  const vtkIdType chunks = numTuples > (1 << 24) ? 10 : 1;
+  for (vtkIdType c = 0; c < chunks; ++c)
+  {
+    const vtkIdType begin = numTuples * c / chunks;
+    const vtkIdType end = numTuples * (c + 1) / chunks;
+    if (floats)
+    {
+      worker.Contiguous(floats, begin, end);
+    }
+    else if (doubles)
+    {
+      worker.Contiguous(doubles, begin, end);
+    }
+    else if (!vtkArrayDispatch::Dispatch::Execute(scalars, worker, component, begin, end))
+    {
+      worker(scalars, component, begin, end);
+    }
+    if (chunks > 1)
+    {
+      self->UpdateProgress(static_cast<double>(c + 1) / chunks);
+    }
+    if (self->GetAbortExecute())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Adds the written arrays to the output's point or cell data, MIDIKey active. The ranges of
+// what was written go to VTK's range cache, so that ParaView's data information (gathered
+// after every update) does not scan the outputs again; not after an abort, when part of the
+// arrays was not written.
+void AttachOutputs(vtkDataSetAttributes* attributes, vtkSignedCharArray* keys,
+  vtkSignedCharArray* degrees, vtkDoubleArray* hz, const sonicvolume::BulkCounts& written,
+  bool complete)
+{
+  const auto SetKnownRange = [complete](vtkDataArray* array, double lo, double hi) {
+    if (complete)
+    {
+      sonicvolume::adapter::SetKnownRange(array, lo, hi);
+    }
+  };
+  keys->Modified();
+  SetKnownRange(keys, written.minKey, written.maxKey);
+  if (degrees)
+  {
+    degrees->Modified();
+    SetKnownRange(degrees, written.minDegree, written.maxDegree);
+    attributes->AddArray(degrees);
+  }
+  if (hz)
+  {
+    hz->Modified();
+    SetKnownRange(hz, written.minHz, written.maxHz);
+    attributes->AddArray(hz);
+  }
+  attributes->AddArray(keys);
+  // Colour by note by default. SetScalars() would replace the input's active scalars array;
+  // SetActiveScalars keeps it and only moves the flag.
+  attributes->SetActiveScalars("MIDIKey");
+}
+} // namespace
+
+bool vtkMIDIField::ConfigureMapping(
+  vtkDataArray* scalars, int& component, sonicvolume::ScaleMapping& mapping)
+{
+  std::string error;
+  if (!sonicvolume::adapter::SelectComponent(this->GetMapping(), scalars, component, error))
+  {
+    vtkErrorMacro("MIDI Field: " << error << ".");
+    return false;
+  }
+  // The value range: the data's finite range, or the user's.
+  double range[2];
+  using RangeSource = sonicvolume::adapter::MappingHolder::RangeSource;
+  RangeSource source = RangeSource::Data;
+  if (!this->Mapping->ResolveRange(scalars, component, nullptr, range, source, error))
+  {
+    vtkErrorMacro("MIDI Field: " << error << ".");
+    return false;
+  }
+  if (source == RangeSource::NoFiniteValue)
+  {
+    // Not one finite value: map them all by the policy around a nominal range.
+    vtkWarningMacro("MIDI Field: '" << scalars->GetName()
+                                    << "' has no finite value; every value follows the "
+                                       "OutsideRange policy.");
+  }
+  else if (source == RangeSource::Data && range[0] == range[1])
+  {
+    vtkWarningMacro("MIDI Field: '" << scalars->GetName() << "' is constant (" << range[0]
+                                    << "); every value maps to the tonic.");
+  }
+  if (!this->Mapping->Configure(range[0], range[1], mapping, error))
+  {
+    vtkErrorMacro("MIDI Field: " << error << ".");
+    return false;
+  }
+  this->MappedRange[0] = range[0];
+  this->MappedRange[1] = range[1];
+  return true;
+}
+
+bool vtkMIDIField::AllocateOutputs(vtkIdType numTuples, vtkSignedCharArray*& keys,
+  vtkSignedCharArray*& degrees, vtkDoubleArray*& hz)
+{
+  // Only what the scene asked for, each array one of the two kept from earlier executions
+  // when no output holds it any more (see KeptArrays), else new on huge pages.
+  using sonicvolume::adapter::ReuseOrNewLargeArray;
+  keys = ReuseOrNewLargeArray(this->Keys, "MIDIKey", numTuples);
+  degrees = this->ComputeScaleDegree
+    ? ReuseOrNewLargeArray(this->Degrees, "ScaleDegree", numTuples)
+    : nullptr;
+  hz = this->ComputeFrequency ? ReuseOrNewLargeArray(this->Hz, "Frequency", numTuples) : nullptr;
+  if (!keys || (this->ComputeScaleDegree && !degrees) || (this->ComputeFrequency && !hz))
+  {
+    vtkErrorMacro("MIDI Field: cannot allocate the output arrays for "
+      << numTuples << " values; turn off Compute Scale Degree / Compute Frequency or use a "
+                      "smaller field.");
+    return false;
+  }
+  if (!this->ComputeScaleDegree)
+  {
+    this->Degrees[0] = this->Degrees[1] = nullptr;
+  }
+  if (!this->ComputeFrequency)
+  {
+    this->Hz[0] = this->Hz[1] = nullptr;
+  }
+  return true;
+}
+
 int vtkMIDIField::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -179,69 +321,18 @@ int vtkMIDIField::RequestData(
       << (scalars->GetName() ? scalars->GetName() : "") << "' is neither.");
     return 0;
   }
-  std::string error;
   int component = -1;
-  if (!sonicvolume::adapter::SelectComponent(this->GetMapping(), scalars, component, error))
-  {
-    vtkErrorMacro("MIDI Field: " << error << ".");
-    return 0;
-  }
-
-  // The value range: the data's finite range, or the user's.
-  double range[2];
-  using RangeSource = sonicvolume::adapter::MappingHolder::RangeSource;
-  RangeSource source = RangeSource::Data;
-  if (!this->Mapping->ResolveRange(scalars, component, nullptr, range, source, error))
-  {
-    vtkErrorMacro("MIDI Field: " << error << ".");
-    return 0;
-  }
-  if (source == RangeSource::NoFiniteValue)
-  {
-    // Not one finite value: map them all by the policy around a nominal range.
-    vtkWarningMacro("MIDI Field: '" << scalars->GetName()
-                                    << "' has no finite value; every value follows the "
-                                       "OutsideRange policy.");
-  }
-  else if (source == RangeSource::Data && range[0] == range[1])
-  {
-    vtkWarningMacro("MIDI Field: '" << scalars->GetName() << "' is constant (" << range[0]
-                                    << "); every value maps to the tonic.");
-  }
-
   sonicvolume::ScaleMapping mapping;
-  if (!this->Mapping->Configure(range[0], range[1], mapping, error))
+  if (!this->ConfigureMapping(scalars, component, mapping))
   {
-    vtkErrorMacro("MIDI Field: " << error << ".");
     return 0;
   }
-  this->MappedRange[0] = range[0];
-  this->MappedRange[1] = range[1];
-
-  const vtkIdType numTuples = scalars->GetNumberOfTuples();
-  // Only what the scene asked for, each array one of the two kept from earlier executions
-  // when no output holds it any more (see KeptArrays), else new on huge pages.
-  using sonicvolume::adapter::ReuseOrNewLargeArray;
-  vtkSignedCharArray* keys = ReuseOrNewLargeArray(this->Keys, "MIDIKey", numTuples);
-  vtkSignedCharArray* degrees = this->ComputeScaleDegree
-    ? ReuseOrNewLargeArray(this->Degrees, "ScaleDegree", numTuples)
-    : nullptr;
-  vtkDoubleArray* hz =
-    this->ComputeFrequency ? ReuseOrNewLargeArray(this->Hz, "Frequency", numTuples) : nullptr;
-  if (!keys || (this->ComputeScaleDegree && !degrees) || (this->ComputeFrequency && !hz))
+  vtkSignedCharArray* keys = nullptr;
+  vtkSignedCharArray* degrees = nullptr;
+  vtkDoubleArray* hz = nullptr;
+  if (!this->AllocateOutputs(scalars->GetNumberOfTuples(), keys, degrees, hz))
   {
-    vtkErrorMacro("MIDI Field: cannot allocate the output arrays for "
-      << numTuples << " values; turn off Compute Scale Degree / Compute Frequency or use a "
-                      "smaller field.");
     return 0;
-  }
-  if (!this->ComputeScaleDegree)
-  {
-    this->Degrees[0] = this->Degrees[1] = nullptr;
-  }
-  if (!this->ComputeFrequency)
-  {
-    this->Hz[0] = this->Hz[1] = nullptr;
   }
 
   const sonicvolume::BulkMapper mapper(mapping);
@@ -250,37 +341,7 @@ int vtkMIDIField::RequestData(
   mapWorker.Out.keys = keys->GetPointer(0);
   mapWorker.Out.degrees = degrees ? degrees->GetPointer(0) : nullptr;
   mapWorker.Out.frequencies = hz ? hz->GetPointer(0) : nullptr;
-  const float* floats = ContiguousValues<vtkFloatArray>(scalars, component);
-  const double* doubles = ContiguousValues<vtkDoubleArray>(scalars, component);
-  // Chunks, so that ParaView sees progress and can abort a long mapping.
-  const vtkIdType chunks = numTuples > (1 << 24) ? 10 : 1;
-  bool aborted = false;
-  for (vtkIdType c = 0; c < chunks; ++c)
-  {
-    const vtkIdType begin = numTuples * c / chunks;
-    const vtkIdType end = numTuples * (c + 1) / chunks;
-    if (floats)
-    {
-      mapWorker.Contiguous(floats, begin, end);
-    }
-    else if (doubles)
-    {
-      mapWorker.Contiguous(doubles, begin, end);
-    }
-    else if (!vtkArrayDispatch::Dispatch::Execute(scalars, mapWorker, component, begin, end))
-    {
-      mapWorker(scalars, component, begin, end);
-    }
-    if (chunks > 1)
-    {
-      this->UpdateProgress(static_cast<double>(c + 1) / chunks);
-    }
-    if (this->GetAbortExecute())
-    {
-      aborted = true;
-      break;
-    }
-  }
+  const bool complete = MapInChunks(this, mapWorker, scalars, component);
   const vtkIdType nonFinite = mapWorker.Counts.nonFinite;
   const vtkIdType outOfRange = mapWorker.Counts.notInRange - nonFinite;
   if (nonFinite > 0)
@@ -293,38 +354,10 @@ int vtkMIDIField::RequestData(
   {
     vtkDebugMacro(<< outOfRange << " value(s) outside the custom range.");
   }
-
-  // The ranges of what was written go to VTK's range cache, so that ParaView's data
-  // information (gathered after every update) does not scan the outputs again.
-  // (Not after an abort: part of the arrays was not written.)
-  const auto SetKnownRange = [aborted](vtkDataArray* array, double lo, double hi) {
-    if (!aborted)
-    {
-      sonicvolume::adapter::SetKnownRange(array, lo, hi);
-    }
-  };
-  const sonicvolume::BulkCounts& written = mapWorker.Counts;
-  keys->Modified();
-  SetKnownRange(keys, written.minKey, written.maxKey);
   vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_POINTS
     ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
     : static_cast<vtkDataSetAttributes*>(output->GetCellData());
-  if (degrees)
-  {
-    degrees->Modified();
-    SetKnownRange(degrees, written.minDegree, written.maxDegree);
-    attributes->AddArray(degrees);
-  }
-  if (hz)
-  {
-    hz->Modified();
-    SetKnownRange(hz, written.minHz, written.maxHz);
-    attributes->AddArray(hz);
-  }
-  attributes->AddArray(keys);
-  // Colour by note by default. SetScalars() would replace the input's active scalars array;
-  // SetActiveScalars keeps it and only moves the flag.
-  attributes->SetActiveScalars("MIDIKey");
+  AttachOutputs(attributes, keys, degrees, hz, mapWorker.Counts, complete);
 
   // The mapping record, read by downstream filters and the legend.
   sonicvolume::adapter::RecordMapping(mapping, scalars->GetName(), component, fieldData);

@@ -33,11 +33,13 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkDataArray;
 class vtkDoubleArray;
 class vtkMIDIMapping;
 class vtkSignedCharArray;
 namespace sonicvolume
 {
+class ScaleMapping;
 namespace adapter
 {
 class MappingHolder;
@@ -91,6 +93,12 @@ protected:
 private:
   vtkMIDIField(const vtkMIDIField&) = delete;
   void operator=(const vtkMIDIField&) = delete;
+
+  // RequestData's steps: the component, range and core mapping of `scalars` (errors and
+  // warnings reported), and the output arrays the scene asked for.
+  bool ConfigureMapping(vtkDataArray* scalars, int& component, sonicvolume::ScaleMapping& mapping);
+  bool AllocateOutputs(vtkIdType numTuples, vtkSignedCharArray*& keys,
+    vtkSignedCharArray*& degrees, vtkDoubleArray*& hz);
 
   // The mapping, held as in every mapped filter (SonicMappingHolder.h).
   std::unique_ptr<sonicvolume::adapter::MappingHolder> Mapping;

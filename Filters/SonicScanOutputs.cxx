@@ -61,10 +61,10 @@ int ModeAt(const std::vector<Mode>& modes, double t)
   return t < it->onset + it->duration ? static_cast<int>(it - modes.begin()) : -1;
 }
 
-// Where the sound source is: linear from ScanEntry (t = 0) to ScanExit (t = ScanDuration).
-void AddSourcePath(vtkTable* audio, const RayScan& scan)
+// Where the sound source is: linear from ScanEntry (t = 0) to ScanExit (t = ScanDuration),
+// for the dock's cursor and for scripts.
+void AddSourcePath(vtkTable* audio, const ScanRay& ray, double duration)
 {
-  const ScanRay& ray = scan.Rays()[0];
   vtkNew<vtkDoubleArray> entryPoint, exitPoint, scanDuration;
   entryPoint->SetName("ScanEntry");
   exitPoint->SetName("ScanExit");
@@ -75,17 +75,21 @@ void AddSourcePath(vtkTable* audio, const RayScan& scan)
   entryPoint->InsertNextTuple(a);
   exitPoint->InsertNextTuple(b);
   scanDuration->SetName("ScanDuration");
-  scanDuration->InsertNextValue(scan.Durations()[0]);
-  vtkNew<vtkStringArray> spatial;
-  spatial->SetName("Spatialization");
-  spatial->InsertNextValue(scan.SpatialDescription());
+  scanDuration->InsertNextValue(duration);
   for (vtkAbstractArray* array : { static_cast<vtkAbstractArray*>(entryPoint.Get()),
          static_cast<vtkAbstractArray*>(exitPoint.Get()),
-         static_cast<vtkAbstractArray*>(scanDuration.Get()),
-         static_cast<vtkAbstractArray*>(spatial.Get()) })
+         static_cast<vtkAbstractArray*>(scanDuration.Get()) })
   {
     audio->GetFieldData()->AddArray(array);
   }
+}
+
+void AddSpatialization(vtkTable* audio, const RayScan& scan)
+{
+  vtkNew<vtkStringArray> spatial;
+  spatial->SetName("Spatialization");
+  spatial->InsertNextValue(scan.SpatialDescription());
+  audio->GetFieldData()->AddArray(spatial);
 }
 } // namespace
 
@@ -159,7 +163,8 @@ bool WriteScanAudio(vtkTable* audio, RayScan& scan, double sampleRate, bool spat
       break;
     }
   }
-  AddSourcePath(audio, scan);
+  AddSourcePath(audio, scan.Rays()[0], scan.Durations()[0]);
+  AddSpatialization(audio, scan);
   vtkNew<vtkDoubleArray> rate;
   rate->SetName("SampleRate");
   rate->InsertNextValue(sampleRate);
@@ -257,7 +262,8 @@ bool WriteSoundMatrix(vtkImageData* matrix, const RayScan& scan, int columns,
 }
 
 void WriteProbeAudio(vtkTable* audio, std::vector<float>& left, std::vector<float>& right,
-  double gainA, double gainB, bool mixed, double peakLevel, double sampleRate)
+  double gainA, double gainB, bool mixed, double peakLevel, double sampleRate,
+  const ScanRay& rayA, double durationA)
 {
   const std::size_t length = std::max(left.size(), right.size());
   left.resize(length, 0.0f);
@@ -285,6 +291,7 @@ void WriteProbeAudio(vtkTable* audio, std::vector<float>& left, std::vector<floa
     timeColumn->SetValue(static_cast<vtkIdType>(n), static_cast<double>(n) / sampleRate);
   }
   audio->AddColumn(timeColumn);
+  AddSourcePath(audio, rayA, durationA);
   const float cap = static_cast<float>(peakLevel);
   auto clamp = [cap](double x) { return static_cast<float>(std::max(-double(cap), std::min(double(cap), x))); };
   if (mixed)

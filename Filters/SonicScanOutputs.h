@@ -41,10 +41,13 @@ bool WriteSoundMatrix(vtkImageData* matrix, const RayScan& scan, int columns,
   const double sweep[3], const char* arrayName);
 
 /// Symmetry Probe's audio: undoes the per-channel limiting (gains of the two syntheses), then
-/// limits the pair (or their mix, `mixed`) to peakLevel together: Left/Right or Mono. Throws
-/// std::bad_alloc when a column's memory cannot be had.
+/// limits the pair (or their mix, `mixed`) to peakLevel together: Left/Right or Mono. Ray A's
+/// path goes into the field data as ScanEntry/ScanExit/ScanDuration (as Ray Sonification's),
+/// so a player's cursor follows ray A. Throws std::bad_alloc when a column's memory cannot be
+/// had.
 void WriteProbeAudio(vtkTable* audio, std::vector<float>& left, std::vector<float>& right,
-  double gainA, double gainB, bool mixed, double peakLevel, double sampleRate);
+  double gainA, double gainB, bool mixed, double peakLevel, double sampleRate,
+  const ScanRay& rayA, double durationA);
 
 /// Symmetry Probe's outputs 1 and 2 (per time, `rows` rows over the audio's `total` seconds,
 /// and per mode pair), with the summary and the mapping in their field data; the summary text

@@ -507,7 +507,7 @@ int vtkSymmetryProbe::RequestData(
     return 0;
   }
   sonicvolume::adapter::WriteProbeAudio(audio, channels[0], channels[1], reports[0].gain,
-    reports[1].gain, this->PlayMode == MIXED, this->PeakLevel, this->SampleRate);
+    reports[1].gain, this->PlayMode == MIXED, this->PeakLevel, this->SampleRate, rayA, durationA);
   const std::size_t length = channels[0].size();
 
   // Comparisons: what sounds (cents, beats) and each ray's own areas (onsets, notes).

@@ -327,6 +327,57 @@ TEST(SymmetryProbe, PairAndMixAndTimingOutputs)
   EXPECT_GT(compared, 5);
 }
 
+// The probe's audio says where ray A's sound source is (ScanEntry/ScanExit/ScanDuration, as
+// Ray Sonification's audio), so a player's cursor follows ray A: the ray's points where it
+// lies inside the data, else where it crosses the data's bounds.
+TEST(SymmetryProbe, AudioCarriesRayAsPath)
+{
+  Lattice lattice;
+  lattice.Source->SetUnitCells(6, 6);
+  lattice.Source->SetPointsPerCell(20, 20);
+  lattice.Source->Update();
+  double bounds[6];
+  lattice.Image()->GetBounds(bounds);
+  const double y = 0.5 * (bounds[2] + bounds[3]);
+  vtkNew<vtkSymmetryProbe> probe;
+  probe->SetInputConnection(lattice.Source->GetOutputPort(0));
+  probe->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "psi2");
+  probe->SetTotalDuration(1.5);
+  probe->SetRayMode(vtkSymmetryProbe::ROTATION);
+  probe->SetRotationCentre(0.5 * (bounds[0] + bounds[1]), y, 0.0);
+  probe->SetRotationAxis(0, 0, 1);
+  probe->SetRotationAngle(90.0);
+  struct Case
+  {
+    double x1, x2;       // ray A along x at height y
+    double entry, exit;  // expected x of its entry and exit
+  };
+  const double w = bounds[1] - bounds[0];
+  for (const Case& c : { Case{ bounds[0] + 0.25 * w, bounds[0] + 0.75 * w, bounds[0] + 0.25 * w,
+                           bounds[0] + 0.75 * w },
+         Case{ bounds[0] - 1.0, bounds[1] + 2.0, bounds[0], bounds[1] } })
+  {
+    probe->SetPoint1(c.x1, y, 0.0);
+    probe->SetPoint2(c.x2, y, 0.0);
+    probe->Update();
+    vtkTable* audio = vtkTable::SafeDownCast(probe->GetOutputDataObject(0));
+    ASSERT_NE(audio, nullptr);
+    vtkFieldData* fd = audio->GetFieldData();
+    vtkDataArray* entry = vtkDataArray::SafeDownCast(fd->GetAbstractArray("ScanEntry"));
+    vtkDataArray* exit = vtkDataArray::SafeDownCast(fd->GetAbstractArray("ScanExit"));
+    ASSERT_NE(entry, nullptr);
+    ASSERT_NE(exit, nullptr);
+    ASSERT_EQ(entry->GetNumberOfComponents(), 3);
+    // The clip is exact up to rounding of the ray parameter: 1e-9 of the ray's length.
+    const double tol = 1e-9 * (c.x2 - c.x1);
+    EXPECT_NEAR(entry->GetComponent(0, 0), c.entry, tol);
+    EXPECT_NEAR(entry->GetComponent(0, 1), y, tol);
+    EXPECT_NEAR(exit->GetComponent(0, 0), c.exit, tol);
+    EXPECT_NEAR(exit->GetComponent(0, 1), y, tol);
+    EXPECT_DOUBLE_EQ(FieldNumber(audio, "ScanDuration"), 1.5);
+  }
+}
+
 TEST(SymmetryProbe, RaysFromDetectionPairsAndIdenticalRays)
 {
   Lattice lattice;

@@ -4,32 +4,23 @@ whose spectral peak (Hann window, zero-padded to 0.1 Hz bins) lies within 1 Hz o
 equal-temperament frequency of a key of the ray's legend (C major from C4 over two octaves,
 the Ray Sonification defaults), at the level PlayNotes gives (peak 0.5 at gain 1).
 Usage: pvpython --dr check_previewed_note.py PLAYED.wav"""
-import struct
+import os
 import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from float_wav import read_float_wav  # noqa: E402
+
 played = sys.argv[1]
-try:
-    data = open(played, "rb").read()
-except OSError:
+if not os.path.exists(played):
     print("FAIL: the dock previewed nothing: %s does not exist" % played)
     sys.exit(1)
-at, fmt, samples = 12, None, None
-while at + 8 <= len(data):
-    tag, size = data[at:at + 4], struct.unpack("<I", data[at + 4:at + 8])[0]
-    if tag == b"fmt ":
-        fmt = struct.unpack("<HHIIHH", data[at + 8:at + 24])
-    elif tag == b"data" and fmt:
-        body = data[at + 8:at + 8 + size]
-        samples = np.frombuffer(body[:len(body) // 4 * 4], dtype="<f4")
-        break
-    at += 8 + size + (size & 1)
-# OpenAL writes WAVE_FORMAT_EXTENSIBLE (0xFFFE) with 32-bit float samples.
-if samples is None or fmt[0] not in (3, 0xFFFE) or fmt[5] != 32:
-    print("FAIL: %s is not a float WAV file" % played)
+try:
+    channels, rate, samples = read_float_wav(played)
+except ValueError as error:
+    print("FAIL: %s" % error)
     sys.exit(1)
-channels, rate = fmt[1], fmt[2]
 left = samples[0::channels].astype(np.float64)
 loud = np.flatnonzero(np.abs(left) > 1e-3)
 if len(loud) == 0:

@@ -10,7 +10,6 @@ Usage: pvpython --dr test_audio_playback.py PLUGIN.so PYTHONDIR OUTDIR MODE
   MODE batch     (run by pvbatch): play() says pvbatch plays no sound; SaveData still works.
 """
 import os
-import struct
 import sys
 
 import numpy as np
@@ -24,6 +23,7 @@ from paraview.simple import *  # noqa: E402,F401,F403
 from vtkmodules.numpy_interface import dataset_adapter as dsa  # noqa: E402
 
 import sonicvolume  # noqa: E402
+from float_wav import read_float_wav  # noqa: E402  (beside this script)
 
 sonicvolume.load_plugin(plugin, ns=globals())
 failures = []
@@ -33,23 +33,6 @@ def check(condition, message):
     if not condition:
         failures.append(message)
         print("FAIL:", message)
-
-
-def read_float_wav(path):
-    """(channels, rate, float32 samples) of a RIFF/WAVE file of 32-bit floats, parsed here."""
-    data = open(path, "rb").read()
-    assert data[:4] == b"RIFF" and data[8:12] == b"WAVE", "not a WAV file"
-    at, fmt = 12, None
-    while at + 8 <= len(data):
-        tag, size = data[at:at + 4], struct.unpack("<I", data[at + 4:at + 8])[0]
-        body = data[at + 8:at + 8 + size]
-        if tag == b"fmt ":
-            fmt = struct.unpack("<HHIIHH", body[:16])
-        elif tag == b"data" and fmt:
-            return fmt[1], fmt[2], np.frombuffer(body, dtype="<f4")
-        at += 8 + size + (size & 1)
-    raise AssertionError("no data chunk")
-
 
 # A ray through a Wavelet, 0.3 s of HRTF audio.
 wavelet = Wavelet(WholeExtent=[-10, 10, -3, 3, -3, 3])

@@ -9,7 +9,6 @@ The played file must hold A4 (440 Hz) then E5 (659.26 Hz): the peak of each 0.3 
 Hann-windowed spectrum (zero-padded to 0.1 Hz bins) within 1 Hz of the key's frequency.
 """
 import os
-import struct
 import sys
 
 import numpy as np
@@ -21,6 +20,7 @@ os.makedirs(outdir, exist_ok=True)
 from paraview.simple import *  # noqa: E402,F401,F403
 
 import sonicvolume  # noqa: E402
+from float_wav import read_float_wav  # noqa: E402  (beside this script)
 
 sonicvolume.load_plugin(plugin, ns=globals())
 failures = []
@@ -30,23 +30,6 @@ def check(condition, message):
     if not condition:
         failures.append(message)
         print("FAIL:", message)
-
-
-def read_float_wav(path):
-    """(channels, rate, float32 samples) of a RIFF/WAVE file of 32-bit floats."""
-    data = open(path, "rb").read()
-    assert data[:4] == b"RIFF" and data[8:12] == b"WAVE", "not a WAV file"
-    at, fmt = 12, None
-    while at + 8 <= len(data):
-        tag, size = data[at:at + 4], struct.unpack("<I", data[at + 4:at + 8])[0]
-        body = data[at + 8:at + 8 + size]
-        if tag == b"fmt ":
-            fmt = struct.unpack("<HHIIHH", body[:16])
-        elif tag == b"data" and fmt:
-            return fmt[1], fmt[2], np.frombuffer(body, dtype="<f4")
-        at += 8 + size + (size & 1)
-    raise AssertionError("no data chunk")
-
 
 def info(sm, name):
     sm.UpdatePropertyInformation()

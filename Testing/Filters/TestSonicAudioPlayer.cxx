@@ -15,6 +15,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
 #include <gtest/gtest.h>
@@ -81,6 +82,21 @@ double PeakFrequency(const std::vector<double>& x, double lo, double hi)
     }
   }
   return best;
+}
+// A Mono audio table of n samples of `value` at `sampleRate`.
+vtkSmartPointer<vtkTable> ConstantMono(float value, vtkIdType n, double sampleRate)
+{
+  auto table = vtkSmartPointer<vtkTable>::New();
+  vtkNew<vtkFloatArray> mono;
+  mono->SetName("Mono");
+  mono->SetNumberOfTuples(n);
+  mono->FillValue(value);
+  table->AddColumn(mono);
+  vtkNew<vtkDoubleArray> rate;
+  rate->SetName("SampleRate");
+  rate->InsertNextValue(sampleRate);
+  table->GetFieldData()->AddArray(rate);
+  return table;
 }
 } // namespace
 
@@ -171,16 +187,7 @@ TEST(SonicAudioPlayer, ClearErrors)
   EXPECT_FALSE(player->Play());
   EXPECT_NE(std::string(player->GetLastError()).find("no audio column"), std::string::npos);
 
-  vtkNew<vtkTable> table;
-  vtkNew<vtkFloatArray> mono;
-  mono->SetName("Mono");
-  mono->SetNumberOfTuples(100);
-  mono->FillValue(0.25f);
-  table->AddColumn(mono);
-  vtkNew<vtkDoubleArray> rate;
-  rate->SetName("SampleRate");
-  rate->InsertNextValue(44100.0);
-  table->GetFieldData()->AddArray(rate);
+  vtkSmartPointer<vtkTable> table = ConstantMono(0.25f, 100, 44100.0);
   player->SetDevice("SonicVolume no such device");
   player->SetInputData(table);
   EXPECT_FALSE(player->Play());
@@ -254,16 +261,7 @@ TEST(SonicAudioPlayer, PlayNotesSoundsEachKeyAtItsFrequency)
   EXPECT_EQ(vtkMIDIMapping::KeyName(61), "C#4");
 
   // Play after the notes loads the table again: a constant 0.25 plays.
-  vtkNew<vtkTable> table;
-  vtkNew<vtkFloatArray> mono;
-  mono->SetName("Mono");
-  mono->SetNumberOfTuples(100);
-  mono->FillValue(0.25f);
-  table->AddColumn(mono);
-  vtkNew<vtkDoubleArray> rate;
-  rate->SetName("SampleRate");
-  rate->InsertNextValue(48000.0);
-  table->GetFieldData()->AddArray(rate);
+  vtkSmartPointer<vtkTable> table = ConstantMono(0.25f, 100, 48000.0);
   player->SetInputData(table);
   ASSERT_TRUE(player->Play()) << player->GetLastError();
   EXPECT_STREQ(player->GetChannels(), "Mono");

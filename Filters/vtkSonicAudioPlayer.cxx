@@ -2,6 +2,7 @@
 
 #include "AudioPlayer.h"
 #include "ModalSynth.h"
+#include "RayScan.h"
 #include "ScaleMapping.h"
 
 #include "vtkDataArray.h"
@@ -332,17 +333,8 @@ bool vtkSonicAudioPlayer::PlayNotes()
   {
     return this->Fail("NoteA4Frequency must be a positive frequency.");
   }
-  std::vector<sonicvolume::Mode> modes;
-  for (size_t i = 0; i < this->NoteKeys.size(); ++i)
-  {
-    sonicvolume::Mode mode;
-    mode.key = this->NoteKeys[i];
-    mode.frequency = sonicvolume::KeyToFrequency(this->NoteKeys[i], this->NoteA4Frequency);
-    mode.onset = static_cast<double>(i) * seconds;
-    mode.duration = seconds;
-    mode.amplitude = 0.5;
-    modes.push_back(mode);
-  }
+  const std::vector<sonicvolume::Mode> modes =
+    sonicvolume::NoteSequenceModes(this->NoteKeys, seconds, this->NoteA4Frequency);
   sonicvolume::SynthParameters params;
   params.sampleRate = 48000.0;
   std::vector<float> samples;

@@ -144,6 +144,23 @@ bool CrossedSubExtent(const double point1[3], const double point2[3], const doub
   return true;
 }
 
+std::vector<Mode> NoteSequenceModes(
+  const std::vector<int>& keys, double seconds, double a4Frequency)
+{
+  std::vector<Mode> modes;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    Mode mode;
+    mode.key = keys[i];
+    mode.frequency = KeyToFrequency(keys[i], a4Frequency);
+    mode.onset = static_cast<double>(i) * seconds;
+    mode.duration = seconds;
+    mode.amplitude = 0.5;
+    modes.push_back(mode);
+  }
+  return modes;
+}
+
 bool SynthesizeRays(const std::vector<std::vector<Mode>>& modes,
   const std::vector<double>& durations, const SynthParameters& synth,
   std::vector<std::vector<float>>& channels, std::vector<SynthReport>& reports, std::string& error,

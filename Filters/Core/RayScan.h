@@ -92,6 +92,12 @@ Listener DefaultCameraListener(const double bounds[6]);
 bool CrossedSubExtent(const double point1[3], const double point2[3], const double sweep[3],
   int rays, const int whole[6], const double origin[3], const double spacing[3], int extent[6]);
 
+/// The modes of a note preview (the dock's piano and query notes, the player's PlayNotes):
+/// `keys` one after another, each `seconds` long from onset i * seconds, at amplitude 0.5 and
+/// the equal-temperament frequency for `a4Frequency`. The caller checks the keys (0..127).
+std::vector<Mode> NoteSequenceModes(
+  const std::vector<int>& keys, double seconds, double a4Frequency);
+
 /// Renders each ray's modes to mono audio (Synthesize), rays[j] lasting durations[j]. On
 /// failure the channels are cleared. `progress` gets the fraction of all rays done.
 bool SynthesizeRays(const std::vector<std::vector<Mode>>& modes,

@@ -428,3 +428,20 @@ TEST(RayScan, CrossedSubExtentHasOnePointOfMargin)
   const double far1[3] = { 0.0, 50.0, 0.0 }, far2[3] = { 1.0, 50.0, 0.0 };
   EXPECT_FALSE(CrossedSubExtent(far1, far2, sweep, 1, whole, origin, spacing, extent));
 }
+
+// The note preview: key i sounds from i * seconds for seconds at A4 * 2^((key - 69) / 12).
+TEST(RayScan, NoteSequenceModesFollowEachOther)
+{
+  const std::vector<Mode> modes = NoteSequenceModes({ 69, 60, 81 }, 0.25, 442.0);
+  ASSERT_EQ(modes.size(), 3u);
+  const double expected[3] = { 442.0, 442.0 * std::pow(2.0, -9.0 / 12.0), 884.0 };
+  for (std::size_t i = 0; i < modes.size(); ++i)
+  {
+    EXPECT_DOUBLE_EQ(modes[i].onset, 0.25 * static_cast<double>(i));
+    EXPECT_DOUBLE_EQ(modes[i].duration, 0.25);
+    EXPECT_NEAR(modes[i].frequency, expected[i], 1e-9 * expected[i]);
+    EXPECT_EQ(modes[i].amplitude, 0.5);
+  }
+  EXPECT_EQ(modes[1].key, 60);
+  EXPECT_TRUE(NoteSequenceModes({}, 1.0, 440.0).empty());
+}

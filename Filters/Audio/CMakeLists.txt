@@ -2,13 +2,17 @@
 # samples and modes. Plain C++17, no VTK, like the core.
 find_package(PkgConfig REQUIRED)
 
-# SonicVolume::Audio: file formats. WAV and Standard MIDI File writers and the WAV reader
-# (AudioFormats), the .mid reader for queries (MidiFileReader), measured HRTFs from SOFA files
-# through libmysofa (SofaHrtf).
+# SonicVolume::Audio: file formats. WAV and Standard MIDI File writers and the WAV reader,
+# declared in AudioFormats.h (WavFile, MidiFileWriter, the atomic replacement both use in
+# AtomicFile, their byte writers in the private AudioFormatsBytes.h), the .mid reader for
+# queries (MidiFileReader), measured HRTFs from SOFA files through libmysofa (SofaHrtf).
 pkg_check_modules(SONIC_MYSOFA REQUIRED IMPORTED_TARGET GLOBAL libmysofa)
 add_library(SonicVolumeAudio STATIC
-  AudioFormats.cxx
+  AtomicFile.cxx
   AudioFormats.h
+  AudioFormatsBytes.h
+  MidiFileWriter.cxx
+  WavFile.cxx
   MidiFileReader.cxx
   MidiFileReader.h
   SofaHrtf.cxx

@@ -103,13 +103,13 @@ if (fuzz_ok)
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-mapping"
     ARGS -runs=20000 -max_total_time=20 -max_len=2048)
   sonicvolume_add_fuzzer(NAME WavReader
-    SOURCES Audio/AudioFormats.cxx
+    SOURCES Audio/WavFile.cxx Audio/AtomicFile.cxx Audio/MidiFileWriter.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-wav"
     ARGS -runs=20000 -max_total_time=20 -max_len=8192
          -dict=${CMAKE_CURRENT_SOURCE_DIR}/Wav.dict)
   sonicvolume_add_fuzzer(NAME MidiWriter
-    SOURCES Audio/AudioFormats.cxx Audio/MidiFileReader.cxx Core/NotePattern.cxx
-            Core/ScaleMapping.cxx
+    SOURCES Audio/WavFile.cxx Audio/AtomicFile.cxx Audio/MidiFileWriter.cxx
+            Audio/MidiFileReader.cxx Core/NotePattern.cxx Core/ScaleMapping.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-midiwriter"
     ARGS -runs=5000 -max_total_time=20 -max_len=4096)
   # libmysofa parses the whole HDF5 file on every run (tens of milliseconds even for the 18 KB

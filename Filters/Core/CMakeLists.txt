@@ -20,6 +20,9 @@ add_library(SonicVolumeCore STATIC
   PatternScan.h
   RayMarch.cxx
   RayMarch.h
+  RayMarchClip.cxx
+  RayMarchCubic.cxx
+  RayMarchDetail.h
   RayScan.cxx
   RayScan.h
   ScaleMapping.cxx

@@ -12,8 +12,10 @@ add_library(SonicVolumeCore STATIC
   Binaural.h
   Hrtf.cxx
   Hrtf.h
+  ModalModes.cxx
   ModalSynth.cxx
   ModalSynth.h
+  ModalSynthDetail.h
   NotePattern.cxx
   NotePattern.h
   PatternScan.cxx

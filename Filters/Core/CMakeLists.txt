@@ -18,6 +18,8 @@ add_library(SonicVolumeCore STATIC
   ModalSynthDetail.h
   NotePattern.cxx
   NotePattern.h
+  NotePatternMatch.cxx
+  NotePatternRuns.cxx
   PatternScan.cxx
   PatternScan.h
   RayMarch.cxx

@@ -94,7 +94,8 @@ if (fuzz_ok)
 
   # The note-pattern target keeps its test names and its flat seed folder corpus/.
   sonicvolume_add_fuzzer(NAME NotePattern TEST_NAME NotePattern
-    SOURCES Core/NotePattern.cxx Core/ScaleMapping.cxx Audio/MidiFileReader.cxx
+    SOURCES Core/NotePattern.cxx Core/NotePatternMatch.cxx Core/NotePatternRuns.cxx
+            Core/ScaleMapping.cxx Audio/MidiFileReader.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus"
     ARGS -runs=20000 -max_total_time=30 -max_len=4096
          -dict=${CMAKE_CURRENT_SOURCE_DIR}/NotePattern.dict)
@@ -109,7 +110,8 @@ if (fuzz_ok)
          -dict=${CMAKE_CURRENT_SOURCE_DIR}/Wav.dict)
   sonicvolume_add_fuzzer(NAME MidiWriter
     SOURCES Audio/WavFile.cxx Audio/AtomicFile.cxx Audio/MidiFileWriter.cxx
-            Audio/MidiFileReader.cxx Core/NotePattern.cxx Core/ScaleMapping.cxx
+            Audio/MidiFileReader.cxx Core/NotePattern.cxx Core/NotePatternMatch.cxx
+            Core/NotePatternRuns.cxx Core/ScaleMapping.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-midiwriter"
     ARGS -runs=5000 -max_total_time=20 -max_len=4096)
   # libmysofa parses the whole HDF5 file on every run (tens of milliseconds even for the 18 KB

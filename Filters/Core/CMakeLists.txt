@@ -12,14 +12,21 @@ add_library(SonicVolumeCore STATIC
   Binaural.h
   Hrtf.cxx
   Hrtf.h
+  ModalModes.cxx
   ModalSynth.cxx
   ModalSynth.h
+  ModalSynthDetail.h
   NotePattern.cxx
   NotePattern.h
+  NotePatternMatch.cxx
+  NotePatternRuns.cxx
   PatternScan.cxx
   PatternScan.h
   RayMarch.cxx
   RayMarch.h
+  RayMarchClip.cxx
+  RayMarchCubic.cxx
+  RayMarchDetail.h
   RayScan.cxx
   RayScan.h
   ScaleMapping.cxx

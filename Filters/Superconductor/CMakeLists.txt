@@ -15,3 +15,10 @@ set_target_properties(SonicVolumeSuperconductor PROPERTIES POSITION_INDEPENDENT_
 target_compile_options(SonicVolumeSuperconductor PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 target_link_libraries(SonicVolumeSuperconductor PUBLIC SonicVolume::Core)
+# The steps of the Vortex Lattice source (LatticeSampling) and of Vortex Detection on one plane
+# (VortexPlaneDetection) between the VTK adapters' properties and outputs (issue 15).
+target_sources(SonicVolumeSuperconductor PRIVATE
+  LatticeSampling.cxx
+  LatticeSampling.h
+  VortexPlaneDetection.cxx
+  VortexPlaneDetection.h)

@@ -40,6 +40,8 @@
 #include "SonicVolumeFiltersModule.h" // for export macro
 #include "vtkAlgorithm.h"
 
+class vtkDataArray;
+
 class SONICVOLUMEFILTERS_EXPORT vtkVortexDetection : public vtkAlgorithm
 {
 public:
@@ -150,6 +152,11 @@ protected:
 private:
   vtkVortexDetection(const vtkVortexDetection&) = delete;
   void operator=(const vtkVortexDetection&) = delete;
+
+  // The input arrays of the order parameter (InputForm): psi (Re, Im), or the density with the
+  // phase or without one (nullptr). False with an error when none fits.
+  bool ChooseOrderParameter(vtkInformationVector** inputVector, vtkDataArray*& psi,
+    vtkDataArray*& density, vtkDataArray*& phase);
 
   int InputForm = AUTO_FORM;
   int Slice = -1;

@@ -1,6 +1,6 @@
 <?xml version="1.0" ?>
 <!-- GUI playback test: Wavelet, New Ray in the Sonification dock, scan duration 0.5 s, Play,
-     then a 2 s pause (QtTesting's "pause" keeps the event loop running while OpenAL plays), then
+     then a 2 s QtTesting "pause" (OpenAL plays on its own thread meanwhile), then
      Stop. OpenAL runs on its wave-file backend (ALSOFT_CONF set by ctest), so
      what was played lands in a file that check_played_wave.py compares with the ray audio. -->
 <pqevents>

@@ -1,6 +1,6 @@
 <?xml version="1.0" ?>
 <!-- GUI note preview test: Wavelet, New Ray in the Sonification dock, a click on the piano
-     legend, then a 1.5 s pause (QtTesting's "pause" keeps the event loop running) while the 0.6 s
+     legend, then a 1.5 s QtTesting "pause" (OpenAL plays on its own thread meanwhile) while the 0.6 s
      note plays through the AudioPlayer proxy's PlayNotes on OpenAL's wave-file backend
      (ALSOFT_CONF set by ctest); check_previewed_note.py analyses the file. -->
 <pqevents>

@@ -5,6 +5,8 @@
 #include "AudioFormats.h"
 #include "ScaleMapping.h"
 
+#include "TempFolder.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -119,17 +121,10 @@ class AudioFormatsTest : public ::testing::Test
 protected:
   void SetUp() override
   {
-    std::string tmpl = (fs::path(::testing::TempDir()) / "sv-formats-XXXXXX").string();
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    ASSERT_NE(::mkdtemp(buf.data()), nullptr) << std::strerror(errno);
-    this->Dir = buf.data();
+    this->Dir = MakeTempFolder("sv-formats");
+    ASSERT_FALSE(this->Dir.empty());
   }
-  void TearDown() override
-  {
-    std::error_code ec;
-    fs::remove_all(this->Dir, ec);
-  }
+  void TearDown() override { RemoveTempFolder(this->Dir); }
   std::string Path(const std::string& name) const { return (fs::path(this->Dir) / name).string(); }
   std::set<std::string> Listing(const std::string& dir) const
   {

@@ -5,6 +5,8 @@
 #include "MidiFileReader.h"
 #include "NotePattern.h"
 
+#include "TempFolder.h"
+
 #include <gtest/gtest.h>
 
 #include <cerrno>
@@ -39,17 +41,10 @@ class MidiFiles : public ::testing::Test
 protected:
   void SetUp() override
   {
-    std::string tmpl = (fs::path(::testing::TempDir()) / "sv-pattern-XXXXXX").string();
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    ASSERT_NE(::mkdtemp(buf.data()), nullptr) << std::strerror(errno);
-    this->Dir = buf.data();
+    this->Dir = MakeTempFolder("sv-pattern");
+    ASSERT_FALSE(this->Dir.empty());
   }
-  void TearDown() override
-  {
-    std::error_code ec;
-    fs::remove_all(this->Dir, ec);
-  }
+  void TearDown() override { RemoveTempFolder(this->Dir); }
   fs::path Dir;
 };
 

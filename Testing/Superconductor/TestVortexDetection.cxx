@@ -5,6 +5,8 @@
 #include "VortexDetection.h"
 #include "VortexLattice.h"
 
+#include "SquareGrid.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,16 +25,6 @@ GeneratedLattice Generate(const LatticeParameters& p, const Grid2D& grid)
   std::string error;
   EXPECT_TRUE(GenerateLattice(p, grid, out, error)) << error;
   return out;
-}
-
-Grid2D SquareGrid(int n, double h, double x0, double y0)
-{
-  Grid2D g;
-  g.nx = g.ny = n;
-  g.spacing[0] = g.spacing[1] = h;
-  g.origin[0] = x0;
-  g.origin[1] = y0;
-  return g;
 }
 
 // Matches every true vortex strictly inside the grid (one cell from the edge) to the nearest

@@ -5,6 +5,8 @@
 // No VTK.
 #include "VortexPlaneDetection.h"
 
+#include "SquareGrid.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,16 +17,6 @@ using namespace sonicvolume::vortex;
 namespace
 {
 const double Pi = 3.14159265358979323846;
-
-Grid2D SquareGrid(int n, double h, double x0, double y0)
-{
-  Grid2D g;
-  g.nx = g.ny = n;
-  g.spacing[0] = g.spacing[1] = h;
-  g.origin[0] = x0;
-  g.origin[1] = y0;
-  return g;
-}
 
 // Largest distance from a true vortex at least one lattice constant inside the grid to the
 // nearest detection, and the number of such vortices without a detection within 0.5 xi.

@@ -6,7 +6,6 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
-#include "vtkMatrix3x3.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -120,53 +119,6 @@ RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component)
     return ValueOf(array, i + j * nx + k * nxy, component);
   };
   return grid;
-}
-
-std::vector<ModalArea> MarchImage(vtkImageData* image, const RegularGrid& grid,
-  const ScaleMapping& mapping, const double p1[3], const double p2[3], MarchReport& report,
-  const ProgressCallback& progress)
-{
-  const double* d = image->GetDirectionMatrix()->GetData();
-  bool identity = true;
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      identity = identity && d[3 * r + c] == (r == c ? 1.0 : 0.0);
-    }
-  }
-  if (identity)
-  {
-    return MarchExact(grid, mapping, p1, p2, report, progress);
-  }
-  // The grid's frame: origin + index * spacing, the image without its rotation. The ray is a
-  // straight line there too (the transform is affine), with the same parameter t in [0, 1].
-  double q1[3], q2[3];
-  double origin[3], spacing[3];
-  image->GetOrigin(origin);
-  image->GetSpacing(spacing);
-  image->TransformPhysicalPointToContinuousIndex(p1, q1);
-  image->TransformPhysicalPointToContinuousIndex(p2, q2);
-  for (int a = 0; a < 3; ++a)
-  {
-    q1[a] = origin[a] + q1[a] * spacing[a];
-    q2[a] = origin[a] + q2[a] * spacing[a];
-  }
-  std::vector<ModalArea> areas = MarchExact(grid, mapping, q1, q2, report, progress);
-  const double world = std::hypot(p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]);
-  const double local = std::hypot(q2[0] - q1[0], q2[1] - q1[1], q2[2] - q1[2]);
-  if (local > 0.0 && std::isfinite(local) && world != local)
-  {
-    const double scale = world / local;
-    for (ModalArea& area : areas)
-    {
-      area.start *= scale;
-      area.end *= scale;
-    }
-    report.entry *= scale;
-    report.exit *= scale;
-  }
-  return areas;
 }
 
 bool FiniteRange(vtkDataArray* array, int component, double range[2])

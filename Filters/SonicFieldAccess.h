@@ -1,7 +1,6 @@
 // Private to the SonicVolume::Filters module: how the filters view VTK data for the plain C++
-// libraries: a mapped value of a tuple, image point data as the core's RegularGrid, the exact
-// march of an image (its direction matrix honoured), finite ranges, whole-extent requests and
-// output arrays allocated without aborting the process.
+// libraries: a mapped value of a tuple, image point data as the core's RegularGrid, finite
+// ranges, whole-extent requests and output arrays allocated without aborting the process.
 #ifndef SonicFieldAccess_h
 #define SonicFieldAccess_h
 
@@ -11,7 +10,6 @@
 #include "vtkType.h"
 
 #include <cmath>
-#include <vector>
 
 class vtkDataArray;
 class vtkImageData;
@@ -49,14 +47,6 @@ double ValueOf(vtkDataArray* array, vtkIdType t, int component);
 /// A view of image point data as the core's RegularGrid, for the exact march (no copy of the
 /// volume): direct reads for one-component float and double arrays, ValueOf otherwise.
 RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component);
-
-/// The exact march of p1 -> p2 (world points) through `grid` (GridOf(image, ...)), honouring
-/// the image's direction matrix: the ray is taken into the grid's axis-aligned frame with the
-/// image's physical-to-index transform, marched there, and the distances of the areas and of
-/// the report are scaled back to world distances along p1 -> p2.
-std::vector<ModalArea> MarchImage(vtkImageData* image, const RegularGrid& grid,
-  const ScaleMapping& mapping, const double p1[3], const double p2[3], MarchReport& report,
-  const ProgressCallback& progress = nullptr);
 
 /// Gives a fresh float, double or int array `tuples` tuples (of its number of components)
 /// without VTK's own allocation, which aborts the process on failure in builds without NDEBUG

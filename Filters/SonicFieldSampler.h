@@ -46,7 +46,8 @@ private:
 };
 
 /// Image point data as the core's grid (GridOf, no copy), with the image's direction matrix
-/// as the world-to-grid transform when it is not the identity (as MarchImage does).
+/// as the world-to-grid transform when it is not the identity: RayScan::MarchExact takes the
+/// ray into the grid's axis-aligned frame with it and scales the distances back.
 GridField ImageField(vtkImageData* image, vtkDataArray* array, int component);
 
 } // namespace adapter

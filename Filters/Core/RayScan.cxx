@@ -27,6 +27,19 @@ bool MakeRay(const double p1[3], const double p2[3], ScanRay& ray)
   ray.length = Distance(ray.p1, ray.p2);
   return ray.length > 0.0 && std::isfinite(ray.length);
 }
+
+// The end points of ray j of `count` parallel rays: point1/point2 moved by f sweep, with
+// f = j / (count - 1) (0 for a single ray).
+void ParallelRayEnds(const double point1[3], const double point2[3], const double sweep[3],
+  int count, int j, double p1[3], double p2[3])
+{
+  const double f = count > 1 ? static_cast<double>(j) / (count - 1) : 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    p1[a] = point1[a] + f * sweep[a];
+    p2[a] = point2[a] + f * sweep[a];
+  }
+}
 } // namespace
 
 void ScanRay::PointAt(double d, double x[3]) const
@@ -103,13 +116,8 @@ bool CrossedSubExtent(const double point1[3], const double point2[3], const doub
   bool any = false;
   for (int j = 0; j < rays; ++j)
   {
-    const double f = rays > 1 ? static_cast<double>(j) / (rays - 1) : 0.0;
     double p1[3], p2[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      p1[a] = point1[a] + f * sweep[a];
-      p2[a] = point2[a] + f * sweep[a];
-    }
+    ParallelRayEnds(point1, point2, sweep, rays, j, p1, p2);
     double t0, t1;
     if (!ClipSegmentToBox(p1, p2, bounds, t0, t1))
     {
@@ -201,13 +209,8 @@ bool RayScan::SetParallelRays(const double point1[3], const double point2[3],
   this->RayList.resize(static_cast<std::size_t>(count));
   for (int j = 0; j < count; ++j)
   {
-    const double f = count > 1 ? static_cast<double>(j) / (count - 1) : 0.0;
     double p1[3], p2[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      p1[a] = point1[a] + f * sweep[a];
-      p2[a] = point2[a] + f * sweep[a];
-    }
+    ParallelRayEnds(point1, point2, sweep, count, j, p1, p2);
     if (!MakeRay(p1, p2, this->RayList[j]))
     {
       this->RayList.clear();

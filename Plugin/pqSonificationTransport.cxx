@@ -103,7 +103,8 @@ vtkSMProxy* pqSonificationTransport::player()
   {
     vtkNew<vtkCallbackCommand> ignore;
     ignore->SetCallback(&IgnoreError);
-    this->ErrorObserver = object->AddObserver(vtkCommand::ErrorEvent, ignore);
+    // Lives as long as the player object (it goes with the proxy): never removed.
+    object->AddObserver(vtkCommand::ErrorEvent, ignore);
   }
   return this->Player;
 }

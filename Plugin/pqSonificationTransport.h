@@ -80,7 +80,6 @@ private:
   void showCursor(bool show);
 
   vtkSmartPointer<vtkSMProxy> Player;
-  unsigned long ErrorObserver = 0;
   QString Error;
   QTimer Timer;
   double StopAt = -1.0; // stop when a single mode has been heard

@@ -15,7 +15,6 @@ namespace vortex
 namespace
 {
 using lattice_detail::Num;
-using lattice_detail::Pi;
 using lattice_detail::TwoPi;
 } // namespace
 

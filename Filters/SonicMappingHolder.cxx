@@ -1,9 +1,9 @@
 #include "SonicMappingHolder.h"
 
 #include "SonicFieldAccess.h"
+#include "SonicScanParallel.h"
 #include "ScaleMapping.h"
 
-#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
@@ -11,7 +11,6 @@
 #include "vtkNew.h"
 #include "vtkStringArray.h"
 #include "vtkMIDIMapping.h"
-#include "vtkMultiProcessController.h"
 
 #include <algorithm>
 #include <cmath>
@@ -163,14 +162,7 @@ bool MappingHolder::ResolveRange(vtkDataArray* array, int component,
   {
     FiniteRange(array, component, range);
   }
-  if (controller)
-  {
-    // min of the minima and of the negated maxima: one collective call for both ends.
-    double local[2] = { range[0], -range[1] }, global[2];
-    controller->AllReduce(local, global, 2, vtkCommunicator::MIN_OP);
-    range[0] = global[0];
-    range[1] = -global[1];
-  }
+  ReduceIntervals(controller, range, 1);
   if (!(range[0] <= range[1]))
   {
     range[0] = range[1] = 0.0;

@@ -28,6 +28,27 @@ vtkMultiProcessController* ParallelController()
   return (c && c->GetNumberOfProcesses() > 1) ? c : nullptr;
 }
 
+void ReduceIntervals(vtkMultiProcessController* controller, double* intervals, int count)
+{
+  if (!controller)
+  {
+    return;
+  }
+  std::vector<double> local(2 * static_cast<std::size_t>(count)), global(local.size());
+  for (int i = 0; i < count; ++i)
+  {
+    local[2 * i] = intervals[2 * i];
+    local[2 * i + 1] = -intervals[2 * i + 1];
+  }
+  controller->AllReduce(local.data(), global.data(), static_cast<vtkIdType>(local.size()),
+    vtkCommunicator::MIN_OP);
+  for (int i = 0; i < count; ++i)
+  {
+    intervals[2 * i] = global[2 * i];
+    intervals[2 * i + 1] = -global[2 * i + 1];
+  }
+}
+
 bool WholeBounds(vtkDataSet* input, vtkInformation* inInfo, double bounds[6])
 {
   // The whole data's bounds: from the whole extent for image data (the request may have
@@ -68,21 +89,7 @@ bool WholeBounds(vtkDataSet* input, vtkInformation* inInfo, double bounds[6])
       }
     }
   }
-  if (vtkMultiProcessController* controller = ParallelController())
-  {
-    double local[6], global[6];
-    for (int a = 0; a < 3; ++a)
-    {
-      local[2 * a] = bounds[2 * a];
-      local[2 * a + 1] = -bounds[2 * a + 1];
-    }
-    controller->AllReduce(local, global, 6, vtkCommunicator::MIN_OP);
-    for (int a = 0; a < 3; ++a)
-    {
-      bounds[2 * a] = global[2 * a];
-      bounds[2 * a + 1] = -global[2 * a + 1];
-    }
-  }
+  ReduceIntervals(ParallelController(), bounds, 3);
   return vtkMath::AreBoundsInitialized(bounds) && std::isfinite(bounds[0]);
 }
 
@@ -93,15 +100,9 @@ bool MarchFixedStepRay(RayScan& scan, std::size_t j, FieldSampler* sampler,
   const double inf = std::numeric_limits<double>::infinity();
   double t0 = 0.0, t1 = 0.0;
   const bool localHit = !localEmpty && scan.SpanInBounds(j, bounds, t0, t1);
-  double span[2] = { localHit ? t0 : inf, localHit ? -t1 : inf };
-  if (controller)
-  {
-    double global[2];
-    controller->AllReduce(span, global, 2, vtkCommunicator::MIN_OP);
-    span[0] = global[0];
-    span[1] = global[1];
-  }
-  const double entry = span[0], exit = -span[1];
+  double span[2] = { localHit ? t0 : inf, localHit ? t1 : -inf };
+  ReduceIntervals(controller, span, 1);
+  const double entry = span[0], exit = span[1];
   if (!(entry < exit))
   {
     return true; // a miss: the ray stays silent
@@ -162,13 +163,12 @@ void GatherExactAreas(vtkMultiProcessController* controller, ScanRay& ray)
     send->InsertNextTuple(t);
   }
   controller->GatherV(send, recv, 0);
-  double span[2] = { ray.hit ? ray.entry : std::numeric_limits<double>::infinity(),
-    ray.hit ? -ray.exit : std::numeric_limits<double>::infinity() };
-  double global[2];
-  controller->AllReduce(span, global, 2, vtkCommunicator::MIN_OP);
-  ray.hit = global[0] < -global[1];
-  ray.entry = global[0];
-  ray.exit = -global[1];
+  const double inf = std::numeric_limits<double>::infinity();
+  double span[2] = { ray.hit ? ray.entry : inf, ray.hit ? ray.exit : -inf };
+  ReduceIntervals(controller, span, 1);
+  ray.hit = span[0] < span[1];
+  ray.entry = span[0];
+  ray.exit = span[1];
   ray.areas.clear();
   if (controller->GetLocalProcessId() == 0)
   {

@@ -22,6 +22,12 @@ class FieldSampler;
 /// The global controller when more than one process runs, else null.
 vtkMultiProcessController* ParallelController();
 
+/// Each interval [lo, hi] of `intervals` (lo0, hi0, lo1, hi1, ...) becomes the smallest lo and
+/// the largest hi over every rank of `controller`, in one collective call (the minimum of the
+/// lows and of the negated highs). Nothing happens without a controller. An empty interval is
+/// [+inf, -inf].
+void ReduceIntervals(vtkMultiProcessController* controller, double* intervals, int count);
+
 /// The whole data's bounds: from the whole extent in `inInfo` for image data (the request may
 /// have cropped the input to the rays' sub-extent), else the input's, reduced over the ranks
 /// (a collective call in parallel). False when there are none.

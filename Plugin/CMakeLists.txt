@@ -47,6 +47,8 @@ paraview_add_plugin(SonicVolume
     pqPianoKeyboardWidget.h
     pqSonificationDock.cxx
     pqSonificationDock.h
+    pqSonificationMenu.cxx
+    pqSonificationMenu.h
     pqSonificationTransport.cxx
     pqSonificationTransport.h
     pqSymmetryPanel.cxx

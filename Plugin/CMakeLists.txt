@@ -39,6 +39,8 @@ paraview_add_plugin(SonicVolume
   VERSION "0.1"
   MODULES SonicVolume::Filters
   UI_INTERFACES ${dock_interfaces}
+  UI_FILES
+    pqSonificationDock.ui
   SOURCES
     ${dock_sources}
     pqNoteQueryPanel.cxx
@@ -47,8 +49,15 @@ paraview_add_plugin(SonicVolume
     pqPianoKeyboardWidget.h
     pqSonificationDock.cxx
     pqSonificationDock.h
+    pqSonificationLiveLine.cxx
+    pqSonificationLiveLine.h
     pqSonificationMenu.cxx
     pqSonificationMenu.h
+    pqSonificationRayActions.cxx
+    pqSonificationRayActions.h
+    pqSonificationRayMessages.cxx
+    pqSonificationRayMessages.h
+    pqSonificationScrollArea.h
     pqSonificationTransport.cxx
     pqSonificationTransport.h
     pqSymmetryPanel.cxx

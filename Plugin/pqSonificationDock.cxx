@@ -1,118 +1,191 @@
 #include "pqSonificationDock.h"
+#include "ui_pqSonificationDock.h"
 
-#include "pqPianoKeyboardWidget.h"
-#include "pqSonificationTransport.h"
 #include "pqNoteQueryPanel.h"
+#include "pqPianoKeyboardWidget.h"
+#include "pqSonificationLiveLine.h"
+#include "pqSonificationRayActions.h"
+#include "pqSonificationRayMessages.h"
+#include "pqSonificationTransport.h"
 #include "pqSymmetryPanel.h"
 #include "pqTransportPanel.h"
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
-#include "pqDeleteReaction.h"
-#include "pqLinePropertyWidget.h"
-#include "pqObjectBuilder.h"
-#include "pqOutputPort.h"
-#include "pqPipelineFilter.h"
 #include "pqPipelineSource.h"
-#include "pqRenderView.h"
 #include "pqServerManagerModel.h"
-#include "pqView.h"
+#include "pqUndoStack.h"
 
-#include "vtkCamera.h"
-#include "vtkPVDataInformation.h"
-#include "vtkSMParaViewPipelineControllerWithRendering.h"
-#include "vtkSMPropertyGroup.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
-#include "vtkSMRenderViewProxy.h"
 #include "vtkSMSessionProxyManager.h"
-#include "vtkSMSourceProxy.h"
+#include "vtkSMTrace.h"
 #include "vtkSMTransferFunctionManager.h"
-#include "vtkSMTransferFunctionProxy.h"
 #include "vtkScalarsToColors.h"
 
-#include <QDoubleSpinBox>
-#include <QFormLayout>
+#include <QAbstractItemView>
+#include <QAbstractSpinBox>
+#include <QCheckBox>
+#include <QComboBox>
 #include <QGroupBox>
-#include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
-#include <QPushButton>
-#include <QScrollArea>
-#include <QSpinBox>
-#include <QVBoxLayout>
-
-#include <cmath>
+#include <QRadioButton>
+#include <QScrollBar>
+#include <QSlider>
+#include <QToolButton>
+#include <QWheelEvent>
 
 namespace
 {
-bool IsRay(pqPipelineSource* source)
+using RayActions = pqSonificationRayActions;
+
+pqPipelineSource* RayOf(QListWidgetItem* item)
 {
-  return source && source->getProxy() &&
-    QString(source->getProxy()->GetXMLName()) == "RaySonification";
+  auto* source = reinterpret_cast<pqPipelineSource*>(item->data(Qt::UserRole).value<quintptr>());
+  return RayActions::allRays().contains(source) ? source : nullptr;
 }
 
-// A scroll area that asks for a modest width, so the dock opens beside the render view
-// without squeezing it (the line widget's help text would otherwise ask for ~500 px).
-class CompactScrollArea : public QScrollArea
+void SetStatus(QLabel* label, const QString& text)
+{
+  label->setText(text);
+  label->setVisible(!text.isEmpty());
+}
+
+// Spin boxes, combo boxes and sliders change their value under the mouse wheel: inside a
+// scrolled dock that turns scrolling into edits. Unless the control has the keyboard focus
+// (clicked or tabbed to), the wheel scrolls the dock instead. Lists keep the wheel only while
+// they can scroll themselves (Qt hands it on at their ends).
+class WheelToScrollArea : public QObject
 {
 public:
-  using QScrollArea::QScrollArea;
-  QSize sizeHint() const override { return QSize(340, QScrollArea::sizeHint().height()); }
+  WheelToScrollArea(QAbstractScrollArea* area)
+    : QObject(area)
+    , Area(area)
+  {
+  }
+  bool eventFilter(QObject* watched, QEvent* event) override
+  {
+    auto* widget = qobject_cast<QWidget*>(watched);
+    if (event->type() == QEvent::Wheel && widget && !widget->hasFocus())
+    {
+      QCoreApplication::sendEvent(this->Area->verticalScrollBar(), event);
+      return true;
+    }
+    return false;
+  }
+
+private:
+  QAbstractScrollArea* Area;
 };
 
-pqPipelineSource* InputOf(pqPipelineSource* source)
+bool IsControl(QWidget* w)
 {
-  auto* filter = qobject_cast<pqPipelineFilter*>(source);
-  return filter ? filter->getInput(0) : nullptr;
+  return qobject_cast<QAbstractButton*>(w) || qobject_cast<QLineEdit*>(w) ||
+    qobject_cast<QComboBox*>(w) || qobject_cast<QAbstractSpinBox*>(w) ||
+    qobject_cast<QSlider*>(w) || qobject_cast<QAbstractItemView*>(w) ||
+    qobject_cast<QLabel*>(w) || qobject_cast<pqPianoKeyboardWidget*>(w) ||
+    w->inherits("pqExpanderButton");
 }
 
-QList<pqPipelineSource*> AllRays()
+// True when `w` shows less than its text: a button or check box narrower than its label, or
+// a one-line label narrower than its text.
+bool TextIsCut(QWidget* w)
 {
-  QList<pqPipelineSource*> rays;
-  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
-  for (pqPipelineSource* source : model->findItems<pqPipelineSource*>())
+  const QFontMetrics metrics(w->font());
+  if (auto* box = qobject_cast<QCheckBox*>(w))
   {
-    if (IsRay(source))
-    {
-      rays.push_back(source);
-    }
+    return box->width() < box->sizeHint().width();
   }
-  return rays;
+  if (auto* radio = qobject_cast<QRadioButton*>(w))
+  {
+    return radio->width() < radio->sizeHint().width();
+  }
+  if (auto* button = qobject_cast<QAbstractButton*>(w))
+  {
+    // 4 px of frame each side: the least the styles here draw around a button's text.
+    const QString text = button->text().remove('&');
+    return !text.isEmpty() && metrics.horizontalAdvance(text) + 8 > button->width();
+  }
+  if (auto* label = qobject_cast<QLabel*>(w))
+  {
+    return !label->wordWrap() && !label->text().isEmpty() &&
+      label->width() < label->minimumSizeHint().width();
+  }
+  return false;
+}
+
+QString NameOf(QWidget* w)
+{
+  if (!w->objectName().isEmpty())
+  {
+    return w->objectName();
+  }
+  auto* button = qobject_cast<QAbstractButton*>(w);
+  return QString("%1 \"%2\"").arg(w->metaObject()->className(), button ? button->text() : QString());
 }
 } // namespace
 
 pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt::WindowFlags flags)
   : Superclass(title, parent, flags)
+  , Ui(new Ui::pqSonificationDock())
 {
   this->setWindowTitle(tr("Sonification"));
-  auto* scroll = new CompactScrollArea(this);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setObjectName("Scroll");
-  scroll->setWidgetResizable(true);
-  auto* body = new QWidget(scroll);
-  body->setObjectName("Body");
-  auto* layout = new QVBoxLayout(body);
+  auto* contents = new QWidget(this);
+  this->Ui->setupUi(contents);
+  this->setWidget(contents);
+  for (auto* label : { this->Ui->RayStatus, this->Ui->LegendStatus, this->Ui->TransportStatus,
+         this->Ui->QueryStatus, this->Ui->SymmetryStatus })
+  {
+    SetStatus(label, QString());
+  }
+  // Collapsible sections, as the Properties panel's.
+  const std::pair<pqExpanderButton*, QWidget*> sections[] = { { this->Ui->RaysHeader, this->Ui->RaysSection },
+    { this->Ui->LegendHeader, this->Ui->LegendSection },
+    { this->Ui->TransportHeader, this->Ui->TransportSection },
+    { this->Ui->QueryHeader, this->Ui->QuerySection },
+    { this->Ui->SymmetryHeader, this->Ui->SymmetrySection } };
+  for (const auto& section : sections)
+  {
+    QObject::connect(section.first, &pqExpanderButton::toggled, section.second, &QWidget::setVisible);
+  }
+
   this->Transport = new pqSonificationTransport(this);
-  layout->addWidget(this->buildRaysSection());
-  this->TransportPanel = new pqTransportPanel(this->Transport, &AllRays, [this]() { return this->selectedRay(); }, body);
-  this->TransportPanel->installShortcuts(this->parentWidget() ? this->parentWidget() : this);
-  layout->addWidget(this->TransportPanel);
-  layout->addWidget(this->buildLegendSection());
-  this->Query = new pqNoteQueryPanel(this->Transport, body);
-  layout->addWidget(this->Query);
-  auto* symmetry = new pqSymmetryPanel(this->Transport, &AllRays, [this]() { return this->selectedRay(); }, body);
-  layout->addWidget(symmetry);
-  this->Status = new QLabel(body);
-  this->Status->setObjectName("Status");
-  this->Status->setWordWrap(true);
-  layout->addWidget(this->Status);
-  QObject::connect(this->TransportPanel, &pqTransportPanel::status, this->Status, &QLabel::setText);
-  QObject::connect(this->Query, &pqNoteQueryPanel::status, this->Status, &QLabel::setText);
-  QObject::connect(symmetry, &pqSymmetryPanel::status, this->Status, &QLabel::setText);
-  layout->addStretch(1);
-  scroll->setWidget(body);
-  this->setWidget(scroll);
+  this->Actions = new pqSonificationRayActions([this]() { return this->selectedRay(); }, this);
+  this->Messages = new pqSonificationRayMessages(this);
+  auto* liveLine = new pqSonificationLiveLine(this);
+  this->hostPanels();
+  this->connectActions();
+
+  for (auto* field : { this->Ui->Sweep0, this->Ui->Sweep1, this->Ui->Sweep2 })
+  {
+    QObject::connect(field, &pqDoubleLineEdit::textChangedAndEditingFinished, this,
+      &pqSonificationDock::onParallelSettingsChanged);
+  }
+  QObject::connect(this->Ui->NumberOfRays, &QSpinBox::editingFinished, this,
+    &pqSonificationDock::onParallelSettingsChanged);
+  QObject::connect(this->Ui->MatrixColumns, &QSpinBox::editingFinished, this,
+    &pqSonificationDock::onParallelSettingsChanged);
+  QObject::connect(this->Ui->RayList, &QListWidget::itemSelectionChanged, this,
+    &pqSonificationDock::onRaySelectionChanged);
+  QObject::connect(this->Ui->RayList, &QListWidget::itemChanged, this, &pqSonificationDock::onRayItemChanged);
+
+  auto* wheel = new WheelToScrollArea(this->Ui->Scroll);
+  for (QWidget* w : this->Ui->Body->findChildren<QWidget*>())
+  {
+    if (auto* combo = qobject_cast<QComboBox*>(w))
+    {
+      // A combo box as wide as its longest choice would widen the dock: elide instead (the
+      // open list shows the choices in full).
+      combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+      combo->setMinimumContentsLength(6);
+    }
+    if (qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QComboBox*>(w) || qobject_cast<QSlider*>(w))
+    {
+      w->setFocusPolicy(Qt::StrongFocus);
+      w->installEventFilter(wheel);
+    }
+  }
 
   pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
   QObject::connect(model, &pqServerManagerModel::sourceAdded, this, &pqSonificationDock::refreshRayList);
@@ -127,134 +200,98 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
       this->refreshLegend();
     }
   });
+  QObject::connect(this->Messages, &pqSonificationRayMessages::changed, this, [this](pqPipelineSource* ray) {
+    if (ray == this->selectedRay())
+    {
+      this->showRayStatus(this->RayActionText);
+    }
+  });
+  QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::sourceChanged, this,
+    &pqSonificationDock::onActiveSourceChanged);
+  QObject::connect(liveLine, &pqSonificationLiveLine::rayMoved, this, [this]() {
+    this->RayActionText.clear();
+    this->onRaySelectionChanged();
+  });
   this->refreshRayList();
 }
 
 pqSonificationDock::~pqSonificationDock() = default;
 
-QWidget* pqSonificationDock::buildRaysSection()
+void pqSonificationDock::hostPanels()
 {
-  auto* box = new QGroupBox(tr("Scan rays"));
-  box->setObjectName("ScanRays");
-  auto* layout = new QVBoxLayout(box);
-
-  auto* buttons = new QHBoxLayout();
-  auto* add = new QPushButton(tr("New Ray"), box);
-  add->setObjectName("NewRay");
-  add->setToolTip(tr("Create a Ray Sonification on the active source (Ctrl+Shift+R)"));
-  add->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
-  auto* remove = new QPushButton(tr("Remove"), box);
-  remove->setObjectName("RemoveRay");
-  auto* solo = new QPushButton(tr("Solo"), box);
-  solo->setObjectName("SoloRay");
-  solo->setToolTip(tr("Toggle solo for the selected ray: when any ray is solo, only solo rays play"));
-  buttons->addWidget(add);
-  buttons->addWidget(remove);
-  buttons->addWidget(solo);
-  QObject::connect(solo, &QPushButton::clicked, this, [this]() {
-    if (pqPipelineSource* ray = this->selectedRay())
+  auto rays = &RayActions::allRays;
+  auto selected = [this]() { return this->selectedRay(); };
+  QObject::connect(this->Ui->PianoKeyboard, &pqPianoKeyboardWidget::keyClicked, this, &pqSonificationDock::onPianoKey);
+  this->TransportPanel = new pqTransportPanel(this->Transport, rays, selected, this->Ui->TransportSection);
+  this->TransportPanel->installShortcuts(this->parentWidget() ? this->parentWidget() : this);
+  this->Query = new pqNoteQueryPanel(this->Transport, this->Ui->QuerySection);
+  this->Symmetry = new pqSymmetryPanel(this->Transport, rays, selected, this->Ui->SymmetrySection);
+  const std::pair<QWidget*, QWidget*> hosted[] = { { this->TransportPanel, this->Ui->TransportSection },
+    { this->Query, this->Ui->QuerySection }, { this->Symmetry, this->Ui->SymmetrySection } };
+  for (const auto& host : hosted)
+  {
+    // The section's header already names the panel: no second frame and title.
+    if (auto* box = qobject_cast<QGroupBox*>(host.first))
     {
-      vtkSMPropertyHelper helper(ray->getProxy(), "Solo");
-      helper.Set(helper.GetAsInt() ? 0 : 1);
-      ray->getProxy()->UpdateVTKObjects();
-      this->refreshRayList();
+      box->setTitle(QString());
+      box->setFlat(true);
     }
-  });
-  layout->addLayout(buttons);
-  QObject::connect(add, &QPushButton::clicked, this, &pqSonificationDock::createRay);
-  QObject::connect(remove, &QPushButton::clicked, this, &pqSonificationDock::removeRay);
-
-  this->RayList = new QListWidget(box);
-  this->RayList->setObjectName("RayList");
-  this->RayList->setToolTip(tr("Double-click to rename."));
-  this->RayList->setMaximumHeight(110);
-  layout->addWidget(this->RayList);
-  QObject::connect(this->RayList, &QListWidget::itemSelectionChanged, this,
-    &pqSonificationDock::onRaySelectionChanged);
-  QObject::connect(
-    this->RayList, &QListWidget::itemChanged, this, &pqSonificationDock::onRayItemChanged);
-
-  auto* snap = new QHBoxLayout();
-  const char* labels[4] = { "X", "Y", "Z", "View" };
-  const char* tips[4] = { "Along X through the focal point", "Along Y through the focal point",
-    "Along Z through the focal point", "Along the view direction through the focal point" };
-  for (int axis = 0; axis < 4; ++axis)
-  {
-    auto* b = new QPushButton(tr(labels[axis]), box);
-    b->setObjectName(QString("Snap%1").arg(labels[axis]));
-    b->setToolTip(tr(tips[axis]));
-    QObject::connect(b, &QPushButton::clicked, this, [this, axis]() { this->snapRay(axis); });
-    snap->addWidget(b);
+    static_cast<QVBoxLayout*>(host.second->layout())->insertWidget(0, host.first);
   }
-  layout->addLayout(snap);
-
-  // The interactive line widget of the selected ray lives here.
-  this->LineWidgetHolder = new QVBoxLayout();
-  layout->addLayout(this->LineWidgetHolder);
-
-  auto* parallel = new QGroupBox(tr("Parallel rays (sound matrix)"), box);
-  parallel->setObjectName("ParallelRays");
-  auto* form = new QFormLayout(parallel);
-  this->NumberOfRays = new QSpinBox(parallel);
-  this->NumberOfRays->setObjectName("NumberOfRays");
-  this->NumberOfRays->setRange(1, 4096);
-  form->addRow(tr("Rays"), this->NumberOfRays);
-  auto* sweep = new QHBoxLayout();
-  for (int a = 0; a < 3; ++a)
-  {
-    this->Sweep[a] = new QDoubleSpinBox(parallel);
-    this->Sweep[a]->setObjectName(QString("Sweep%1").arg(a));
-    this->Sweep[a]->setRange(-1e9, 1e9);
-    this->Sweep[a]->setDecimals(4);
-    sweep->addWidget(this->Sweep[a]);
-    QObject::connect(this->Sweep[a], &QDoubleSpinBox::editingFinished, this,
-      &pqSonificationDock::onParallelSettingsChanged);
-  }
-  form->addRow(tr("Sweep"), sweep);
-  this->MatrixColumns = new QSpinBox(parallel);
-  this->MatrixColumns->setObjectName("MatrixColumns");
-  this->MatrixColumns->setRange(1, 65536);
-  form->addRow(tr("Columns"), this->MatrixColumns);
-  QObject::connect(this->NumberOfRays, &QSpinBox::editingFinished, this,
-    &pqSonificationDock::onParallelSettingsChanged);
-  QObject::connect(this->MatrixColumns, &QSpinBox::editingFinished, this,
-    &pqSonificationDock::onParallelSettingsChanged);
-  layout->addWidget(parallel);
-  return box;
+  QObject::connect(this->TransportPanel, &pqTransportPanel::status, this,
+    [this](const QString& text) { SetStatus(this->Ui->TransportStatus, text); });
+  QObject::connect(this->Query, &pqNoteQueryPanel::status, this,
+    [this](const QString& text) { SetStatus(this->Ui->QueryStatus, text); });
+  QObject::connect(this->Symmetry, &pqSymmetryPanel::status, this,
+    [this](const QString& text) { SetStatus(this->Ui->SymmetryStatus, text); });
 }
 
-QWidget* pqSonificationDock::buildLegendSection()
+void pqSonificationDock::connectActions()
 {
-  auto* box = new QGroupBox(tr("Piano legend"));
-  box->setObjectName("PianoLegend");
-  auto* layout = new QVBoxLayout(box);
-  this->Piano = new pqPianoKeyboardWidget(box);
-  layout->addWidget(this->Piano);
-  QObject::connect(this->Piano, &pqPianoKeyboardWidget::keyClicked, this, &pqSonificationDock::onPianoKey);
-  return box;
+  // The buttons show and trigger the menu's actions (text, tool tip, enabled, checked).
+  this->Ui->NewRay->setDefaultAction(this->Actions->newRay());
+  this->Ui->RemoveRay->setDefaultAction(this->Actions->removeRay());
+  this->Ui->SoloRay->setDefaultAction(this->Actions->solo());
+  QToolButton* snaps[4] = { this->Ui->SnapX, this->Ui->SnapY, this->Ui->SnapZ, this->Ui->SnapView };
+  for (int axis = 0; axis < 4; ++axis)
+  {
+    snaps[axis]->setDefaultAction(this->Actions->snap(axis));
+  }
+  QObject::connect(this->Actions, &pqSonificationRayActions::status, this, &pqSonificationDock::showRayStatus);
+  QObject::connect(this->Actions, &pqSonificationRayActions::raysChanged, this, &pqSonificationDock::refreshRayList);
 }
 
 pqPipelineSource* pqSonificationDock::selectedRay() const
 {
-  const QList<QListWidgetItem*> items = this->RayList->selectedItems();
-  if (items.isEmpty())
+  const QList<QListWidgetItem*> items = this->Ui->RayList->selectedItems();
+  return items.isEmpty() ? nullptr : RayOf(items[0]);
+}
+
+void pqSonificationDock::selectInList(pqPipelineSource* ray)
+{
+  this->Updating = true;
+  this->Ui->RayList->clearSelection();
+  for (int i = 0; i < this->Ui->RayList->count(); ++i)
   {
-    return nullptr;
+    QListWidgetItem* item = this->Ui->RayList->item(i);
+    if (ray && RayOf(item) == ray)
+    {
+      item->setSelected(true);
+      this->Ui->RayList->setCurrentItem(item);
+    }
   }
-  auto* source = reinterpret_cast<pqPipelineSource*>(items[0]->data(Qt::UserRole).value<quintptr>());
-  return AllRays().contains(source) ? source : nullptr;
+  this->Updating = false;
 }
 
 void pqSonificationDock::refreshRayList()
 {
-  pqPipelineSource* selected = this->selectedRay();
   this->Updating = true;
-  this->RayList->clear();
-  for (pqPipelineSource* ray : AllRays())
+  this->Ui->RayList->clear();
+  for (pqPipelineSource* ray : RayActions::allRays())
   {
     vtkSMProxy* proxy = ray->getProxy();
     const bool solo = vtkSMPropertyHelper(proxy, "Solo").GetAsInt() != 0;
-    auto* item = new QListWidgetItem(ray->getSMName(), this->RayList);
+    auto* item = new QListWidgetItem(ray->getSMName(), this->Ui->RayList);
     item->setData(Qt::UserRole, QVariant::fromValue(reinterpret_cast<quintptr>(ray)));
     item->setFlags(item->flags() | Qt::ItemIsEditable | Qt::ItemIsUserCheckable);
     // Checked = audible; the Muted property of the proxy holds it.
@@ -263,89 +300,45 @@ void pqSonificationDock::refreshRayList()
     QFont font = item->font();
     font.setBold(solo);
     item->setFont(font);
-    if (ray == selected)
-    {
-      item->setSelected(true);
-    }
-  }
-  if (this->RayList->selectedItems().isEmpty() && this->RayList->count() > 0)
-  {
-    this->RayList->item(this->RayList->count() - 1)->setSelected(true);
   }
   this->Updating = false;
+  // The dock's selection is the active source when that is a ray, and nothing otherwise.
+  pqPipelineSource* active = pqActiveObjects::instance().activeSource();
+  this->selectInList(RayActions::isRay(active) ? active : nullptr);
   this->onRaySelectionChanged();
+}
+
+void pqSonificationDock::onActiveSourceChanged(pqPipelineSource* source)
+{
+  pqPipelineSource* ray = RayActions::isRay(source) ? source : nullptr;
+  if (ray != this->selectedRay())
+  {
+    this->RayActionText.clear();
+    this->selectInList(ray);
+    this->onRaySelectionChanged();
+  }
 }
 
 void pqSonificationDock::onRayItemChanged(QListWidgetItem* item)
 {
-  if (this->Updating || !item)
+  pqPipelineSource* ray = item && !this->Updating ? RayOf(item) : nullptr;
+  if (!ray)
   {
     return;
   }
-  auto* ray = reinterpret_cast<pqPipelineSource*>(item->data(Qt::UserRole).value<quintptr>());
-  if (!AllRays().contains(ray))
-  {
-    return;
-  }
+  vtkSMProxy* proxy = ray->getProxy();
   const int muted = item->checkState() == Qt::Checked ? 0 : 1;
-  if (vtkSMPropertyHelper(ray->getProxy(), "Muted").GetAsInt() != muted)
+  if (vtkSMPropertyHelper(proxy, "Muted").GetAsInt() != muted)
   {
-    vtkSMPropertyHelper(ray->getProxy(), "Muted").Set(muted);
-    ray->getProxy()->UpdateVTKObjects();
+    SCOPED_UNDO_SET(muted ? tr("Mute %1").arg(ray->getSMName()) : tr("Unmute %1").arg(ray->getSMName()));
+    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", proxy);
+    vtkSMPropertyHelper(proxy, "Muted").Set(muted);
+    proxy->UpdateVTKObjects();
   }
   if (item->text() != ray->getSMName() && !item->text().isEmpty())
   {
+    SCOPED_UNDO_SET(tr("Rename %1").arg(ray->getSMName()));
     ray->rename(item->text());
-  }
-}
-
-void pqSonificationDock::createRay()
-{
-  pqPipelineSource* input = pqActiveObjects::instance().activeSource();
-  if (IsRay(input))
-  {
-    input = InputOf(input);
-  }
-  if (!input)
-  {
-    this->Status->setText(tr("Select a source with a scalar field first."));
-    return;
-  }
-  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
-  pqPipelineSource* ray = builder->createFilter("filters", "RaySonification", input);
-  if (!ray)
-  {
-    this->Status->setText(tr("Could not create a Ray Sonification (is the plugin loaded?)."));
-    return;
-  }
-  ray->rename(QString("Ray %1").arg(AllRays().size()));
-  // One click: apply at once and show the ray's modal segments in the active view.
-  ray->getProxy()->UpdateVTKObjects();
-  ray->updatePipeline();
-  ray->setModifiedState(pqProxy::UNMODIFIED);
-  if (pqView* view = pqActiveObjects::instance().activeView())
-  {
-    vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
-    controller->Show(vtkSMSourceProxy::SafeDownCast(ray->getProxy()), 1, view->getViewProxy());
-    view->render();
-  }
-  this->refreshRayList();
-  for (int i = 0; i < this->RayList->count(); ++i)
-  {
-    QListWidgetItem* item = this->RayList->item(i);
-    item->setSelected(item->data(Qt::UserRole).value<quintptr>() == reinterpret_cast<quintptr>(ray));
-  }
-  this->Status->setText(tr("%1 created on %2.").arg(ray->getSMName(), input->getSMName()));
-}
-
-void pqSonificationDock::removeRay()
-{
-  if (pqPipelineSource* ray = this->selectedRay())
-  {
-    delete this->LineWidget;
-    QSet<pqProxy*> sources;
-    sources.insert(ray);
-    pqDeleteReaction::deleteSources(sources);
   }
 }
 
@@ -356,78 +349,56 @@ void pqSonificationDock::onRaySelectionChanged()
     return;
   }
   pqPipelineSource* ray = this->selectedRay();
-  this->showLineWidget(ray);
+  if (ray && ray != pqActiveObjects::instance().activeSource())
+  {
+    // Selecting in the dock selects in the Pipeline Browser (and shows the ray's properties
+    // and line widget in the Properties panel).
+    this->RayActionText.clear();
+    pqActiveObjects::instance().setActiveSource(ray);
+  }
   this->Updating = true;
   const bool has = ray != nullptr;
-  this->NumberOfRays->setEnabled(has);
-  this->MatrixColumns->setEnabled(has);
-  for (auto* s : this->Sweep)
+  QWidget* fields[] = { this->Ui->NumberOfRays, this->Ui->MatrixColumns, this->Ui->Sweep0,
+    this->Ui->Sweep1, this->Ui->Sweep2 };
+  for (QWidget* field : fields)
   {
-    s->setEnabled(has);
+    field->setEnabled(has);
   }
   if (ray)
   {
     vtkSMProxy* proxy = ray->getProxy();
-    this->NumberOfRays->setValue(vtkSMPropertyHelper(proxy, "NumberOfRays").GetAsInt());
-    this->MatrixColumns->setValue(vtkSMPropertyHelper(proxy, "MatrixColumns").GetAsInt());
+    this->Ui->NumberOfRays->setValue(vtkSMPropertyHelper(proxy, "NumberOfRays").GetAsInt());
+    this->Ui->MatrixColumns->setValue(vtkSMPropertyHelper(proxy, "MatrixColumns").GetAsInt());
+    pqDoubleLineEdit* sweep[3] = { this->Ui->Sweep0, this->Ui->Sweep1, this->Ui->Sweep2 };
     for (int a = 0; a < 3; ++a)
     {
-      this->Sweep[a]->setValue(vtkSMPropertyHelper(proxy, "SweepVector").GetAsDouble(a));
+      sweep[a]->setText(QString::number(vtkSMPropertyHelper(proxy, "SweepVector").GetAsDouble(a), 'g', 17));
     }
   }
   this->TransportPanel->setRay(ray);
   this->Updating = false;
+  this->Actions->updateEnabledState();
+  this->showRayStatus(this->RayActionText);
   this->refreshLegend();
 }
 
-void pqSonificationDock::showLineWidget(pqPipelineSource* ray)
+void pqSonificationDock::showRayStatus(const QString& text)
 {
-  delete this->LineWidget;
-  if (!ray)
+  this->RayActionText = text;
+  QStringList lines;
+  if (!text.isEmpty())
   {
-    return;
+    lines.push_back(text);
   }
-  vtkSMProxy* proxy = ray->getProxy();
-  for (size_t g = 0; g < proxy->GetNumberOfPropertyGroups(); ++g)
+  if (pqPipelineSource* ray = this->selectedRay())
   {
-    vtkSMPropertyGroup* group = proxy->GetPropertyGroup(g);
-    if (group->GetPanelWidget() && QString(group->GetPanelWidget()) == "InteractiveLine")
+    const QString messages = this->Messages->messages(ray);
+    if (!messages.isEmpty())
     {
-      auto* widget = new pqLinePropertyWidget(proxy, group, this);
-      widget->setObjectName("LineWidget");
-      this->LineWidgetHolder->addWidget(widget);
-      widget->setView(pqActiveObjects::instance().activeView());
-      widget->select();
-      QObject::connect(widget, &pqPropertyWidget::changeFinished, this,
-        &pqSonificationDock::onLineWidgetChanged);
-      QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::viewChanged, widget,
-        &pqPropertyWidget::setView);
-      this->LineWidget = widget;
-      return;
+      lines.push_back(tr("%1: %2").arg(ray->getSMName(), messages));
     }
   }
-}
-
-void pqSonificationDock::applyAndRender(pqPipelineSource* ray)
-{
-  ray->getProxy()->UpdateVTKObjects();
-  ray->updatePipeline();
-  ray->setModifiedState(pqProxy::UNMODIFIED);
-  if (pqView* view = pqActiveObjects::instance().activeView())
-  {
-    view->render();
-  }
-}
-
-void pqSonificationDock::onLineWidgetChanged()
-{
-  pqPipelineSource* ray = this->selectedRay();
-  if (ray && this->LineWidget)
-  {
-    // The widget edits unchecked values; push them, so dragging updates the ray live.
-    this->LineWidget->apply();
-    this->applyAndRender(ray);
-  }
+  SetStatus(this->Ui->RayStatus, lines.join('\n'));
 }
 
 void pqSonificationDock::onParallelSettingsChanged()
@@ -438,54 +409,27 @@ void pqSonificationDock::onParallelSettingsChanged()
     return;
   }
   vtkSMProxy* proxy = ray->getProxy();
-  vtkSMPropertyHelper(proxy, "NumberOfRays").Set(this->NumberOfRays->value());
-  vtkSMPropertyHelper(proxy, "MatrixColumns").Set(this->MatrixColumns->value());
-  const double sweep[3] = { this->Sweep[0]->value(), this->Sweep[1]->value(), this->Sweep[2]->value() };
-  vtkSMPropertyHelper(proxy, "SweepVector").Set(sweep, 3);
-  this->applyAndRender(ray);
-}
-
-void pqSonificationDock::snapRay(int axis)
-{
-  pqPipelineSource* ray = this->selectedRay();
-  pqPipelineSource* input = ray ? InputOf(ray) : nullptr;
-  auto* view = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
-  if (!ray || !input || !view)
+  const double sweep[3] = { this->Ui->Sweep0->text().toDouble(), this->Ui->Sweep1->text().toDouble(),
+    this->Ui->Sweep2->text().toDouble() };
+  const int rays = this->Ui->NumberOfRays->value();
+  const int columns = this->Ui->MatrixColumns->value();
+  vtkSMPropertyHelper sweepHelper(proxy, "SweepVector");
+  if (vtkSMPropertyHelper(proxy, "NumberOfRays").GetAsInt() == rays &&
+    vtkSMPropertyHelper(proxy, "MatrixColumns").GetAsInt() == columns &&
+    sweepHelper.GetAsDouble(0) == sweep[0] && sweepHelper.GetAsDouble(1) == sweep[1] &&
+    sweepHelper.GetAsDouble(2) == sweep[2])
   {
-    this->Status->setText(tr("Select a ray and a render view first."));
-    return;
+    return; // focus left a field without a change: no undo step, no update
   }
-  double bounds[6];
-  input->getOutputPort(0)->getDataInformation()->GetBounds(bounds);
-  vtkCamera* camera = view->getRenderViewProxy()->GetActiveCamera();
-  double focal[3], direction[3] = { 0, 0, 0 };
-  camera->GetFocalPoint(focal);
-  if (axis < 3)
   {
-    direction[axis] = 1.0;
+    SCOPED_UNDO_SET(tr("Parallel Rays of %1").arg(ray->getSMName()));
+    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", proxy);
+    vtkSMPropertyHelper(proxy, "NumberOfRays").Set(rays);
+    vtkSMPropertyHelper(proxy, "MatrixColumns").Set(columns);
+    sweepHelper.Set(sweep, 3);
+    proxy->UpdateVTKObjects();
   }
-  else
-  {
-    camera->GetDirectionOfProjection(direction);
-  }
-  // Span the data: from the focal point back and forth by the bounding diagonal.
-  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-  const double half = axis < 3 ? 0.5 * (bounds[2 * axis + 1] - bounds[2 * axis]) : 0.5 * diagonal;
-  double p1[3], p2[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    const double center = axis < 3 && a == axis ? 0.5 * (bounds[2 * a] + bounds[2 * a + 1]) : focal[a];
-    p1[a] = center - half * direction[a];
-    p2[a] = center + half * direction[a];
-  }
-  vtkSMPropertyHelper(ray->getProxy(), "Point1").Set(p1, 3);
-  vtkSMPropertyHelper(ray->getProxy(), "Point2").Set(p2, 3);
-  this->applyAndRender(ray);
-  if (this->LineWidget)
-  {
-    this->LineWidget->reset();
-  }
+  RayActions::applyRay(ray);
 }
 
 void pqSonificationDock::refreshLegend()
@@ -515,18 +459,50 @@ void pqSonificationDock::refreshLegend()
       keys.push_back(key);
     }
   }
-  this->Piano->setKeys(keys);
+  this->Ui->PianoKeyboard->setKeys(keys);
 }
 
 void pqSonificationDock::onPianoKey(int midi)
 {
-  this->Piano->setHighlightedKey(midi);
+  this->Ui->PianoKeyboard->setHighlightedKey(midi);
   if (this->Query->pianoInputEnabled())
   {
     this->Query->appendKey(midi);
   }
-  if (!this->Transport->playNote(midi))
+  SetStatus(this->Ui->LegendStatus,
+    this->Transport->playNote(midi) ? QString() : this->Transport->errorString());
+}
+
+QString pqSonificationDock::unreachableControls() const
+{
+  QWidget* body = this->Ui->Body;
+  QStringList clipped;
+  if (this->Ui->Scroll->horizontalScrollBar()->maximum() > 0)
   {
-    this->Status->setText(this->Transport->errorString());
+    clipped.push_back(tr("the sections (wider than the dock)"));
   }
+  for (QWidget* w : body->findChildren<QWidget*>())
+  {
+    QWidget* parent = w->parentWidget();
+    // Controls the user sees; the editors inside spin boxes, combo boxes and lists are theirs.
+    if (!IsControl(w) || !w->isVisibleTo(body) || qobject_cast<QAbstractSpinBox*>(parent) ||
+      qobject_cast<QComboBox*>(parent) || (parent && qobject_cast<QAbstractItemView*>(parent->parentWidget())))
+    {
+      continue;
+    }
+    bool inside = true;
+    QRect rect(QPoint(0, 0), w->size());
+    for (QWidget* p = w; p != body && inside; p = p->parentWidget())
+    {
+      rect.translate(p->pos());
+      inside = QRect(QPoint(0, 0), p->parentWidget()->size()).contains(rect);
+    }
+    // Reachable without horizontal scrolling: within the visible width of the dock.
+    inside = inside && rect.right() < this->Ui->Scroll->viewport()->width();
+    if (!inside || w->width() <= 0 || w->height() <= 0 || TextIsCut(w))
+    {
+      clipped.push_back(NameOf(w));
+    }
+  }
+  return clipped.isEmpty() ? QString("all reachable") : clipped.join(", ");
 }

@@ -1,32 +1,41 @@
-// The "Sonification" dock: scan rays and the piano legend, with the transport
-// (pqTransportPanel), note-pattern queries (pqNoteQueryPanel) and the symmetry probe
-// (pqSymmetryPanel) as their own panels. It only drives proxies (so state files and
-// Python trace record what it does) and calls client-side playback.
+// The "Sonification" dock: five collapsible sections in a vertical scroll area
+// (pqSonificationDock.ui): Rays (the scan rays, their actions and the parallel-ray settings),
+// the piano Legend, Transport (pqTransportPanel), note-pattern Query (pqNoteQueryPanel) and
+// Symmetry (pqSymmetryPanel). It only drives proxies (so state files, undo and Python trace
+// record what it does) and calls client-side playback.
+//
+// One truth for the ray: the ray selected in the dock is ParaView's active source when that
+// is a ray (selecting either selects the other); its line widget is the Properties panel's,
+// and dragging it applies the ray at once (pqSonificationLiveLine).
 #ifndef pqSonificationDock_h
 #define pqSonificationDock_h
 
 #include <QDockWidget>
-#include <QPointer>
 
-class pqPipelineSource;
-class pqPropertyWidget;
-class pqPianoKeyboardWidget;
-class pqSonificationTransport;
+#include <memory>
+
 class pqNoteQueryPanel;
+class pqPipelineSource;
+class pqSonificationRayActions;
+class pqSonificationRayMessages;
+class pqSonificationTransport;
+class pqSymmetryPanel;
 class pqTransportPanel;
-class QListWidget;
-class QListWidgetItem;
 class QLabel;
-class QPushButton;
-class QSpinBox;
-class QDoubleSpinBox;
-class QVBoxLayout;
-class vtkSMProxy;
+class QListWidgetItem;
+namespace Ui
+{
+class pqSonificationDock;
+}
 
 class pqSonificationDock : public QDockWidget
 {
   Q_OBJECT
   typedef QDockWidget Superclass;
+  /// "all reachable", or the names of the visible controls the dock clips or cuts (outside
+  /// an enclosing widget, needing horizontal scrolling, or a label or button narrower than
+  /// its text). Read by the GUI test GUI.DockSectionsReachable through a QtTesting check.
+  Q_PROPERTY(QString unreachableControls READ unreachableControls)
 
 public:
   explicit pqSonificationDock(QWidget* parent = nullptr)
@@ -40,41 +49,32 @@ public:
   /// The ray selected in the list (nullptr if none).
   pqPipelineSource* selectedRay() const;
 
-public Q_SLOTS:
-  /// Creates a Ray Sonification on the active source (one click) and selects it.
-  void createRay();
-  /// Removes the selected ray.
-  void removeRay();
-  /// Snaps the selected ray to an axis (0, 1, 2) through the view's focal point, spanning
-  /// the data; axis 3 = along the view direction through the focal point.
-  void snapRay(int axis);
+  QString unreachableControls() const;
 
 protected Q_SLOTS:
   void refreshRayList();
+  void onActiveSourceChanged(pqPipelineSource* source);
   void onRaySelectionChanged();
   void onRayItemChanged(QListWidgetItem* item);
-  void onLineWidgetChanged();
   void onParallelSettingsChanged();
   void refreshLegend();
   void onPianoKey(int midi);
 
 private:
-  QWidget* buildRaysSection();
-  QWidget* buildLegendSection();
-  void showLineWidget(pqPipelineSource* ray);
-  void applyAndRender(pqPipelineSource* ray);
+  void hostPanels();
+  void connectActions();
+  void selectInList(pqPipelineSource* ray);
+  /// The Rays section's status: `text` (an action's result) and the selected ray's errors.
+  void showRayStatus(const QString& text);
 
-  QListWidget* RayList = nullptr;
-  QVBoxLayout* LineWidgetHolder = nullptr;
-  QPointer<pqPropertyWidget> LineWidget;
-  QSpinBox* NumberOfRays = nullptr;
-  QDoubleSpinBox* Sweep[3] = { nullptr, nullptr, nullptr };
-  QSpinBox* MatrixColumns = nullptr;
-  pqPianoKeyboardWidget* Piano = nullptr;
-  QLabel* Status = nullptr;
+  std::unique_ptr<Ui::pqSonificationDock> Ui;
+  pqSonificationRayActions* Actions = nullptr;
+  pqSonificationRayMessages* Messages = nullptr;
   pqSonificationTransport* Transport = nullptr;
-  pqNoteQueryPanel* Query = nullptr;
   pqTransportPanel* TransportPanel = nullptr;
+  pqNoteQueryPanel* Query = nullptr;
+  pqSymmetryPanel* Symmetry = nullptr;
+  QString RayActionText;
   bool Updating = false;
 };
 

@@ -169,3 +169,47 @@ add_test(NAME GUI.DockStateRoundTrip
 set_tests_properties(GUI.DockStateRoundTrip PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object"
   FIXTURES_REQUIRED sonicvolume_state_saved)
+
+# Recorded GUI tests that assert facts through QtTesting checks (<pqcheck>) and compare no
+# image: the client exits non-zero when a check fails.
+function (sonicvolume_add_gui_check_test name)
+  add_test(NAME GUI.${name}
+    COMMAND ${_sonicvolume_with_xvfb}
+      "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
+        "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
+        "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/${name}.xml"
+        "--test-directory=${_sonicvolume_gui_test_dir}" --exit)
+  set_tests_properties(GUI.${name} PROPERTIES
+    LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object")
+endfunction ()
+
+# The dock at ParaView's default window size (1152x762 on the 1280x1024 Xvfb screen), with a
+# ray and every section expanded: no control clipped, cut or beyond the dock's width (the
+# dock's unreachableControls property, see pqSonificationDock.h).
+sonicvolume_add_gui_check_test(DockSectionsReachable)
+
+# One truth for the ray: a click on a ray in the Pipeline Browser selects it in the dock, and
+# selecting a ray in the dock makes it the active source.
+sonicvolume_add_gui_check_test(DockFollowsPipelineBrowser)
+
+# Dragging a ray's line-widget handle applies the ray at once: no pending Apply, the view
+# shows the segments along the dragged line (baseline), and check_dragged_ray.py finds the
+# moved point in the saved state and the moved ray's sound in what was played. Fixture steps
+# as for DockPlaysThroughOpenAL. Threshold as for the other dock views.
+set(_sonicvolume_dragged_wave "${_sonicvolume_gui_test_dir}/DockDragMovesRay.wav")
+set(_sonicvolume_dragged_state "${_sonicvolume_gui_test_dir}/DockDragMovesRay.pvsm")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/alsoft-drag.conf"
+  "[general]\ndrivers=wave\n[wave]\nfile=${_sonicvolume_dragged_wave}\n")
+add_test(NAME GUI.DockDragMovesRay.Clean
+  COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_dragged_wave}" "${_sonicvolume_dragged_state}")
+set_tests_properties(GUI.DockDragMovesRay.Clean PROPERTIES FIXTURES_SETUP sonicvolume_drag_clean)
+sonicvolume_add_gui_test(DockDragMovesRay 10
+  ENVIRONMENT "ALSOFT_CONF=${CMAKE_CURRENT_BINARY_DIR}/alsoft-drag.conf"
+  FIXTURES_REQUIRED sonicvolume_drag_clean
+  FIXTURES_SETUP sonicvolume_dragged)
+add_test(NAME GUI.DockDragMovesRay.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_dragged_ray.py"
+    "${SONICVOLUME_PLUGIN_FILE}" "${_sonicvolume_dragged_state}" "${_sonicvolume_dragged_wave}"
+    "${CMAKE_CURRENT_BINARY_DIR}/dragged_check")
+set_tests_properties(GUI.DockDragMovesRay.Check PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_dragged)

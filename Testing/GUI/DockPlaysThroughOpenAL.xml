@@ -7,9 +7,9 @@
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuSources" />
   <pqevent object="pqClientMainWindow/menubar/menuSources/Alphabetical" command="activate" arguments="RTAnalyticSource" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/ScanRays/NewRay" command="activate" arguments="" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/ScanDuration" command="set_double" arguments="0.5" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Play" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/RaysSection/NewRay" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/TransportSection/Transport/ScanDuration" command="set_double" arguments="0.5" />
+  <pqevent object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/TransportSection/Transport/Play" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow" command="pause" arguments="2000" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Stop" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/TransportSection/Transport/Stop" command="activate" arguments="" />
 </pqevents>

@@ -213,3 +213,17 @@ add_test(NAME GUI.DockDragMovesRay.Check
     "${CMAKE_CURRENT_BINARY_DIR}/dragged_check")
 set_tests_properties(GUI.DockDragMovesRay.Check PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_dragged)
+
+# Python trace of the dock's actions: Snap Z and Solo between Start Trace and Stop Trace, the
+# trace saved to a file, then check_traced_actions.py looks for their property changes.
+set(_sonicvolume_trace "${_sonicvolume_gui_test_dir}/DockActionsAreTraced.py")
+add_test(NAME GUI.DockActionsAreTraced.Clean COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_trace}")
+set_tests_properties(GUI.DockActionsAreTraced.Clean PROPERTIES FIXTURES_SETUP sonicvolume_trace_clean)
+sonicvolume_add_gui_check_test(DockActionsAreTraced)
+set_tests_properties(GUI.DockActionsAreTraced PROPERTIES
+  FIXTURES_REQUIRED sonicvolume_trace_clean FIXTURES_SETUP sonicvolume_traced)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME GUI.DockActionsAreTraced.Check
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_traced_actions.py" "${_sonicvolume_trace}")
+set_tests_properties(GUI.DockActionsAreTraced.Check PROPERTIES
+  LABELS "GUI" TIMEOUT 30 FIXTURES_REQUIRED sonicvolume_traced)

@@ -30,6 +30,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QListWidget>
+#include <QMainWindow>
 #include <QRadioButton>
 #include <QScrollBar>
 #include <QSlider>
@@ -213,9 +214,51 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
     this->onRaySelectionChanged();
   });
   this->refreshRayList();
+  this->yieldToDocks();
 }
 
 pqSonificationDock::~pqSonificationDock() = default;
+
+void pqSonificationDock::yieldToDocks()
+{
+  auto* window = qobject_cast<QMainWindow*>(this->parentWidget());
+  if (!window)
+  {
+    return;
+  }
+  for (QDockWidget* other : window->findChildren<QDockWidget*>())
+  {
+    if (other == this)
+    {
+      continue;
+    }
+    QObject::connect(other, &QDockWidget::visibilityChanged, this, [this, window, other](bool visible) {
+      // Only a dock stacked with this one on the same side (not tabbed with it, not floating).
+      if (!visible || other->isFloating() || this->isFloating() || !this->isVisible() ||
+        window->dockWidgetArea(other) != window->dockWidgetArea(this) ||
+        window->tabifiedDockWidgets(this).contains(other))
+      {
+        return;
+      }
+      // Queued: Qt places the newly shown dock first.
+      QMetaObject::invokeMethod(this, [this, window, other]() {
+        const bool vertical = qAbs(other->y() - this->y()) > qAbs(other->x() - this->x());
+        if (!vertical)
+        {
+          return;
+        }
+        const int total = other->height() + this->height();
+        // At least half; up to two thirds when it asks for more (the Sonification dock
+        // scrolls, most other docks do not).
+        const int wanted = qMax(total / 2, qMin(other->sizeHint().height(), 2 * total / 3));
+        if (other->height() < wanted)
+        {
+          window->resizeDocks({ other, this }, { wanted, total - wanted }, Qt::Vertical);
+        }
+      }, Qt::QueuedConnection);
+    });
+  }
+}
 
 void pqSonificationDock::hostPanels()
 {

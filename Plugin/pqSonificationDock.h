@@ -61,6 +61,9 @@ protected Q_SLOTS:
   void onPianoKey(int midi);
 
 private:
+  /// When a dock of the same side of the main window opens next to this one (e.g. the Color
+  /// Map Editor), gives it at least half the height instead of the sliver Qt leaves it.
+  void yieldToDocks();
   void hostPanels();
   void connectActions();
   void selectInList(pqPipelineSource* ray);

@@ -16,6 +16,8 @@
 #include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
 
+#include "vtkCommand.h"
+#include "vtkEventQtSlotConnect.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSMSessionProxyManager.h"
@@ -399,6 +401,12 @@ void pqSonificationDock::onRaySelectionChanged()
     this->RayActionText.clear();
     pqActiveObjects::instance().setActiveSource(ray);
   }
+  this->RayObserver->Disconnect();
+  if (ray)
+  {
+    this->RayObserver->Connect(ray->getProxy(), vtkCommand::PropertyModifiedEvent, this,
+      SLOT(onRayPropertyModified()));
+  }
   this->Updating = true;
   const bool has = ray != nullptr;
   QWidget* fields[] = { this->Ui->NumberOfRays, this->Ui->MatrixColumns, this->Ui->Sweep0,
@@ -423,6 +431,20 @@ void pqSonificationDock::onRaySelectionChanged()
   this->Actions->updateEnabledState();
   this->showRayStatus(this->RayActionText);
   this->refreshLegend();
+}
+
+void pqSonificationDock::onRayPropertyModified()
+{
+  // Queued and coalesced: the change may come from this dock's own handlers (e.g. a list
+  // item's check box), which must not see their list rebuilt under them.
+  if (!this->RefreshQueued)
+  {
+    this->RefreshQueued = true;
+    QMetaObject::invokeMethod(this, [this]() {
+      this->RefreshQueued = false;
+      this->refreshRayList();
+    }, Qt::QueuedConnection);
+  }
 }
 
 void pqSonificationDock::showRayStatus(const QString& text)

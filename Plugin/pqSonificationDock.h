@@ -12,6 +12,8 @@
 
 #include <QDockWidget>
 
+#include "vtkNew.h"
+
 #include <memory>
 
 class pqNoteQueryPanel;
@@ -22,6 +24,7 @@ class pqSonificationTransport;
 class pqSymmetryPanel;
 class pqTransportPanel;
 class QLabel;
+class vtkEventQtSlotConnect;
 class QListWidgetItem;
 namespace Ui
 {
@@ -59,6 +62,9 @@ protected Q_SLOTS:
   void onParallelSettingsChanged();
   void refreshLegend();
   void onPianoKey(int midi);
+  /// A property of the selected ray changed (undo, redo, the Properties panel, Python):
+  /// refreshes the list and fields once the change is done.
+  void onRayPropertyModified();
 
 private:
   /// When a dock of the same side of the main window opens next to this one (e.g. the Color
@@ -77,6 +83,8 @@ private:
   pqTransportPanel* TransportPanel = nullptr;
   pqNoteQueryPanel* Query = nullptr;
   pqSymmetryPanel* Symmetry = nullptr;
+  vtkNew<vtkEventQtSlotConnect> RayObserver;
+  bool RefreshQueued = false;
   QString RayActionText;
   bool Updating = false;
 };

@@ -227,3 +227,6 @@ add_test(NAME GUI.DockActionsAreTraced.Check
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_traced_actions.py" "${_sonicvolume_trace}")
 set_tests_properties(GUI.DockActionsAreTraced.Check PROPERTIES
   LABELS "GUI" TIMEOUT 30 FIXTURES_REQUIRED sonicvolume_traced)
+
+# A ray's filter error shown in the dock's Rays status, and the status cleared when stale.
+sonicvolume_add_gui_check_test(DockShowsRayError)

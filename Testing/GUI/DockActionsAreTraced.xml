@@ -1,7 +1,8 @@
 <?xml version="1.0" ?>
 <!-- GUI test: the dock's ray actions are recorded by Python trace. Wavelet, New Ray, then
      Tools > Start Trace, Snap Z and Solo from the dock, Stop Trace, and the trace saved from
-     the script editor; check_traced_actions.py finds the snap's Point1/Point2 and Solo in it. -->
+     the script editor; check_traced_actions.py finds the snap's Point1/Point2 and Solo in it.
+     Then Edit > Undo must undo the Solo, and the dock's Solo button follow the ray's property. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuSources" />
   <pqevent object="pqClientMainWindow/menubar/menuSources/Alphabetical" command="activate" arguments="RTAnalyticSource" />
@@ -17,4 +18,7 @@
   <pqevent object="pqClientMainWindow/menubar/menuTools" command="activate" arguments="actionToolsStartStopTrace" />
   <pqevent object="pqClientMainWindow/0pqPythonScriptEditor0/PythonScriptEditorMenuBar/File" command="activate" arguments="Save &amp;As..." />
   <pqevent object="pqClientMainWindow/0pqPythonScriptEditor0/FileOpenDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/DockActionsAreTraced.py" />
+  <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
+  <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionEditUndo" />
+  <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/RaysSection/SoloRay" property="checked" arguments="false" />
 </pqevents>

@@ -68,6 +68,9 @@ if np.max(np.abs(heard)) == 0.0:
 
 
 def match(expected):
+    # The client plays the ray's 5 s scan (its default Total Duration) for 2 s: compare the
+    # first second of each reference, which the played part holds even after OpenAL's latency.
+    expected = expected[:rate]
     n = len(expected)
     if len(heard) < n:
         return 0.0

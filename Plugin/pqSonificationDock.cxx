@@ -196,7 +196,9 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
     // The model still lists the source while it announces its removal: refresh afterwards.
     QMetaObject::invokeMethod(this, "refreshRayList", Qt::QueuedConnection);
   });
-  QObject::connect(model, &pqServerManagerModel::nameChanged, this, &pqSonificationDock::refreshRayList);
+  // Queued: a rename from the list itself arrives inside the list's itemChanged.
+  QObject::connect(model, &pqServerManagerModel::nameChanged, this, &pqSonificationDock::refreshRayList,
+    Qt::QueuedConnection);
   QObject::connect(model, &pqServerManagerModel::dataUpdated, this, [this](pqPipelineSource* s) {
     if (s == this->selectedRay())
     {

@@ -197,6 +197,19 @@ vtkMIDIMapping* vtkNotePatternQuery::GetMapping()
   return this->Mapping->Get();
 }
 
+const char* vtkNotePatternQuery::GetPatternError()
+{
+  sonicvolume::PreparedPattern pattern;
+  std::vector<std::string> warnings;
+  this->PatternError.clear();
+  if (!sonicvolume::PreparePattern(PatternSettingsOf(this), pattern, warnings, this->PatternError) &&
+    this->PatternError.empty())
+  {
+    this->PatternError = "the pattern cannot be searched";
+  }
+  return this->PatternError.c_str();
+}
+
 vtkMTimeType vtkNotePatternQuery::GetMTime()
 {
   return this->Mapping->MTime(this->Superclass::GetMTime());

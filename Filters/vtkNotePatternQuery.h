@@ -190,6 +190,12 @@ public:
   const char* GetPatternKeys() { return this->PatternKeys.c_str(); }
   const char* GetPatternNotes() { return this->PatternNotes.c_str(); }
 
+  /// Why the current pattern properties cannot be searched ("unknown note 'H4' at token 2",
+  /// an unreadable .mid, ...), the core parser's own message; empty when they can. Parsed on
+  /// demand from the properties (cheap: the pattern only), so a GUI can show the error next
+  /// to the pattern field in client-server too, through an information property.
+  const char* GetPatternError();
+
   /// Includes the mapping's modification time.
   vtkMTimeType GetMTime() override;
 
@@ -225,6 +231,7 @@ private:
   vtkIdType MaximumRunsPerRay = 0;
   std::string PatternKeys;
   std::string PatternNotes;
+  std::string PatternError; // holds GetPatternError()'s text
 
   // The last PatternMatch array, reused while no one else holds it (a new pattern on a large
   // field then pays no fresh memory), and the samples it marked, as runs (first id, stride,

@@ -2,6 +2,7 @@
 # "Sonification" dock (Qt) that drives them.
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTOUIC ON) # the panels' layouts, pq*Panel.ui
 
 paraview_plugin_add_dock_window(
   CLASS_NAME pqSonificationDock
@@ -43,6 +44,7 @@ paraview_add_plugin(SonicVolume
     ${dock_sources}
     pqNoteQueryPanel.cxx
     pqNoteQueryPanel.h
+    pqNoteQueryPanel.ui
     pqPianoKeyboardWidget.cxx
     pqPianoKeyboardWidget.h
     pqSonificationDock.cxx
@@ -51,10 +53,14 @@ paraview_add_plugin(SonicVolume
     pqSonificationMenu.h
     pqSonificationTransport.cxx
     pqSonificationTransport.h
+    pqSonificationPanelWidgets.cxx
+    pqSonificationPanelWidgets.h
     pqSymmetryPanel.cxx
     pqSymmetryPanel.h
+    pqSymmetryPanel.ui
     pqTransportPanel.cxx
     pqTransportPanel.h
+    pqTransportPanel.ui
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"

@@ -1,4 +1,8 @@
 #include "pqNoteQueryPanel.h"
+#include "ui_pqNoteQueryPanel.h"
+
+#include "pqSonificationMenu.h"
+#include "pqSonificationPanelWidgets.h"
 
 #include "pqSonificationTransport.h"
 
@@ -8,10 +12,16 @@
 #include "pqPipelineFilter.h"
 #include "pqPipelineSource.h"
 #include "pqRenderView.h"
+#include "pqServer.h"
+#include "pqUndoStack.h"
 #include "pqView.h"
 
 #include "vtkDataArray.h"
 #include "vtkNew.h"
+#include "vtkSMEnumerationDomain.h"
+#include "vtkSMProperty.h"
+#include "vtkSMSessionProxyManager.h"
+#include "vtkSMTrace.h"
 #include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMParaViewPipelineControllerWithRendering.h"
 #include "vtkSMPropertyHelper.h"
@@ -22,18 +32,13 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFormLayout>
-#include <QHBoxLayout>
-#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
-#include <QPushButton>
-#include <QSpinBox>
-#include <QVBoxLayout>
 
 #include <algorithm>
 
@@ -95,91 +100,91 @@ int MidiPortCount(QString& why)
 } // namespace
 
 pqNoteQueryPanel::pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* parent)
-  : QGroupBox(tr("Note-pattern query"), parent)
+  : QGroupBox(parent)
   , Transport(transport)
+  , Ui(new Ui::pqNoteQueryPanel)
   , Midi(new MidiIn)
 {
-  this->setObjectName("NoteQuery");
-  auto* layout = new QVBoxLayout(this);
-  this->Pattern = new QLineEdit(this);
-  this->Pattern->setObjectName("PatternText");
-  this->Pattern->setPlaceholderText(tr("C4 E4 G4   or   60 64 67"));
-  layout->addWidget(this->Pattern);
-
-  auto* inputs = new QHBoxLayout();
-  this->PianoInput = new QCheckBox(tr("Piano adds notes"), this);
-  this->PianoInput->setObjectName("PianoInput");
-  this->PianoInput->setToolTip(tr("Clicked keys of the piano legend are appended to the pattern."));
-  this->MidiInput = new QCheckBox(tr("MIDI keyboard"), this);
-  this->MidiInput->setObjectName("MidiInput");
+  this->Ui->setupUi(this);
+  pqSonificationPanelWidgets::compactButtons(this);
+  this->Ui->PatternError->hide();
+  for (QWidget* w : { static_cast<QWidget*>(this->Ui->Matches), static_cast<QWidget*>(this->Ui->MatchMode),
+         static_cast<QWidget*>(this->Ui->Tolerance), static_cast<QWidget*>(this->Ui->MinimumRunLength),
+         static_cast<QWidget*>(this->Ui->ScanDirection) })
+  {
+    pqSonificationPanelWidgets::guardWheel(w);
+  }
   QString why;
   if (MidiPortCount(why) <= 0)
   {
-    this->MidiInput->setEnabled(false);
-    this->MidiInput->setToolTip(why);
+    this->Ui->MidiInput->setEnabled(false);
+    this->Ui->MidiInput->setToolTip(why);
   }
   else
   {
-    this->MidiInput->setToolTip(tr("Notes played on the keyboard are appended to the pattern."));
+    this->Ui->MidiInput->setToolTip(tr("Notes played on the keyboard are appended to the pattern."));
   }
-  auto* import = new QPushButton(tr("Import .mid"), this);
-  import->setObjectName("ImportMidi");
-  auto* clear = new QPushButton(tr("Clear"), this);
-  clear->setObjectName("ClearPattern");
-  inputs->addWidget(this->PianoInput);
-  inputs->addWidget(this->MidiInput);
-  inputs->addWidget(import);
-  inputs->addWidget(clear);
-  layout->addLayout(inputs);
+  this->fillMatchModes();
+  // The dock may come before the session, or before the plugin's proxies are registered.
+  QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::serverChanged, this,
+    &pqNoteQueryPanel::fillMatchModes);
 
-  auto* form = new QFormLayout();
-  this->Mode = new QComboBox(this);
-  this->Mode->setObjectName("MatchMode");
-  this->Mode->addItems({ tr("Exact"), tr("Transposed"), tr("Tolerance") });
-  form->addRow(tr("Match"), this->Mode);
-  this->Tolerance = new QSpinBox(this);
-  this->Tolerance->setObjectName("Tolerance");
-  this->Tolerance->setRange(0, 24);
-  this->Tolerance->setSuffix(tr(" semitones"));
-  form->addRow(tr("Tolerance"), this->Tolerance);
-  this->MinimumRun = new QSpinBox(this);
-  this->MinimumRun->setObjectName("MinimumRunLength");
-  this->MinimumRun->setRange(1, 1000);
-  form->addRow(tr("Minimum run"), this->MinimumRun);
-  this->Direction = new QComboBox(this);
-  this->Direction->setObjectName("ScanDirection");
-  this->Direction->addItems({ "X", "Y", "Z" });
-  this->Direction->setCurrentIndex(1); // the paper scans along y
-  form->addRow(tr("Scan along"), this->Direction);
-  layout->addLayout(form);
-
-  auto* runButton = new QPushButton(tr("Run query"), this);
-  runButton->setObjectName("RunQuery");
-  layout->addWidget(runButton);
-  this->Matches = new QListWidget(this);
-  this->Matches->setObjectName("Matches");
-  this->Matches->setMaximumHeight(120);
-  layout->addWidget(this->Matches);
-
-  QObject::connect(runButton, &QPushButton::clicked, this, &pqNoteQueryPanel::run);
-  QObject::connect(import, &QPushButton::clicked, this, &pqNoteQueryPanel::importMidiFile);
-  QObject::connect(clear, &QPushButton::clicked, this, [this]() {
-    this->Pattern->clear();
+  this->RunAction = new QAction(tr("Run Note-Pattern Query"), this);
+  this->RunAction->setObjectName("actionSonificationRunQuery");
+  this->RunAction->setToolTip(tr("Search the pattern in the active field"));
+  pqSonificationMenu::addAction("Query", this->RunAction);
+  QObject::connect(this->RunAction, &QAction::triggered, this, &pqNoteQueryPanel::run);
+  QObject::connect(this->Ui->RunQuery, &QPushButton::clicked, this->RunAction, &QAction::trigger);
+  QObject::connect(this->Ui->ImportMidi, &QPushButton::clicked, this, &pqNoteQueryPanel::importMidiFile);
+  QObject::connect(this->Ui->ClearPattern, &QPushButton::clicked, this, [this]() {
+    this->Ui->PatternText->clear();
     this->PatternFile.clear();
   });
-  QObject::connect(this->Pattern, &QLineEdit::returnPressed, this, &pqNoteQueryPanel::run);
-  QObject::connect(this->Matches, &QListWidget::itemSelectionChanged, this,
+  QObject::connect(this->Ui->PatternText, &QLineEdit::returnPressed, this, &pqNoteQueryPanel::run);
+  // Typing checks the pattern with the filter's parser after a short pause.
+  this->ValidateTimer.setSingleShot(true);
+  this->ValidateTimer.setInterval(400);
+  QObject::connect(&this->ValidateTimer, &QTimer::timeout, this, &pqNoteQueryPanel::validatePattern);
+  QObject::connect(this->Ui->PatternText, &QLineEdit::textChanged, this, [this]() {
+    this->Ui->MatchCount->clear(); // the count was for another pattern
+    this->ValidateTimer.start();
+  });
+  QObject::connect(this->Ui->Matches, &QListWidget::itemSelectionChanged, this,
     &pqNoteQueryPanel::onMatchSelected);
-  QObject::connect(this->MidiInput, &QCheckBox::toggled, this, &pqNoteQueryPanel::toggleMidiInput);
+  QObject::connect(this->Ui->MidiInput, &QCheckBox::toggled, this, &pqNoteQueryPanel::toggleMidiInput);
   QObject::connect(this, &pqNoteQueryPanel::midiKeyReceived, this, &pqNoteQueryPanel::appendKey,
     Qt::QueuedConnection);
 }
 
 pqNoteQueryPanel::~pqNoteQueryPanel() = default;
 
+void pqNoteQueryPanel::showEvent(QShowEvent* event)
+{
+  this->fillMatchModes();
+  QGroupBox::showEvent(event);
+}
+
 bool pqNoteQueryPanel::pianoInputEnabled() const
 {
-  return this->PianoInput->isChecked();
+  return this->Ui->PianoInput->isChecked();
+}
+
+void pqNoteQueryPanel::fillMatchModes()
+{
+  // The proxy's own Match Mode entries, with their enum values: nothing the proxy lacks.
+  pqServer* server = pqActiveObjects::instance().activeServer();
+  vtkSMProxy* prototype =
+    server ? server->proxyManager()->GetPrototypeProxy("filters", "NotePatternQuery") : nullptr;
+  vtkSMProperty* mode = prototype ? prototype->GetProperty("MatchMode") : nullptr;
+  auto* domain = mode ? mode->FindDomain<vtkSMEnumerationDomain>() : nullptr;
+  if (!domain || this->Ui->MatchMode->count() > 0)
+  {
+    return;
+  }
+  for (unsigned int i = 0; i < domain->GetNumberOfEntries(); ++i)
+  {
+    this->Ui->MatchMode->addItem(tr(domain->GetEntryText(i)), domain->GetEntryValue(i));
+  }
 }
 
 void pqNoteQueryPanel::appendKey(int midi)
@@ -189,7 +194,7 @@ void pqNoteQueryPanel::appendKey(int midi)
     "A#", "B" };
   const QString name = QString("%1%2").arg(names[midi % 12]).arg(midi / 12 - 1);
   this->PatternFile.clear();
-  this->Pattern->setText((this->Pattern->text().trimmed() + " " + name).trimmed());
+  this->Ui->PatternText->setText((this->Ui->PatternText->text().trimmed() + " " + name).trimmed());
 }
 
 void pqNoteQueryPanel::toggleMidiInput(bool on)
@@ -208,12 +213,13 @@ void pqNoteQueryPanel::toggleMidiInput(bool on)
     else
     {
       this->Midi->In.reset();
+      Q_EMIT this->status(QString());
     }
   }
   catch (const RtMidiError& e)
   {
     this->Midi->In.reset();
-    this->MidiInput->setChecked(false);
+    this->Ui->MidiInput->setChecked(false);
     Q_EMIT this->status(tr("MIDI input failed: %1").arg(QString::fromStdString(e.getMessage())));
   }
 #else
@@ -227,16 +233,19 @@ void pqNoteQueryPanel::importMidiFile()
     this, tr("Import a pattern"), QString(), tr("MIDI files (*.mid *.midi)"));
   if (!file.isEmpty())
   {
-    this->PatternFile = file;
-    this->Pattern->setText(tr("(from %1)").arg(QFileInfo(file).fileName()));
+    this->Ui->PatternText->setText(tr("(from %1)").arg(QFileInfo(file).fileName()));
+    this->PatternFile = file; // after setText: typing a pattern clears it (appendKey, Clear)
+    this->validatePattern();
   }
 }
 
 pqPipelineSource* pqNoteQueryPanel::fieldSource() const
 {
   pqPipelineSource* source = pqActiveObjects::instance().activeSource();
-  // A ray or a query is not a field: use what it reads.
-  while (source && (IsQuery(source) || QString(source->getProxy()->GetXMLName()) == "RaySonification"))
+  // A ray, a query or the query's highlight is not a field: use what it reads.
+  while (source &&
+    (IsQuery(source) || source == this->Highlight ||
+      QString(source->getProxy()->GetXMLName()) == "RaySonification"))
   {
     auto* filter = qobject_cast<pqPipelineFilter*>(source);
     source = filter ? filter->getInput(0) : nullptr;
@@ -244,31 +253,8 @@ pqPipelineSource* pqNoteQueryPanel::fieldSource() const
   return source;
 }
 
-void pqNoteQueryPanel::run()
+void pqNoteQueryPanel::setPatternProperties(vtkSMProxy* proxy)
 {
-  pqPipelineSource* field = this->fieldSource();
-  if (!field)
-  {
-    Q_EMIT this->status(tr("Select the field to search first."));
-    return;
-  }
-  if (this->Pattern->text().trimmed().isEmpty() && this->PatternFile.isEmpty())
-  {
-    Q_EMIT this->status(tr("Type, click or play a pattern first."));
-    return;
-  }
-  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
-  auto* existing = qobject_cast<pqPipelineFilter*>(this->Query.data());
-  if (!existing || existing->getInput(0) != field)
-  {
-    this->Query = builder->createFilter("filters", "NotePatternQuery", field);
-    if (!this->Query)
-    {
-      Q_EMIT this->status(tr("Could not create a Note Pattern Query (is the plugin loaded?)."));
-      return;
-    }
-  }
-  vtkSMProxy* proxy = this->Query->getProxy();
   if (!this->PatternFile.isEmpty())
   {
     vtkSMPropertyHelper(proxy, "PatternSource").Set(1);
@@ -277,33 +263,159 @@ void pqNoteQueryPanel::run()
   else
   {
     vtkSMPropertyHelper(proxy, "PatternSource").Set(0);
-    vtkSMPropertyHelper(proxy, "Pattern").Set(this->Pattern->text().toUtf8().data());
+    vtkSMPropertyHelper(proxy, "Pattern").Set(this->Ui->PatternText->text().toUtf8().data());
   }
-  vtkSMPropertyHelper(proxy, "MatchMode").Set(this->Mode->currentIndex());
-  vtkSMPropertyHelper(proxy, "Tolerance").Set(this->Tolerance->value());
-  vtkSMPropertyHelper(proxy, "MinimumRunLength").Set(this->MinimumRun->value());
-  vtkSMPropertyHelper(proxy, "ScanDirection").Set(this->Direction->currentIndex());
-  proxy->UpdateVTKObjects();
-  this->Query->updatePipeline();
-  this->Query->setModifiedState(pqProxy::UNMODIFIED);
+  vtkSMPropertyHelper(proxy, "MatchMode").Set(this->Ui->MatchMode->currentData().toInt());
+  vtkSMPropertyHelper(proxy, "Tolerance").Set(this->Ui->Tolerance->value());
+  vtkSMPropertyHelper(proxy, "MinimumRunLength").Set(this->Ui->MinimumRunLength->value());
+}
 
-  // Show the highlighted field, coloured by PatternMatch, in place of the field.
-  if (pqView* view = pqActiveObjects::instance().activeView())
+QString pqNoteQueryPanel::patternError()
+{
+  pqServer* server = pqActiveObjects::instance().activeServer();
+  if (!server)
   {
-    vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
-    vtkSMProxy* repr =
-      controller->Show(vtkSMSourceProxy::SafeDownCast(proxy), 0, view->getViewProxy());
-    controller->Hide(vtkSMSourceProxy::SafeDownCast(field->getProxy()), 0, view->getViewProxy());
-    if (repr)
-    {
-      vtkSMPVRepresentationProxy::SetScalarColoring(repr, "PatternMatch", vtkDataObject::POINT);
-      vtkSMPVRepresentationProxy::RescaleTransferFunctionToDataRange(repr, false, false);
-    }
-    view->render();
+    return QString();
   }
+  // A query outside the pipeline (no input, never executed): the filter parses the pattern
+  // where it runs, so the message is the parser's, in client-server too.
+  vtkSmartPointer<vtkSMProxy> probe;
+  probe.TakeReference(server->proxyManager()->NewProxy("filters", "NotePatternQuery"));
+  if (!probe)
+  {
+    return tr("The Note Pattern Query proxy is missing (is the plugin loaded?).");
+  }
+  this->setPatternProperties(probe);
+  probe->UpdateVTKObjects();
+  probe->UpdatePropertyInformation(probe->GetProperty("PatternError"));
+  return QString::fromUtf8(vtkSMPropertyHelper(probe, "PatternError").GetAsString());
+}
 
-  // The matches.
-  this->Matches->clear();
+bool pqNoteQueryPanel::validatePattern()
+{
+  this->ValidateTimer.stop();
+  const bool empty = this->Ui->PatternText->text().trimmed().isEmpty() && this->PatternFile.isEmpty();
+  const QString error = empty ? QString() : this->patternError();
+  this->Ui->PatternError->setText(error);
+  this->Ui->PatternError->setVisible(!error.isEmpty());
+  return error.isEmpty();
+}
+
+void pqNoteQueryPanel::run()
+{
+  this->fillMatchModes(); // in case the session came after the dock
+  pqPipelineSource* field = this->fieldSource();
+  if (!field)
+  {
+    Q_EMIT this->status(tr("Select the field to search first."));
+    return;
+  }
+  if (this->Ui->PatternText->text().trimmed().isEmpty() && this->PatternFile.isEmpty())
+  {
+    Q_EMIT this->status(tr("Type, click or play a pattern first."));
+    return;
+  }
+  if (!this->validatePattern())
+  {
+    // Shown under the pattern; the pipeline is left as it was.
+    this->Ui->MatchCount->setText(tr("no search"));
+    this->Ui->Matches->clear();
+    Q_EMIT this->status(QString());
+    return;
+  }
+  {
+    // Creating (or updating) the query and showing its matches is one undo step.
+    pqScopedUndoSet undo(tr("Run Note-Pattern Query"));
+    pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
+    auto* existing = qobject_cast<pqPipelineFilter*>(this->Query.data());
+    if (!existing || existing->getInput(0) != field)
+    {
+      this->Query = builder->createFilter("filters", "NotePatternQuery", field);
+      this->Highlight = nullptr;
+      if (!this->Query)
+      {
+        Q_EMIT this->status(tr("Could not create a Note Pattern Query (is the plugin loaded?)."));
+        return;
+      }
+    }
+    vtkSMProxy* proxy = this->Query->getProxy();
+    {
+      SM_SCOPED_TRACE(PropertiesModified).arg("proxy", proxy);
+      this->setPatternProperties(proxy);
+      vtkSMPropertyHelper(proxy, "ScanDirection").Set(this->Ui->ScanDirection->currentIndex());
+      proxy->UpdateVTKObjects();
+    }
+    this->Query->updatePipeline();
+    this->Query->setModifiedState(pqProxy::UNMODIFIED);
+    this->showMatches(field);
+  }
+  this->listMatches();
+  pqActiveObjects::instance().setActiveSource(this->Query);
+  Q_EMIT this->status(QString());
+}
+
+void pqNoteQueryPanel::showMatches(pqPipelineSource* field)
+{
+  pqView* view = pqActiveObjects::instance().activeView();
+  if (!view)
+  {
+    return;
+  }
+  vtkSMProxy* proxy = this->Query->getProxy();
+  if (!this->Highlight)
+  {
+    // The matched voxels: cells touching a point with PatternMatch >= 1 (a match along a
+    // grid line marks a line of points, which no cell has all eight of).
+    this->Highlight = pqApplicationCore::instance()->getObjectBuilder()->createFilter(
+      "filters", "Threshold", this->Query, 0);
+    if (!this->Highlight)
+    {
+      return;
+    }
+    this->Highlight->rename(tr("Pattern Matches"));
+    vtkSMProxy* threshold = this->Highlight->getProxy();
+    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", threshold);
+    vtkSMPropertyHelper(threshold, "SelectInputScalars").Set(4, "PatternMatch");
+    vtkSMPropertyHelper(threshold, "SelectInputScalars").Set(3, "POINTS");
+    vtkSMPropertyHelper(threshold, "ThresholdMethod").Set(2); // Above Upper Threshold
+    vtkSMPropertyHelper(threshold, "UpperThreshold").Set(0.5);
+    vtkSMPropertyHelper(threshold, "AllScalars").Set(0);
+    threshold->UpdateVTKObjects();
+  }
+  this->Highlight->updatePipeline();
+  this->Highlight->setModifiedState(pqProxy::UNMODIFIED);
+
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  vtkSMViewProxy* viewProxy = view->getViewProxy();
+  controller->Hide(vtkSMSourceProxy::SafeDownCast(field->getProxy()), 0, viewProxy);
+  // The field as a translucent slice coloured by the searched array, for context.
+  if (vtkSMProxy* slice = controller->Show(vtkSMSourceProxy::SafeDownCast(proxy), 0, viewProxy))
+  {
+    vtkSMPropertyHelper(slice, "Representation").Set("Slice");
+    vtkSMPropertyHelper(slice, "Opacity").Set(0.35);
+    const int association = vtkSMPropertyHelper(proxy, "SelectInputScalars").GetAsInt(3);
+    vtkSMPVRepresentationProxy::SetScalarColoring(
+      slice, vtkSMPropertyHelper(proxy, "SelectInputScalars").GetAsString(4), association);
+    slice->UpdateVTKObjects();
+  }
+  // The matches, solid magenta as in the paper's Fig. 5.
+  if (vtkSMProxy* matches =
+        controller->Show(vtkSMSourceProxy::SafeDownCast(this->Highlight->getProxy()), 0, viewProxy))
+  {
+    vtkSMPropertyHelper(matches, "Representation").Set("Surface");
+    vtkSMPVRepresentationProxy::SetScalarColoring(matches, nullptr, vtkDataObject::POINT);
+    const double magenta[3] = { 1.0, 0.0, 1.0 };
+    vtkSMPropertyHelper(matches, "DiffuseColor").Set(magenta, 3);
+    vtkSMPropertyHelper(matches, "AmbientColor").Set(magenta, 3);
+    matches->UpdateVTKObjects();
+  }
+  view->resetDisplay();
+  view->render();
+}
+
+void pqNoteQueryPanel::listMatches()
+{
+  this->Ui->Matches->clear();
   vtkSmartPointer<vtkTable> table;
   table.TakeReference(pqSonificationTransport::fetchTable(this->Query, 1));
   const vtkIdType rows = table ? table->GetNumberOfRows() : 0;
@@ -324,16 +436,16 @@ void pqNoteQueryPanel::run()
                                        .arg(notes ? QString::fromStdString(notes->GetValue(r)) : QString())
                                        .arg(a[0], 0, 'g', 4).arg(a[1], 0, 'g', 4).arg(a[2], 0, 'g', 4)
                                        .arg(b[0], 0, 'g', 4).arg(b[1], 0, 'g', 4).arg(b[2], 0, 'g', 4),
-      this->Matches);
+      this->Ui->Matches);
     item->setData(Qt::UserRole, QVariantList{ a[0], a[1], a[2], b[0], b[1], b[2] });
     item->setData(Qt::UserRole + 1, keys ? QString::fromStdString(keys->GetValue(r)) : QString());
   }
-  Q_EMIT this->status(tr("%n match(es).", "", static_cast<int>(rows)));
+  this->Ui->MatchCount->setText(tr("%n match(es)", "", static_cast<int>(rows)));
 }
 
 void pqNoteQueryPanel::onMatchSelected()
 {
-  const QList<QListWidgetItem*> items = this->Matches->selectedItems();
+  const QList<QListWidgetItem*> items = this->Ui->Matches->selectedItems();
   if (items.isEmpty())
   {
     return;
@@ -341,7 +453,8 @@ void pqNoteQueryPanel::onMatchSelected()
   const QVariantList p = items[0]->data(Qt::UserRole).toList();
   if (auto* view = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView()))
   {
-    // Frame the match: its segment's box, padded so that a segment along an axis has volume.
+    // Frame the match: its segment's box, padded so that a segment along an axis has volume
+    // and the highlighted voxels around it are in view.
     double bounds[6];
     double pad = 0.0;
     for (int a = 0; a < 3; ++a)
@@ -352,8 +465,8 @@ void pqNoteQueryPanel::onMatchSelected()
     }
     for (int a = 0; a < 3; ++a)
     {
-      bounds[2 * a] -= 0.25 * pad;
-      bounds[2 * a + 1] += 0.25 * pad;
+      bounds[2 * a] -= 0.5 * pad;
+      bounds[2 * a + 1] += 0.5 * pad;
     }
     view->getRenderViewProxy()->ResetCamera(bounds);
     view->render();

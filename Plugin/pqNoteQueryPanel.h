@@ -1,24 +1,26 @@
 // The dock's note-pattern query section: a pattern typed as text, clicked on the on-screen
 // piano, played on a hardware MIDI keyboard (ALSA through RtMidi) or imported from a .mid
-// file; Run applies a Note Pattern Query to the active field and lists its matches; selecting
-// a match frames it in the view and plays its notes.
+// file; Run applies a Note Pattern Query to the active field, shows the matched voxels over
+// the field and lists the matches; selecting a match frames it in the view and plays its
+// notes. A pattern the filter cannot parse shows the filter's own error under the field.
+// The layout is pqNoteQueryPanel.ui; Run is also a QAction in the Sonification menu.
 #ifndef pqNoteQueryPanel_h
 #define pqNoteQueryPanel_h
 
 #include <QGroupBox>
 #include <QPointer>
+#include <QTimer>
 
 #include <memory>
 
 class pqPipelineSource;
 class pqSonificationTransport;
-class QCheckBox;
-class QComboBox;
-class QLabel;
-class QLineEdit;
-class QListWidget;
-class QPushButton;
-class QSpinBox;
+class QAction;
+
+namespace Ui
+{
+class pqNoteQueryPanel;
+}
 
 class pqNoteQueryPanel : public QGroupBox
 {
@@ -29,6 +31,8 @@ public:
 
   /// True while clicked piano keys are appended to the pattern.
   bool pianoInputEnabled() const;
+  /// The "Run Note-Pattern Query" action (Sonification menu, section "Query").
+  QAction* runAction() const { return this->RunAction; }
 
 public Q_SLOTS:
   /// Appends a key (from the on-screen piano or the MIDI keyboard) to the pattern text.
@@ -45,21 +49,31 @@ Q_SIGNALS:
 private Q_SLOTS:
   void onMatchSelected();
   void toggleMidiInput(bool on);
+  /// Parses the pattern with the filter and shows its error (or hides the error line).
+  bool validatePattern();
+  void fillMatchModes();
+
+protected:
+  void showEvent(QShowEvent* event) override;
 
 private:
   pqPipelineSource* fieldSource() const;
+  /// The query's error for the current pattern fields ("" when it parses), asked of a
+  /// Note Pattern Query proxy that is not part of the pipeline.
+  QString patternError();
+  void setPatternProperties(class vtkSMProxy* proxy);
+  /// Shows the matched voxels (a threshold of PatternMatch) over the field as a translucent
+  /// slice, in place of the field.
+  void showMatches(pqPipelineSource* field);
+  void listMatches();
 
   pqSonificationTransport* Transport;
-  QLineEdit* Pattern = nullptr;
-  QCheckBox* PianoInput = nullptr;
-  QCheckBox* MidiInput = nullptr;
-  QComboBox* Mode = nullptr;
-  QSpinBox* Tolerance = nullptr;
-  QSpinBox* MinimumRun = nullptr;
-  QComboBox* Direction = nullptr;
-  QListWidget* Matches = nullptr;
+  std::unique_ptr<Ui::pqNoteQueryPanel> Ui;
+  QAction* RunAction = nullptr;
+  QTimer ValidateTimer;
   QString PatternFile;
   QPointer<pqPipelineSource> Query;
+  QPointer<pqPipelineSource> Highlight;
   struct MidiIn;
   std::unique_ptr<MidiIn> Midi;
 };

@@ -231,6 +231,8 @@ QWidget* pqSonificationDock::buildLegendSection()
   this->Piano = new pqPianoKeyboardWidget(box);
   layout->addWidget(this->Piano);
   QObject::connect(this->Piano, &pqPianoKeyboardWidget::keyClicked, this, &pqSonificationDock::onPianoKey);
+  QObject::connect(this->Transport, &pqSonificationTransport::soundingKeyChanged, this->Piano,
+    &pqPianoKeyboardWidget::setSoundingKey);
   return box;
 }
 
@@ -516,6 +518,7 @@ void pqSonificationDock::refreshLegend()
     }
   }
   this->Piano->setKeys(keys);
+  this->Piano->setValueRanges(ray ? pqSonificationTransport::fetchThresholds(ray) : QVector<double>());
 }
 
 void pqSonificationDock::onPianoKey(int midi)

@@ -12,6 +12,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkMIDIMapping.h"
@@ -157,13 +158,16 @@ double pqSonificationTransport::position()
   return vtkSMPropertyHelper(this->Player, "Position").GetAsDouble();
 }
 
-vtkTable* pqSonificationTransport::fetchTable(pqPipelineSource* source, int port)
+vtkDataObject* pqSonificationTransport::fetchData(pqPipelineSource* source, int port, bool update)
 {
   if (!source)
   {
     return nullptr;
   }
-  source->updatePipeline();
+  if (update)
+  {
+    source->updatePipeline();
+  }
   vtkSMSessionProxyManager* pxm = source->getProxy()->GetSessionProxyManager();
   vtkSmartPointer<vtkSMProxy> mover;
   mover.TakeReference(pxm->NewProxy("misc", "DataMover"));
@@ -180,14 +184,41 @@ vtkTable* pqSonificationTransport::fetchTable(pqPipelineSource* source, int port
   {
     if (data->GetDataSetRank(i) == 0)
     {
-      if (vtkTable* table = vtkTable::SafeDownCast(data->GetDataSetAtIndex(i)))
+      if (vtkDataObject* object = data->GetDataSetAtIndex(i))
       {
-        table->Register(nullptr);
-        return table;
+        object->Register(nullptr);
+        return object;
       }
     }
   }
   return nullptr;
+}
+
+vtkTable* pqSonificationTransport::fetchTable(pqPipelineSource* source, int port)
+{
+  vtkSmartPointer<vtkDataObject> data;
+  data.TakeReference(fetchData(source, port, true));
+  vtkTable* table = vtkTable::SafeDownCast(data);
+  if (table)
+  {
+    table->Register(nullptr);
+  }
+  return table;
+}
+
+QVector<double> pqSonificationTransport::fetchThresholds(pqPipelineSource* ray)
+{
+  vtkSmartPointer<vtkDataObject> segments;
+  segments.TakeReference(fetchData(ray, 1, false));
+  auto* thresholds = segments
+    ? vtkDataArray::SafeDownCast(segments->GetFieldData()->GetAbstractArray("MIDI_Thresholds"))
+    : nullptr;
+  QVector<double> values;
+  for (vtkIdType i = 0; thresholds && i < thresholds->GetNumberOfTuples(); ++i)
+  {
+    values.push_back(thresholds->GetTuple1(i));
+  }
+  return values;
 }
 
 bool pqSonificationTransport::readScan(vtkTable* audio)
@@ -243,6 +274,7 @@ bool pqSonificationTransport::play(const QList<pqPipelineSource*>& rays, bool lo
     {
       rate = rayRate;
       this->readScan(table); // the cursor's path: the first ray's sound source
+      this->readModes(rays[r]);
       if (rays.size() == 1)
       {
         audio = table;
@@ -290,6 +322,7 @@ bool pqSonificationTransport::play(const QList<pqPipelineSource*>& rays, bool lo
   {
     return false;
   }
+  this->Paused = false;
   this->View = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
   this->showCursor(this->HasScan);
   this->Timer.start();
@@ -302,8 +335,23 @@ void pqSonificationTransport::pause()
   if (this->Player)
   {
     this->command("Pause");
+    this->Paused = true;
     Q_EMIT this->stateChanged();
   }
+}
+
+bool pqSonificationTransport::resume()
+{
+  // The player keeps its table: Play on the same table continues from its position.
+  if (!this->Paused || !this->command("Play"))
+  {
+    return false;
+  }
+  this->Paused = false;
+  this->showCursor(this->HasScan);
+  this->Timer.start();
+  Q_EMIT this->stateChanged();
+  return true;
 }
 
 void pqSonificationTransport::stop()
@@ -313,8 +361,86 @@ void pqSonificationTransport::stop()
     this->command("Stop");
   }
   this->Timer.stop();
+  this->Paused = false;
   this->showCursor(false);
+  this->setSoundingKey(-1);
   Q_EMIT this->stateChanged();
+}
+
+void pqSonificationTransport::seek(double seconds)
+{
+  if (!this->HasScan)
+  {
+    return;
+  }
+  seconds = std::min(std::max(seconds, 0.0), this->ScanSeconds);
+  if (this->Player && (this->isPlaying() || this->Paused))
+  {
+    vtkSMPropertyHelper(this->Player, "Seek").Set(seconds);
+    this->Player->UpdateProperty("Seek", 1); // forced: seeking twice to the same time works
+  }
+  if (!this->View)
+  {
+    this->View = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
+  }
+  this->showCursor(true);
+  this->placeCursor(seconds);
+  this->updateSoundingKey(seconds);
+  Q_EMIT this->positionChanged(seconds);
+}
+
+bool pqSonificationTransport::cue(pqPipelineSource* ray)
+{
+  vtkSmartPointer<vtkTable> audio;
+  audio.TakeReference(fetchTable(ray, 0));
+  if (!this->readScan(audio))
+  {
+    this->Error = tr("%1 has no audio.").arg(ray ? ray->getSMName() : QString());
+    return false;
+  }
+  this->readModes(ray);
+  return true;
+}
+
+void pqSonificationTransport::readModes(pqPipelineSource* ray)
+{
+  this->ModeOnsets.clear();
+  this->ModeEnds.clear();
+  this->ModeKeys.clear();
+  vtkSmartPointer<vtkTable> modes;
+  modes.TakeReference(fetchTable(ray, 2));
+  auto column = [&modes](const char* name) {
+    return modes ? vtkDataArray::SafeDownCast(modes->GetColumnByName(name)) : nullptr;
+  };
+  vtkDataArray* onset = column("Onset");
+  vtkDataArray* duration = column("Duration");
+  vtkDataArray* key = column("MIDIKey");
+  if (!onset || !duration || !key)
+  {
+    return;
+  }
+  for (vtkIdType i = 0; i < modes->GetNumberOfRows(); ++i)
+  {
+    this->ModeOnsets.push_back(onset->GetTuple1(i));
+    this->ModeEnds.push_back(onset->GetTuple1(i) + duration->GetTuple1(i));
+    this->ModeKeys.push_back(static_cast<int>(key->GetTuple1(i)));
+  }
+}
+
+void pqSonificationTransport::updateSoundingKey(double seconds)
+{
+  // The last mode begun by `seconds` that has not ended (modes are in onset order).
+  const auto begun = std::upper_bound(this->ModeOnsets.begin(), this->ModeOnsets.end(), seconds);
+  const int i = static_cast<int>(begun - this->ModeOnsets.begin()) - 1;
+  this->setSoundingKey(i >= 0 && seconds < this->ModeEnds[i] ? this->ModeKeys[i] : -1);
+}
+
+void pqSonificationTransport::setSoundingKey(int midi)
+{
+  if (midi != this->SoundingKey)
+  {
+    Q_EMIT this->soundingKeyChanged(midi);
+  }
 }
 
 void pqSonificationTransport::setLoop(bool loop)
@@ -408,6 +534,7 @@ QString pqSonificationTransport::playMode(pqPipelineSource* ray, int index)
   this->View = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
   this->showCursor(this->HasScan);
   this->placeCursor(onset);
+  this->setSoundingKey(key);
   return text;
 }
 
@@ -421,14 +548,20 @@ void pqSonificationTransport::tick()
   const double t = this->position();
   if (this->StopAt >= 0.0 && t >= this->StopAt)
   {
-    this->command("Pause");
+    // A single mode has been heard: done, nothing left to resume.
+    this->command("Stop");
     this->StopAt = -1.0;
   }
   this->placeCursor(t);
+  if (this->StopAt < 0.0 || t < this->StopAt)
+  {
+    this->updateSoundingKey(t);
+  }
   Q_EMIT this->positionChanged(t);
   if (!this->isPlaying() && this->StopAt < 0.0)
   {
     this->Timer.stop();
+    this->setSoundingKey(-1);
     Q_EMIT this->stateChanged();
   }
 }

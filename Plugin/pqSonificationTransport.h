@@ -22,6 +22,7 @@ class pqPipelineSource;
 class pqRenderView;
 class pqServer;
 class vtkActor;
+class vtkDataObject;
 class vtkSMProxy;
 class vtkSphereSource;
 class vtkTable;
@@ -38,16 +39,30 @@ public:
   vtkSMProxy* player();
   QString errorString() const { return this->Error; }
   bool isPlaying();
+  /// True after pause() until play() or stop(): there is audio to resume or stop.
+  bool isPaused() const { return this->Paused; }
+  /// The key of the first played ray's mode sounding now (-1: none), from its Modes table.
+  int soundingKey() const { return this->SoundingKey; }
 
   /// The rays to hear together (muted ones already left out by the caller); the cursor
   /// follows the first.
   bool play(const QList<pqPipelineSource*>& rays, bool loop, double gain);
   void pause();
+  /// Continues paused audio where it was paused (or seeked to).
+  bool resume();
   void stop();
   void setLoop(bool loop);
   void setGain(double gain);
   /// Seconds into the current audio (the player's Position).
   double position();
+  /// Moves the cursor (and the player, when it has audio) to `seconds` into the scan, e.g.
+  /// when the animation time is scrubbed.
+  void seek(double seconds);
+  /// Reads where `ray`'s sound source goes and its modes without playing it, so that seek()
+  /// can place the cursor; false (errorString()) when it has no audio.
+  bool cue(pqPipelineSource* ray);
+  /// Seconds the first played ray's scan lasts (0 before any play).
+  double scanSeconds() const { return this->HasScan ? this->ScanSeconds : 0.0; }
 
   /// One short note at `midi` (A4 = `a4`), e.g. a piano key.
   bool playNote(int midi, double a4 = 440.0) { return this->playNotes({ midi }, 0.6, a4); }
@@ -62,27 +77,46 @@ public:
   /// Fetches output `port` of `source` to the client (rank 0's piece, where the filters
   /// gather their results). The caller owns a reference.
   static vtkTable* fetchTable(pqPipelineSource* source, int port);
+  /// The degree thresholds of `ray`'s mapping (MIDI_Thresholds of its modal segments, output
+  /// 1: one more than there are degrees), for the piano legend's value ranges; empty if none.
+  /// The ray's pipeline is not updated (the legend refreshes when its data was updated).
+  static QVector<double> fetchThresholds(pqPipelineSource* ray);
 
 Q_SIGNALS:
   void positionChanged(double seconds);
   void stateChanged();
+  /// The key sounding now changed (-1: none): for the piano legend to light it.
+  void soundingKeyChanged(int midi);
 
 private Q_SLOTS:
   void tick();
   void forgetPlayer(pqServer* server);
 
 private:
+  /// Output `port` of `source` on the client (rank 0's piece); the caller owns a reference.
+  /// `update`: bring the pipeline up to date first (which announces dataUpdated: not from a
+  /// slot of that signal).
+  static vtkDataObject* fetchData(pqPipelineSource* source, int port, bool update);
   /// Invokes a command of the player; false (and Error = its LastError) when it failed.
   bool command(const char* name);
   /// Takes ScanEntry/ScanExit/ScanDuration from an audio table; false when it has none.
   bool readScan(vtkTable* audio);
   void placeCursor(double seconds);
   void showCursor(bool show);
+  /// Keeps the onsets, durations and keys of `ray`'s Modes table, for soundingKey().
+  void readModes(pqPipelineSource* ray);
+  /// Sets the sounding key to the mode heard at `seconds` (-1 past the modes).
+  void updateSoundingKey(double seconds);
+  void setSoundingKey(int midi);
 
   vtkSmartPointer<vtkSMProxy> Player;
   QString Error;
   QTimer Timer;
   double StopAt = -1.0; // stop when a single mode has been heard
+  bool Paused = false;
+  int SoundingKey = -1;
+  QVector<double> ModeOnsets, ModeEnds;
+  QVector<int> ModeKeys;
   // The first ray's sound source: from Entry (t = 0) to Exit (t = ScanSeconds).
   bool HasScan = false;
   double Entry[3] = { 0, 0, 0 };

@@ -1,81 +1,144 @@
 #include "pqSymmetryPanel.h"
 
+#include "ui_pqSymmetryPanel.h"
+
 #include "pqSonificationTransport.h"
+#include "pqSonificationPanelWidgets.h"
+
+#include "pqActiveObjects.h"
 
 #include "pqApplicationCore.h"
 #include "pqObjectBuilder.h"
 #include "pqOutputPort.h"
 #include "pqPipelineFilter.h"
 #include "pqPipelineSource.h"
+#include "pqServerManagerModel.h"
+#include "pqUndoStack.h"
+#include "pqView.h"
 
+#include "vtkNew.h"
 #include "vtkPVDataInformation.h"
+#include "vtkSMParaViewPipelineControllerWithRendering.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSMSourceProxy.h"
+#include "vtkSMTrace.h"
 
+#include <QCheckBox>
 #include <QComboBox>
-#include <QDoubleSpinBox>
-#include <QFormLayout>
-#include <QLabel>
+#include <QDoubleValidator>
 #include <QPushButton>
-#include <QVBoxLayout>
 
 pqSymmetryPanel::pqSymmetryPanel(pqSonificationTransport* transport,
   std::function<QList<pqPipelineSource*>()> rays, std::function<pqPipelineSource*()> selected,
   QWidget* parent)
-  : QGroupBox(tr("Symmetry"), parent)
+  : QGroupBox(parent)
   , Transport(transport)
   , Rays(std::move(rays))
   , Selected(std::move(selected))
+  , Ui(new Ui::pqSymmetryPanel)
 {
-  this->setObjectName("Symmetry");
-  auto* layout = new QVBoxLayout(this);
-  auto* form = new QFormLayout();
-  this->Mode = new QComboBox(this);
-  this->Mode->setObjectName("PairMode");
-  this->Mode->addItems({ tr("Selected ray and another ray"), tr("Selected ray and its mirror"),
-    tr("Selected ray and its rotation") });
-  form->addRow(tr("Pair"), this->Mode);
-  this->RayB = new QComboBox(this);
-  this->RayB->setObjectName("OtherRay");
-  form->addRow(tr("Other ray"), this->RayB);
-  this->Axis = new QComboBox(this);
-  this->Axis->setObjectName("MirrorAxis");
-  this->Axis->addItems({ "X", "Y", "Z" });
-  this->Axis->setToolTip(tr("Mirror: the plane through the data centre normal to this axis. "
-                            "Rotation: about this axis through the data centre."));
-  form->addRow(tr("Axis"), this->Axis);
-  this->Angle = new QDoubleSpinBox(this);
-  this->Angle->setObjectName("RotationAngle");
-  this->Angle->setRange(-360.0, 360.0);
-  this->Angle->setValue(60.0);
-  this->Angle->setSuffix(QString::fromUtf8("°"));
-  form->addRow(tr("Rotation"), this->Angle);
-  layout->addLayout(form);
-  auto* play = new QPushButton(tr("Play pair"), this);
-  play->setObjectName("PlayPair");
-  play->setToolTip(tr("Left ear: the selected ray; right ear: its partner. A mistuned unison "
-                      "beats where the field breaks the symmetry."));
-  layout->addWidget(play);
-  this->Result = new QLabel(tr("—"), this);
-  this->Result->setObjectName("SymmetryResult");
-  this->Result->setWordWrap(true);
-  layout->addWidget(this->Result);
-  QObject::connect(play, &QPushButton::clicked, this, &pqSymmetryPanel::playPair);
+  this->Ui->setupUi(this);
+  pqSonificationPanelWidgets::compactButtons(this);
+  this->Ui->RotationAngle->setValidator(new QDoubleValidator(-360.0, 360.0, 6, this));
+  for (QWidget* w : { static_cast<QWidget*>(this->Ui->PairMode), static_cast<QWidget*>(this->Ui->OtherRay),
+         static_cast<QWidget*>(this->Ui->MirrorAxis) })
+  {
+    pqSonificationPanelWidgets::guardWheel(w);
+  }
+  QObject::connect(this->Ui->PlayPair, &QPushButton::clicked, this, &pqSymmetryPanel::playPair);
+  QObject::connect(this->Ui->PairMode, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    &pqSymmetryPanel::updateEnabledState);
+  QObject::connect(this->Ui->ShowProbeRays, &QCheckBox::toggled, this, &pqSymmetryPanel::showProbeRays);
+  // "Other ray" lists the rays as soon as they exist, under their current names.
+  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
+  for (auto signal : { &pqServerManagerModel::sourceAdded, &pqServerManagerModel::sourceRemoved })
+  {
+    // Queued: a removed source is still listed while its removal is announced.
+    QObject::connect(model, signal, this, &pqSymmetryPanel::refreshRays, Qt::QueuedConnection);
+  }
+  QObject::connect(model, &pqServerManagerModel::nameChanged, this, &pqSymmetryPanel::refreshRays,
+    Qt::QueuedConnection);
+  QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::sourceChanged, this,
+    &pqSymmetryPanel::updateEnabledState);
   this->refreshRays();
 }
 
+pqSymmetryPanel::~pqSymmetryPanel() = default;
+
 void pqSymmetryPanel::refreshRays()
 {
-  this->RayB->clear();
+  const QString current = this->Ui->OtherRay->currentText();
+  this->Ui->OtherRay->clear();
   for (pqPipelineSource* ray : this->Rays())
   {
-    this->RayB->addItem(ray->getSMName());
+    this->Ui->OtherRay->addItem(ray->getSMName());
   }
+  const int keep = this->Ui->OtherRay->findText(current);
+  if (keep >= 0)
+  {
+    this->Ui->OtherRay->setCurrentIndex(keep);
+  }
+  else if (pqPipelineSource* selected = this->Selected())
+  {
+    // A new list: offer a ray other than the selected one.
+    for (int i = 0; i < this->Ui->OtherRay->count(); ++i)
+    {
+      if (this->Ui->OtherRay->itemText(i) != selected->getSMName())
+      {
+        this->Ui->OtherRay->setCurrentIndex(i);
+        break;
+      }
+    }
+  }
+  this->updateEnabledState();
+}
+
+void pqSymmetryPanel::updateEnabledState()
+{
+  const int mode = this->Ui->PairMode->currentIndex();
+  const int rays = this->Ui->OtherRay->count();
+  this->Ui->OtherRay->setEnabled(mode == 0 && rays > 0);
+  this->Ui->OtherRayLabel->setEnabled(mode == 0);
+  this->Ui->MirrorAxis->setEnabled(mode != 0);
+  this->Ui->MirrorAxisLabel->setEnabled(mode != 0);
+  this->Ui->RotationAngle->setEnabled(mode == 2);
+  this->Ui->RotationAngleLabel->setEnabled(mode == 2);
+  // Two rays need two rays; a mirror or a rotation needs one.
+  const bool can = mode == 0 ? rays >= 2 : rays >= 1;
+  this->Ui->PlayPair->setEnabled(can);
+  this->Ui->PlayPair->setToolTip(can ? tr("Left ear: the selected ray; right ear: its partner. A "
+                                          "mistuned unison beats where the field breaks the symmetry.")
+                                     : mode == 0 ? tr("Needs two rays: create another one (New Ray).")
+                                                 : tr("Needs a ray: create one (New Ray)."));
+}
+
+void pqSymmetryPanel::showProbeRays(bool show)
+{
+  pqView* view = pqActiveObjects::instance().activeView();
+  if (!this->Probe || !view)
+  {
+    return;
+  }
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  auto* probe = vtkSMSourceProxy::SafeDownCast(this->Probe->getProxy());
+  if (show)
+  {
+    if (vtkSMProxy* repr = controller->Show(probe, 3, view->getViewProxy()))
+    {
+      vtkSMPropertyHelper(repr, "LineWidth").Set(3.0);
+      repr->UpdateVTKObjects();
+    }
+  }
+  else
+  {
+    controller->Hide(probe, 3, view->getViewProxy());
+  }
+  view->render();
 }
 
 void pqSymmetryPanel::playPair()
 {
-  this->refreshRays();
   pqPipelineSource* ray = this->Selected();
   auto* filter = qobject_cast<pqPipelineFilter*>(ray);
   pqPipelineSource* field = filter ? filter->getInput(0) : nullptr;
@@ -84,79 +147,88 @@ void pqSymmetryPanel::playPair()
     Q_EMIT this->status(tr("Select a ray first: the pair starts from it."));
     return;
   }
-  auto* existing = qobject_cast<pqPipelineFilter*>(this->Probe.data());
-  if (!existing || existing->getInput(0) != field)
+  const int mode = this->Ui->PairMode->currentIndex();
+  pqPipelineSource* other = nullptr;
+  if (mode == 0)
   {
-    this->Probe = pqApplicationCore::instance()->getObjectBuilder()->createFilter(
-      "filters", "SymmetryProbe", field);
-    if (!this->Probe)
+    for (pqPipelineSource* r : this->Rays())
     {
-      Q_EMIT this->status(tr("Could not create a Symmetry Probe (is the plugin loaded?)."));
+      other = r->getSMName() == this->Ui->OtherRay->currentText() ? r : other;
+    }
+    if (!other || other == ray)
+    {
+      Q_EMIT this->status(tr("Choose another ray for the pair."));
       return;
     }
   }
-  vtkSMProxy* probe = this->Probe->getProxy();
-  vtkSMProxy* a = ray->getProxy();
-  double p1[3], p2[3];
-  vtkSMPropertyHelper(a, "Point1").Get(p1, 3);
-  vtkSMPropertyHelper(a, "Point2").Get(p2, 3);
-  vtkSMPropertyHelper(probe, "Point1").Set(p1, 3);
-  vtkSMPropertyHelper(probe, "Point2").Set(p2, 3);
-  vtkSMPropertyHelper(probe, "TotalDuration").Set(vtkSMPropertyHelper(a, "TotalDuration").GetAsDouble());
-  // Both rays read the same array as the selected ray.
-  vtkSMPropertyHelper(probe, "SelectInputScalars").Set(0, vtkSMPropertyHelper(a, "SelectInputScalars").GetAsString(0));
-  vtkSMPropertyHelper(probe, "SelectInputScalars").Set(1, vtkSMPropertyHelper(a, "SelectInputScalars").GetAsString(1));
-  vtkSMPropertyHelper(probe, "SelectInputScalars").Set(2, vtkSMPropertyHelper(a, "SelectInputScalars").GetAsString(2));
-  vtkSMPropertyHelper(probe, "SelectInputScalars").Set(3, vtkSMPropertyHelper(a, "SelectInputScalars").GetAsString(3));
-  vtkSMPropertyHelper(probe, "SelectInputScalars").Set(4, vtkSMPropertyHelper(a, "SelectInputScalars").GetAsString(4));
-  double bounds[6];
-  field->getOutputPort(0)->getDataInformation()->GetBounds(bounds);
-  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-    0.5 * (bounds[4] + bounds[5]) };
-  double axis[3] = { 0, 0, 0 };
-  axis[this->Axis->currentIndex()] = 1.0;
-  switch (this->Mode->currentIndex())
   {
-    case 0:
+    // Creating or updating the probe is one undo step, recorded by Python trace.
+    pqScopedUndoSet undo(tr("Play Symmetry Pair"));
+    auto* existing = qobject_cast<pqPipelineFilter*>(this->Probe.data());
+    if (!existing || existing->getInput(0) != field)
     {
-      pqPipelineSource* other = nullptr;
-      for (pqPipelineSource* r : this->Rays())
+      this->Probe = pqApplicationCore::instance()->getObjectBuilder()->createFilter(
+        "filters", "SymmetryProbe", field);
+      if (!this->Probe)
       {
-        other = r->getSMName() == this->RayB->currentText() ? r : other;
-      }
-      if (!other || other == ray)
-      {
-        Q_EMIT this->status(tr("Choose another ray for the pair."));
+        Q_EMIT this->status(tr("Could not create a Symmetry Probe (is the plugin loaded?)."));
         return;
       }
+    }
+    vtkSMProxy* probe = this->Probe->getProxy();
+    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", probe);
+    vtkSMProxy* a = ray->getProxy();
+    double p1[3], p2[3];
+    vtkSMPropertyHelper(a, "Point1").Get(p1, 3);
+    vtkSMPropertyHelper(a, "Point2").Get(p2, 3);
+    vtkSMPropertyHelper(probe, "Point1").Set(p1, 3);
+    vtkSMPropertyHelper(probe, "Point2").Set(p2, 3);
+    vtkSMPropertyHelper(probe, "TotalDuration").Set(vtkSMPropertyHelper(a, "TotalDuration").GetAsDouble());
+    // Both rays read the same array as the selected ray.
+    for (unsigned int i = 0; i < 5; ++i)
+    {
+      vtkSMPropertyHelper(probe, "SelectInputScalars")
+        .Set(i, vtkSMPropertyHelper(a, "SelectInputScalars").GetAsString(i));
+    }
+    double bounds[6];
+    field->getOutputPort(0)->getDataInformation()->GetBounds(bounds);
+    const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+      0.5 * (bounds[4] + bounds[5]) };
+    double axis[3] = { 0, 0, 0 };
+    axis[this->Ui->MirrorAxis->currentIndex()] = 1.0;
+    vtkSMPropertyHelper(probe, "RayMode").Set(mode);
+    if (mode == 0)
+    {
       double q1[3], q2[3];
       vtkSMPropertyHelper(other->getProxy(), "Point1").Get(q1, 3);
       vtkSMPropertyHelper(other->getProxy(), "Point2").Get(q2, 3);
-      vtkSMPropertyHelper(probe, "RayMode").Set(0);
       vtkSMPropertyHelper(probe, "Point3").Set(q1, 3);
       vtkSMPropertyHelper(probe, "Point4").Set(q2, 3);
-      break;
     }
-    case 1:
-      vtkSMPropertyHelper(probe, "RayMode").Set(1);
+    else if (mode == 1)
+    {
       vtkSMPropertyHelper(probe, "MirrorOrigin").Set(centre, 3);
       vtkSMPropertyHelper(probe, "MirrorNormal").Set(axis, 3);
-      break;
-    default:
-      vtkSMPropertyHelper(probe, "RayMode").Set(2);
+    }
+    else
+    {
       vtkSMPropertyHelper(probe, "RotationCentre").Set(centre, 3);
       vtkSMPropertyHelper(probe, "RotationAxis").Set(axis, 3);
-      vtkSMPropertyHelper(probe, "RotationAngle").Set(this->Angle->value());
-      break;
+      vtkSMPropertyHelper(probe, "RotationAngle").Set(this->Ui->RotationAngle->text().toDouble());
+    }
+    probe->UpdateVTKObjects();
+    this->Probe->updatePipeline();
+    this->Probe->setModifiedState(pqProxy::UNMODIFIED);
+    this->showProbeRays(this->Ui->ShowProbeRays->isChecked());
   }
-  probe->UpdateVTKObjects();
-  this->Probe->updatePipeline();
-  this->Probe->setModifiedState(pqProxy::UNMODIFIED);
+  vtkSMProxy* probe = this->Probe->getProxy();
   probe->UpdatePropertyInformation();
   const QString summary = vtkSMPropertyHelper(probe, "Summary").GetAsString();
-  this->Result->setText(summary.isEmpty() ? tr("no comparison (do both rays cross the data?)") : summary);
+  this->Ui->SymmetryResult->setText(summary.isEmpty() ? tr("no comparison (do both rays cross the data?)") : summary);
   if (!this->Transport->play({ this->Probe }, false, 0.8))
   {
     Q_EMIT this->status(this->Transport->errorString());
+    return;
   }
+  Q_EMIT this->status(QString());
 }

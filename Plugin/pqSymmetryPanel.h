@@ -1,5 +1,6 @@
 // The dock's symmetry section: two rays, or one ray and its mirror image or rotation, played
-// as a pair through a Symmetry Probe (left ear / right ear), with their difference in cents.
+// as a pair through a Symmetry Probe (left ear / right ear), with their difference in cents;
+// the probe's two rays are shown in the view. The layout is pqSymmetryPanel.ui.
 #ifndef pqSymmetryPanel_h
 #define pqSymmetryPanel_h
 
@@ -7,12 +8,15 @@
 #include <QPointer>
 
 #include <functional>
+#include <memory>
 
 class pqPipelineSource;
 class pqSonificationTransport;
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
+
+namespace Ui
+{
+class pqSymmetryPanel;
+}
 
 class pqSymmetryPanel : public QGroupBox
 {
@@ -22,25 +26,27 @@ public:
   pqSymmetryPanel(pqSonificationTransport* transport,
     std::function<QList<pqPipelineSource*>()> rays, std::function<pqPipelineSource*()> selected,
     QWidget* parent = nullptr);
+  ~pqSymmetryPanel() override;
 
 public Q_SLOTS:
   /// Builds (or updates) the probe for the chosen pair, shows the difference and plays it.
   void playPair();
-  /// Refreshes the lists of rays for "Two rays".
+  /// Refreshes the lists of rays for "Two rays" (also done whenever rays come and go).
   void refreshRays();
 
 Q_SIGNALS:
   void status(const QString& text);
 
+private Q_SLOTS:
+  /// Enables only the controls that apply to the chosen pair, and Play pair when it can act.
+  void updateEnabledState();
+  void showProbeRays(bool show);
+
 private:
   pqSonificationTransport* Transport;
   std::function<QList<pqPipelineSource*>()> Rays;
   std::function<pqPipelineSource*()> Selected;
-  QComboBox* Mode = nullptr;
-  QComboBox* RayB = nullptr;
-  QComboBox* Axis = nullptr;
-  QDoubleSpinBox* Angle = nullptr;
-  QLabel* Result = nullptr;
+  std::unique_ptr<Ui::pqSymmetryPanel> Ui;
   QPointer<pqPipelineSource> Probe;
 };
 

@@ -1,7 +1,9 @@
 // The "Transport" section of the Sonification dock: Play, Pause, Stop, Loop, Gain, the
 // selected ray's scan duration, the position heard, "listen at the camera", and stepping
 // through the modes of the selected ray. It chooses the audible rays (solo, mute) and hands
-// them to pqSonificationTransport, which plays through the AudioPlayer proxy.
+// them to pqSonificationTransport, which plays through the AudioPlayer proxy. Its commands
+// are QActions in the Sonification menu's "Transport" section (so Tools > Customize
+// Shortcuts lists and rebinds them); the layout is pqTransportPanel.ui.
 #ifndef pqTransportPanel_h
 #define pqTransportPanel_h
 
@@ -9,14 +11,16 @@
 #include <QList>
 
 #include <functional>
+#include <memory>
 
 class pqPipelineSource;
 class pqSonificationTransport;
-class QCheckBox;
-class QDoubleSpinBox;
-class QLabel;
-class QPushButton;
-class QSlider;
+class QAction;
+
+namespace Ui
+{
+class pqTransportPanel;
+}
 
 class pqTransportPanel : public QGroupBox
 {
@@ -26,10 +30,15 @@ public:
   pqTransportPanel(pqSonificationTransport* transport,
     std::function<QList<pqPipelineSource*>()> rays, std::function<pqPipelineSource*()> selected,
     QWidget* parent = nullptr);
+  ~pqTransportPanel() override;
 
-  /// Keyboard-only use, application-wide on `window`: Ctrl+Shift+P play/pause, Ctrl+Shift+S
-  /// stop, Ctrl+Shift+Right/Left next/previous mode.
+  /// Makes the transport actions (Ctrl+Shift+P play/pause, Ctrl+Shift+S stop,
+  /// Ctrl+Shift+Right/Left next/previous mode by default) work application-wide, also while
+  /// the dock floats, by adding them to `window`. They are in the Sonification menu anyway.
   void installShortcuts(QWidget* window);
+
+  /// The actions, in menu order: Play/Pause, Stop, Next mode, Previous mode.
+  QList<QAction*> transportActions() const;
 
 public Q_SLOTS:
   /// Plays every audible ray (muted left out, solo respected) with a cursor.
@@ -47,23 +56,28 @@ Q_SIGNALS:
 private Q_SLOTS:
   void onDurationChanged();
   void onTransportStateChanged();
+  /// Enables each button and action only when it can act.
+  void updateEnabledState();
+  /// The animation time moved: while nothing plays, the cursor follows it.
+  void onAnimationTime(double time);
 
 private:
   /// Puts the listener of the spatialised rays at the active view's camera (position, focal
   /// direction, view-up) through their explicit listener properties.
   void listenAtCamera(const QList<pqPipelineSource*>& rays);
+  /// The rays that would play: the soloed ones if any, else every ray that is not muted; the
+  /// selected ray first.
+  QList<pqPipelineSource*> audibleRays() const;
+  void followAnimationScene();
 
   pqSonificationTransport* Transport;
   std::function<QList<pqPipelineSource*>()> Rays;
   std::function<pqPipelineSource*()> Selected;
-  QPushButton* PlayButton = nullptr;
-  QPushButton* PauseButton = nullptr;
-  QPushButton* StopButton = nullptr;
-  QCheckBox* Loop = nullptr;
-  QCheckBox* ListenAtCamera = nullptr;
-  QSlider* Gain = nullptr;
-  QDoubleSpinBox* Duration = nullptr;
-  QLabel* PositionLabel = nullptr;
+  std::unique_ptr<Ui::pqTransportPanel> Ui;
+  QAction* PlayPauseAction = nullptr;
+  QAction* StopAction = nullptr;
+  QAction* NextModeAction = nullptr;
+  QAction* PreviousModeAction = nullptr;
   int CurrentMode = -1;
   bool Updating = false;
 };

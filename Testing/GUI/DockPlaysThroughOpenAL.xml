@@ -8,7 +8,7 @@
   <pqevent object="pqClientMainWindow/menubar/menuSources/Alphabetical" command="activate" arguments="RTAnalyticSource" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/ScanRays/NewRay" command="activate" arguments="" />
-  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/ScanDuration" command="set_double" arguments="0.5" />
+  <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/ScanDuration" command="set_string" arguments="0.5" />
   <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Play" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow" command="pause" arguments="2000" />
   <pqevent object="pqClientMainWindow/pqSonificationDock/Scroll/qt_scrollarea_viewport/Body/Transport/Stop" command="activate" arguments="" />

@@ -169,3 +169,21 @@ add_test(NAME GUI.DockStateRoundTrip
 set_tests_properties(GUI.DockStateRoundTrip PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object"
   FIXTURES_REQUIRED sonicvolume_state_saved)
+
+# The dock's query with a tolerance: "G4 A4 B4", Match Exact, Tolerance 1 on MIDI Field of the
+# Wavelet must list 107 matches (the proxy's count for Exact with Tolerance 1, measured in
+# pvpython; the old dock's "Tolerance" mode ran Transposed and listed 1013), checked on the
+# dock's MatchCount label by a pqcheck event; the baseline shows the matched voxels (magenta)
+# over the translucent field slice. Same threshold reasoning as above.
+sonicvolume_add_gui_test(DockQueryTolerance 10)
+
+# A pattern the filter cannot parse ("C4 H4 E4"): the dock shows the filter's own error under
+# the pattern field (pqcheck of its text, the core parser's message) and no match count. No
+# image: the assertion is the text.
+add_test(NAME GUI.DockQueryBadPattern
+  COMMAND ${_sonicvolume_with_xvfb}
+    "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
+      "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockQueryBadPattern.xml" --exit)
+set_tests_properties(GUI.DockQueryBadPattern PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object")

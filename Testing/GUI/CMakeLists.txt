@@ -187,3 +187,15 @@ add_test(NAME GUI.DockQueryBadPattern
       "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockQueryBadPattern.xml" --exit)
 set_tests_properties(GUI.DockQueryBadPattern PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object")
+
+# The cursor follows the animation time (optional, "Cursor follows animation time"): three Next
+# Frame steps of the default scene (time 1/3 of 0..1) must put the cursor 1.67 s into the 5 s
+# scan, checked on the Position label (pqcheck; 2 decimals, so a wrong frame, 1.11 or 2.22 s,
+# fails).
+add_test(NAME GUI.DockCursorFollowsAnimationTime
+  COMMAND ${_sonicvolume_with_xvfb}
+    "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
+      "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockCursorFollowsAnimationTime.xml" --exit)
+set_tests_properties(GUI.DockCursorFollowsAnimationTime PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object")

@@ -279,6 +279,7 @@ QString pqNoteQueryPanel::patternError()
   }
   // A query outside the pipeline (no input, never executed): the filter parses the pattern
   // where it runs, so the message is the parser's, in client-server too.
+  const pqScopedUndoExclude noUndo; // not the user's pipeline: no undo step
   vtkSmartPointer<vtkSMProxy> probe;
   probe.TakeReference(server->proxyManager()->NewProxy("filters", "NotePatternQuery"));
   if (!probe)
@@ -468,6 +469,7 @@ void pqNoteQueryPanel::onMatchSelected()
       bounds[2 * a] -= 0.5 * pad;
       bounds[2 * a + 1] += 0.5 * pad;
     }
+    const pqScopedUndoExclude noUndo; // a camera move: Camera Undo's, not an undo step
     view->getRenderViewProxy()->ResetCamera(bounds);
     view->render();
   }

@@ -6,6 +6,7 @@
 #include "pqRenderView.h"
 #include "pqServer.h"
 #include "pqServerManagerModel.h"
+#include "pqUndoStack.h"
 
 #include "vtkActor.h"
 #include "vtkAlgorithm.h"
@@ -83,6 +84,7 @@ pqSonificationTransport::~pqSonificationTransport()
 
 vtkSMProxy* pqSonificationTransport::player()
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   if (this->Player)
   {
     return this->Player;
@@ -122,6 +124,7 @@ void pqSonificationTransport::forgetPlayer(pqServer*)
 
 bool pqSonificationTransport::command(const char* name)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   vtkSMProxy* p = this->player();
   if (!p)
   {
@@ -160,6 +163,9 @@ double pqSonificationTransport::position()
 
 vtkDataObject* pqSonificationTransport::fetchData(pqPipelineSource* source, int port, bool update)
 {
+  // The player and the data movers are the dock's own proxies, not the user's pipeline: their
+  // property changes are no undo steps.
+  const pqScopedUndoExclude noUndo;
   if (!source)
   {
     return nullptr;
@@ -243,6 +249,7 @@ bool pqSonificationTransport::readScan(vtkTable* audio)
 
 bool pqSonificationTransport::play(const QList<pqPipelineSource*>& rays, bool loop, double gain)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   if (rays.isEmpty())
   {
     this->Error = tr("No audible ray: create one, or unmute.");
@@ -369,6 +376,7 @@ void pqSonificationTransport::stop()
 
 void pqSonificationTransport::seek(double seconds)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   if (!this->HasScan)
   {
     return;
@@ -445,6 +453,7 @@ void pqSonificationTransport::setSoundingKey(int midi)
 
 void pqSonificationTransport::setLoop(bool loop)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   if (this->Player)
   {
     vtkSMPropertyHelper(this->Player, "Loop").Set(loop ? 1 : 0);
@@ -454,6 +463,7 @@ void pqSonificationTransport::setLoop(bool loop)
 
 void pqSonificationTransport::setGain(double gain)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   if (this->Player)
   {
     vtkSMPropertyHelper(this->Player, "Gain").Set(gain);
@@ -463,6 +473,7 @@ void pqSonificationTransport::setGain(double gain)
 
 bool pqSonificationTransport::playNotes(const QVector<int>& keys, double seconds, double a4)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   vtkSMProxy* p = this->player();
   if (!p)
   {
@@ -485,6 +496,7 @@ int pqSonificationTransport::numberOfModes(pqPipelineSource* ray) const
 
 QString pqSonificationTransport::playMode(pqPipelineSource* ray, int index)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   vtkSmartPointer<vtkTable> modes;
   modes.TakeReference(fetchTable(ray, 2));
   if (!modes || index < 0 || index >= modes->GetNumberOfRows())

@@ -199,3 +199,14 @@ add_test(NAME GUI.DockCursorFollowsAnimationTime
       "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockCursorFollowsAnimationTime.xml" --exit)
 set_tests_properties(GUI.DockCursorFollowsAnimationTime PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object")
+
+# Controls enabled only when they apply (pqcheck of "enabled"): the Symmetry panel per pair mode
+# with one ray (Play pair needs two rays for "Another ray"), Other ray filled before any play,
+# Pause and Stop disabled while nothing plays.
+add_test(NAME GUI.DockSymmetryControls
+  COMMAND ${_sonicvolume_with_xvfb}
+    "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
+      "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockSymmetryControls.xml" --exit)
+set_tests_properties(GUI.DockSymmetryControls PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object")

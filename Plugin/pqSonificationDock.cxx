@@ -269,6 +269,8 @@ void pqSonificationDock::hostPanels()
   auto rays = &RayActions::allRays;
   auto selected = [this]() { return this->selectedRay(); };
   QObject::connect(this->Ui->PianoKeyboard, &pqPianoKeyboardWidget::keyClicked, this, &pqSonificationDock::onPianoKey);
+  QObject::connect(this->Transport, &pqSonificationTransport::soundingKeyChanged,
+    this->Ui->PianoKeyboard, &pqPianoKeyboardWidget::setSoundingKey);
   this->TransportPanel = new pqTransportPanel(this->Transport, rays, selected, this->Ui->TransportSection);
   this->TransportPanel->installShortcuts(this->parentWidget() ? this->parentWidget() : this);
   this->Query = new pqNoteQueryPanel(this->Transport, this->Ui->QuerySection);
@@ -527,6 +529,8 @@ void pqSonificationDock::refreshLegend()
     }
   }
   this->Ui->PianoKeyboard->setKeys(keys);
+  this->Ui->PianoKeyboard->setValueRanges(
+    ray ? pqSonificationTransport::fetchThresholds(ray) : QVector<double>());
 }
 
 void pqSonificationDock::onPianoKey(int midi)

@@ -6,12 +6,14 @@
 #include "pqRenderView.h"
 #include "pqServer.h"
 #include "pqServerManagerModel.h"
+#include "pqUndoStack.h"
 
 #include "vtkActor.h"
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkMIDIMapping.h"
@@ -82,6 +84,7 @@ pqSonificationTransport::~pqSonificationTransport()
 
 vtkSMProxy* pqSonificationTransport::player()
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   if (this->Player)
   {
     return this->Player;
@@ -121,6 +124,7 @@ void pqSonificationTransport::forgetPlayer(pqServer*)
 
 bool pqSonificationTransport::command(const char* name)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   vtkSMProxy* p = this->player();
   if (!p)
   {
@@ -157,13 +161,19 @@ double pqSonificationTransport::position()
   return vtkSMPropertyHelper(this->Player, "Position").GetAsDouble();
 }
 
-vtkTable* pqSonificationTransport::fetchTable(pqPipelineSource* source, int port)
+vtkDataObject* pqSonificationTransport::fetchData(pqPipelineSource* source, int port, bool update)
 {
+  // The player and the data movers are the dock's own proxies, not the user's pipeline: their
+  // property changes are no undo steps.
+  const pqScopedUndoExclude noUndo;
   if (!source)
   {
     return nullptr;
   }
-  source->updatePipeline();
+  if (update)
+  {
+    source->updatePipeline();
+  }
   vtkSMSessionProxyManager* pxm = source->getProxy()->GetSessionProxyManager();
   vtkSmartPointer<vtkSMProxy> mover;
   mover.TakeReference(pxm->NewProxy("misc", "DataMover"));
@@ -180,14 +190,41 @@ vtkTable* pqSonificationTransport::fetchTable(pqPipelineSource* source, int port
   {
     if (data->GetDataSetRank(i) == 0)
     {
-      if (vtkTable* table = vtkTable::SafeDownCast(data->GetDataSetAtIndex(i)))
+      if (vtkDataObject* object = data->GetDataSetAtIndex(i))
       {
-        table->Register(nullptr);
-        return table;
+        object->Register(nullptr);
+        return object;
       }
     }
   }
   return nullptr;
+}
+
+vtkTable* pqSonificationTransport::fetchTable(pqPipelineSource* source, int port)
+{
+  vtkSmartPointer<vtkDataObject> data;
+  data.TakeReference(fetchData(source, port, true));
+  vtkTable* table = vtkTable::SafeDownCast(data);
+  if (table)
+  {
+    table->Register(nullptr);
+  }
+  return table;
+}
+
+QVector<double> pqSonificationTransport::fetchThresholds(pqPipelineSource* ray)
+{
+  vtkSmartPointer<vtkDataObject> segments;
+  segments.TakeReference(fetchData(ray, 1, false));
+  auto* thresholds = segments
+    ? vtkDataArray::SafeDownCast(segments->GetFieldData()->GetAbstractArray("MIDI_Thresholds"))
+    : nullptr;
+  QVector<double> values;
+  for (vtkIdType i = 0; thresholds && i < thresholds->GetNumberOfTuples(); ++i)
+  {
+    values.push_back(thresholds->GetTuple1(i));
+  }
+  return values;
 }
 
 bool pqSonificationTransport::readScan(vtkTable* audio)
@@ -212,6 +249,7 @@ bool pqSonificationTransport::readScan(vtkTable* audio)
 
 bool pqSonificationTransport::play(const QList<pqPipelineSource*>& rays, bool loop, double gain)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   if (rays.isEmpty())
   {
     this->Error = tr("No audible ray: create one, or unmute.");
@@ -243,6 +281,7 @@ bool pqSonificationTransport::play(const QList<pqPipelineSource*>& rays, bool lo
     {
       rate = rayRate;
       this->readScan(table); // the cursor's path: the first ray's sound source
+      this->readModes(rays[r]);
       if (rays.size() == 1)
       {
         audio = table;
@@ -290,6 +329,7 @@ bool pqSonificationTransport::play(const QList<pqPipelineSource*>& rays, bool lo
   {
     return false;
   }
+  this->Paused = false;
   this->View = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
   this->showCursor(this->HasScan);
   this->Timer.start();
@@ -302,8 +342,23 @@ void pqSonificationTransport::pause()
   if (this->Player)
   {
     this->command("Pause");
+    this->Paused = true;
     Q_EMIT this->stateChanged();
   }
+}
+
+bool pqSonificationTransport::resume()
+{
+  // The player keeps its table: Play on the same table continues from its position.
+  if (!this->Paused || !this->command("Play"))
+  {
+    return false;
+  }
+  this->Paused = false;
+  this->showCursor(this->HasScan);
+  this->Timer.start();
+  Q_EMIT this->stateChanged();
+  return true;
 }
 
 void pqSonificationTransport::stop()
@@ -313,12 +368,92 @@ void pqSonificationTransport::stop()
     this->command("Stop");
   }
   this->Timer.stop();
+  this->Paused = false;
   this->showCursor(false);
+  this->setSoundingKey(-1);
   Q_EMIT this->stateChanged();
+}
+
+void pqSonificationTransport::seek(double seconds)
+{
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
+  if (!this->HasScan)
+  {
+    return;
+  }
+  seconds = std::min(std::max(seconds, 0.0), this->ScanSeconds);
+  if (this->Player && (this->isPlaying() || this->Paused))
+  {
+    vtkSMPropertyHelper(this->Player, "Seek").Set(seconds);
+    this->Player->UpdateProperty("Seek", 1); // forced: seeking twice to the same time works
+  }
+  if (!this->View)
+  {
+    this->View = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
+  }
+  this->showCursor(true);
+  this->placeCursor(seconds);
+  this->updateSoundingKey(seconds);
+  Q_EMIT this->positionChanged(seconds);
+}
+
+bool pqSonificationTransport::cue(pqPipelineSource* ray)
+{
+  vtkSmartPointer<vtkTable> audio;
+  audio.TakeReference(fetchTable(ray, 0));
+  if (!this->readScan(audio))
+  {
+    this->Error = tr("%1 has no audio.").arg(ray ? ray->getSMName() : QString());
+    return false;
+  }
+  this->readModes(ray);
+  return true;
+}
+
+void pqSonificationTransport::readModes(pqPipelineSource* ray)
+{
+  this->ModeOnsets.clear();
+  this->ModeEnds.clear();
+  this->ModeKeys.clear();
+  vtkSmartPointer<vtkTable> modes;
+  modes.TakeReference(fetchTable(ray, 2));
+  auto column = [&modes](const char* name) {
+    return modes ? vtkDataArray::SafeDownCast(modes->GetColumnByName(name)) : nullptr;
+  };
+  vtkDataArray* onset = column("Onset");
+  vtkDataArray* duration = column("Duration");
+  vtkDataArray* key = column("MIDIKey");
+  if (!onset || !duration || !key)
+  {
+    return;
+  }
+  for (vtkIdType i = 0; i < modes->GetNumberOfRows(); ++i)
+  {
+    this->ModeOnsets.push_back(onset->GetTuple1(i));
+    this->ModeEnds.push_back(onset->GetTuple1(i) + duration->GetTuple1(i));
+    this->ModeKeys.push_back(static_cast<int>(key->GetTuple1(i)));
+  }
+}
+
+void pqSonificationTransport::updateSoundingKey(double seconds)
+{
+  // The last mode begun by `seconds` that has not ended (modes are in onset order).
+  const auto begun = std::upper_bound(this->ModeOnsets.begin(), this->ModeOnsets.end(), seconds);
+  const int i = static_cast<int>(begun - this->ModeOnsets.begin()) - 1;
+  this->setSoundingKey(i >= 0 && seconds < this->ModeEnds[i] ? this->ModeKeys[i] : -1);
+}
+
+void pqSonificationTransport::setSoundingKey(int midi)
+{
+  if (midi != this->SoundingKey)
+  {
+    Q_EMIT this->soundingKeyChanged(midi);
+  }
 }
 
 void pqSonificationTransport::setLoop(bool loop)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   if (this->Player)
   {
     vtkSMPropertyHelper(this->Player, "Loop").Set(loop ? 1 : 0);
@@ -328,6 +463,7 @@ void pqSonificationTransport::setLoop(bool loop)
 
 void pqSonificationTransport::setGain(double gain)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   if (this->Player)
   {
     vtkSMPropertyHelper(this->Player, "Gain").Set(gain);
@@ -337,6 +473,7 @@ void pqSonificationTransport::setGain(double gain)
 
 bool pqSonificationTransport::playNotes(const QVector<int>& keys, double seconds, double a4)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   vtkSMProxy* p = this->player();
   if (!p)
   {
@@ -359,6 +496,7 @@ int pqSonificationTransport::numberOfModes(pqPipelineSource* ray) const
 
 QString pqSonificationTransport::playMode(pqPipelineSource* ray, int index)
 {
+  const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
   vtkSmartPointer<vtkTable> modes;
   modes.TakeReference(fetchTable(ray, 2));
   if (!modes || index < 0 || index >= modes->GetNumberOfRows())
@@ -408,6 +546,7 @@ QString pqSonificationTransport::playMode(pqPipelineSource* ray, int index)
   this->View = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
   this->showCursor(this->HasScan);
   this->placeCursor(onset);
+  this->setSoundingKey(key);
   return text;
 }
 
@@ -421,14 +560,20 @@ void pqSonificationTransport::tick()
   const double t = this->position();
   if (this->StopAt >= 0.0 && t >= this->StopAt)
   {
-    this->command("Pause");
+    // A single mode has been heard: done, nothing left to resume.
+    this->command("Stop");
     this->StopAt = -1.0;
   }
   this->placeCursor(t);
+  if (this->StopAt < 0.0 || t < this->StopAt)
+  {
+    this->updateSoundingKey(t);
+  }
   Q_EMIT this->positionChanged(t);
   if (!this->isPlaying() && this->StopAt < 0.0)
   {
     this->Timer.stop();
+    this->setSoundingKey(-1);
     Q_EMIT this->stateChanged();
   }
 }

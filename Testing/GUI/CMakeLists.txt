@@ -230,3 +230,26 @@ set_tests_properties(GUI.DockActionsAreTraced.Check PROPERTIES
 
 # A ray's filter error shown in the dock's Rays status, and the status cleared when stale.
 sonicvolume_add_gui_check_test(DockShowsRayError)
+
+# The dock's query with a tolerance: "G4 A4 B4", Match Exact, Tolerance 1 on MIDI Field of the
+# Wavelet must list 107 matches (the proxy's count for Exact with Tolerance 1, measured in
+# pvpython; the old dock's "Tolerance" mode ran Transposed and listed 1013), checked on the
+# dock's MatchCount label by a pqcheck event; the baseline shows the matched voxels (magenta)
+# over the translucent field slice. Same threshold reasoning as above.
+sonicvolume_add_gui_test(DockQueryTolerance 10)
+
+# A pattern the filter cannot parse ("C4 H4 E4"): the dock shows the filter's own error under
+# the pattern field (pqcheck of its text, the core parser's message) and no match count. No
+# image: the assertion is the text.
+sonicvolume_add_gui_check_test(DockQueryBadPattern)
+
+# The cursor follows the animation time (optional, "Cursor follows animation time"): three Next
+# Frame steps of the default scene (time 1/3 of 0..1) must put the cursor 1.67 s into the 5 s
+# scan, checked on the Position label (pqcheck; 2 decimals, so a wrong frame, 1.11 or 2.22 s,
+# fails).
+sonicvolume_add_gui_check_test(DockCursorFollowsAnimationTime)
+
+# Controls enabled only when they apply (pqcheck of "enabled"): the Symmetry panel per pair mode
+# with one ray (Play pair needs two rays for "Another ray"), Other ray filled before any play,
+# Pause and Stop disabled while nothing plays.
+sonicvolume_add_gui_check_test(DockSymmetryControls)

@@ -9,6 +9,21 @@ paraview_plugin_add_dock_window(
   INTERFACES dock_interfaces
   SOURCES dock_sources)
 
+# MIDIKey coloured in the GUI gets the piano legend (note colours, note names) without Python.
+paraview_plugin_add_auto_start(
+  CLASS_NAME pqSonicKeyLegendBehavior
+  INTERFACES legend_interfaces
+  SOURCES legend_sources)
+
+# File choosers for file-name properties that are not the file a filter reads (HRTF File,
+# Pattern File): panel_widget="sonicvolume_file_chooser" in the XML.
+paraview_plugin_add_property_widget(
+  KIND WIDGET
+  TYPE "sonicvolume_file_chooser"
+  CLASS_NAME pqSonicFileChooserPropertyWidget
+  INTERFACES file_chooser_interfaces
+  SOURCES file_chooser_sources)
+
 # The filters' proxies: the shared MIDI mapping block (XML/MIDIMappingSubProxy.xml.in) is put
 # into each filter that maps values to notes, so the mapping is written once. Continuous Pitch
 # is exposed where the mapping sets the pitch: MIDI Field's Frequency and Ray Sonification's
@@ -38,9 +53,11 @@ endforeach ()
 paraview_add_plugin(SonicVolume
   VERSION "0.1"
   MODULES SonicVolume::Filters
-  UI_INTERFACES ${dock_interfaces}
+  UI_INTERFACES ${dock_interfaces} ${legend_interfaces} ${file_chooser_interfaces}
   SOURCES
     ${dock_sources}
+    ${legend_sources}
+    ${file_chooser_sources}
     pqNoteQueryPanel.cxx
     pqNoteQueryPanel.h
     pqPianoKeyboardWidget.cxx
@@ -51,6 +68,10 @@ paraview_add_plugin(SonicVolume
     pqSonificationMenu.h
     pqSonificationTransport.cxx
     pqSonificationTransport.h
+    pqSonicFileChooserPropertyWidget.cxx
+    pqSonicFileChooserPropertyWidget.h
+    pqSonicKeyLegendBehavior.cxx
+    pqSonicKeyLegendBehavior.h
     pqSymmetryPanel.cxx
     pqSymmetryPanel.h
     pqTransportPanel.cxx

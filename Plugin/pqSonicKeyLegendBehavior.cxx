@@ -1,0 +1,232 @@
+#include "pqSonicKeyLegendBehavior.h"
+
+#include "vtkMIDIMapping.h"
+
+#include <pqApplicationCore.h>
+#include <pqDataRepresentation.h>
+#include <pqOutputPort.h>
+#include <pqPipelineFilter.h>
+#include <pqPipelineSource.h>
+#include <pqServerManagerModel.h>
+#include <pqView.h>
+#include <vtkSMPVRepresentationProxy.h>
+#include <vtkSMPropertyHelper.h>
+#include <vtkSMProxy.h>
+#include <vtkSMTransferFunctionManager.h>
+#include <vtkSMTransferFunctionProxy.h>
+
+#include <QColor>
+#include <QPointer>
+#include <QStringList>
+#include <QTimer>
+
+#include <algorithm>
+
+#include <string>
+#include <vector>
+
+namespace
+{
+const char* const KeyArray = "MIDIKey";
+
+/// The SonicVolume filter that made the representation's data: the first proxy with a
+/// LegendAnnotations property found going up the first inputs (a Slice of a MIDI Field shows
+/// the MIDI Field's notes). Null when there is none.
+vtkSMProxy* NoteSource(pqDataRepresentation* representation)
+{
+  pqOutputPort* port = representation->getOutputPortFromInput();
+  pqPipelineSource* source = port ? port->getSource() : nullptr;
+  // A bound on the walk, in case of a cycle in a broken pipeline.
+  for (int depth = 0; source && depth < 64; ++depth)
+  {
+    if (source->getProxy()->GetProperty("LegendAnnotations"))
+    {
+      return source->getProxy();
+    }
+    auto* filter = qobject_cast<pqPipelineFilter*>(source);
+    source = filter && filter->getInputCount() > 0 ? filter->getInput(0) : nullptr;
+  }
+  return nullptr;
+}
+
+/// The keys of the filter's current scale, low to high ("60;C4;62;D4;..." read as 60, 62, ...).
+std::vector<int> NoteKeys(vtkSMProxy* source)
+{
+  source->UpdatePropertyInformation();
+  const QStringList items =
+    QString(vtkSMPropertyHelper(source, "LegendAnnotations").GetAsString()).split(';');
+  std::vector<int> keys;
+  for (int i = 0; i + 1 < items.size(); i += 2)
+  {
+    bool ok = false;
+    const int key = items[i].toInt(&ok);
+    if (ok)
+    {
+      keys.push_back(key);
+    }
+  }
+  return keys;
+}
+
+/// sonicvolume.piano_colors: a hue ramp from blue (lowest note) to red (highest), sharps darker
+/// so that the legend reads like a coloured keyboard.
+QColor NoteColor(size_t index, size_t count, const std::string& name)
+{
+  const double t = static_cast<double>(index) / static_cast<double>(count > 1 ? count - 1 : 1);
+  const double hue = (2.0 / 3.0) * (1.0 - t);
+  const double value = name.find('#') != std::string::npos ? 0.65 : 0.95;
+  return QColor::fromHsvF(hue, 0.85, value);
+}
+}
+
+pqSonicKeyLegendBehavior::pqSonicKeyLegendBehavior(QObject* parent)
+  : Superclass(parent)
+{
+}
+
+void pqSonicKeyLegendBehavior::startup()
+{
+  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
+  this->connect(model, &pqServerManagerModel::representationAdded, this,
+    &pqSonicKeyLegendBehavior::onRepresentationAdded);
+  // Representations that exist already (the plugin loaded after data was shown).
+  for (pqDataRepresentation* representation : model->findItems<pqDataRepresentation*>())
+  {
+    this->onRepresentationAdded(representation);
+  }
+}
+
+void pqSonicKeyLegendBehavior::shutdown()
+{
+  this->disconnect();
+}
+
+void pqSonicKeyLegendBehavior::onRepresentationAdded(pqRepresentation* added)
+{
+  auto* representation = qobject_cast<pqDataRepresentation*>(added);
+  if (!representation || !representation->getProxy()->GetProperty("ColorArrayName"))
+  {
+    return;
+  }
+  this->connect(representation, &pqDataRepresentation::colorArrayNameModified, this,
+    &pqSonicKeyLegendBehavior::onColoringChanged, Qt::UniqueConnection);
+  this->connect(representation, &pqDataRepresentation::colorTransferFunctionModified, this,
+    &pqSonicKeyLegendBehavior::onColoringChanged, Qt::UniqueConnection);
+  this->connect(representation, &pqDataRepresentation::dataUpdated, this,
+    &pqSonicKeyLegendBehavior::onDataUpdated, Qt::UniqueConnection);
+  this->schedule(representation, false);
+}
+
+void pqSonicKeyLegendBehavior::onColoringChanged()
+{
+  this->schedule(qobject_cast<pqDataRepresentation*>(this->sender()), false);
+}
+
+void pqSonicKeyLegendBehavior::onDataUpdated()
+{
+  this->schedule(qobject_cast<pqDataRepresentation*>(this->sender()), true);
+}
+
+void pqSonicKeyLegendBehavior::schedule(
+  pqDataRepresentation* representation, bool onlyWhenNotesChanged)
+{
+  if (!representation)
+  {
+    return;
+  }
+  QPointer<pqDataRepresentation> guarded(representation);
+  QTimer::singleShot(0, this, [guarded, onlyWhenNotesChanged]() {
+    if (guarded)
+    {
+      pqSonicKeyLegendBehavior::apply(guarded, onlyWhenNotesChanged);
+    }
+  });
+}
+
+void pqSonicKeyLegendBehavior::apply(
+  pqDataRepresentation* representation, bool onlyWhenNotesChanged)
+{
+  vtkSMProxy* proxy = representation->getProxy();
+  if (!proxy->GetProperty("ColorArrayName") || !proxy->GetProperty("LookupTable") ||
+    !vtkSMPVRepresentationProxy::GetUsingScalarColoring(proxy))
+  {
+    return;
+  }
+  const char* array = vtkSMPropertyHelper(proxy, "ColorArrayName").GetInputArrayNameToProcess();
+  vtkSMProxy* lut = vtkSMPropertyHelper(proxy, "LookupTable").GetAsProxy();
+  vtkSMProxy* source = NoteSource(representation);
+  if (!array || std::string(array) != KeyArray || !lut || !source)
+  {
+    return;
+  }
+  const std::vector<int> keys = NoteKeys(source);
+  if (keys.empty())
+  {
+    return; // invalid mapping settings: the filter reports them; keep the colours as they are
+  }
+
+  std::vector<std::string> annotations;
+  for (int key : keys)
+  {
+    annotations.push_back(std::to_string(key));
+    annotations.push_back(vtkMIDIMapping::KeyName(key));
+  }
+  vtkSMPropertyHelper annotationHelper(lut, "Annotations");
+  if (onlyWhenNotesChanged)
+  {
+    std::vector<std::string> current;
+    for (unsigned int i = 0; i < annotationHelper.GetNumberOfElements(); ++i)
+    {
+      current.emplace_back(annotationHelper.GetAsString(i));
+    }
+    if (current == annotations)
+    {
+      return; // same notes: leave the user's colours alone
+    }
+  }
+
+  // Near-constant bands as apply_piano_legend draws them: key k is flat over [k - 0.25,
+  // k + 0.25] (wider flat parts would make the volume mapper ask for a huge colour texture),
+  // so volume rendering, which samples the function continuously, shows the surfaces' colours.
+  const double lo = keys.front() - 0.5;
+  const double hi = keys.back() + 0.5;
+  std::vector<double> points;
+  for (size_t i = 0; i < keys.size(); ++i)
+  {
+    const QColor color = NoteColor(i, keys.size(), vtkMIDIMapping::KeyName(keys[i]));
+    for (double x : { keys[i] - 0.25, keys[i] + 0.25 })
+    {
+      points.insert(
+        points.end(), { std::min(std::max(x, lo), hi), color.redF(), color.greenF(), color.blueF() });
+    }
+  }
+  points.front() = lo;
+  points[points.size() - 4] = hi;
+
+  vtkSMPropertyHelper(lut, "IndexedLookup").Set(0); // "Interpret Values As Categories": off
+  vtkSMPropertyHelper(lut, "AutomaticRescaleRangeMode").Set(vtkSMTransferFunctionManager::NEVER);
+  vtkSMPropertyHelper(lut, "ColorSpace").Set(0); // RGB
+  vtkSMPropertyHelper(lut, "RGBPoints").Set(points.data(), static_cast<unsigned int>(points.size()));
+  annotationHelper.SetNumberOfElements(static_cast<unsigned int>(annotations.size()));
+  for (size_t i = 0; i < annotations.size(); ++i)
+  {
+    annotationHelper.Set(static_cast<unsigned int>(i), annotations[i].c_str());
+  }
+  lut->UpdateVTKObjects();
+
+  if (pqView* view = representation->getView())
+  {
+    vtkSMPVRepresentationProxy::SetScalarBarVisibility(proxy, view->getProxy(), true);
+    if (vtkSMProxy* bar = vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, view->getProxy()))
+    {
+      vtkSMPropertyHelper(bar, "Title").Set("Note");
+      vtkSMPropertyHelper(bar, "ComponentTitle").Set("");
+      vtkSMPropertyHelper(bar, "DrawTickLabels").Set(0);
+      vtkSMPropertyHelper(bar, "DrawTickMarks").Set(0);
+      vtkSMPropertyHelper(bar, "AddRangeLabels").Set(0);
+      vtkSMPropertyHelper(bar, "DrawAnnotations").Set(1);
+      bar->UpdateVTKObjects();
+    }
+  }
+  representation->renderViewEventually();
+}

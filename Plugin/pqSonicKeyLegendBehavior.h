@@ -1,0 +1,50 @@
+#ifndef pqSonicKeyLegendBehavior_h
+#define pqSonicKeyLegendBehavior_h
+
+#include <QObject>
+
+class pqDataRepresentation;
+class pqRepresentation;
+
+/**
+ * The piano legend of MIDIKey in the GUI, without Python: whenever a representation is
+ * coloured by an array named MIDIKey that comes from a SonicVolume filter (MIDI Field, a ray's
+ * Modal Segments, or anything downstream of them), its lookup table gets one colour per note
+ * and a categorical scalar bar titled "Note" with the note names, as
+ * sonicvolume.apply_piano_legend does in pvpython (same colours, same bands, same bar).
+ *
+ * The notes come from the filter's LegendAnnotations (the keys of its current scale), named
+ * by vtkMIDIMapping::KeyName. The legend is set again when the colouring switches to MIDIKey
+ * and when the filter's notes change (another scale or octave count, after Apply); a user's
+ * own colour edits stay until then.
+ *
+ * Started by the plugin (paraview_plugin_add_auto_start in Plugin/CMakeLists.txt).
+ */
+class pqSonicKeyLegendBehavior : public QObject
+{
+  Q_OBJECT
+  typedef QObject Superclass;
+
+public:
+  explicit pqSonicKeyLegendBehavior(QObject* parent = nullptr);
+  ~pqSonicKeyLegendBehavior() override = default;
+
+  // Called by the auto-start interface when the plugin loads and when ParaView exits.
+  void startup();
+  void shutdown();
+
+private Q_SLOTS:
+  void onRepresentationAdded(pqRepresentation* representation);
+  // The colour array or the lookup table of the sending representation changed.
+  void onColoringChanged();
+  // The sending representation's data was updated: the notes may have changed.
+  void onDataUpdated();
+
+private:
+  // Defers to the end of the current event: ParaView sets the colour array first and the
+  // lookup table (and its range) afterwards, within one call.
+  void schedule(pqDataRepresentation* representation, bool onlyWhenNotesChanged);
+  static void apply(pqDataRepresentation* representation, bool onlyWhenNotesChanged);
+};
+
+#endif

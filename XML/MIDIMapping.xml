@@ -11,7 +11,7 @@
         from the tonic, the key a frequency by equal temperament. f = f_max belongs to the
         top degree N - 1.
       </Documentation>
-      <IntVectorProperty name="VectorMode" label="Vector Mode" command="SetVectorMode"
+      <IntVectorProperty name="VectorMode" panel_visibility="advanced" label="Vector Mode" command="SetVectorMode"
                          number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Magnitude"/>
@@ -23,7 +23,7 @@
         </Documentation>
       </IntVectorProperty>
 
-      <IntVectorProperty name="Component" command="SetComponent"
+      <IntVectorProperty name="Component" panel_visibility="advanced" command="SetComponent"
                          number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0"/>
         <Hints>
@@ -84,13 +84,12 @@
         </Documentation>
       </IntVectorProperty>
 
-      <DoubleVectorProperty name="A4Frequency" label="A4 Frequency" command="SetA4Frequency"
+      <DoubleVectorProperty name="A4Frequency" panel_visibility="advanced" label="A4 Frequency" command="SetA4Frequency"
                             number_of_elements="1" default_values="440">
         <DoubleRangeDomain name="range" min="1"/>
         <Documentation>
           Tuning reference: the frequency of A4 (MIDI 69) for equal temperament.
         </Documentation>
-        <Hints><PanelVisibility mode="advanced"/></Hints>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="UseCustomRange" label="Use Custom Range" command="SetUseCustomRange"
@@ -114,7 +113,7 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <IntVectorProperty name="OutsideRange" label="Outside Range" command="SetOutsideRange"
+      <IntVectorProperty name="OutsideRange" panel_visibility="advanced" label="Outside Range" command="SetOutsideRange"
                          number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Tonic"/>
@@ -130,7 +129,7 @@
         </Documentation>
       </IntVectorProperty>
 
-      <IntVectorProperty name="ContinuousPitch" label="Continuous Pitch" command="SetContinuousPitch"
+      <IntVectorProperty name="ContinuousPitch" panel_visibility="advanced" label="Continuous Pitch" command="SetContinuousPitch"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>
@@ -146,7 +145,7 @@
         </Documentation>
       </IntVectorProperty>
 
-      <IntVectorProperty name="TopNote" label="Top Note" command="SetTopNote"
+      <IntVectorProperty name="TopNote" panel_visibility="advanced" label="Top Note" command="SetTopNote"
                          number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Top Degree"/>

@@ -98,20 +98,20 @@
         </Documentation>
       </IntVectorProperty>
 
-      <IntVectorProperty name="Slice" command="SetSlice" number_of_elements="1" default_values="-1">
+      <IntVectorProperty name="Slice" panel_visibility="advanced" command="SetSlice" number_of_elements="1" default_values="-1">
         <Documentation>
           The z layer of a 3D image to analyse (0-based); -1 is the middle layer.
         </Documentation>
       </IntVectorProperty>
 
-      <IntVectorProperty name="DensityIsSquared" label="Density Is Squared" command="SetDensityIsSquared" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="DensityIsSquared" panel_visibility="advanced" label="Density Is Squared" command="SetDensityIsSquared" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
           A one-component Order Parameter is |psi|^2 (on) or |psi| (off).
         </Documentation>
       </IntVectorProperty>
 
-      <IntVectorProperty name="GaugeMode" label="Gauge Mode" command="SetGaugeMode" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="GaugeMode" panel_visibility="advanced" label="Gauge Mode" command="SetGaugeMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Auto"/>
           <Entry value="1" text="None"/>
@@ -161,7 +161,7 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="BoundaryMargin" label="Boundary Margin" command="SetBoundaryMargin" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="BoundaryMargin" panel_visibility="advanced" label="Boundary Margin" command="SetBoundaryMargin" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           A vortex closer to the data's edge than this many nearest-neighbour distances is a
@@ -181,7 +181,7 @@
         </Documentation>
       </IntVectorProperty>
 
-      <DoubleVectorProperty name="RayExtension" label="Ray Extension" command="SetRayExtension" number_of_elements="1" default_values="0.25">
+      <DoubleVectorProperty name="RayExtension" panel_visibility="advanced" label="Ray Extension" command="SetRayExtension" number_of_elements="1" default_values="0.25">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Along Bond rays reach this many bond lengths before the centre vortex and past the
@@ -196,7 +196,7 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <IntVectorProperty name="MaximumNumberOfPairs" label="Maximum Number Of Pairs" command="SetMaximumNumberOfPairs" number_of_elements="1" default_values="64">
+      <IntVectorProperty name="MaximumNumberOfPairs" panel_visibility="advanced" label="Maximum Number Of Pairs" command="SetMaximumNumberOfPairs" number_of_elements="1" default_values="64">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
           At most this many ray pairs, centres nearest the guidance centre first; pairs whose

@@ -71,7 +71,7 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="Stretch" command="SetStretch" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="Stretch" panel_visibility="advanced" command="SetStretch" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Global strain: the area-preserving stretch x -> x / lambda, y -> lambda y of the
@@ -80,7 +80,7 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="Shear" command="SetShear" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="Shear" panel_visibility="advanced" command="SetShear" number_of_elements="1" default_values="0">
         <Documentation>
           Global shear: y -> y + gamma x applied after the stretch (0 = none); exact in both
           models.
@@ -133,7 +133,7 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="CoreAngle" label="Core Angle" command="SetCoreAngle" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="CoreAngle" panel_visibility="advanced" label="Core Angle" command="SetCoreAngle" number_of_elements="1" default_values="0">
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Model" value="1"/>
         </Hints>
@@ -142,11 +142,10 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="CoreCutoff" label="Core Cutoff" command="SetCoreCutoff" number_of_elements="1" default_values="1.5">
+      <DoubleVectorProperty name="CoreCutoff" panel_visibility="advanced" label="Core Cutoff" command="SetCoreCutoff" number_of_elements="1" default_values="1.5">
         <DoubleRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Model" value="1"/>
-          <PanelVisibility mode="advanced"/>
         </Hints>
         <Documentation>
           Low field: each core's amplitude counts within this many lattice constants and is
@@ -163,7 +162,7 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <IntVectorProperty name="DisplaceNearPoint" label="Displace Near Point" command="SetDisplaceNearPoint" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="DisplaceNearPoint" panel_visibility="advanced" label="Displace Near Point" command="SetDisplaceNearPoint" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>
           Off: the displaced vortex is the one nearest the grid's centre. On: the one nearest
@@ -171,7 +170,7 @@
         </Documentation>
       </IntVectorProperty>
 
-      <DoubleVectorProperty name="DisplacedVortexPoint" label="Displaced Vortex Point" command="SetDisplacedVortexPoint" number_of_elements="2" default_values="0 0">
+      <DoubleVectorProperty name="DisplacedVortexPoint" panel_visibility="advanced" label="Displaced Vortex Point" command="SetDisplacedVortexPoint" number_of_elements="2" default_values="0 0">
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DisplaceNearPoint" value="1"/>
         </Hints>
@@ -189,7 +188,7 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <IntVectorProperty name="RandomSeed" label="Random Seed" command="SetRandomSeed" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="RandomSeed" panel_visibility="advanced" label="Random Seed" command="SetRandomSeed" number_of_elements="1" default_values="1">
         <Documentation>
           Seed of the random displacements.
         </Documentation>
@@ -247,20 +246,20 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="Origin" command="SetOrigin" number_of_elements="2" default_values="0 0">
+      <DoubleVectorProperty name="Origin" panel_visibility="advanced" command="SetOrigin" number_of_elements="2" default_values="0 0">
         <Documentation>
           The grid's lower-left corner (x, y).
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="LatticeOffset" label="Lattice Offset" command="SetLatticeOffset" number_of_elements="2" default_values="0 0">
+      <DoubleVectorProperty name="LatticeOffset" panel_visibility="advanced" label="Lattice Offset" command="SetLatticeOffset" number_of_elements="2" default_values="0 0">
         <Documentation>
           The lattice's anchor relative to Origin: vortex (n, m) sits at Origin + offset + ((n +
           1/2) d, (m + 1/2) L1 - (n + 1/2) s).
         </Documentation>
       </DoubleVectorProperty>
 
-      <IntVectorProperty name="NumberOfLayers" label="Number Of Layers" command="SetNumberOfLayers" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="NumberOfLayers" panel_visibility="advanced" label="Number Of Layers" command="SetNumberOfLayers" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="4096"/>
         <Documentation>
           Extrusion along z: the 2D field repeated on this many layers (1 = a 2D image), e.g.
@@ -268,7 +267,7 @@
         </Documentation>
       </IntVectorProperty>
 
-      <DoubleVectorProperty name="LayerSpacing" label="Layer Spacing" command="SetLayerSpacing" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="LayerSpacing" panel_visibility="advanced" label="Layer Spacing" command="SetLayerSpacing" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Distance between layers; 0 uses the mean in-plane spacing.
@@ -285,7 +284,7 @@
         </Documentation>
       </IntVectorProperty>
 
-      <DoubleVectorProperty name="TimeStep" label="Time Step" command="SetTimeStep" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="TimeStep" panel_visibility="advanced" label="Time Step" command="SetTimeStep" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           TDGL step; 0 uses 0.9 of the stability limit 1/(2/hx^2 + 2/hy^2) (h^2/4 on a square
@@ -293,7 +292,7 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <IntVectorProperty name="PeriodicRelaxation" label="Periodic Relaxation" command="SetPeriodicRelaxation" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="PeriodicRelaxation" panel_visibility="advanced" label="Periodic Relaxation" command="SetPeriodicRelaxation" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
           On (default): magnetic periodic boundaries on the unit cells (LLL with Fit To Unit
@@ -302,9 +301,8 @@
         </Documentation>
       </IntVectorProperty>
 
-      <IntVectorProperty name="DoublePrecision" label="Double Precision" command="SetDoublePrecision" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="DoublePrecision" panel_visibility="advanced" label="Double Precision" command="SetDoublePrecision" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Hints><PanelVisibility mode="advanced"/></Hints>
         <Documentation>
           Arrays in double (default) or float precision (half the size on disk).
         </Documentation>

@@ -18,6 +18,15 @@ add_test(NAME Python.PaperPreset
           "${CMAKE_CURRENT_BINARY_DIR}/paper_preset_output")
 set_tests_properties(Python.PaperPreset PROPERTIES TIMEOUT 120)
 
+# Issue 12: the Properties panels as ParaView 5.11 reads the XML (default rows per filter,
+# documentation, the Sample Rate control, no filter taken for a reader), from the loaded
+# proxies; the generated XML is the plugin's build folder Plugin/xml.
+add_test(NAME Python.PropertyPanels
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_property_panels.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/XML"
+          "${PROJECT_BINARY_DIR}/Plugin/xml")
+set_tests_properties(Python.PropertyPanels PROPERTIES TIMEOUT 120)
+
 # Distributed: serial pvbatch against mpiexec -np 2 pvbatch with the data split across ranks.
 find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
 find_program(MPIEXEC_PROGRAM NAMES mpiexec mpirun REQUIRED)

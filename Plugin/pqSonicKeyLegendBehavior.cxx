@@ -77,6 +77,19 @@ QColor NoteColor(size_t index, size_t count, const std::string& name)
   const double value = name.find('#') != std::string::npos ? 0.65 : 0.95;
   return QColor::fromHsvF(hue, 0.85, value);
 }
+
+/// The scalar bar as apply_piano_legend sets it: titled Note, the note names as labels, no
+/// numeric ticks or range labels.
+void ConfigureBar(vtkSMProxy* bar)
+{
+  vtkSMPropertyHelper(bar, "Title").Set("Note");
+  vtkSMPropertyHelper(bar, "ComponentTitle").Set("");
+  vtkSMPropertyHelper(bar, "DrawTickLabels").Set(0);
+  vtkSMPropertyHelper(bar, "DrawTickMarks").Set(0);
+  vtkSMPropertyHelper(bar, "AddRangeLabels").Set(0);
+  vtkSMPropertyHelper(bar, "DrawAnnotations").Set(1);
+  bar->UpdateVTKObjects();
+}
 }
 
 pqSonicKeyLegendBehavior::pqSonicKeyLegendBehavior(QObject* parent)
@@ -112,39 +125,33 @@ void pqSonicKeyLegendBehavior::onRepresentationAdded(pqRepresentation* added)
     &pqSonicKeyLegendBehavior::onColoringChanged, Qt::UniqueConnection);
   this->connect(representation, &pqDataRepresentation::colorTransferFunctionModified, this,
     &pqSonicKeyLegendBehavior::onColoringChanged, Qt::UniqueConnection);
+  // After an Apply: the filter's notes may have changed (another scale or octave count).
   this->connect(representation, &pqDataRepresentation::dataUpdated, this,
-    &pqSonicKeyLegendBehavior::onDataUpdated, Qt::UniqueConnection);
-  this->schedule(representation, false);
+    &pqSonicKeyLegendBehavior::onColoringChanged, Qt::UniqueConnection);
+  this->schedule(representation);
 }
 
 void pqSonicKeyLegendBehavior::onColoringChanged()
 {
-  this->schedule(qobject_cast<pqDataRepresentation*>(this->sender()), false);
+  this->schedule(qobject_cast<pqDataRepresentation*>(this->sender()));
 }
 
-void pqSonicKeyLegendBehavior::onDataUpdated()
-{
-  this->schedule(qobject_cast<pqDataRepresentation*>(this->sender()), true);
-}
-
-void pqSonicKeyLegendBehavior::schedule(
-  pqDataRepresentation* representation, bool onlyWhenNotesChanged)
+void pqSonicKeyLegendBehavior::schedule(pqDataRepresentation* representation)
 {
   if (!representation)
   {
     return;
   }
   QPointer<pqDataRepresentation> guarded(representation);
-  QTimer::singleShot(0, this, [guarded, onlyWhenNotesChanged]() {
+  QTimer::singleShot(0, this, [guarded]() {
     if (guarded)
     {
-      pqSonicKeyLegendBehavior::apply(guarded, onlyWhenNotesChanged);
+      pqSonicKeyLegendBehavior::apply(guarded);
     }
   });
 }
 
-void pqSonicKeyLegendBehavior::apply(
-  pqDataRepresentation* representation, bool onlyWhenNotesChanged)
+void pqSonicKeyLegendBehavior::apply(pqDataRepresentation* representation)
 {
   vtkSMProxy* proxy = representation->getProxy();
   if (!proxy->GetProperty("ColorArrayName") || !proxy->GetProperty("LookupTable") ||
@@ -172,17 +179,27 @@ void pqSonicKeyLegendBehavior::apply(
     annotations.push_back(vtkMIDIMapping::KeyName(key));
   }
   vtkSMPropertyHelper annotationHelper(lut, "Annotations");
-  if (onlyWhenNotesChanged)
+  std::vector<std::string> current;
+  for (unsigned int i = 0; i < annotationHelper.GetNumberOfElements(); ++i)
   {
-    std::vector<std::string> current;
-    for (unsigned int i = 0; i < annotationHelper.GetNumberOfElements(); ++i)
+    current.emplace_back(annotationHelper.GetAsString(i));
+  }
+  // The lookup table already names these notes (set here before, by apply_piano_legend, or
+  // restored from a state file): leave its colours, which the user may have edited, alone.
+  const bool notesChanged = current != annotations;
+  vtkSMProxy* view = representation->getView() ? representation->getView()->getProxy() : nullptr;
+  if (!notesChanged)
+  {
+    // Only a scalar bar still at ParaView's defaults (titled MIDIKey, e.g. in a second view)
+    // is made the note legend.
+    vtkSMProxy* bar = view ? vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, view) : nullptr;
+    const char* title = bar ? vtkSMPropertyHelper(bar, "Title").GetAsString() : nullptr;
+    if (title && std::string(title) == KeyArray)
     {
-      current.emplace_back(annotationHelper.GetAsString(i));
+      ConfigureBar(bar);
+      representation->renderViewEventually();
     }
-    if (current == annotations)
-    {
-      return; // same notes: leave the user's colours alone
-    }
+    return;
   }
 
   // Near-constant bands as apply_piano_legend draws them: key k is flat over [k - 0.25,
@@ -214,18 +231,12 @@ void pqSonicKeyLegendBehavior::apply(
   }
   lut->UpdateVTKObjects();
 
-  if (pqView* view = representation->getView())
+  if (view)
   {
-    vtkSMPVRepresentationProxy::SetScalarBarVisibility(proxy, view->getProxy(), true);
-    if (vtkSMProxy* bar = vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, view->getProxy()))
+    vtkSMPVRepresentationProxy::SetScalarBarVisibility(proxy, view, true);
+    if (vtkSMProxy* bar = vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, view))
     {
-      vtkSMPropertyHelper(bar, "Title").Set("Note");
-      vtkSMPropertyHelper(bar, "ComponentTitle").Set("");
-      vtkSMPropertyHelper(bar, "DrawTickLabels").Set(0);
-      vtkSMPropertyHelper(bar, "DrawTickMarks").Set(0);
-      vtkSMPropertyHelper(bar, "AddRangeLabels").Set(0);
-      vtkSMPropertyHelper(bar, "DrawAnnotations").Set(1);
-      bar->UpdateVTKObjects();
+      ConfigureBar(bar);
     }
   }
   representation->renderViewEventually();

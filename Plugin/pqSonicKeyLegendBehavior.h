@@ -14,9 +14,9 @@ class pqRepresentation;
  * sonicvolume.apply_piano_legend does in pvpython (same colours, same bands, same bar).
  *
  * The notes come from the filter's LegendAnnotations (the keys of its current scale), named
- * by vtkMIDIMapping::KeyName. The legend is set again when the colouring switches to MIDIKey
- * and when the filter's notes change (another scale or octave count, after Apply); a user's
- * own colour edits stay until then.
+ * by vtkMIDIMapping::KeyName. The lookup table is set only when it does not name these notes
+ * yet (a new MIDIKey colouring, or other notes after Apply: another scale or octave count), so
+ * a user's own colour edits, and the colours of a loaded state file, stay.
  *
  * Started by the plugin (paraview_plugin_add_auto_start in Plugin/CMakeLists.txt).
  */
@@ -35,16 +35,14 @@ public:
 
 private Q_SLOTS:
   void onRepresentationAdded(pqRepresentation* representation);
-  // The colour array or the lookup table of the sending representation changed.
+  // The colour array, the lookup table or the data of the sending representation changed.
   void onColoringChanged();
-  // The sending representation's data was updated: the notes may have changed.
-  void onDataUpdated();
 
 private:
   // Defers to the end of the current event: ParaView sets the colour array first and the
   // lookup table (and its range) afterwards, within one call.
-  void schedule(pqDataRepresentation* representation, bool onlyWhenNotesChanged);
-  static void apply(pqDataRepresentation* representation, bool onlyWhenNotesChanged);
+  void schedule(pqDataRepresentation* representation);
+  static void apply(pqDataRepresentation* representation);
 };
 
 #endif

@@ -67,6 +67,11 @@ endfunction ()
 
 sonicvolume_add_gui_test(MIDIFieldFromMenu ${MIDIFieldFromMenu_THRESHOLD})
 
+# The piano legend of MIDIKey (Plugin/pqSonicKeyLegendBehavior) follows the filter's notes: the
+# same view after switching Scale to Major Pentatonic shows 10 note names. Same threshold
+# reasoning; the negative control (the behaviour not watching data updates) is in the commit.
+sonicvolume_add_gui_test(MIDIFieldLegendFollowsScale 10)
+
 # The Sonification dock: New Ray creates a Ray Sonification on the active Wavelet (one click)
 # and "X" snaps it to the x axis through the focal point. The view shows the ray's line widget
 # and its modal segments along x; a ray left on the default diagonal (not moved) or no ray at

@@ -192,7 +192,8 @@ void pqSonicKeyLegendBehavior::apply(pqDataRepresentation* representation)
   {
     // Only a scalar bar still at ParaView's defaults (titled MIDIKey, e.g. in a second view)
     // is made the note legend.
-    vtkSMProxy* bar = view ? vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, view) : nullptr;
+    vtkSMProxy* bar =
+      view ? vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, view) : nullptr;
     const char* title = bar ? vtkSMPropertyHelper(bar, "Title").GetAsString() : nullptr;
     if (title && std::string(title) == KeyArray)
     {
@@ -213,8 +214,8 @@ void pqSonicKeyLegendBehavior::apply(pqDataRepresentation* representation)
     const QColor color = NoteColor(i, keys.size(), vtkMIDIMapping::KeyName(keys[i]));
     for (double x : { keys[i] - 0.25, keys[i] + 0.25 })
     {
-      points.insert(
-        points.end(), { std::min(std::max(x, lo), hi), color.redF(), color.greenF(), color.blueF() });
+      const double clamped = std::min(std::max(x, lo), hi);
+      points.insert(points.end(), { clamped, color.redF(), color.greenF(), color.blueF() });
     }
   }
   points.front() = lo;
@@ -223,7 +224,8 @@ void pqSonicKeyLegendBehavior::apply(pqDataRepresentation* representation)
   vtkSMPropertyHelper(lut, "IndexedLookup").Set(0); // "Interpret Values As Categories": off
   vtkSMPropertyHelper(lut, "AutomaticRescaleRangeMode").Set(vtkSMTransferFunctionManager::NEVER);
   vtkSMPropertyHelper(lut, "ColorSpace").Set(0); // RGB
-  vtkSMPropertyHelper(lut, "RGBPoints").Set(points.data(), static_cast<unsigned int>(points.size()));
+  vtkSMPropertyHelper(lut, "RGBPoints")
+    .Set(points.data(), static_cast<unsigned int>(points.size()));
   annotationHelper.SetNumberOfElements(static_cast<unsigned int>(annotations.size()));
   for (size_t i = 0; i < annotations.size(); ++i)
   {

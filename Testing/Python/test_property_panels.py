@@ -145,7 +145,8 @@ for group_name, proxy_name in PANELS:
         labels = [proxy.GetPropertyGroup(g).GetXMLLabel()
                   for g in range(proxy.GetNumberOfPropertyGroups())]
         check("MIDI Mapping" in labels, "%s: no MIDI Mapping group (%s)" % (proxy_name, labels))
-        mapping = proxy.GetPropertyGroup(labels.index("MIDI Mapping")) if "MIDI Mapping" in labels else None
+        mapping = (proxy.GetPropertyGroup(labels.index("MIDI Mapping"))
+                   if "MIDI Mapping" in labels else None)
         names = [mapping.GetProperty(i).GetXMLName()
                  for i in range(mapping.GetNumberOfProperties())] if mapping else []
         check({"Scale", "Octaves", "TonicKey", "UseCustomRange"} <= set(names),
@@ -170,7 +171,8 @@ for proxy_name in ("RaySonification", "SymmetryProbe"):
     rate = proxy.GetProperty("SampleRate")
     domain = rate.FindDomain("vtkSMDiscreteDoubleDomain")
     values = [domain.GetValues()[i] for i in range(len(domain.GetValues()))] if domain else []
-    check({44100.0, 48000.0} <= set(values), "%s Sample Rate slider values %s" % (proxy_name, values))
+    check({44100.0, 48000.0} <= set(values),
+          "%s Sample Rate slider values %s" % (proxy_name, values))
     proxy.UnRegister(None)
 ray_proxy.UnRegister(None)
 

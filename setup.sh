@@ -35,6 +35,8 @@ PACKAGES=(
   libcgns-dev libtbb-dev libcli11-dev nlohmann-json3-dev libxt-dev python3-dev
   # Audio: HRTF and playback
   libopenal-dev libmysofa-dev libfftw3-dev
+  # Audio files: WAV (extensible header), FLAC and Ogg Vorbis read and written by libsndfile
+  libsndfile1-dev
   # Headless rendering for screenshots and GUI tests
   xvfb xauth
   # Independent readers of exported audio and MIDI files (used by tests)

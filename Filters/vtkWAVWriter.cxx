@@ -24,29 +24,54 @@ void vtkWAVWriter::WriteData()
   vtkTable* table = vtkTable::SafeDownCast(this->GetInput());
   if (!table)
   {
-    vtkErrorMacro("WAV writer: the input is not a table.");
+    vtkErrorMacro("Audio writer: the input is not a table.");
     return;
   }
   if (this->FileName.empty())
   {
-    vtkErrorMacro("WAV writer: no FileName.");
+    vtkErrorMacro("Audio writer: no FileName.");
     return;
   }
-  double rate = 48000.0;
-  if (vtkDataArray* r = vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("SampleRate")))
+  sonicvolume::AudioFileSettings settings;
+  if (this->Format == AUTO)
   {
-    rate = r->GetTuple1(0);
+    if (!sonicvolume::AudioContainerFromPath(this->FileName, settings.container))
+    {
+      vtkErrorMacro("Audio writer: cannot tell the format from the file name '"
+        << this->FileName << "' (.wav, .flac, .ogg or .oga); set Format. Nothing written.");
+      return;
+    }
   }
+  else
+  {
+    settings.container = static_cast<sonicvolume::AudioContainer>(this->Format - WAV);
+  }
+  settings.encoding = this->Encoding == FLOAT32 ? sonicvolume::WavEncoding::Float32
+                                                : sonicvolume::WavEncoding::PCM16;
+  settings.vorbisQuality = this->VorbisQuality;
+
+  // Only audio tables: the SampleRate field data says the rows are samples. A mode table, a
+  // comparison table or a spreadsheet of numbers has none, and writing its float columns as
+  // channels would make a "sound" of a few dozen samples.
+  vtkDataArray* r = vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("SampleRate"));
+  if (!r || r->GetNumberOfTuples() < 1 || r->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("Audio writer: the table is not an audio table (no SampleRate in its field "
+                  "data). Save the Audio output (port 0) of Ray Sonification or Symmetry Probe. "
+                  "Nothing written.");
+    return;
+  }
+  const double rate = r->GetTuple1(0);
   if (!(rate >= 1.0 && rate <= 9999999.0))
   {
-    vtkErrorMacro("WAV writer: SampleRate " << rate
+    vtkErrorMacro("Audio writer: SampleRate " << rate
                                             << " Hz is outside the range this writer accepts, "
                                                "1 to 9999999 Hz (44100 or 48000 for ordinary players).");
     return;
   }
   if (rate != std::floor(rate))
   {
-    vtkErrorMacro("WAV writer: SampleRate " << rate << " is not a whole number of Hz.");
+    vtkErrorMacro("Audio writer: SampleRate " << rate << " is not a whole number of Hz.");
     return;
   }
   std::vector<std::vector<float>> channels;
@@ -68,16 +93,14 @@ void vtkWAVWriter::WriteData()
   }
   if (channels.empty())
   {
-    vtkErrorMacro("WAV writer: the table has no audio column (float columns other than Time). "
-                  "Save output 0 of Ray Sonification.");
+    vtkErrorMacro("Audio writer: the table has no audio column (float columns other than "
+                  "Time). Save output 0 of Ray Sonification.");
     return;
   }
   std::string error;
-  if (!sonicvolume::WriteWav(this->FileName, channels, static_cast<int>(rate),
-        this->Encoding == FLOAT32 ? sonicvolume::WavEncoding::Float32 : sonicvolume::WavEncoding::PCM16,
-        error))
+  if (!sonicvolume::WriteAudioFile(this->FileName, channels, static_cast<int>(rate), settings, error))
   {
-    vtkErrorMacro("WAV writer: " << error);
+    vtkErrorMacro("Audio writer: " << error);
   }
 }
 
@@ -86,4 +109,6 @@ void vtkWAVWriter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "Encoding: " << (this->Encoding == FLOAT32 ? "FLOAT32" : "PCM16") << "\n";
+  os << indent << "Format: " << this->Format << "\n";
+  os << indent << "VorbisQuality: " << this->VorbisQuality << "\n";
 }

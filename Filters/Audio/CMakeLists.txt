@@ -2,17 +2,19 @@
 # samples and modes. Plain C++17, no VTK, like the core.
 find_package(PkgConfig REQUIRED)
 
-# SonicVolume::Audio: file formats. WAV and Standard MIDI File writers and the WAV reader,
-# declared in AudioFormats.h (WavFile, MidiFileWriter, the atomic replacement both use in
-# AtomicFile, their byte writers in the private AudioFormatsBytes.h), the .mid reader for
-# queries (MidiFileReader), measured HRTFs from SOFA files through libmysofa (SofaHrtf).
+# SonicVolume::Audio: file formats. Audio files (WAV, FLAC, Ogg Vorbis) read and written
+# through libsndfile, the Standard MIDI File writer, declared in AudioFormats.h (AudioFiles,
+# MidiFileWriter, the atomic replacement both use in AtomicFile, the MIDI byte writers in the
+# private AudioFormatsBytes.h), the .mid reader for queries (MidiFileReader), measured HRTFs
+# from SOFA files through libmysofa (SofaHrtf).
 pkg_check_modules(SONIC_MYSOFA REQUIRED IMPORTED_TARGET GLOBAL libmysofa)
+pkg_check_modules(SONIC_SNDFILE REQUIRED IMPORTED_TARGET GLOBAL sndfile)
 add_library(SonicVolumeAudio STATIC
   AtomicFile.cxx
+  AudioFiles.cxx
   AudioFormats.h
   AudioFormatsBytes.h
   MidiFileWriter.cxx
-  WavFile.cxx
   MidiFileReader.cxx
   MidiFileReader.h
   SofaHrtf.cxx
@@ -21,7 +23,8 @@ add_library(SonicVolume::Audio ALIAS SonicVolumeAudio)
 target_include_directories(SonicVolumeAudio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(SonicVolumeAudio PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(SonicVolumeAudio PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
-target_link_libraries(SonicVolumeAudio PUBLIC SonicVolume::Core PRIVATE PkgConfig::SONIC_MYSOFA)
+target_link_libraries(SonicVolumeAudio PUBLIC SonicVolume::Core PRIVATE PkgConfig::SONIC_MYSOFA
+  PkgConfig::SONIC_SNDFILE)
 
 # SonicVolume::Playback: the OpenAL Soft player (AudioPlayer), its own library so that only
 # what plays sound links OpenAL.

@@ -280,31 +280,34 @@ TEST_F(AudioFormatsTest, WavPcm16TinyFileByteExact)
 
 TEST_F(AudioFormatsTest, WavFloat32TinyFileByteExact)
 {
+  // libsndfile's float layout: fmt 16 (no cbSize), fact, and a PAD chunk where it keeps room
+  // for a PEAK chunk (turned off: it holds a time stamp), then data.
   const std::vector<std::vector<float>> ch = { { 1.0f, -0.5f } };
   std::string error;
   ASSERT_TRUE(WriteWav(Path("f.wav"), ch, 44100, WavEncoding::Float32, error)) << error;
   const Bytes b = ReadBytes(Path("f.wav"));
-  // RIFF(12) + fmt(8+18) + fact(8+4) + data(8) + 2 samples * 4.
-  ASSERT_EQ(b.size(), 12u + 26 + 12 + 8 + 8);
+  // RIFF(12) + fmt(8+16) + fact(8+4) + PAD(8+16 for one channel) + data(8) + 2 samples * 4.
+  ASSERT_EQ(b.size(), 12u + 24 + 12 + 24 + 8 + 8);
   EXPECT_EQ(Tag(b, 0), "RIFF");
   EXPECT_EQ(LE32(b, 4), b.size() - 8);
   EXPECT_EQ(Tag(b, 8), "WAVE");
   EXPECT_EQ(Tag(b, 12), "fmt ");
-  EXPECT_EQ(LE32(b, 16), 18u);
+  EXPECT_EQ(LE32(b, 16), 16u);
   EXPECT_EQ(LE16(b, 20), 3u);          // WAVE_FORMAT_IEEE_FLOAT
   EXPECT_EQ(LE16(b, 22), 1u);
   EXPECT_EQ(LE32(b, 24), 44100u);
   EXPECT_EQ(LE32(b, 28), 44100u * 4);
   EXPECT_EQ(LE16(b, 32), 4u);
   EXPECT_EQ(LE16(b, 34), 32u);
-  EXPECT_EQ(LE16(b, 36), 0u);          // cbSize
-  EXPECT_EQ(Tag(b, 38), "fact");
-  EXPECT_EQ(LE32(b, 42), 4u);
-  EXPECT_EQ(LE32(b, 46), 2u);          // frames per channel
-  EXPECT_EQ(Tag(b, 50), "data");
-  EXPECT_EQ(LE32(b, 54), 8u);
+  EXPECT_EQ(Tag(b, 36), "fact");
+  EXPECT_EQ(LE32(b, 40), 4u);
+  EXPECT_EQ(LE32(b, 44), 2u);          // frames per channel
+  EXPECT_EQ(Tag(b, 48), "PAD ");
+  EXPECT_EQ(LE32(b, 52), 16u);
+  EXPECT_EQ(Tag(b, 72), "data");
+  EXPECT_EQ(LE32(b, 76), 8u);
   // IEEE-754 binary32 little-endian: 1.0 = 3F800000, -0.5 = BF000000.
-  const Bytes samples(b.begin() + 58, b.end());
+  const Bytes samples(b.begin() + 80, b.end());
   EXPECT_EQ(samples, (Bytes{ 0x00, 0x00, 0x80, 0x3F, 0x00, 0x00, 0x00, 0xBF }));
 }
 
@@ -425,17 +428,18 @@ TEST_F(AudioFormatsTest, WavWriteRejectsInvalidInput)
 TEST_F(AudioFormatsTest, WavSizeLimits)
 {
   std::string error;
-  // PCM16 mono: data may be up to 2^32 - 1 - 36 header bytes; 2-byte frames.
-  EXPECT_TRUE(detail::CheckWavLimits((0xFFFFFFFFull - 36) / 2, 1, 48000, WavEncoding::PCM16, error))
+  // The bound counts the largest header libsndfile writes: 4 + 48 + 12 + (16 + 8 per
+  // channel) + 8 bytes, 96 for mono; PCM16 mono has 2-byte frames.
+  EXPECT_TRUE(detail::CheckWavLimits((0xFFFFFFFFull - 96) / 2, 1, 48000, WavEncoding::PCM16, error))
     << error;
   EXPECT_FALSE(
-    detail::CheckWavLimits((0xFFFFFFFFull - 36) / 2 + 1, 1, 48000, WavEncoding::PCM16, error));
+    detail::CheckWavLimits((0xFFFFFFFFull - 96) / 2 + 1, 1, 48000, WavEncoding::PCM16, error));
   EXPECT_NE(error.find("4 GiB"), std::string::npos) << error;
-  // Float32 stereo: header 4 + 26 + 12 + 8 = 50 bytes; 8-byte frames.
-  EXPECT_TRUE(detail::CheckWavLimits((0xFFFFFFFFull - 50) / 8, 2, 48000, WavEncoding::Float32, error))
+  // Float32 stereo: header 104 bytes; 8-byte frames.
+  EXPECT_TRUE(detail::CheckWavLimits((0xFFFFFFFFull - 104) / 8, 2, 48000, WavEncoding::Float32, error))
     << error;
   EXPECT_FALSE(
-    detail::CheckWavLimits((0xFFFFFFFFull - 50) / 8 + 1, 2, 48000, WavEncoding::Float32, error));
+    detail::CheckWavLimits((0xFFFFFFFFull - 104) / 8 + 1, 2, 48000, WavEncoding::Float32, error));
   EXPECT_NE(error.find("4 GiB"), std::string::npos) << error;
   // 20 minutes at 48 kHz mono float (the synthesiser's default bound) fits easily.
   EXPECT_TRUE(detail::CheckWavLimits(48000ull * 60 * 20, 1, 48000, WavEncoding::Float32, error));
@@ -482,16 +486,30 @@ protected:
   Bytes Good;
 };
 
-// Found by the WAV reader's fuzz target: a RIFF size below the 4-byte form tag made the chunk
-// loop's remaining-bytes count wrap around and read past the buffer.
+// Since issue 13 the bytes are parsed by libsndfile: these tests pin down what SonicVolume
+// relies on (a message naming the file, outputs untouched, our own sample-format check), and
+// where libsndfile is lenient (sizes that disagree with the file) that it reads the whole
+// frames present rather than past the end.
+
+// Found by the old hand-written reader's fuzz target: a RIFF size below the 4-byte form tag
+// made its chunk loop read past the buffer. libsndfile ignores the RIFF size, as players do,
+// and reads the file's 100 samples.
 TEST_F(ReadWavErrors, RiffSizeSmallerThanItsOwnHeader)
 {
+  std::vector<std::vector<float>> good;
+  int rate = 0;
+  WavEncoding enc;
+  std::string error;
+  ASSERT_TRUE(ReadWav(Path("good.wav"), good, rate, enc, error)) << error;
   for (unsigned char size : { 0, 3 })
   {
     Bytes b = this->Good;
     b[4] = size;
     b[5] = b[6] = b[7] = 0;
-    ExpectFailure(b, "less than its own 12-byte header");
+    WriteBytes(Path("odd.wav"), b);
+    std::vector<std::vector<float>> ch;
+    ASSERT_TRUE(ReadWav(Path("odd.wav"), ch, rate, enc, error)) << error;
+    EXPECT_EQ(ch, good);
   }
 }
 
@@ -507,34 +525,37 @@ TEST_F(ReadWavErrors, MissingFile)
 
 TEST_F(ReadWavErrors, TruncatedHeader)
 {
-  ExpectFailure(Bytes(this->Good.begin(), this->Good.begin() + 8), "too short");
-  ExpectFailure(Bytes(), "too short");
-  // 20 bytes: the RIFF size no longer matches.
-  ExpectFailure(Bytes(this->Good.begin(), this->Good.begin() + 20), "truncated");
-  // Same, with the RIFF size fixed up so that the fmt chunk itself is cut.
+  ExpectFailure(Bytes(this->Good.begin(), this->Good.begin() + 8), "Format not recognised");
+  ExpectFailure(Bytes(), "Format not recognised");
+  // The fmt chunk cut after 4 of its 16 bytes: no data chunk follows.
   Bytes cut(this->Good.begin(), this->Good.begin() + 24);
   SetLE32(cut, 4, 16);
-  ExpectFailure(cut, "'fmt ' at offset 12 declares 16 bytes but only 4 remain");
+  ExpectFailure(cut, "No 'data' chunk");
 }
 
-TEST_F(ReadWavErrors, WrongMagic)
+TEST_F(ReadWavErrors, NotAWav)
 {
   Bytes b = this->Good;
-  std::memcpy(b.data(), "RIFX", 4);
-  ExpectFailure(b, "not a RIFF file");
-  b = this->Good;
   std::memcpy(b.data() + 8, "AVI ", 4);
-  ExpectFailure(b, "not 'WAVE'");
-  ExpectFailure(Bytes(64, 0), "not a RIFF file (magic '\\x00\\x00\\x00\\x00'");
+  ExpectFailure(b, "Format not recognised");
+  ExpectFailure(Bytes(64, 0), "Format not recognised");
 }
 
 TEST_F(ReadWavErrors, DataChunkLongerThanFile)
 {
-  Bytes b = this->Good;
-  SetLE32(b, 40, 100000); // data chunk size
-  ExpectFailure(b, "'data' at offset 36 declares 100000 bytes but only 200 remain");
-  // A truncated file: cut in the middle of the samples.
-  ExpectFailure(Bytes(this->Good.begin(), this->Good.begin() + 150), "truncated file");
+  // A data size beyond the end, or a file cut mid-sample: the whole frames present, no more.
+  for (const Bytes& b : { [this] { Bytes c = this->Good; SetLE32(c, 40, 100000); return c; }(),
+         Bytes(this->Good.begin(), this->Good.begin() + 151) })
+  {
+    WriteBytes(Path("long.wav"), b);
+    std::vector<std::vector<float>> ch;
+    int rate = 0;
+    WavEncoding enc;
+    std::string error;
+    ASSERT_TRUE(ReadWav(Path("long.wav"), ch, rate, enc, error)) << error;
+    ASSERT_EQ(ch.size(), 1u);
+    EXPECT_EQ(ch[0].size(), (b.size() - 44) / 2);
+  }
 }
 
 TEST_F(ReadWavErrors, MissingOrUnsupportedChunks)
@@ -547,27 +568,20 @@ TEST_F(ReadWavErrors, MissingOrUnsupportedChunks)
   PutTag(b, "data");
   PutLE32(b, 2);
   PutLE16(b, 0);
-  ExpectFailure(b, "no 'fmt ' chunk");
+  ExpectFailure(b, "No 'data' chunk"); // libsndfile's words for a missing fmt before data
   // Only a fmt chunk.
   b.assign(this->Good.begin(), this->Good.begin() + 36);
   SetLE32(b, 4, 28);
-  ExpectFailure(b, "no 'data' chunk");
-  // 8-bit PCM.
+  ExpectFailure(b, "No 'data' chunk");
+  // 8-bit PCM and A-law: libsndfile reads them, this reader refuses them.
   b = this->Good;
   b[34] = 8;
-  ExpectFailure(b, "unsupported sample format (format tag 1, 8 bits)");
-  // A-law.
+  b[32] = 1;
+  SetLE32(b, 28, 48000);
+  ExpectFailure(b, "unsupported sample format");
   b = this->Good;
   b[20] = 6;
-  ExpectFailure(b, "format tag 6");
-  // Block align inconsistent with the channels.
-  b = this->Good;
-  b[32] = 3;
-  ExpectFailure(b, "block align");
-  // A partial frame in the data.
-  b = this->Good;
-  SetLE32(b, 40, 199);
-  ExpectFailure(b, "not a whole number");
+  ExpectFailure(b, "unsupported sample format");
 }
 
 TEST_F(AudioFormatsTest, ReadWavSkipsUnknownChunksWithPadding)
@@ -976,7 +990,7 @@ TEST_F(AudioFormatsTest, AtomicWriteIntoMissingDirectoryFails)
 
   // The writers pass the message on, with their own name.
   EXPECT_FALSE(WriteWav(path, { { 0.f } }, 48000, WavEncoding::PCM16, error));
-  EXPECT_NE(error.find("WriteWav"), std::string::npos) << error;
+  EXPECT_NE(error.find("WriteAudioFile(WAV"), std::string::npos) << error;
   EXPECT_NE(error.find("No such file or directory"), std::string::npos) << error;
   EXPECT_FALSE(WriteMidiFile(path, {}, MidiFileParameters(), error));
   EXPECT_NE(error.find("WriteMidiFile"), std::string::npos) << error;

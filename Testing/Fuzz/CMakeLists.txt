@@ -7,7 +7,8 @@
 #   FuzzNotePattern   pattern parser, .mid reader, run-length encoding and matchers
 #   FuzzMapping       ScaleMapping (Configure, Degree, Map, thresholds, continuous pitch) and
 #                     BulkMapper == ScaleMapping::Map, with extreme ranges and values
-#   FuzzWavReader     ReadWav on arbitrary files, and the WriteWav/ReadWav round trip
+#   FuzzWavReader     ReadWav (libsndfile) on arbitrary files, and the WriteWav/ReadWav round
+#                     trip through SonicVolume's libsndfile wrapper (virtual I/O, WAVEX mask)
 #   FuzzMidiWriter    WriteMidiFile from random modes, read back with ReadMidiFileNoteKeys
 #   FuzzSofa          OpenSofaHrtf (libmysofa) on arbitrary files, then GetFilter
 #
@@ -103,14 +104,17 @@ if (fuzz_ok)
     SOURCES Core/BulkMapping.cxx Core/BulkMappingLookup.cxx Core/ScaleMapping.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-mapping"
     ARGS -runs=20000 -max_total_time=20 -max_len=2048)
+  # libsndfile (Debian's, not instrumented) parses the files now: a fault inside it shows as
+  # a SEGV with libsndfile in the stack, not an ASan report. The wrapper around it is ours
+  # and instrumented: the read, the in-memory virtual I/O, the quantisation round trip.
   sonicvolume_add_fuzzer(NAME WavReader
-    SOURCES Audio/WavFile.cxx Audio/AtomicFile.cxx Audio/MidiFileWriter.cxx
+    SOURCES Audio/AudioFiles.cxx Audio/AtomicFile.cxx
+    LIBS -lsndfile
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-wav"
     ARGS -runs=20000 -max_total_time=20 -max_len=8192
          -dict=${CMAKE_CURRENT_SOURCE_DIR}/Wav.dict)
   sonicvolume_add_fuzzer(NAME MidiWriter
-    SOURCES Audio/WavFile.cxx Audio/AtomicFile.cxx Audio/MidiFileWriter.cxx
-            Audio/MidiFileReader.cxx Core/NotePattern.cxx Core/NotePatternMatch.cxx
+    SOURCES Audio/AtomicFile.cxx Audio/MidiFileWriter.cxx Audio/MidiFileReader.cxx Core/NotePattern.cxx Core/NotePatternMatch.cxx
             Core/NotePatternRuns.cxx Core/ScaleMapping.cxx
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus-midiwriter"
     ARGS -runs=5000 -max_total_time=20 -max_len=4096)

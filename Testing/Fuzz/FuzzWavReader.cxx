@@ -9,8 +9,9 @@
 //   - success: at least one channel, all of one length, a positive rate, a known encoding,
 //     no more sample bytes than the file holds, PCM16 samples in [-32768, 32767] / 32767;
 //   - a successful read written again with WriteWav (same encoding and rate) reads back to
-//     the same samples bit for bit (WriteWav rejects non-finite float samples with a message,
-//     and those files are not written again).
+//     the same samples bit for bit (WriteWav rejects non-finite float samples and rates whose
+//     byte rate overflows 32 bits with a message, and those files are not written again).
+// The bytes are parsed by libsndfile since issue 13 (not instrumented); the wrapper is ours.
 #include "AudioFormats.h"
 #include "FuzzTempFile.h"
 
@@ -91,8 +92,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
   if (!WriteWav(again, channels, rate, encoding, writeError))
   {
     Require(!writeError.empty());
-    // Only non-finite float samples or a zero-length file may be refused.
-    Require(!finite || frames == 0);
+    // Only non-finite float samples, a zero-length file, or a rate whose byte rate overflows
+    // the 32-bit field may be refused (libsndfile reads files whose byte-rate field is
+    // inconsistent; the writer refuses to write one).
+    const bool byteRateOverflows =
+      static_cast<std::uint64_t>(rate) * channels.size() * bytesPerSample > 0xFFFFFFFFull;
+    Require(!finite || frames == 0 || byteRateOverflows);
     return 0;
   }
   std::vector<std::vector<float>> back;

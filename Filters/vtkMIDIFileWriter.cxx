@@ -50,17 +50,25 @@ void vtkMIDIFileWriter::WriteData()
       lastRay = std::max(lastRay, static_cast<int>(ray->GetTuple1(r)));
     }
   }
-  if (this->RayIndex < 0 || this->RayIndex > lastRay)
+  if (lastRay > 0xFFFD)
+  {
+    vtkErrorMacro("MIDI writer: ray index " << lastRay << " exceeds the 65534 tracks a MIDI file "
+                                            << "can hold. Nothing written.");
+    return;
+  }
+  if (this->Tracks == ONE_RAY && (this->RayIndex < 0 || this->RayIndex > lastRay))
   {
     vtkErrorMacro("MIDI writer: RayIndex " << this->RayIndex << " does not exist; the mode table "
                                            << "holds ray" << (lastRay > 0 ? "s 0.." : " ")
                                            << lastRay << ". Nothing written.");
     return;
   }
-  std::vector<sonicvolume::Mode> modes;
+  // rays[r]: the modes of ray r (all of them with EVERY_RAY, ray RayIndex alone with ONE_RAY).
+  std::vector<std::vector<sonicvolume::Mode>> rays(this->Tracks == EVERY_RAY ? lastRay + 1 : 1);
   for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
   {
-    if (ray && static_cast<int>(ray->GetTuple1(r)) != this->RayIndex)
+    const int rayOfRow = ray ? static_cast<int>(ray->GetTuple1(r)) : 0;
+    if (rayOfRow < 0 || (this->Tracks == ONE_RAY && rayOfRow != this->RayIndex))
     {
       continue;
     }
@@ -69,13 +77,13 @@ void vtkMIDIFileWriter::WriteData()
     m.duration = duration->GetTuple1(r);
     m.key = static_cast<int>(key->GetTuple1(r));
     m.amplitude = amplitude->GetTuple1(r);
-    modes.push_back(m);
+    rays[this->Tracks == EVERY_RAY ? rayOfRow : 0].push_back(m);
   }
   sonicvolume::MidiFileParameters params;
   params.program = this->Program;
   params.tempoBpm = this->TempoBPM;
   std::string error;
-  if (!sonicvolume::WriteMidiFile(this->FileName, modes, params, error))
+  if (!sonicvolume::WriteMidiFileTracks(this->FileName, rays, params, error))
   {
     vtkErrorMacro("MIDI writer: " << error);
   }
@@ -85,6 +93,7 @@ void vtkMIDIFileWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "Tracks: " << (this->Tracks == EVERY_RAY ? "EVERY_RAY" : "ONE_RAY") << "\n";
   os << indent << "RayIndex: " << this->RayIndex << "\n";
   os << indent << "Program: " << this->Program << "\n";
   os << indent << "TempoBPM: " << this->TempoBPM << "\n";

@@ -2,9 +2,11 @@
  * @class   vtkMIDIFileWriter
  * @brief   Writes a mode table (Ray Sonification output 2) as a Standard MIDI File.
  *
- * One note per sounding mode of ray RayIndex (default 0): note on at Onset, off after
- * Duration (seconds, exact at the chosen tempo and resolution to one tick), velocity from
- * Amplitude relative to the loudest mode. Format 0, written atomically.
+ * One note per sounding mode: note on at Onset, off after Duration (seconds, exact at the
+ * chosen tempo and resolution to one tick), velocity from Amplitude relative to the loudest
+ * mode. Tracks = EVERY_RAY (default): one track per ray of the table (RayIndex column), a
+ * format-1 file with a tempo track when there are several rays, format 0 for one; ONE_RAY:
+ * ray RayIndex alone, format 0. Written atomically.
  */
 #ifndef vtkMIDIFileWriter_h
 #define vtkMIDIFileWriter_h
@@ -24,7 +26,17 @@ public:
   vtkSetStdStringFromCharMacro(FileName);
   vtkGetCharFromStdStringMacro(FileName);
 
-  /// Which ray of a multi-ray mode table to write (default 0).
+  enum TrackModes
+  {
+    ONE_RAY = 0,
+    EVERY_RAY = 1
+  };
+
+  /// EVERY_RAY (default): a track per ray; ONE_RAY: ray RayIndex only.
+  vtkSetClampMacro(Tracks, int, ONE_RAY, EVERY_RAY);
+  vtkGetMacro(Tracks, int);
+
+  /// Which ray of a multi-ray mode table to write with Tracks = ONE_RAY (default 0).
   vtkSetMacro(RayIndex, int);
   vtkGetMacro(RayIndex, int);
 
@@ -46,6 +58,7 @@ private:
   void operator=(const vtkMIDIFileWriter&) = delete;
 
   std::string FileName;
+  int Tracks = EVERY_RAY;
   int RayIndex = 0;
   int Program = 0;
   double TempoBPM = 120.0;

@@ -1,6 +1,13 @@
-// SonicVolume audio: the Standard MIDI File writer (WriteMidiFile in AudioFormats.h): the
-// modes as a format-0 file, big-endian fields written byte by byte. The file is replaced
-// through WriteFileAtomically (AtomicFile.cxx). Plain C++17, no VTK.
+// SonicVolume audio: the Standard MIDI File writer (WriteMidiFile, WriteMidiFileTracks in
+// AudioFormats.h): the modes of one ray as a format-0 file, of several rays as a format-1 file
+// (a tempo track, then one track per ray), big-endian fields written byte by byte. The file
+// is replaced through WriteFileAtomically (AtomicFile.cxx). Plain C++17, no VTK.
+//
+// Hand-written rather than through a library: Debian's MIDI file library, libsmf 1.3 (2010,
+// unmaintained upstream since), pulls in GLib, only saves to a path with fopen (no atomic
+// replacement without a second temporary-name scheme) and would still need this file's note
+// resolution (one sounding note per key, ties, minimum length); the writer here is ~300
+// lines, fuzzed (Testing/Fuzz/FuzzMidiWriter.cxx) and read back by mido in the tests.
 #include "AudioFormats.h"
 #include "AudioFormatsBytes.h"
 
@@ -52,10 +59,11 @@ bool AppendVlq(std::vector<unsigned char>& out, std::uint32_t value)
 
 // ---- Standard MIDI File -------------------------------------------------------------------
 
-bool WriteMidiFile(const std::string& path, const std::vector<Mode>& modes,
-  const MidiFileParameters& params, std::string& error)
+namespace
 {
-  const std::string who = "WriteMidiFile('" + path + "'): ";
+
+bool CheckParameters(const MidiFileParameters& params, const std::string& who, std::string& error)
+{
   if (params.channel < 0 || params.channel > 15)
   {
     error = who + "channel " + std::to_string(params.channel) + " outside 0-15";
@@ -92,19 +100,13 @@ bool WriteMidiFile(const std::string& path, const std::vector<Mode>& modes,
       " outside 1-127 (a note-on with velocity 0 is a note-off)";
     return false;
   }
-  const auto usPerQuarter = static_cast<std::uint32_t>(std::lround(usPerQuarterExact));
-  // Ticks per second from the tempo as written, so a reader converting ticks back with the
-  // file's tempo gets the onsets; equals ticksPerQuarter * tempoBpm / 60 whenever 6e7 / bpm
-  // is a whole number of microseconds (every common tempo).
-  const double ticksPerSecond = params.ticksPerQuarter * 1.0e6 / usPerQuarter;
+  return true;
+}
 
-  struct Note
-  {
-    std::int64_t on, off;
-    int key, velocity;
-    std::size_t index; // first mode index, for a deterministic order
-  };
-  double maxAmplitude = 0.0;
+// Checks every sounding mode and returns the largest amplitude (velocities are relative to it).
+bool CheckModes(const std::vector<Mode>& modes, const std::string& who, double& maxAmplitude,
+  std::string& error)
+{
   for (std::size_t i = 0; i < modes.size(); ++i)
   {
     const Mode& m = modes[i];
@@ -134,7 +136,39 @@ bool WriteMidiFile(const std::string& path, const std::vector<Mode>& modes,
     }
     maxAmplitude = std::max(maxAmplitude, m.amplitude);
   }
+  return true;
+}
 
+void AppendTempo(std::vector<unsigned char>& track, std::uint32_t usPerQuarter)
+{
+  detail::AppendVlq(track, 0);
+  PutU8(track, 0xFF); // tempo meta event
+  PutU8(track, 0x51);
+  PutU8(track, 0x03);
+  PutU8(track, usPerQuarter >> 16);
+  PutU8(track, usPerQuarter >> 8);
+  PutU8(track, usPerQuarter);
+}
+
+void AppendEndOfTrack(std::vector<unsigned char>& track)
+{
+  detail::AppendVlq(track, 0);
+  PutU8(track, 0xFF);
+  PutU8(track, 0x2F);
+  PutU8(track, 0x00);
+}
+
+// Appends a program change and the note events of one ray's modes on `channel`.
+bool AppendNotes(std::vector<unsigned char>& track, const std::vector<Mode>& modes,
+  const MidiFileParameters& params, int channel, double ticksPerSecond, double maxAmplitude,
+  const std::string& who, std::string& error)
+{
+  struct Note
+  {
+    std::int64_t on, off;
+    int key, velocity;
+    std::size_t index; // first mode index, for a deterministic order
+  };
   // Absolute ticks may exceed one delta's range only through many events; bound them well
   // inside int64 and double precision.
   const double maxTick = 1.0e15;
@@ -221,16 +255,8 @@ bool WriteMidiFile(const std::string& path, const std::vector<Mode>& modes,
     return a.key < c.key;
   });
 
-  // The track: explicit status bytes on every event (no running status).
-  std::vector<unsigned char> track;
-  const auto status = [&](unsigned high) { return high | static_cast<unsigned>(params.channel); };
-  detail::AppendVlq(track, 0);
-  PutU8(track, 0xFF); // tempo meta event
-  PutU8(track, 0x51);
-  PutU8(track, 0x03);
-  PutU8(track, usPerQuarter >> 16);
-  PutU8(track, usPerQuarter >> 8);
-  PutU8(track, usPerQuarter);
+  // Explicit status bytes on every event (no running status).
+  const auto status = [channel](unsigned high) { return high | static_cast<unsigned>(channel); };
   detail::AppendVlq(track, 0);
   PutU8(track, status(0xC0)); // program change
   PutU8(track, static_cast<std::uint32_t>(params.program));
@@ -249,26 +275,122 @@ bool WriteMidiFile(const std::string& path, const std::vector<Mode>& modes,
     PutU8(track, static_cast<std::uint32_t>(e.key));
     PutU8(track, static_cast<std::uint32_t>(e.velocity));
   }
-  detail::AppendVlq(track, 0);
-  PutU8(track, 0xFF); // end of track
-  PutU8(track, 0x2F);
-  PutU8(track, 0x00);
-  if (track.size() > 0xFFFFFFFFu)
+  return true;
+}
+
+// The channel of ray r: params.channel for ray 0, then the next channels in turn (mod 16),
+// skipping 9, General MIDI's percussion channel, on which a note would be a drum.
+int RayChannel(int first, std::size_t ray)
+{
+  int channel = first;
+  for (std::size_t r = 0; r < ray; ++r)
   {
-    error = who + "the track exceeds the 4 GiB limit of a MIDI chunk";
+    channel = (channel + 1) % 16;
+    if (channel == 9)
+    {
+      channel = 10;
+    }
+  }
+  return channel;
+}
+
+} // namespace
+
+bool WriteMidiFileTracks(const std::string& path, const std::vector<std::vector<Mode>>& rays,
+  const MidiFileParameters& params, std::string& error)
+{
+  const std::string who = "WriteMidiFile('" + path + "'): ";
+  if (!CheckParameters(params, who, error))
+  {
     return false;
   }
+  if (rays.empty())
+  {
+    error = who + "no rays";
+    return false;
+  }
+  if (rays.size() > 0xFFFEu)
+  {
+    error = who + std::to_string(rays.size()) + " rays do not fit the 16-bit track count";
+    return false;
+  }
+  double maxAmplitude = 0.0;
+  for (std::size_t r = 0; r < rays.size(); ++r)
+  {
+    const std::string rayWho = rays.size() == 1 ? who : who + "ray " + std::to_string(r) + ": ";
+    if (!CheckModes(rays[r], rayWho, maxAmplitude, error))
+    {
+      return false;
+    }
+  }
+  const auto usPerQuarter = static_cast<std::uint32_t>(std::lround(60.0e6 / params.tempoBpm));
+  // Ticks per second from the tempo as written, so a reader converting ticks back with the
+  // file's tempo gets the onsets; equals ticksPerQuarter * tempoBpm / 60 whenever 6e7 / bpm
+  // is a whole number of microseconds (every common tempo).
+  const double ticksPerSecond = params.ticksPerQuarter * 1.0e6 / usPerQuarter;
 
+  // Format 0 (one ray): tempo and notes in one track. Format 1: a tempo track, then one named
+  // track per ray.
+  std::vector<std::vector<unsigned char>> tracks;
+  if (rays.size() == 1)
+  {
+    tracks.emplace_back();
+    AppendTempo(tracks.back(), usPerQuarter);
+    if (!AppendNotes(tracks.back(), rays[0], params, params.channel, ticksPerSecond, maxAmplitude,
+          who, error))
+    {
+      return false;
+    }
+    AppendEndOfTrack(tracks.back());
+  }
+  else
+  {
+    tracks.emplace_back();
+    AppendTempo(tracks.back(), usPerQuarter);
+    AppendEndOfTrack(tracks.back());
+    for (std::size_t r = 0; r < rays.size(); ++r)
+    {
+      std::vector<unsigned char> track;
+      const std::string name = "Ray " + std::to_string(r);
+      detail::AppendVlq(track, 0);
+      PutU8(track, 0xFF); // track name meta event
+      PutU8(track, 0x03);
+      detail::AppendVlq(track, static_cast<std::uint32_t>(name.size()));
+      track.insert(track.end(), name.begin(), name.end());
+      const std::string rayWho = who + "ray " + std::to_string(r) + ": ";
+      if (!AppendNotes(track, rays[r], params, RayChannel(params.channel, r), ticksPerSecond,
+            maxAmplitude, rayWho, error))
+      {
+        return false;
+      }
+      AppendEndOfTrack(track);
+      tracks.push_back(std::move(track));
+    }
+  }
+
+  std::size_t total = 14;
+  for (const auto& track : tracks)
+  {
+    if (track.size() > 0xFFFFFFFFu)
+    {
+      error = who + "a track exceeds the 4 GiB limit of a MIDI chunk";
+      return false;
+    }
+    total += 8 + track.size();
+  }
   std::vector<unsigned char> bytes;
-  bytes.reserve(22 + track.size());
+  bytes.reserve(total);
   PutTag(bytes, "MThd");
   PutU32BE(bytes, 6);
-  PutU16BE(bytes, 0); // format 0
-  PutU16BE(bytes, 1); // one track
+  PutU16BE(bytes, tracks.size() == 1 ? 0 : 1); // format
+  PutU16BE(bytes, static_cast<std::uint32_t>(tracks.size()));
   PutU16BE(bytes, static_cast<std::uint32_t>(params.ticksPerQuarter));
-  PutTag(bytes, "MTrk");
-  PutU32BE(bytes, static_cast<std::uint32_t>(track.size()));
-  bytes.insert(bytes.end(), track.begin(), track.end());
+  for (const auto& track : tracks)
+  {
+    PutTag(bytes, "MTrk");
+    PutU32BE(bytes, static_cast<std::uint32_t>(track.size()));
+    bytes.insert(bytes.end(), track.begin(), track.end());
+  }
 
   std::string writeError;
   if (!WriteFileAtomically(path, bytes, writeError))
@@ -277,6 +399,12 @@ bool WriteMidiFile(const std::string& path, const std::vector<Mode>& modes,
     return false;
   }
   return true;
+}
+
+bool WriteMidiFile(const std::string& path, const std::vector<Mode>& modes,
+  const MidiFileParameters& params, std::string& error)
+{
+  return WriteMidiFileTracks(path, { modes }, params, error);
 }
 
 } // namespace sonicvolume

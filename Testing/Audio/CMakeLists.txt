@@ -15,6 +15,12 @@ add_test(NAME Audio.ExportedFilesReadBack
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_exported_files.py"
           "$<TARGET_FILE:SonicVolumeWriteSampleFiles>" "${CMAKE_CURRENT_BINARY_DIR}/exported-files")
 set_tests_properties(Audio.ExportedFilesReadBack PROPERTIES TIMEOUT 120)
+# The libsndfile formats (issue 13): WAVE_FORMAT_EXTENSIBLE with channel mask 0 for 4 and 6
+# channels, FLAC sample-exact, Ogg Vorbis within a stated tolerance, format-1 MIDI per ray.
+add_test(NAME Audio.FormatsReadBack
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_audio_formats.py"
+          "$<TARGET_FILE:SonicVolumeWriteSampleFiles>" "${CMAKE_CURRENT_BINARY_DIR}/format-files")
+set_tests_properties(Audio.FormatsReadBack PROPERTIES TIMEOUT 120)
 
 # Spatialisation (the core's Binaural renderer with SOFA files read here): the KEMAR file that
 # libmysofa1 ships is the real-HRTF fixture; the click metric's spectra use FFTW directly.

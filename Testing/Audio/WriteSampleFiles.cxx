@@ -94,6 +94,50 @@ int main(int argc, char* argv[])
     std::printf("wrote %s\n", path.c_str());
   }
 
+  // Issue 13: the libsndfile formats. A 4- and a 6-channel WAV (extensible header, mask 0),
+  // FLAC (lossless 16-bit) and Ogg Vorbis (lossy) stereo; the same 440 Hz sine per channel.
+  struct FormatSpec
+  {
+    const char* name;
+    AudioContainer container;
+    WavEncoding encoding;
+    int rate;
+    int frames;
+    std::vector<double> amplitudes;
+  };
+  const std::vector<FormatSpec> formats = {
+    { "sine_pcm16_4ch.wav", AudioContainer::Wav, WavEncoding::PCM16, 48000, 4800,
+      { 0.5, 0.4, 0.3, 0.2 } },
+    { "sine_float_6ch.wav", AudioContainer::Wav, WavEncoding::Float32, 44100, 4410,
+      { 0.6, 0.5, 0.4, 0.3, 0.2, 0.1 } },
+    { "sine_stereo.flac", AudioContainer::Flac, WavEncoding::PCM16, 48000, 24000, { 0.5, 0.25 } },
+    { "sine_stereo.ogg", AudioContainer::OggVorbis, WavEncoding::Float32, 44100, 44100,
+      { 0.5, 0.25 } },
+  };
+  for (const FormatSpec& spec : formats)
+  {
+    std::vector<std::vector<float>> channels;
+    for (double amplitude : spec.amplitudes)
+    {
+      std::vector<float> samples(static_cast<std::size_t>(spec.frames));
+      for (int n = 0; n < spec.frames; ++n)
+      {
+        samples[n] = static_cast<float>(amplitude * std::sin(2.0 * pi * 440.0 * n / spec.rate));
+      }
+      channels.push_back(std::move(samples));
+    }
+    AudioFileSettings settings;
+    settings.container = spec.container;
+    settings.encoding = spec.encoding;
+    const std::string path = dir + "/" + spec.name;
+    if (!WriteAudioFile(path, channels, spec.rate, settings, error))
+    {
+      std::fprintf(stderr, "%s\n", error.c_str());
+      return 1;
+    }
+    std::printf("wrote %s\n", path.c_str());
+  }
+
   MidiFileParameters params;
   params.ticksPerQuarter = 480;
   params.tempoBpm = 100.0;
@@ -107,5 +151,21 @@ int main(int argc, char* argv[])
     return 1;
   }
   std::printf("wrote %s\n", midi.c_str());
+
+  // Format 1, one track per ray: ray 0 the modes above, ray 1 them a fifth up at half the
+  // amplitude, ray 2 silent (an empty track).
+  std::vector<Mode> fifth = MidiModes();
+  for (Mode& m : fifth)
+  {
+    m.key = m.key == SilentKey ? m.key : m.key + 7;
+    m.amplitude *= 0.5;
+  }
+  const std::string rays = dir + "/rays.mid";
+  if (!WriteMidiFileTracks(rays, { MidiModes(), fifth, {} }, params, error))
+  {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  std::printf("wrote %s\n", rays.c_str());
   return 0;
 }

@@ -394,15 +394,15 @@ assert open(path, "rb").read() == b"keep"
 ''', errors=["1 to 9999999 Hz"])
 case("MIDI.RayIndexMissing", ray_ok() + '''
 path = os.path.join(W, "ray5.mid")
-SaveData(path, proxy=OutputPort(ray, 2), RayIndex=5)
+SaveData(path, proxy=OutputPort(ray, 2), Tracks="One Ray", RayIndex=5)
 assert not os.path.exists(path), "a file was written for a ray that does not exist"
 ''', errors=["RayIndex 5 does not exist"])
 case("MIDI.RayIndexNegative", ray_ok() + '''
-SaveData(os.path.join(W, "neg.mid"), proxy=OutputPort(ray, 2), RayIndex=-1)
+SaveData(os.path.join(W, "neg.mid"), proxy=OutputPort(ray, 2), Tracks="One Ray", RayIndex=-1)
 ''', errors=["RayIndex -1 does not exist"])
 case("MIDI.SecondRay", ray_ok('ray.NumberOfRays = 3\nray.SweepVector = [0, 2, 0]\n') + '''
 path = os.path.join(W, "ray2.mid")
-SaveData(path, proxy=OutputPort(ray, 2), RayIndex=2)
+SaveData(path, proxy=OutputPort(ray, 2), Tracks="One Ray", RayIndex=2)
 assert open(path, "rb").read(4) == b"MThd"
 ''')
 case("MIDI.ThroughSymlink", ray_ok() + '''

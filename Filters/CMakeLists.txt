@@ -7,6 +7,7 @@ set(classes
   vtkMIDIMapping
   vtkNotePatternQuery
   vtkRaySonification
+  vtkSpectrogram
   vtkWAVWriter)
 
 # The client-side player of audio tables (OpenAL Soft through SonicVolume::Playback).

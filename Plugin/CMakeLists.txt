@@ -60,6 +60,7 @@ paraview_add_plugin(SonicVolume
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"
     ${_sonic_mapped_xml}
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/Spectrogram.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VortexDetection.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VortexLattice.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")

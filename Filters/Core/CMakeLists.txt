@@ -30,14 +30,16 @@ add_library(SonicVolumeCore STATIC
   RayScan.cxx
   RayScan.h
   ScaleMapping.cxx
-  ScaleMapping.h)
+  ScaleMapping.h
+  Spectrogram.cxx
+  Spectrogram.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)
 target_include_directories(SonicVolumeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(SonicVolumeCore PUBLIC cxx_std_17)
 set_target_properties(SonicVolumeCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(SonicVolumeCore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
-# FFT convolution (FFTW3, double precision) for the binaural renderer. GLOBAL: the static
+# FFT convolution (FFTW3, double precision) for the binaural renderer and the spectrogram. GLOBAL: the static
 # library's link dependencies reach every consumer directory.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SONIC_FFTW3 REQUIRED IMPORTED_TARGET GLOBAL fftw3)

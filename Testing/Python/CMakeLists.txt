@@ -85,3 +85,10 @@ add_test(NAME Python.DockStateRoundTrip
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_dock_state.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/dock_state")
 set_tests_properties(Python.DockStateRoundTrip PROPERTIES TIMEOUT 120)
+
+# Issue 13: the audio writers (WAV with the extensible header, FLAC, Ogg Vorbis, only for
+# audio tables), the MIDI writer's track per ray, and the Spectrogram filter.
+add_test(NAME Python.AudioWriters
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_audio_writers.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/audio_writers_output")
+set_tests_properties(Python.AudioWriters PROPERTIES TIMEOUT 120)

@@ -2,10 +2,11 @@
 
 #include "Spectrogram.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDemandDrivenPipeline.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -47,15 +48,35 @@ int vtkSpectrogram::FillOutputPortInformation(int port, vtkInformation* info)
 vtkTypeBool vtkSpectrogram::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputs, vtkInformationVector* outputs)
 {
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_DATA()))
   {
     return this->RequestData(request, inputs, outputs);
+  }
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
+  {
+    return this->RequestInformation(inputs, outputs);
   }
   return this->Superclass::ProcessRequest(request, inputs, outputs);
 }
 
 namespace
 {
+// Frames of a table of `rows` samples (as the core counts them), and the bins shown up to maxHz.
+int FrameCount(vtkIdType rows, int hop)
+{
+  return rows > 0 ? static_cast<int>((rows - 1) / hop + 1) : 0;
+}
+
+int ShownBins(double rate, int windowLength, double maxHz)
+{
+  return std::min(windowLength / 2 + 1, static_cast<int>(std::floor(maxHz * windowLength / rate)) + 1);
+}
+
+double ShownMaximum(double maximumFrequency, double rate)
+{
+  return maximumFrequency > 0.0 ? std::min(maximumFrequency, rate / 2.0) : rate / 2.0;
+}
+
 // The note lines: keys from the mapping recorded in the field data, or every key of the band.
 void WriteNoteLines(vtkPolyData* lines, vtkFieldData* fd, int mode, double t0, double t1,
   double maxHz)
@@ -115,6 +136,37 @@ void WriteNoteLines(vtkPolyData* lines, vtkFieldData* fd, int mode, double t0, d
 }
 } // namespace
 
+int vtkSpectrogram::RequestInformation(vtkInformationVector** inputs, vtkInformationVector* outputs)
+{
+  // The image's whole extent follows the table's row count, which information does not
+  // carry (and the executive copied the scanned image's extent from Ray Sonification's
+  // output). ParaView's image representations need the true extent before they request data,
+  // so the table is brought up to date here through its producer, once; the REQUEST_DATA
+  // that follows finds it current.
+  vtkInformation* outInfo = outputs->GetInformationObject(0);
+  outputs->GetInformationObject(1)->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  vtkAlgorithmOutput* connection = this->GetInputConnection(0, 0);
+  if (!connection || !connection->GetProducer())
+  {
+    return 1;
+  }
+  connection->GetProducer()->Update(connection->GetIndex());
+  vtkTable* table = vtkTable::GetData(inputs[0]);
+  auto* rate = table
+    ? vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("SampleRate"))
+    : nullptr;
+  if (!rate || rate->GetNumberOfTuples() < 1 || !(rate->GetTuple1(0) > 0.0))
+  {
+    return 1; // RequestData reports the error
+  }
+  const double hz = rate->GetTuple1(0);
+  const int extent[6] = { 0, FrameCount(table->GetNumberOfRows(), this->Hop) - 1, 0,
+    ShownBins(hz, this->WindowLength, ShownMaximum(this->MaximumFrequency, hz)) - 1, 0, 0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  return 1;
+}
+
 int vtkSpectrogram::RequestData(
   vtkInformation*, vtkInformationVector** inputs, vtkInformationVector* outputs)
 {
@@ -146,8 +198,7 @@ int vtkSpectrogram::RequestData(
   settings.windowLength = this->WindowLength;
   settings.hop = this->Hop;
   settings.window = static_cast<sonicvolume::SpectrogramWindow>(this->Window);
-  const double nyquist = rate / 2.0;
-  const double maxHz = this->MaximumFrequency > 0.0 ? std::min(this->MaximumFrequency, nyquist) : nyquist;
+  const double maxHz = ShownMaximum(this->MaximumFrequency, rate);
 
   int frames = -1, shownBins = 0;
   double binHz = 0.0, hopSeconds = 0.0;
@@ -178,8 +229,8 @@ int vtkSpectrogram::RequestData(
       frames = result.frames;
       binHz = result.binHz;
       hopSeconds = result.hopSeconds;
-      shownBins = std::min(result.bins, static_cast<int>(std::floor(maxHz / binHz)) + 1);
-      image->SetDimensions(frames, shownBins, 1);
+      shownBins = ShownBins(rate, this->WindowLength, maxHz);
+      image->SetExtent(0, frames - 1, 0, shownBins - 1, 0, 0);
       image->SetOrigin(t0, 0.0, 0.0);
       image->SetSpacing(hopSeconds, binHz / 1000.0, 1.0);
     }

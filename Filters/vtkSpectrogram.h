@@ -68,6 +68,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformationVector** inputs, vtkInformationVector* outputs);
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
 private:

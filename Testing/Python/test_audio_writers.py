@@ -12,7 +12,8 @@ Usage: pvpython --dr test_audio_writers.py PLUGIN.so OUTDIR
      samples (sox), both within half a 16-bit step of the table.
   3. The Modes table as .mid: a format-1 file (mido) with a tempo track and one track per
      ray holding as many notes as that ray has sounding modes.
-  4. Spectrogram of the Audio output: the image is frames x bins; in the middle of the
+  4. Spectrogram of the Audio output: the image is frames x bins, and so is the pipeline's
+     whole extent (what ParaView's representations draw); in the middle of the
      longest mode of ray 0, the Ray0 column's peak lies within half a bin of that mode's
      Frequency; with no mapping keys in the audio table the note lines are the equal-tempered
      keys up to 4 kHz (keys 0..107).
@@ -140,6 +141,13 @@ frames = (rows - 1) // 512 + 1
 bin_hz = rate / 2048.0
 check(dims[0] == frames and dims[1] == int(4000 // bin_hz) + 1,
       "spectrogram dimensions %s, expected %d x %d" % (dims, frames, int(4000 // bin_hz) + 1))
+# The pipeline's whole extent is the image's (ParaView's slice and surface representations
+# draw that extent; the executive's default would be the scanned Wavelet's, and nothing shows).
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline  # noqa: E402
+whole = spec.GetClientSideObject().GetOutputInformation(0).Get(
+    vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT())
+check(tuple(whole) == tuple(image.GetExtent()), "whole extent %s, image extent %s"
+      % (whole, image.GetExtent()))
 ray0 = dsa.vtkDataArrayToVTKArray(image.GetPointData().GetArray("Ray0")).reshape(dims[1], dims[0])
 onset = np.asarray(modes.RowData["Onset"])
 duration = np.asarray(modes.RowData["Duration"])

@@ -17,6 +17,8 @@ Usage: pvpython --dr test_audio_writers.py PLUGIN.so OUTDIR
      longest mode of ray 0, the Ray0 column's peak lies within half a bin of that mode's
      Frequency; with no mapping keys in the audio table the note lines are the equal-tempered
      keys up to 4 kHz (keys 0..107).
+  5. The preferred views of Ray Sonification's outputs (the XML hints): Audio in an
+     XYChartView (line chart), Modes in a SpreadSheetView, the others none.
 """
 import os
 import struct
@@ -161,6 +163,14 @@ check(abs(peak * bin_hz - hz[longest]) <= bin_hz / 2,
       % (peak * bin_hz, frame * 512 / rate, hz[longest], bin_hz))
 check(lines.GetNumberOfCells() == 108, "%d note lines, expected 108 (keys 0..107 up to 4 kHz)"
       % lines.GetNumberOfCells())
+
+# 5. The views the GUI opens after Apply (pqApplyBehavior asks the same controller): the
+# audio in a line chart, the modes in a spreadsheet, the segments and matrix where the user is.
+from paraview.modules.vtkRemotingViews import vtkSMParaViewPipelineControllerWithRendering  # noqa: E402
+controller = vtkSMParaViewPipelineControllerWithRendering()
+preferred = [controller.GetPreferredViewType(ray.SMProxy, port) for port in range(4)]
+check(preferred == ["XYChartView", None, "SpreadSheetView", None],
+      "preferred views of Ray Sonification's ports: %s" % preferred)
 
 if failures:
     print("%d failure(s)" % len(failures))

@@ -289,6 +289,12 @@ void RayMatchCollector::Match(const PreparedPattern& pattern, const KeyT* keys, 
   const std::int64_t* marks)
 {
   RunLengthEncode(keys, n, pattern.minRun, this->Runs);
+  this->MatchEncoded(pattern, ray, t, p0, dir, marks);
+}
+
+void RayMatchCollector::MatchEncoded(const PreparedPattern& pattern, std::int64_t ray,
+  const double* t, const double* p0, const double* dir, const std::int64_t* marks)
+{
   this->maxRuns = std::max(this->maxRuns, static_cast<std::int64_t>(this->Runs.size()));
   if (this->Runs.size() < pattern.matcher.Pattern().size())
   {
@@ -343,6 +349,150 @@ void RayMatchCollector::MatchLine(const PreparedPattern& pattern, const int* key
   const std::int64_t* marks)
 {
   this->Match(pattern, keys, n, line, t, p0, dir, marks);
+}
+
+void RayMatchCollector::MatchRuns(
+  const PreparedPattern& pattern, const std::vector<KeyRun>& plainRuns, std::int64_t ray)
+{
+  FilterRuns(plainRuns, pattern.minRun, this->Runs);
+  this->MatchEncoded(pattern, ray, nullptr, nullptr, nullptr, nullptr);
+}
+
+// ---- distributed scans -----------------------------------------------------------------------
+
+void FilterRuns(const std::vector<KeyRun>& plainRuns, std::size_t minRun, std::vector<KeyRun>& runs)
+{
+  // RunLengthEncode's rule (NotePatternRuns.cxx) applied to runs already formed.
+  runs.clear();
+  for (const KeyRun& r : plainRuns)
+  {
+    if (r.Length() < minRun)
+    {
+      continue;
+    }
+    if (!runs.empty() && runs.back().key == r.key)
+    {
+      runs.back().end = r.end;
+    }
+    else
+    {
+      runs.push_back(r);
+    }
+  }
+}
+
+template <typename KeyT>
+void PieceRuns::Add(std::int64_t ray, std::int64_t first, const KeyT* keys, std::size_t n)
+{
+  std::size_t segmentHead = 0; // index in `segments` of the open segment's run count
+  bool open = false;
+  std::size_t k = 0;
+  while (k < n)
+  {
+    const int key = static_cast<int>(keys[k]);
+    std::size_t end = k + 1;
+    while (end < n && static_cast<int>(keys[end]) == key)
+    {
+      ++end;
+    }
+    if (key == UnknownKey)
+    {
+      open = false;
+    }
+    else
+    {
+      if (!open)
+      {
+        this->segments.insert(this->segments.end(), { ray, first + static_cast<std::int64_t>(k), 0 });
+        segmentHead = this->segments.size() - 1;
+        open = true;
+      }
+      this->runs.push_back(key);
+      this->runs.push_back(static_cast<std::int64_t>(end - k));
+      ++this->segments[segmentHead];
+    }
+    k = end;
+  }
+}
+
+template void PieceRuns::Add<int>(std::int64_t, std::int64_t, const int*, std::size_t);
+template void PieceRuns::Add<std::int8_t>(std::int64_t, std::int64_t, const std::int8_t*, std::size_t);
+
+void PieceRuns::Append(const PieceRuns& other)
+{
+  this->segments.insert(this->segments.end(), other.segments.begin(), other.segments.end());
+  this->runs.insert(this->runs.end(), other.runs.begin(), other.runs.end());
+}
+
+void MatchPieceRuns(const PreparedPattern& pattern, const PieceRuns& all, std::int64_t numberOfRays,
+  const std::function<std::int64_t(std::int64_t)>& samplesOf, PatternScanResults& results)
+{
+  struct Segment
+  {
+    std::int64_t ray, first, run, count;
+  };
+  std::vector<Segment> segments(all.segments.size() / 3);
+  std::int64_t run = 0;
+  for (std::size_t s = 0; s < segments.size(); ++s)
+  {
+    segments[s] = { all.segments[3 * s], all.segments[3 * s + 1], run, all.segments[3 * s + 2] };
+    run += segments[s].count;
+  }
+  // Stable: of segments starting at the same sample, the first piece's comes first.
+  std::stable_sort(segments.begin(), segments.end(), [](const Segment& a, const Segment& b) {
+    return a.ray != b.ray ? a.ray < b.ray : a.first < b.first;
+  });
+  RayMatchCollector collector;
+  std::vector<KeyRun> plain;
+  const auto append = [&plain](int key, std::int64_t begin, std::int64_t end) {
+    if (!plain.empty() && plain.back().key == key)
+    {
+      plain.back().end = static_cast<std::size_t>(end); // one run across a piece border
+    }
+    else
+    {
+      plain.push_back(KeyRun{ key, static_cast<std::size_t>(begin), static_cast<std::size_t>(end) });
+    }
+  };
+  std::size_t next = 0;
+  for (std::int64_t ray = 0; ray < numberOfRays; ++ray)
+  {
+    const std::int64_t n = samplesOf(ray);
+    plain.clear();
+    std::int64_t covered = 0; // samples [0, covered) are in `plain`
+    for (; next < segments.size() && segments[next].ray == ray; ++next)
+    {
+      const Segment& seg = segments[next];
+      std::int64_t begin = seg.first;
+      for (std::int64_t r = seg.run; r < seg.run + seg.count; ++r)
+      {
+        const int key = static_cast<int>(all.runs[2 * r]);
+        const std::int64_t end = std::min(begin + all.runs[2 * r + 1], n);
+        const std::int64_t from = std::max(begin, covered);
+        if (from < end)
+        {
+          if (from > covered)
+          {
+            append(SilentKey, covered, from); // held by no piece: outside the data
+          }
+          append(key, from, end);
+          covered = end;
+        }
+        begin = end;
+      }
+    }
+    if (n <= 0)
+    {
+      continue;
+    }
+    if (covered < n)
+    {
+      append(SilentKey, covered, n);
+    }
+    collector.MatchRuns(pattern, plain, ray);
+  }
+  results.numberOfRays = numberOfRays;
+  results.Collect(collector);
 }
 
 void PatternScanResults::Collect(RayMatchCollector& collector)

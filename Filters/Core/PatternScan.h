@@ -289,6 +289,10 @@ public:
   void MatchLine(const PreparedPattern& pattern, const int* keys, std::size_t n,
     std::int64_t line, const double* t, const double p0[3], const double dir[3],
     const std::int64_t* marks);
+  /// A ray given as its plain runs (maximal runs of equal key covering all its samples, as
+  /// CombinePieceRuns makes them): MinimumRunLength applied, then matched as MatchRay would
+  /// match the keys they encode. Positions and marks are the caller's.
+  void MatchRuns(const PreparedPattern& pattern, const std::vector<KeyRun>& plainRuns, std::int64_t ray);
 
   std::int64_t maxRuns = 0; // the most runs on one ray
   std::deque<FoundMatch> found; // a deque: growing never copies what was found
@@ -298,6 +302,9 @@ private:
   template <typename KeyT>
   void Match(const PreparedPattern& pattern, const KeyT* keys, std::size_t n, std::int64_t ray,
     const double* t, const double* p0, const double* dir, const std::int64_t* marks);
+  // Matches this->Runs (encoded with the pattern's minimum run length).
+  void MatchEncoded(const PreparedPattern& pattern, std::int64_t ray, const double* t,
+    const double* p0, const double* dir, const std::int64_t* marks);
 
   std::vector<KeyRun> Runs;
   std::vector<int> RunKeys;
@@ -330,6 +337,42 @@ struct PatternScanResults
 bool RunInBatches(std::int64_t n, double samples,
   const std::function<void(std::int64_t, std::int64_t)>& runRange,
   const std::function<bool(double)>& progress);
+
+// ---------------------------------------------------------------------------------------------
+// Distributed scans: each piece gives the samples it holds, as plain runs
+
+/// A sample this piece cannot give (outside it): not a key, and not "no note" either, since
+/// another piece may hold it. Only in int keys.
+constexpr int UnknownKey = -2147483647 - 1;
+
+/// MinimumRunLength on plain runs (maximal runs of equal key): the runs RunLengthEncode with
+/// `minRun` gives for the keys they encode (short runs dropped, equal neighbours merged).
+void FilterRuns(const std::vector<KeyRun>& plainRuns, std::size_t minRun, std::vector<KeyRun>& runs);
+
+/// The plain runs of the samples one piece holds, in the whole scan's ray and sample numbers:
+/// segments (ray, first sample, number of runs) and their runs (key, length), flat for the
+/// controller's gather.
+struct PieceRuns
+{
+  std::vector<std::int64_t> segments; // ray, first sample, runs: three per segment
+  std::vector<std::int64_t> runs;     // key, length: two per run
+
+  /// Samples first .. first + n - 1 of `ray` have keys[0 .. n); UnknownKey samples are left
+  /// out (they end a segment).
+  template <typename KeyT>
+  void Add(std::int64_t ray, std::int64_t first, const KeyT* keys, std::size_t n);
+  /// Appends another piece's (or thread's) runs.
+  void Append(const PieceRuns& other);
+};
+
+/// The pieces' runs of one whole scan (the PieceRuns of every piece, appended in piece order)
+/// made into every ray's plain runs and matched (MatchRuns) into `results`, rays in order:
+/// where pieces overlap (the points they share) the first piece given wins; samples no piece
+/// holds are "no note" (outside the data, as in a serial scan). samplesOf(ray): the ray's
+/// samples in the whole scan (0: the ray misses the data and is skipped, as serially). Linear
+/// in the runs and rays, one thread.
+void MatchPieceRuns(const PreparedPattern& pattern, const PieceRuns& all, std::int64_t numberOfRays,
+  const std::function<std::int64_t(std::int64_t)>& samplesOf, PatternScanResults& results);
 
 // ---------------------------------------------------------------------------------------------
 // Highlighting the matches

@@ -8,15 +8,19 @@
 #include "SonicFieldAccess.h"
 #include "SonicMappingHolder.h"
 #include "SonicQueryOutputs.h"
+#include "SonicQueryParallel.h"
 #include "SonicQueryScan.h"
+#include "SonicScanParallel.h"
 
 #include "vtkCellData.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIDIMapping.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -57,6 +61,43 @@ bool IsIntegerArray(vtkDataArray* array)
   }
 }
 
+// KeySource AUTO: an integer one-component array named MIDIKey holds keys, any other is mapped.
+bool ReadsExistingKeys(int keySource, vtkDataArray* array)
+{
+  if (keySource != vtkNotePatternQuery::AUTO)
+  {
+    return keySource == vtkNotePatternQuery::EXISTING_KEYS;
+  }
+  const char* name = array->GetName();
+  return name && std::string(name) == "MIDIKey" && array->GetNumberOfComponents() == 1 &&
+    IsIntegerArray(array);
+}
+
+// A distributed run goes on on every rank or on none: any rank's error stops all of them, and
+// the pieces that have the array say whether keys are read or mapped (a piece without points
+// has no array to tell). False with `error` set (this rank's, or a pointer to the other's).
+bool AgreeOnKeys(vtkMultiProcessController* controller, bool hasArray, bool& existing, std::string& error)
+{
+  int local[3] = { error.empty() ? 0 : 1, hasArray && existing ? 1 : 0, hasArray && !existing ? 1 : 0 };
+  int any[3] = { 0, 0, 0 };
+  controller->AllReduce(local, any, 3, vtkCommunicator::MAX_OP);
+  if (any[0])
+  {
+    if (error.empty())
+    {
+      error = "another rank could not scan its piece (see its error).";
+    }
+    return false;
+  }
+  if (any[1] && any[2])
+  {
+    error = "the pieces disagree on the array to search (keys on some ranks, values to map on others).";
+    return false;
+  }
+  existing = any[1] != 0;
+  return true;
+}
+
 // How the values of `array` become keys: its values (existing keys) or the shared mapping
 // configured for its range. Warnings and the error are sentences without the filter's name.
 struct KeySelection
@@ -66,17 +107,36 @@ struct KeySelection
   std::string ArrayName;
 };
 
+// In a distributed run (controller non-null) the range is the whole data's, and a piece
+// without the array (no points) maps with it too: `existing` then says how the others read keys.
 bool SelectKeys(const sonicvolume::adapter::MappingHolder& holder, int keySource,
-  vtkDataArray* array, KeySelection& keys, std::vector<std::string>& warnings, std::string& error)
+  vtkDataArray* array, vtkMultiProcessController* controller, bool existing, KeySelection& keys,
+  std::vector<std::string>& warnings, std::string& error)
 {
+  if (!array)
+  {
+    keys.Rule.existing = existing;
+    double range[2];
+    using RangeSource = sonicvolume::adapter::MappingHolder::RangeSource;
+    RangeSource source = RangeSource::Data;
+    if (existing)
+    {
+      return true;
+    }
+    if (!holder.ResolveRange(nullptr, 0, controller, range, source, error) ||
+      !holder.Configure(range[0], range[1], keys.Mapping, error))
+    {
+      error += ".";
+      return false;
+    }
+    keys.Rule.mapping = &keys.Mapping;
+    keys.Rule.degreeKeys = keys.Mapping.Keys().data();
+    return true;
+  }
   keys.ArrayName = array->GetName() ? array->GetName() : "";
   const std::string& name = keys.ArrayName;
   KeyRule& rule = keys.Rule;
-  rule.existing = keySource == vtkNotePatternQuery::EXISTING_KEYS;
-  if (keySource == vtkNotePatternQuery::AUTO)
-  {
-    rule.existing = name == "MIDIKey" && array->GetNumberOfComponents() == 1 && IsIntegerArray(array);
-  }
+  rule.existing = ReadsExistingKeys(keySource, array);
   if (rule.existing)
   {
     if (array->GetNumberOfComponents() != 1)
@@ -100,7 +160,7 @@ bool SelectKeys(const sonicvolume::adapter::MappingHolder& holder, int keySource
   double range[2];
   using RangeSource = sonicvolume::adapter::MappingHolder::RangeSource;
   RangeSource source = RangeSource::Data;
-  if (!holder.ResolveRange(array, rule.component, nullptr, range, source, error))
+  if (!holder.ResolveRange(array, rule.component, controller, range, source, error))
   {
     error += ".";
     return false;
@@ -280,29 +340,39 @@ int vtkNotePatternQuery::RequestData(
   this->PatternNotes = sonicvolume::KeysToNoteNames(pattern.keys);
 
   // ---- the keys
-  if (input->GetNumberOfPoints() == 0)
+  // In a distributed run every rank takes part in the scan, a piece without points too.
+  vtkMultiProcessController* controller = sonicvolume::adapter::ParallelController();
+  const bool emptyPiece = input->GetNumberOfPoints() == 0;
+  if (emptyPiece && !controller)
   {
     vtkWarningMacro("Note Pattern Query: the input is empty; nothing to search.");
     return 1;
   }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-  if (!array)
+  if (!array && !emptyPiece)
   {
-    vtkErrorMacro("Note Pattern Query: no array to search. Choose a point or cell array in "
-                  "'Scalars' (MIDIKey, or scalars to map).");
-    return 0;
+    error = "no array to search. Choose a point or cell array in 'Scalars' (MIDIKey, or scalars to map).";
   }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
+  else if (array && association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
     association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
   {
-    vtkErrorMacro("Note Pattern Query searches point or cell arrays only; '"
-      << (array->GetName() ? array->GetName() : "") << "' is neither.");
-    return 0;
+    error = "the query searches point or cell arrays only; '" +
+      std::string(array->GetName() ? array->GetName() : "") + "' is neither.";
+  }
+  bool existing = array && ReadsExistingKeys(this->KeySource, array);
+  if (controller && !AgreeOnKeys(controller, array != nullptr, existing, error))
+  {
+    return report(false);
+  }
+  if (!error.empty())
+  {
+    return report(false);
   }
   const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
   KeySelection keys;
-  if (!report(SelectKeys(*this->Mapping, this->KeySource, array, keys, warnings, error)))
+  if (!report(SelectKeys(
+        *this->Mapping, this->KeySource, array, controller, existing, keys, warnings, error)))
   {
     return 0;
   }
@@ -315,8 +385,12 @@ int vtkNotePatternQuery::RequestData(
   sonicvolume::GridLineScan grid;
   bool onGridLines = false;
   sonicvolume::PatternScanResults results;
-  const bool scanned = sonicvolume::adapter::ScanForPattern(input, array,
-    ScanSettingsOf(this, cells), keys.Rule, pattern, progress, grid, onGridLines, results, error);
+  const bool scanned = controller
+    ? sonicvolume::adapter::ScanForPatternDistributed(controller, input,
+        inputVector[0]->GetInformationObject(0), array, ScanSettingsOf(this, cells), keys.Rule,
+        pattern, results, error)
+    : sonicvolume::adapter::ScanForPattern(input, array, ScanSettingsOf(this, cells), keys.Rule,
+        pattern, progress, grid, onGridLines, results, error);
   this->NumberOfRays = results.numberOfRays;
   if (!report(scanned))
   {
@@ -328,16 +402,21 @@ int vtkNotePatternQuery::RequestData(
     vtkWarningMacro("Note Pattern Query: aborted; the results are incomplete.");
   }
 
-  // ---- the outputs: ids in ray order, then along the ray
+  // ---- the outputs: ids in ray order, then along the ray. Distributed: every piece
+  // highlights its own samples (their ids travel with the matches), and the table and the
+  // segments, which hold every match, are made on rank 0 only (once, as serially).
   results.SortInOrder();
+  const vtkIdType values = array ? array->GetNumberOfTuples() : 0;
   vtkSmartPointer<vtkDataArray> marks = sonicvolume::adapter::WritePatternMatch(results,
-    onGridLines ? &grid : nullptr, array->GetNumberOfTuples(),
+    onGridLines ? &grid : nullptr, values,
     { this->KeptMarks, this->MarkedRuns, this->MarksAllDirty }, error);
   if (!report(marks != nullptr))
   {
     return 0;
   }
-  sonicvolume::adapter::WriteMatchRecords(results, pattern.keys.size(), table, segments);
+  const bool writesRecords = !controller || controller->GetLocalProcessId() == 0;
+  sonicvolume::adapter::WriteMatchRecords(
+    writesRecords ? results : sonicvolume::PatternScanResults(), pattern.keys.size(), table, segments);
   this->NumberOfMatches = static_cast<vtkIdType>(results.found.size());
   vtkDataSetAttributes* attributes = cells
     ? static_cast<vtkDataSetAttributes*>(output->GetCellData())

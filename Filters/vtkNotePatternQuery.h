@@ -66,8 +66,17 @@
  * unreadable .mid file) is an error; a pattern with more notes than any ray has runs gives
  * no match and a warning.
  *
- * Distributed runs: each rank scans its own piece, so a pattern that straddles a piece
- * boundary is not found (and match ids are per rank).
+ * Distributed runs (a global controller with several processes): each rank samples the rays
+ * of the whole scan (the whole extent of image data, the whole bounds of other datasets)
+ * where its piece holds them and keeps them as plain runs; rank 0 joins each ray's runs across
+ * the piece borders and matches them, and every rank gets the matches back (SonicQueryParallel.h
+ * says why runs are exchanged rather than pieces requested along the scan). So a pattern that
+ * straddles piece borders is found, and the matches, ids, counts and PatternMatch are those of
+ * a serial run, for any piece layout and scan direction; outputs 1 and 2 are made on rank 0
+ * (the other ranks' are empty), each rank marks its own piece. Caveats: on other datasets the
+ * automatic step counts points a piece shares with another once only when vtkGhostType marks
+ * them as duplicates, and a sample on a border may highlight another copy of a shared point
+ * (the pieces' cells there may differ); a distributed scan does not stop on an abort.
  */
 #ifndef vtkNotePatternQuery_h
 #define vtkNotePatternQuery_h

@@ -134,6 +134,8 @@ int vtkVortexLatticeSource::RequestInformation(
   const double o3[3] = { origin[0], origin[1], 0.0 };
   info->Set(vtkDataObject::SPACING(), s3, 3);
   info->Set(vtkDataObject::ORIGIN(), o3, 3);
+  // Each piece is generated alone (RequestData), so a distributed pipeline pays for its piece.
+  info->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   return 1;
 }
 
@@ -180,26 +182,58 @@ int vtkVortexLatticeSource::RequestData(
     vtkWarningMacro("Vortex Lattice: magnetic periodic boundaries need the LLL model on whole "
                     "unit cells (FitToUnitCells); relaxing with open boundaries (n.D psi = 0).");
   }
+  // The piece asked for (the whole extent serially). Without relaxation every point's value
+  // depends on the settings and its neighbours only, so the piece alone is made; the TDGL
+  // relaxation couples every point of the plane, so it relaxes the whole plane on each rank and
+  // keeps its piece.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int extent[6] = { 0, dims[0] - 1, 0, dims[1] - 1, 0, std::max(1, this->NumberOfLayers) - 1 };
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  }
+  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4] || extent[0] < 0 ||
+    extent[1] >= dims[0] || extent[2] < 0 || extent[3] >= dims[1])
+  {
+    image->Initialize(); // an empty piece
+    this->GeneratedPoints = 0;
+    return 1;
+  }
+  const int piece[4] = { extent[0], extent[1], extent[2], extent[3] };
   const double generationShare = relax ? 0.2 : 0.9;
   auto progress = [this, generationShare](double done) {
     this->UpdateProgress(generationShare * done);
     return !this->GetAbortExecute();
   };
-
   std::string error;
   vx::GeneratedLattice lattice;
-  if (!vx::GenerateSeed(p, grid, periodic, lattice, error, progress))
+  vx::LatticePlane plane;
+  vx::Grid2D pieceGrid;
+  if (!relax)
   {
-    vtkErrorMacro("Vortex Lattice: " << error << ".");
-    return 0;
+    if (!vx::SamplePiece(p, grid, piece, lattice, plane, pieceGrid, error, progress))
+    {
+      vtkErrorMacro("Vortex Lattice: " << error << ".");
+      return 0;
+    }
+    for (const std::string& w : lattice.warnings)
+    {
+      vtkWarningMacro("Vortex Lattice: " << w << ".");
+    }
+    this->GeneratedPoints = static_cast<vtkIdType>(lattice.field.grid.Size());
   }
-  for (const std::string& w : lattice.warnings)
+  else
   {
-    vtkWarningMacro("Vortex Lattice: " << w << ".");
-  }
-
-  if (relax)
-  {
+    if (!vx::GenerateSeed(p, grid, periodic, lattice, error, progress))
+    {
+      vtkErrorMacro("Vortex Lattice: " << error << ".");
+      return 0;
+    }
+    for (const std::string& w : lattice.warnings)
+    {
+      vtkWarningMacro("Vortex Lattice: " << w << ".");
+    }
+    this->GeneratedPoints = static_cast<vtkIdType>(lattice.field.grid.Size());
     vx::TDGLParameters tp;
     tp.steps = this->RelaxationSteps;
     tp.dt = this->TimeStep;
@@ -223,20 +257,19 @@ int vtkVortexLatticeSource::RequestData(
     {
       return 0;
     }
+    // The current (on the torus when periodic), then the closed grid, then the piece.
+    vx::SampleOnClosedGrid(lattice, grid, periodic, plane);
+    vx::CropPlane(plane, grid, piece, pieceGrid);
   }
-
-  // The current (on the torus when periodic), then the closed grid of the output.
-  vx::LatticePlane plane;
-  vx::SampleOnClosedGrid(lattice, grid, periodic, plane);
-
   // Output 0: the field, extruded along z, with the record in its field data.
-  sonicvolume::adapter::WriteLatticeField(image, plane, grid, this->NumberOfLayers,
+  sonicvolume::adapter::WriteLatticeField(image, plane, pieceGrid, extent[5] - extent[4] + 1,
     vx::LayerSpacingOf(this->LayerSpacing, spacing), this->DoublePrecision);
+  image->SetExtent(extent); // the same points, at their place in the whole extent
   const std::size_t nonFinite = vx::CountNonFinite(plane.psi);
   if (nonFinite > 0)
   {
-    vtkWarningMacro("Vortex Lattice: " << nonFinite << " of " << grid.Size()
-                                       << " points of the plane have a non-finite psi2 (NaN or "
+    vtkWarningMacro("Vortex Lattice: " << nonFinite << " of " << pieceGrid.Size()
+                                       << " points of the plane's piece have a non-finite psi2 (NaN or "
                                           "Inf); check the parameters (e.g. RandomDisplacement "
                                        << this->RandomDisplacement << ", MagneticField "
                                        << this->MagneticField << ").");
@@ -244,8 +277,12 @@ int vtkVortexLatticeSource::RequestData(
   vtkFieldData* fd = image->GetFieldData();
   sonicvolume::adapter::WriteLatticeRecord(fd, lattice, p, grid, this->RelaxationSteps);
 
-  // Output 1: the true vortices.
-  sonicvolume::adapter::WriteLatticeTruth(truthOut, lattice.truth, !relax, fd);
+  // Output 1: the true vortices, of the whole grid, on piece 0 only (once over the ranks).
+  // The piece number of the request (the image's: the truth port may not have been asked).
+  const bool firstPiece = !outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) ||
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) == 0;
+  sonicvolume::adapter::WriteLatticeTruth(
+    truthOut, firstPiece ? lattice.truth : std::vector<vx::TrueVortex>(), !relax, fd);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -17,6 +17,10 @@
         explicit Euler with dt &lt;= h^2/4). Output 0: image data (2D, or extruded along z)
         with psi2 (|psi|^2), phase, psi (Re, Im), the supercurrent J and JMagnitude; field data
         records the gauge of the phase and the lattice. Output 1: the true vortex positions.
+        Distributed: each rank generates only its piece of the grid (values identical to the
+        same points of the whole grid); with a TDGL relaxation, which couples every point,
+        each rank relaxes the whole plane and keeps its piece. The true vortices come with
+        piece 0.
       </Documentation>
 
       <IntVectorProperty name="Model" command="SetModel" number_of_elements="1" default_values="0">
@@ -335,6 +339,15 @@
         <Property name="CoreEllipticity"/>
         <Property name="CoreAngle"/>
       </PropertyGroup>
+      <IdTypeVectorProperty name="GeneratedPoints" command="GetGeneratedPoints"
+                            information_only="1" number_of_elements="1" default_values="0">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Points of the plane the last execution generated: its piece and one
+          point around it (the supercurrent's neighbours), so each rank of a distributed run
+          makes only its piece; the whole plane when relaxing (the relaxation couples every
+          point).</Documentation>
+      </IdTypeVectorProperty>
+
       <PropertyGroup label="Grid">
         <Property name="FitToUnitCells"/>
         <Property name="UnitCells"/>

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace sonicvolume
 {
@@ -128,6 +129,49 @@ void SampleOnClosedGrid(GeneratedLattice& lattice, const Grid2D& grid, bool onTo
   {
     psi.swap(lattice.field.psi);
   }
+}
+
+void CropPlane(LatticePlane& plane, const Grid2D& grid, const int piece[4], Grid2D& pieceGrid)
+{
+  pieceGrid = grid.Window(piece[0], piece[2], piece[1] - piece[0] + 1, piece[3] - piece[2] + 1);
+  if (pieceGrid.nx == grid.nx && pieceGrid.ny == grid.ny)
+  {
+    return;
+  }
+  LatticePlane cut;
+  cut.psi.resize(pieceGrid.Size());
+  cut.jx.resize(pieceGrid.Size());
+  cut.jy.resize(pieceGrid.Size());
+  for (int j = 0; j < pieceGrid.ny; ++j)
+  {
+    for (int i = 0; i < pieceGrid.nx; ++i)
+    {
+      const std::size_t from = grid.Index(i + piece[0], j + piece[2]);
+      const std::size_t to = pieceGrid.Index(i, j);
+      cut.psi[to] = plane.psi[from];
+      cut.jx[to] = plane.jx[from];
+      cut.jy[to] = plane.jy[from];
+    }
+  }
+  plane = std::move(cut);
+}
+
+bool SamplePiece(const LatticeParameters& params, const Grid2D& grid, const int piece[4],
+  GeneratedLattice& lattice, LatticePlane& plane, Grid2D& pieceGrid, std::string& error,
+  const Progress& progress)
+{
+  const int i0 = std::max(0, piece[0] - 1), i1 = std::min(grid.nx - 1, piece[1] + 1);
+  const int j0 = std::max(0, piece[2] - 1), j1 = std::min(grid.ny - 1, piece[3] + 1);
+  const Grid2D halo = grid.Window(i0, j0, i1 - i0 + 1, j1 - j0 + 1);
+  const bool whole = halo.nx == grid.nx && halo.ny == grid.ny;
+  if (!GenerateLattice(params, grid, lattice, error, progress, whole ? nullptr : &halo))
+  {
+    return false;
+  }
+  SampleOnClosedGrid(lattice, lattice.field.grid, false, plane);
+  const int inHalo[4] = { piece[0] - i0, piece[1] - i0, piece[2] - j0, piece[3] - j0 };
+  CropPlane(plane, lattice.field.grid, inHalo, pieceGrid);
+  return true;
 }
 
 std::size_t CountNonFinite(const std::vector<Complex>& psi)

@@ -75,6 +75,20 @@ struct LatticePlane
 /// `onTorus` the field's psi is moved into the plane.
 void SampleOnClosedGrid(GeneratedLattice& lattice, const Grid2D& grid, bool onTorus, LatticePlane& plane);
 
+/// A piece of the closed grid without relaxation (a distributed source's piece, no global
+/// solve): the points [piece[0], piece[1]] x [piece[2], piece[3]] of `grid` (inclusive), with
+/// exactly the values SampleOnClosedGrid gives there for the whole grid. psi is generated on
+/// the piece and one more point around it inside the grid (the supercurrent's centred
+/// differences need its neighbours), then cut to the piece; `pieceGrid` is the piece (a
+/// Window of `grid`). The lattice's truth and record are the whole grid's.
+bool SamplePiece(const LatticeParameters& params, const Grid2D& grid, const int piece[4],
+  GeneratedLattice& lattice, LatticePlane& plane, Grid2D& pieceGrid, std::string& error,
+  const Progress& progress = nullptr);
+
+/// The piece [piece[0], piece[1]] x [piece[2], piece[3]] of a plane on `grid` (a relaxed plane,
+/// made whole because the relaxation couples every point); `pieceGrid` is that Window.
+void CropPlane(LatticePlane& plane, const Grid2D& grid, const int piece[4], Grid2D& pieceGrid);
+
 /// Values whose |psi|^2 is not finite.
 std::size_t CountNonFinite(const std::vector<Complex>& psi);
 

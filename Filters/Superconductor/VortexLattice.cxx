@@ -66,7 +66,7 @@ struct LatticeSite
 } // namespace
 
 bool GenerateLattice(const LatticeParameters& p, const Grid2D& grid, GeneratedLattice& result,
-  std::string& error, const Progress& progress)
+  std::string& error, const Progress& progress, const Grid2D* window)
 {
   result = GeneratedLattice{};
   if (grid.nx < 2 || grid.ny < 2)
@@ -250,8 +250,10 @@ bool GenerateLattice(const LatticeParameters& p, const Grid2D& grid, GeneratedLa
   }
 
   ComplexField& field = result.field;
-  field.grid = grid;
-  field.psi.assign(grid.Size(), Complex(0.0, 0.0));
+  // The points evaluated: the whole grid, or the window of it asked for.
+  const Grid2D& W = window ? *window : grid;
+  field.grid = W;
+  field.psi.assign(W.Size(), Complex(0.0, 0.0));
   auto report = [&](double done) { return !progress || progress(done); };
 
   if (lll)
@@ -274,20 +276,20 @@ bool GenerateLattice(const LatticeParameters& p, const Grid2D& grid, GeneratedLa
     const int nLo = static_cast<int>(std::floor((xmin - xg) / geo.d)) - window - 1;
     const int nHi = static_cast<int>(std::ceil((xmax - xg) / geo.d)) + window + 1;
     const int nCount = nHi - nLo + 1;
-    std::vector<Complex> rows(static_cast<std::size_t>(nCount) * grid.ny);
+    std::vector<Complex> rows(static_cast<std::size_t>(nCount) * W.ny);
     for (int n = nLo; n <= nHi; ++n)
     {
       const double c = Pi * std::fmod(static_cast<double>(n) * n * (geo.s / geo.L1), 2.0);
-      for (int j = 0; j < grid.ny; ++j)
+      for (int j = 0; j < W.ny; ++j)
       {
-        rows[static_cast<std::size_t>(n - nLo) * grid.ny + j] =
-          std::polar(scale, c + q * n * (grid.Y(j) + yShift));
+        rows[static_cast<std::size_t>(n - nLo) * W.ny + j] =
+          std::polar(scale, c + q * n * (W.Y(j) + yShift));
       }
     }
     std::vector<double> gauss(nCount);
-    for (int i = 0; i < grid.nx; ++i)
+    for (int i = 0; i < W.nx; ++i)
     {
-      const double X = grid.X(i) - xg;
+      const double X = W.X(i) - xg;
       int first = nCount, last = -1;
       for (int k = 0; k < nCount; ++k)
       {
@@ -300,16 +302,16 @@ bool GenerateLattice(const LatticeParameters& p, const Grid2D& grid, GeneratedLa
           last = std::max(last, k);
         }
       }
-      for (int j = 0; j < grid.ny; ++j)
+      for (int j = 0; j < W.ny; ++j)
       {
         Complex sum(0.0, 0.0);
         for (int k = first; k <= last; ++k)
         {
-          sum += gauss[k] * rows[static_cast<std::size_t>(k) * grid.ny + j];
+          sum += gauss[k] * rows[static_cast<std::size_t>(k) * W.ny + j];
         }
-        field.psi[grid.Index(i, j)] = sum;
+        field.psi[W.Index(i, j)] = sum;
       }
-      if ((i & 63) == 0 && !report(0.5 * i / grid.nx))
+      if ((i & 63) == 0 && !report(0.5 * i / W.nx))
       {
         error = "aborted";
         return false;
@@ -360,16 +362,18 @@ bool GenerateLattice(const LatticeParameters& p, const Grid2D& grid, GeneratedLa
       {
         const Move& mv = moves[k];
         const double r2 = radius(mv);
-        const int i0 = std::max(0, static_cast<int>(std::floor((mv.from.real() - r2 - grid.origin[0]) / grid.spacing[0])));
-        const int i1 = std::min(grid.nx - 1, static_cast<int>(std::ceil((mv.from.real() + r2 - grid.origin[0]) / grid.spacing[0])));
-        const int j0 = std::max(0, static_cast<int>(std::floor((mv.from.imag() - r2 - grid.origin[1]) / grid.spacing[1])));
-        const int j1 = std::min(grid.ny - 1, static_cast<int>(std::ceil((mv.from.imag() + r2 - grid.origin[1]) / grid.spacing[1])));
+        // The grid's indices around the vortex, as indices of the window evaluated.
+        const int ox = W.offset[0] - grid.offset[0], oy = W.offset[1] - grid.offset[1];
+        const int i0 = std::max(0, static_cast<int>(std::floor((mv.from.real() - r2 - grid.origin[0]) / grid.spacing[0])) - ox);
+        const int i1 = std::min(W.nx - 1, static_cast<int>(std::ceil((mv.from.real() + r2 - grid.origin[0]) / grid.spacing[0])) - ox);
+        const int j0 = std::max(0, static_cast<int>(std::floor((mv.from.imag() - r2 - grid.origin[1]) / grid.spacing[1])) - oy);
+        const int j1 = std::min(W.ny - 1, static_cast<int>(std::ceil((mv.from.imag() + r2 - grid.origin[1]) / grid.spacing[1])) - oy);
         for (int j = j0; j <= j1; ++j)
         {
           for (int i = i0; i <= i1; ++i)
           {
-            const Complex z(grid.X(i), grid.Y(j));
-            Complex& value = field.psi[grid.Index(i, j)];
+            const Complex z(W.X(i), W.Y(j));
+            Complex& value = field.psi[W.Index(i, j)];
             if (std::abs(z - mv.from) < tiny)
             {
               // A grid point on the zero being moved: psi ~ c (z - z_k) there, with c from a
@@ -402,12 +406,12 @@ bool GenerateLattice(const LatticeParameters& p, const Grid2D& grid, GeneratedLa
     const double rTaper = rc + a;
     const double ca = std::cos(p.coreAngle), sa = std::sin(p.coreAngle);
     const double e = p.coreEllipticity;
-    for (int j = 0; j < grid.ny; ++j)
+    for (int j = 0; j < W.ny; ++j)
     {
-      const double y = grid.Y(j);
-      for (int i = 0; i < grid.nx; ++i)
+      const double y = W.Y(j);
+      for (int i = 0; i < W.nx; ++i)
       {
-        const double x = grid.X(i);
+        const double x = W.X(i);
         double logAmplitude = 0.0;
         bool zero = false;
         Complex phase(1.0, 0.0);
@@ -436,10 +440,10 @@ bool GenerateLattice(const LatticeParameters& p, const Grid2D& grid, GeneratedLa
             logAmplitude += w * std::log(CoreAmplitude(p.profile, re, p.clemXiV));
           }
         }
-        field.psi[grid.Index(i, j)] =
+        field.psi[W.Index(i, j)] =
           zero ? Complex(0.0, 0.0) : std::exp(logAmplitude) * (phase / std::abs(phase));
       }
-      if ((j & 7) == 0 && !report(static_cast<double>(j) / grid.ny))
+      if ((j & 7) == 0 && !report(static_cast<double>(j) / W.ny))
       {
         error = "aborted";
         return false;

@@ -47,16 +47,29 @@ using Complex = std::complex<double>;
 /// Called now and then with the fraction done; return false to abort.
 using Progress = std::function<bool(double)>;
 
-/// A regular 2D grid: point (i, j) at origin + (i hx, j hy), x fastest.
+/// A regular 2D grid: point (i, j) at origin + ((offset_x + i) hx, (offset_y + j) hy), x
+/// fastest. A non-zero offset makes it a window of a larger grid (the same origin and spacing):
+/// its points lie exactly where the larger grid's do (a piece of a distributed source).
 struct Grid2D
 {
   int nx = 0;
   int ny = 0;
   double origin[2] = { 0.0, 0.0 };
   double spacing[2] = { 1.0, 1.0 };
+  int offset[2] = { 0, 0 };
 
-  double X(int i) const { return this->origin[0] + i * this->spacing[0]; }
-  double Y(int j) const { return this->origin[1] + j * this->spacing[1]; }
+  double X(int i) const { return this->origin[0] + (this->offset[0] + i) * this->spacing[0]; }
+  double Y(int j) const { return this->origin[1] + (this->offset[1] + j) * this->spacing[1]; }
+  /// The window [i0, i0 + nx) x [j0, j0 + ny) of this grid's points.
+  Grid2D Window(int i0, int j0, int wnx, int wny) const
+  {
+    Grid2D w = *this;
+    w.nx = wnx;
+    w.ny = wny;
+    w.offset[0] = this->offset[0] + i0;
+    w.offset[1] = this->offset[1] + j0;
+    return w;
+  }
   std::size_t Index(int i, int j) const
   {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(this->nx) + static_cast<std::size_t>(i);
@@ -210,8 +223,12 @@ Complex LLLValue(const LatticeGeometry& geometry, double X, double Y);
 /// Generates the field on `grid`. False with a message for invalid parameters (degenerate
 /// lattice, b outside (0, 1) for the LLL, kappa <= 1/sqrt(2), an empty grid...). Warnings
 /// (e.g. a grid too coarse for the cores) go to result.warnings.
+/// With `window` (a Window of `grid`) psi is evaluated on the window's points only: every
+/// choice that depends on the grid (the gauge, the vortices and the displaced one, the truth)
+/// is the whole grid's, and every point's value is computed as for the whole grid, so the
+/// window holds exactly the whole grid's values there (result.field.grid is the window).
 bool GenerateLattice(const LatticeParameters& params, const Grid2D& grid, GeneratedLattice& result,
-  std::string& error, const Progress& progress = nullptr);
+  std::string& error, const Progress& progress = nullptr, const Grid2D* window = nullptr);
 
 /// Supercurrent J = Im(conj(psi) D psi), D = grad - i A, by gauge-covariant central
 /// differences (one-sided at open edges). jx, jy get grid.Size() values.

@@ -73,8 +73,23 @@ bool AllocateTuples(vtkDataArray* array, vtkIdType tuples)
   return array->GetNumberOfTuples() == tuples;
 }
 
-void RequestWholeExtent(vtkInformation* inInfo)
+bool IsFirstPiece(vtkInformation* outInfo)
 {
+  return !outInfo || !outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) ||
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) == 0;
+}
+
+void RequestWholeExtent(vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (outInfo && inInfo)
+  {
+    if (!IsFirstPiece(outInfo))
+    {
+      return;
+    }
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  }
   if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     int whole[6];

@@ -55,8 +55,14 @@ RegularGrid GridOf(vtkImageData* image, vtkDataArray* array, int component);
 bool AllocateTuples(vtkDataArray* array, vtkIdType tuples);
 
 /// Asks an input (its pipeline information) for its whole extent, when it is structured:
-/// for filters that need the whole field whatever the downstream request.
-void RequestWholeExtent(vtkInformation* inInfo);
+/// for filters that need the whole field whatever the downstream request. In a distributed
+/// run (outInfo given) only the first piece asks, and for the whole data as one piece (VTK's
+/// executive takes piece r of n as satisfying a whole extent asked with it); the other pieces
+/// keep their request: such a filter makes its result once, on piece 0 (IsFirstPiece).
+void RequestWholeExtent(vtkInformation* inInfo, vtkInformation* outInfo = nullptr);
+
+/// False for the pieces after the first of a distributed request on `outInfo`.
+bool IsFirstPiece(vtkInformation* outInfo);
 
 /// Finite [min, max] of the mapped value (one component, or the magnitude for -1). VTK's
 /// cached range of the array: computed once per modification of the array, free after that.

@@ -6,6 +6,7 @@
 #include "SonicLargeArrays.h"
 #include "SonicFieldAccess.h"
 #include "SonicMappingHolder.h"
+#include "SonicScanParallel.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkCellData.h"
@@ -227,7 +228,9 @@ bool vtkMIDIField::ConfigureMapping(
   double range[2];
   using RangeSource = sonicvolume::adapter::MappingHolder::RangeSource;
   RangeSource source = RangeSource::Data;
-  if (!this->Mapping->ResolveRange(scalars, component, nullptr, range, source, error))
+  // Distributed: the whole data's range (every piece maps as the serial run does).
+  if (!this->Mapping->ResolveRange(
+        scalars, component, sonicvolume::adapter::ParallelController(), range, source, error))
   {
     vtkErrorMacro("MIDI Field: " << error << ".");
     return false;
@@ -302,6 +305,15 @@ int vtkMIDIField::RequestData(
 
   if (input->GetNumberOfPoints() == 0)
   {
+    if (sonicvolume::adapter::ParallelController())
+    {
+      // An empty piece of a distributed run still takes part in the whole data's range.
+      double range[2];
+      sonicvolume::adapter::MappingHolder::RangeSource source;
+      std::string ignored;
+      this->Mapping->ResolveRange(nullptr, 0, sonicvolume::adapter::ParallelController(), range, source, ignored);
+      return 1;
+    }
     vtkWarningMacro("MIDI Field: the input is empty; nothing to map.");
     return 1;
   }

@@ -276,7 +276,8 @@ vtkTypeBool vtkSymmetryProbe::ProcessRequest(
 {
   if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
   {
-    sonicvolume::adapter::RequestWholeExtent(inputVector[0]->GetInformationObject(0));
+    sonicvolume::adapter::RequestWholeExtent(
+      inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
     return 1;
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
@@ -416,6 +417,10 @@ int vtkSymmetryProbe::RequestData(
   {
     vtkErrorMacro("Symmetry Probe needs vtkImageData input.");
     return 0;
+  }
+  if (!sonicvolume::adapter::IsFirstPiece(outputVector->GetInformationObject(0)))
+  {
+    return 1; // distributed: piece 0 probes the whole field; the others stay empty
   }
   if (image->GetNumberOfPoints() == 0)
   {

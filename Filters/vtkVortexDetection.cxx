@@ -169,7 +169,8 @@ vtkTypeBool vtkVortexDetection::ProcessRequest(
   if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
   {
     // The whole input: vortices and neighbours need the whole layer.
-    sonicvolume::adapter::RequestWholeExtent(inputVector[0]->GetInformationObject(0));
+    sonicvolume::adapter::RequestWholeExtent(
+      inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
     return 1;
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
@@ -255,6 +256,10 @@ int vtkVortexDetection::RequestData(
   {
     vtkErrorMacro("Vortex Detection needs vtkImageData input.");
     return 0;
+  }
+  if (!sonicvolume::adapter::IsFirstPiece(outputVector->GetInformationObject(0)))
+  {
+    return 1; // distributed: piece 0 analyses the whole layer; the others stay empty
   }
   int extent[6];
   input->GetExtent(extent);

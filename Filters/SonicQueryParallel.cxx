@@ -1,6 +1,7 @@
 #include "SonicQueryParallel.h"
 
 #include "SonicFieldAccess.h"
+#include "SonicQueryExchange.h"
 #include "SonicScanParallel.h"
 
 #include "vtkArrayDispatch.h"
@@ -27,6 +28,7 @@
 #include <cstdint>
 #include <functional>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace
@@ -246,8 +248,29 @@ struct PieceSampler
   const WholeScan& Scan;
   const ImagePiece* Piece; // image data, else null
   const KeyRule Rule;
+  const sonicvolume::PreparedPattern& Pattern;
   bool Trilinear = false;
   vtkSMPThreadLocal<PieceRuns> Runs;
+  vtkSMPThreadLocal<sonicvolume::RayMatchCollector> Whole;
+
+  // A ray this piece holds whole is matched here, as serially (only its matches travel); a
+  // part of a ray goes to rank 0 as runs. `samples`: the ray's samples in the whole scan.
+  void Take(PieceRuns& runs, std::int64_t ray, std::int64_t first, const std::vector<int>& keys,
+    std::int64_t samples)
+  {
+    if (keys.empty())
+    {
+      return;
+    }
+    if (first == 0 && static_cast<std::int64_t>(keys.size()) == samples &&
+      std::find(keys.begin(), keys.end(), UnknownKey) == keys.end())
+    {
+      this->Whole.Local().MatchRay(this->Pattern, keys.data(), keys.size(), ray);
+      runs.complete.push_back(ray);
+      return;
+    }
+    runs.Add(ray, first, keys.data(), keys.size());
+  }
 
   // Grid lines: this piece's part of each whole grid line.
   template <typename ArrayT>
@@ -271,7 +294,7 @@ struct PieceSampler
         }
         const std::int64_t ray = (r % nu + piece.offset[whole.u]) +
           whole.dims[whole.u] * (r / nu + piece.offset[whole.v]);
-        runs.Add(ray, piece.offset[whole.axis], keys.data(), keys.size());
+        this->Take(runs, ray, piece.offset[whole.axis], keys, whole.dims[whole.axis]);
       }
     });
   }
@@ -301,7 +324,7 @@ struct PieceSampler
           std::int64_t mark = 0;
           SampleImage(tuples, piece, whole, this->Rule, trilinear, x, keys[k], mark);
         }
-        runs.Add(line, 0, keys.data(), keys.size());
+        this->Take(runs, line, 0, keys, static_cast<std::int64_t>(l.count));
       }
     });
   }
@@ -324,7 +347,7 @@ struct PieceSampler
         std::int64_t mark = 0;
         prober.Sample(x, this->Rule, keys[k], mark);
       }
-      runs.Add(line, 0, keys.data(), keys.size());
+      this->Take(runs, line, 0, keys, static_cast<std::int64_t>(l.count));
     }
   }
 };
@@ -381,45 +404,6 @@ void WholeExtentOf(vtkImageData* image, vtkInformation* inInfo, int whole[6])
   {
     whole[i] = static_cast<int>(intervals[i]);
   }
-}
-
-// Sends this piece's runs to rank 0, which receives every piece's in rank order.
-void GatherRuns(vtkMultiProcessController* controller, const PieceRuns& mine, PieceRuns& all)
-{
-  const auto gather = [controller](const std::vector<std::int64_t>& values, std::vector<std::int64_t>& out) {
-    vtkNew<vtkTypeInt64Array> send, recv;
-    send->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-    std::copy(values.begin(), values.end(), send->GetPointer(0));
-    controller->GatherV(send, recv, 0);
-    out.assign(recv->GetPointer(0), recv->GetPointer(0) + recv->GetNumberOfValues());
-  };
-  gather(mine.segments, all.segments);
-  gather(mine.runs, all.runs);
-}
-
-// Rank 0's matches to every rank: per match ray, first and last sample, its keys.
-void BroadcastMatches(vtkMultiProcessController* controller, std::size_t patternLength,
-  const sonicvolume::PatternScanResults& found, std::vector<std::int64_t>& packed, std::int64_t& maxRuns)
-{
-  std::int64_t header[2] = { static_cast<std::int64_t>(found.found.size()), found.maxRuns };
-  if (controller->GetLocalProcessId() == 0)
-  {
-    packed.clear();
-    packed.reserve(found.found.size() * (3 + patternLength));
-    for (const sonicvolume::FoundMatch& f : found.found)
-    {
-      packed.insert(packed.end(), { f.ray, f.firstSample, f.lastSample });
-      const int* keys = found.KeysOf(f);
-      packed.insert(packed.end(), keys, keys + patternLength);
-    }
-  }
-  controller->Broadcast(header, 2, 0);
-  packed.resize(static_cast<std::size_t>(header[0]) * (3 + patternLength));
-  if (!packed.empty())
-  {
-    controller->Broadcast(packed.data(), static_cast<vtkIdType>(packed.size()), 0);
-  }
-  maxRuns = header[1];
 }
 
 } // namespace
@@ -495,7 +479,7 @@ bool ScanForPatternDistributed(vtkMultiProcessController* controller, vtkDataSet
   }
 
   // ---- this piece's runs
-  PieceSampler sampler{ scan, piece.get(), rule };
+  PieceSampler sampler{ scan, piece.get(), rule, pattern };
   sampler.Trilinear = settings.trilinear;
   vtkNew<vtkStaticCellLocator> locator;
   Prober prober;
@@ -533,11 +517,21 @@ bool ScanForPatternDistributed(vtkMultiProcessController* controller, vtkDataSet
   {
     mine.Append(r);
   }
+  PatternScanResults whole; // the rays this piece held whole
+  for (RayMatchCollector& c : sampler.Whole)
+  {
+    whole.Collect(c);
+  }
+  const std::size_t m = pattern.matcher.Pattern().size();
+  const std::size_t stride = 3 + m;
+  std::vector<std::int64_t> wholePacked;
+  PackMatches(whole, m, wholePacked);
 
-  // ---- joined and matched on rank 0, the matches to every rank
+  // ---- on rank 0: the parts of rays joined and matched, with every piece's whole rays
   PieceRuns all;
-  GatherRuns(controller, mine, all);
-  PatternScanResults matched;
+  std::vector<std::int64_t> packed;
+  std::int64_t maxRuns = 0;
+  GatherOnRoot(controller, mine, wholePacked, whole.maxRuns, all, packed, maxRuns);
   if (controller->GetLocalProcessId() == 0)
   {
     const auto samplesOf = [&](std::int64_t ray) -> std::int64_t {
@@ -547,12 +541,13 @@ bool ScanForPatternDistributed(vtkMultiProcessController* controller, vtkDataSet
       }
       return static_cast<std::int64_t>(Line(scan, piece.get(), ray).count);
     };
-    MatchPieceRuns(pattern, all, scan.NumberOfRays(), samplesOf, matched);
+    PatternScanResults joined;
+    MatchPieceRuns(pattern, all, scan.NumberOfRays(), samplesOf, joined);
+    maxRuns = std::max(maxRuns, joined.maxRuns);
+    PackMatches(joined, m, packed);
+    SortRecords(packed, stride);
   }
-  const std::size_t m = pattern.matcher.Pattern().size();
-  std::vector<std::int64_t> packed;
-  std::int64_t maxRuns = 0;
-  BroadcastMatches(controller, m, matched, packed, maxRuns);
+  BroadcastMatches(controller, packed, maxRuns);
 
   // ---- every rank: the matches' positions and this piece's samples to highlight
   results = PatternScanResults();
@@ -577,7 +572,6 @@ bool ScanForPatternDistributed(vtkMultiProcessController* controller, vtkDataSet
     }
     scan.image->TransformContinuousIndexToPhysicalPoint(ijk, x);
   };
-  const std::size_t stride = 3 + m;
   for (std::size_t n = 0; n < packed.size() / stride; ++n)
   {
     const std::int64_t* p = packed.data() + n * stride;

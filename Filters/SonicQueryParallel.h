@@ -6,10 +6,11 @@
 // mesh), and an oblique scan crosses any split of an image; only structured data along an axis
 // could be re-requested. So every piece samples the rays of the whole scan where it holds them,
 // in the whole scan's ray and sample numbers (the whole extent of image data, the whole bounds
-// of any dataset), keeps them as plain runs (a run per stretch of equal key, not a byte per
-// sample), and rank 0 joins each ray's runs across the piece borders and matches them: the
-// same runs, hence the same matches, as the serial scan. The matches go back to every rank,
-// which highlights its own samples.
+// of any dataset). A ray a piece holds whole is matched there, as serially; of a ray that
+// crosses pieces each piece keeps its part as plain runs (a run per stretch of equal key, not a
+// byte per sample), and rank 0 joins them across the piece borders and matches them: the same
+// runs, hence the same matches, as the serial scan. The matches go back to every rank, which
+// highlights its own samples.
 #ifndef SonicQueryParallel_h
 #define SonicQueryParallel_h
 

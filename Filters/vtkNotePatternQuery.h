@@ -68,8 +68,9 @@
  *
  * Distributed runs (a global controller with several processes): each rank samples the rays
  * of the whole scan (the whole extent of image data, the whole bounds of other datasets)
- * where its piece holds them and keeps them as plain runs; rank 0 joins each ray's runs across
- * the piece borders and matches them, and every rank gets the matches back (SonicQueryParallel.h
+ * where its piece holds them; a ray held whole is matched there, the parts of a ray that
+ * crosses pieces are kept as plain runs, which rank 0 joins across the piece borders and
+ * matches; every rank gets the matches back (SonicQueryParallel.h
  * says why runs are exchanged rather than pieces requested along the scan). So a pattern that
  * straddles piece borders is found, and the matches, ids, counts and PatternMatch are those of
  * a serial run, for any piece layout and scan direction; outputs 1 and 2 are made on rank 0

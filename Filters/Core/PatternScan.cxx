@@ -422,6 +422,7 @@ void PieceRuns::Append(const PieceRuns& other)
 {
   this->segments.insert(this->segments.end(), other.segments.begin(), other.segments.end());
   this->runs.insert(this->runs.end(), other.runs.begin(), other.runs.end());
+  this->complete.insert(this->complete.end(), other.complete.begin(), other.complete.end());
 }
 
 void MatchPieceRuns(const PreparedPattern& pattern, const PieceRuns& all, std::int64_t numberOfRays,
@@ -454,9 +455,23 @@ void MatchPieceRuns(const PreparedPattern& pattern, const PieceRuns& all, std::i
       plain.push_back(KeyRun{ key, static_cast<std::size_t>(begin), static_cast<std::size_t>(end) });
     }
   };
-  std::size_t next = 0;
+  std::vector<std::int64_t> complete = all.complete;
+  std::sort(complete.begin(), complete.end());
+  std::size_t next = 0, nextComplete = 0;
   for (std::int64_t ray = 0; ray < numberOfRays; ++ray)
   {
+    while (nextComplete < complete.size() && complete[nextComplete] < ray)
+    {
+      ++nextComplete;
+    }
+    if (nextComplete < complete.size() && complete[nextComplete] == ray)
+    {
+      while (next < segments.size() && segments[next].ray == ray)
+      {
+        ++next; // matched whole by a piece: other pieces' parts are ignored
+      }
+      continue;
+    }
     const std::int64_t n = samplesOf(ray);
     plain.clear();
     std::int64_t covered = 0; // samples [0, covered) are in `plain`

@@ -356,6 +356,7 @@ struct PieceRuns
 {
   std::vector<std::int64_t> segments; // ray, first sample, runs: three per segment
   std::vector<std::int64_t> runs;     // key, length: two per run
+  std::vector<std::int64_t> complete; // rays a piece held whole and matched itself
 
   /// Samples first .. first + n - 1 of `ray` have keys[0 .. n); UnknownKey samples are left
   /// out (they end a segment).
@@ -370,7 +371,8 @@ struct PieceRuns
 /// where pieces overlap (the points they share) the first piece given wins; samples no piece
 /// holds are "no note" (outside the data, as in a serial scan). samplesOf(ray): the ray's
 /// samples in the whole scan (0: the ray misses the data and is skipped, as serially). Linear
-/// in the runs and rays, one thread.
+/// in the runs and rays, one thread. Rays listed in all.complete were matched by a piece
+/// that held them whole: they are skipped (another piece's part of them would be incomplete).
 void MatchPieceRuns(const PreparedPattern& pattern, const PieceRuns& all, std::int64_t numberOfRays,
   const std::function<std::int64_t(std::int64_t)>& samplesOf, PatternScanResults& results);
 

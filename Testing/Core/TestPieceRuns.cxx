@@ -165,3 +165,20 @@ TEST(PieceRuns, RaysNoPieceHoldsAreOneSilentRunAndMissesAreSkipped)
   EXPECT_EQ(r.found[0].lastSample, 4);
   EXPECT_EQ(r.found[1].firstSample, 5);
 }
+
+TEST(PieceRuns, RaysMatchedWholeByAPieceIgnoreOtherPiecesParts)
+{
+  // A line wholly in one piece's cells, whose end another piece also sees: the part alone
+  // would read as notes between silences and match where the whole ray does not.
+  const PreparedPattern pattern = Prepare("60 62", MatchMode::Exact, 0, 1);
+  PieceRuns part;
+  const int keys[2] = { 60, 62 };
+  part.Add(0, 8, keys, 2);
+  PatternScanResults r;
+  MatchPieceRuns(pattern, part, 1, [](std::int64_t) { return 10; }, r);
+  EXPECT_EQ(r.found.size(), 1u) << "the part alone matches";
+  part.complete.push_back(0);
+  PatternScanResults skipped;
+  MatchPieceRuns(pattern, part, 1, [](std::int64_t) { return 10; }, skipped);
+  EXPECT_TRUE(skipped.found.empty()) << "a ray matched whole elsewhere is skipped";
+}

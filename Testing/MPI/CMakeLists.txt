@@ -10,6 +10,7 @@ set(_sonic_mpi_cases
   NotePatternQuery.X:query-X
   NotePatternQuery.Y:query-Y
   NotePatternQuery.Z:query-Z
+  NotePatternQuery.RaysInOnePiece:query-Local
   NotePatternQuery.Arbitrary:query-Arbitrary
   NotePatternQuery.Cells:query-Cells
   NotePatternQuery.Unstructured:query-Unstructured

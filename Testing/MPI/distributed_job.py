@@ -3,8 +3,8 @@ hold (image pieces with their extents, tables and point sets as they are) to
 OUT_PREFIX_rank<r>.npz. Serially: pvbatch --dr distributed_job.py PLUGIN.so OUT_PREFIX CASE;
 distributed: mpiexec -np 2 pvbatch --mpi --symmetric --dr distributed_job.py ... (--symmetric:
 every rank runs this script, so every rank can save its own piece; no Fetch).
-CASE: midi | query-<X|Y|Z|Arbitrary|Cells|Unstructured> | probe | detection | lattice |
-lattice-relaxed | time-query | time-lattice"""
+CASE: midi | query-<X|Y|Z|Local|Arbitrary|Cells|Unstructured> | probe | detection | lattice |
+lattice-relaxed | time-query | time-query-z | time-lattice (medians for the README)"""
 import sys
 import time
 
@@ -68,7 +68,11 @@ def planted_field(extent=20, long_axis=2):
 
 
 def query_case(kind):
-    field = planted_field(20, "XYZ".index(kind) if kind in ("X", "Y", "Z") else 2)
+    # Local: a cube, split along z, scanned along y: every ray lies whole in a piece (those on
+    # the layer the pieces share in both), so it is matched where it lies.
+    field = planted_field(20, "XYZ".index(kind) if kind in ("X", "Y", "Z") else 2) if kind != "Local" \
+        else Calculator(Input=Wavelet(WholeExtent=[-20, 20] * 3), ResultArrayName="f",
+                        Function="RTData*0.05 + 2*(coordsX+coordsY+coordsZ)")
     midi = MIDIField(Input=field, Scalars=["POINTS", "f"], Scale="Major", Octaves=3, TonicKey=48)
     direction = kind if kind in ("X", "Y", "Z") else "Y"
     query = NotePatternQuery(Input=midi, Scalars=["POINTS", "MIDIKey"], Pattern="E4 F4 G4 A4",
@@ -143,19 +147,21 @@ elif case == "probe":
     probe.Scalars = ["POINTS", "psi2"]
     save_rows("audio", probe, 0)
     save_rows("notes", probe, 1)
-elif case in ("time-query", "time-lattice"):
+elif case in ("time-query", "time-query-z", "time-lattice"):
     # The cost of one update, median of five (the first also builds the input).
-    if case == "time-query":
+    if case.startswith("time-query"):
+        # Along y every ray lies in one piece (ParaView splits z); along z every ray crosses.
         field = Wavelet(WholeExtent=[-63, 64] * 3)
         midi = MIDIField(Input=field, Scalars=["POINTS", "RTData"], Scale="Major", Octaves=2)
         midi.UpdatePipeline()
-        proxy = NotePatternQuery(Input=midi, Scalars=["POINTS", "MIDIKey"], Pattern="E4 D4 C4", ScanDirection="Y")
+        proxy = NotePatternQuery(Input=midi, Scalars=["POINTS", "MIDIKey"], Pattern="E4 D4 C4",
+                                 ScanDirection="Z" if case == "time-query-z" else "Y")
     else:
         proxy = VortexLattice(MagneticField=0.5, UnitCells=[16, 16], PointsPerCell=[32, 32])
     times = []
     for run in range(5):
         # A change, so that the timed update runs the filter again.
-        if case == "time-query":
+        if case.startswith("time-query"):
             proxy.Pattern = "E4 D4 C4" if run % 2 else "E4 D4 C4 B3"
         else:
             proxy.Shear = 0.001 * run

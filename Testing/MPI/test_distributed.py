@@ -160,7 +160,10 @@ elif case.startswith("query-"):
     count = int(serial[0]["counts"][0])
     across = straddling_matches(serial, pieces, kind)
     check(count >= 20, "enough matches to compare (%d)" % count)
-    check(across >= 5, "%d of the %d matches straddle a piece border" % (across, count))
+    if kind == "Local":
+        check(across == 0, "no match straddles a piece border (%d)" % across)
+    else:
+        check(across >= 5, "%d of the %d matches straddle a piece border" % (across, count))
 elif case in ("lattice", "lattice-relaxed"):
     compare_image(serial, pieces, "field", ["psi2", "phase", "psi", "J", "JMagnitude"])
     compare_rows(serial, pieces, "truth")

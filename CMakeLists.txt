@@ -10,6 +10,35 @@ endif ()
 
 find_package(ParaView 5.11 REQUIRED)
 
+# What gets built. A ParaView deployment runs the filters on the server (pvserver, any rank
+# count) and the dock and playback on the client (paraview, pvpython), often from two builds:
+# - SONICVOLUME_BUILD_GUI: the Sonification dock (Qt, ParaView's pq libraries, RtMidi). On by
+#   default when ParaView has its Qt GUI (PARAVIEW_USE_QT); OFF (or a ParaView without Qt) gives
+#   the server-only plugin: the filters and their proxies, no Qt, no OpenAL.
+# - SONICVOLUME_BUILD_PLAYBACK: the client-side AudioPlayer proxy (module SonicVolume::Player,
+#   OpenAL Soft), which pvpython's sonicvolume.play() and the dock play through. Follows
+#   SONICVOLUME_BUILD_GUI by default; ON without the GUI suits a pvpython-only client.
+if (PARAVIEW_USE_QT)
+  set(_sonic_gui_default ON)
+else ()
+  set(_sonic_gui_default OFF)
+endif ()
+option(SONICVOLUME_BUILD_GUI "Build the Sonification dock (needs ParaView with Qt)"
+  ${_sonic_gui_default})
+if (SONICVOLUME_BUILD_GUI AND NOT PARAVIEW_USE_QT)
+  message(FATAL_ERROR "SONICVOLUME_BUILD_GUI needs a ParaView built with Qt "
+    "(PARAVIEW_USE_QT is ${PARAVIEW_USE_QT}); configure with -DSONICVOLUME_BUILD_GUI=OFF "
+    "for the server-only plugin")
+endif ()
+option(SONICVOLUME_BUILD_PLAYBACK "Build the AudioPlayer proxy (client-side playback, OpenAL)"
+  ${SONICVOLUME_BUILD_GUI})
+if (SONICVOLUME_BUILD_GUI AND NOT SONICVOLUME_BUILD_PLAYBACK)
+  message(FATAL_ERROR "SONICVOLUME_BUILD_GUI needs SONICVOLUME_BUILD_PLAYBACK: the dock plays "
+    "through the AudioPlayer proxy")
+endif ()
+# Whether ParaView's GUI autoloads the installed plugin (auto_load in SonicVolume.plugins.xml).
+option(SONICVOLUME_AUTOLOAD "Mark the plugin for autoloading in SonicVolume.plugins.xml" OFF)
+
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -45,18 +74,37 @@ paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
   PROVIDES_PLUGINS plugins
   ENABLE_BY_DEFAULT ON)
+# Installed as ParaView lays out its own plugins: <prefix>/lib/paraview-5.11/plugins/SonicVolume/
+# (the plugin, its module libraries) beside SonicVolume.plugins.xml, which names it for
+# PV_PLUGIN_CONFIG_FILE and the plugin manager; PV_PLUGIN_PATH=<prefix>/lib/paraview-5.11/plugins
+# loads it at start-up. No headers and no CMake package: nothing builds against the plugin.
+set(_sonic_autoload)
+if (SONICVOLUME_AUTOLOAD)
+  set(_sonic_autoload AUTOLOAD SonicVolume)
+endif ()
 paraview_plugin_build(
   PLUGINS ${plugins}
+  ${_sonic_autoload}
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+  PLUGINS_FILE_NAME "SonicVolume.plugins.xml"
+  INSTALL_HEADERS OFF)
+# ParaView 5.11's vtk_module_wrap_client_server installs each module's ClientServer wrapper
+# (lib/libSonicVolume<Module>CS.a, a static library already linked into the plugin) with no
+# option to leave it out; nothing links it once installed, so the install removes it again.
+set(_sonic_cs_wrappers SonicVolumeFiltersCS)
+if (SONICVOLUME_BUILD_PLAYBACK)
+  list(APPEND _sonic_cs_wrappers SonicVolumePlayerCS)
+endif ()
+foreach (wrapper IN LISTS _sonic_cs_wrappers)
+  install(CODE "file(REMOVE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/lib${wrapper}.a\")"
+    COMPONENT development)
+endforeach ()
 
 # Where the built plugin lands, for tests and the demo.
 set(SONICVOLUME_PLUGIN_FILE
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/SonicVolume/SonicVolume.so")
-
-# The pvpython helper package (legend, demo field).
-install(DIRECTORY Plugin/Python/sonicvolume DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
 
 if (SONICVOLUME_SANITIZE AND TARGET SonicVolume)
   set_target_properties(SonicVolume PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -1,6 +1,8 @@
 # The VTK module SonicVolume::Filters: thin vtkAlgorithm adapters over the plain C++ libraries
-# SonicVolume::Core (Filters/Core), SonicVolume::Audio and SonicVolume::Playback (Filters/Audio)
-# and SonicVolume::Superconductor (Filters/Superconductor).
+# SonicVolume::Core (Filters/Core), SonicVolume::Audio (Filters/Audio) and
+# SonicVolume::Superconductor (Filters/Superconductor). Everything here runs on the server (any
+# rank count) and links no Qt and no audio device: the client-side player is its own module,
+# SonicVolume::Player (Filters/Player), built only with SONICVOLUME_BUILD_PLAYBACK.
 set(classes
   vtkMIDIField
   vtkMIDIFileWriter
@@ -8,9 +10,6 @@ set(classes
   vtkNotePatternQuery
   vtkRaySonification
   vtkWAVWriter)
-
-# The client-side player of audio tables (OpenAL Soft through SonicVolume::Playback).
-list(APPEND classes vtkSonicAudioPlayer)
 
 # Superconductor case study (issue 6): the vortex lattice source, vortex detection with scan
 # guidance, and the symmetry probe.
@@ -30,4 +29,4 @@ vtk_module_add_module(SonicVolume::Filters
 # The plain libraries are linked privately: no VTK consumer sees their headers through this
 # module.
 vtk_module_link(SonicVolume::Filters PRIVATE SonicVolume::Core SonicVolume::Audio
-  SonicVolume::Playback SonicVolume::Superconductor)
+  SonicVolume::Superconductor)

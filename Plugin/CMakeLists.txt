@@ -1,13 +1,45 @@
-# The ParaView plugin SonicVolume: the SonicVolume::Filters module, its proxies, and the
-# "Sonification" dock (Qt) that drives them.
-find_package(Qt5 REQUIRED COMPONENTS Widgets)
-set(CMAKE_AUTOMOC ON)
+# The ParaView plugin SonicVolume: the SonicVolume::Filters module and its proxies (what the
+# server runs), the client-side AudioPlayer proxy (module SonicVolume::Player, with
+# SONICVOLUME_BUILD_PLAYBACK), the "Sonification" dock (Qt, with SONICVOLUME_BUILD_GUI) that
+# drives them, and the pvpython package sonicvolume, embedded in the plugin.
+set(_sonic_gui_sources)
+if (SONICVOLUME_BUILD_GUI)
+  find_package(Qt5 REQUIRED COMPONENTS Widgets)
+  set(CMAKE_AUTOMOC ON)
 
-paraview_plugin_add_dock_window(
-  CLASS_NAME pqSonificationDock
-  DOCK_AREA Right
-  INTERFACES dock_interfaces
-  SOURCES dock_sources)
+  paraview_plugin_add_dock_window(
+    CLASS_NAME pqSonificationDock
+    DOCK_AREA Right
+    INTERFACES dock_interfaces
+    SOURCES dock_sources)
+
+  set(_sonic_gui_sources
+    ${dock_sources}
+    pqNoteQueryPanel.cxx
+    pqNoteQueryPanel.h
+    pqPianoKeyboardWidget.cxx
+    pqPianoKeyboardWidget.h
+    pqSonificationDock.cxx
+    pqSonificationDock.h
+    pqSonificationMenu.cxx
+    pqSonificationMenu.h
+    pqSonificationTransport.cxx
+    pqSonificationTransport.h
+    pqSymmetryPanel.cxx
+    pqSymmetryPanel.h
+    pqTransportPanel.cxx
+    pqTransportPanel.h)
+endif ()
+
+# The player: its module and proxy only where sound is played.
+set(_sonic_player_modules)
+set(_sonic_player_module_files)
+set(_sonic_player_xml)
+if (SONICVOLUME_BUILD_PLAYBACK)
+  set(_sonic_player_modules SonicVolume::Player)
+  set(_sonic_player_module_files "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/Player/vtk.module")
+  set(_sonic_player_xml "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")
+endif ()
 
 # The filters' proxies: the shared MIDI mapping block (XML/MIDIMappingSubProxy.xml.in) is put
 # into each filter that maps values to notes, so the mapping is written once. Continuous Pitch
@@ -35,55 +67,76 @@ foreach (pair IN ITEMS MIDIField:exposed NotePatternQuery:none RaySonification:e
   list(APPEND _sonic_mapped_xml "${_sonic_xml_out}/${name}.xml")
 endforeach ()
 
+# The pvpython package, embedded (PYTHON_MODULES): once the plugin is loaded, `import
+# sonicvolume` works with no sys.path edit (ParaView's import hook serves the modules). It is
+# staged in the build folder with _version.py configured from project(VERSION), and
+# paraview_add_plugin names PYTHON_MODULES by their path relative to CMAKE_CURRENT_SOURCE_DIR
+# (sonicvolume/audio.py -> sonicvolume.audio), so the staging folder, this directory's binary
+# folder (CMake accepts it where the function sets directory properties), stands in for it
+# during the call: restored right after, and the plugin's own include folder added back below.
+set(_sonic_python_src "${CMAKE_CURRENT_SOURCE_DIR}/Python/sonicvolume")
+set(_sonic_python_stage "${CMAKE_CURRENT_BINARY_DIR}")
+file(GLOB _sonic_python_files RELATIVE "${_sonic_python_src}" CONFIGURE_DEPENDS
+  "${_sonic_python_src}/*.py")
+set(_sonic_python_modules sonicvolume/_version.py)
+foreach (file IN LISTS _sonic_python_files)
+  configure_file("${_sonic_python_src}/${file}" "${_sonic_python_stage}/sonicvolume/${file}"
+    COPYONLY)
+  list(APPEND _sonic_python_modules "sonicvolume/${file}")
+endforeach ()
+configure_file("${_sonic_python_src}/_version.py.in"
+  "${_sonic_python_stage}/sonicvolume/_version.py" @ONLY)
+set(SONICVOLUME_PYTHON_STAGE "${_sonic_python_stage}" CACHE INTERNAL
+  "The staged sonicvolume package's parent folder (what the plugin embeds)")
+
+set(_sonic_plugin_source_dir "${CMAKE_CURRENT_SOURCE_DIR}")
+set(CMAKE_CURRENT_SOURCE_DIR "${_sonic_python_stage}")
+# REQUIRED_ON_SERVER and REQUIRED_ON_CLIENT: the filters run on the server, the dock and the
+# player on the client, so a client-server session needs the plugin on both sides (ParaView's
+# plugin manager reports a missing side; sonicvolume.load_plugin() loads both).
 paraview_add_plugin(SonicVolume
-  VERSION "0.1"
-  MODULES SonicVolume::Filters
+  REQUIRED_ON_SERVER
+  REQUIRED_ON_CLIENT
+  VERSION "${PROJECT_VERSION}"
+  MODULES SonicVolume::Filters ${_sonic_player_modules}
   UI_INTERFACES ${dock_interfaces}
-  SOURCES
-    ${dock_sources}
-    pqNoteQueryPanel.cxx
-    pqNoteQueryPanel.h
-    pqPianoKeyboardWidget.cxx
-    pqPianoKeyboardWidget.h
-    pqSonificationDock.cxx
-    pqSonificationDock.h
-    pqSonificationMenu.cxx
-    pqSonificationMenu.h
-    pqSonificationTransport.cxx
-    pqSonificationTransport.h
-    pqSymmetryPanel.cxx
-    pqSymmetryPanel.h
-    pqTransportPanel.cxx
-    pqTransportPanel.h
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
+  SOURCES ${_sonic_gui_sources}
+  MODULE_FILES "${_sonic_plugin_source_dir}/../Filters/vtk.module" ${_sonic_player_module_files}
+  XML_DOCUMENTATION ${SONICVOLUME_BUILD_GUI}
+  PYTHON_MODULES ${_sonic_python_modules}
   SERVER_MANAGER_XML
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"
+    "${_sonic_plugin_source_dir}/../XML/MIDIMapping.xml"
     ${_sonic_mapped_xml}
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VortexDetection.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VortexLattice.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")
+    "${_sonic_plugin_source_dir}/../XML/SonicWriters.xml"
+    "${_sonic_plugin_source_dir}/../XML/VortexDetection.xml"
+    "${_sonic_plugin_source_dir}/../XML/VortexLattice.xml"
+    ${_sonic_player_xml})
+set(CMAKE_CURRENT_SOURCE_DIR "${_sonic_plugin_source_dir}")
 
-# Hardware MIDI keyboards through RtMidi (ALSA), when its development package is present.
-find_package(PkgConfig QUIET)
-if (PkgConfig_FOUND)
-  pkg_check_modules(SONIC_RTMIDI IMPORTED_TARGET rtmidi)
-endif ()
-if (SONIC_RTMIDI_FOUND)
-  target_link_libraries(SonicVolume PRIVATE PkgConfig::SONIC_RTMIDI)
-  target_compile_definitions(SonicVolume PRIVATE SONICVOLUME_HAVE_RTMIDI=1)
-else ()
-  message(STATUS "RtMidi not found: the dock's MIDI keyboard input is disabled")
-  target_compile_definitions(SonicVolume PRIVATE SONICVOLUME_HAVE_RTMIDI=0)
-endif ()
+if (SONICVOLUME_BUILD_GUI)
+  target_include_directories(SonicVolume PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
-target_link_libraries(SonicVolume
-  PRIVATE
-    ParaView::pqApplicationComponents
-    ParaView::pqComponents
-    ParaView::pqCore
-    ParaView::RemotingServerManager
-    ParaView::RemotingViews
-    Qt5::Widgets)
-# No SonicVolume core library: the dock plays, previews notes and names keys through the
-# SonicVolume::Filters module (the AudioPlayer proxy, vtkMIDIMapping), as pvpython does.
+  # Hardware MIDI keyboards through RtMidi (ALSA), when its development package is present.
+  find_package(PkgConfig QUIET)
+  if (PkgConfig_FOUND)
+    pkg_check_modules(SONIC_RTMIDI IMPORTED_TARGET rtmidi)
+  endif ()
+  if (SONIC_RTMIDI_FOUND)
+    target_link_libraries(SonicVolume PRIVATE PkgConfig::SONIC_RTMIDI)
+    target_compile_definitions(SonicVolume PRIVATE SONICVOLUME_HAVE_RTMIDI=1)
+  else ()
+    message(STATUS "RtMidi not found: the dock's MIDI keyboard input is disabled")
+    target_compile_definitions(SonicVolume PRIVATE SONICVOLUME_HAVE_RTMIDI=0)
+  endif ()
+
+  target_link_libraries(SonicVolume
+    PRIVATE
+      ParaView::pqApplicationComponents
+      ParaView::pqComponents
+      ParaView::pqCore
+      ParaView::RemotingServerManager
+      ParaView::RemotingViews
+      Qt5::Widgets)
+  # No SonicVolume core library: the dock plays, previews notes and names keys through the
+  # proxies (the AudioPlayer of SonicVolume::Player, vtkMIDIMapping), as pvpython does.
+endif ()

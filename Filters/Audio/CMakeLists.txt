@@ -24,15 +24,18 @@ target_compile_options(SonicVolumeAudio PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-
 target_link_libraries(SonicVolumeAudio PUBLIC SonicVolume::Core PRIVATE PkgConfig::SONIC_MYSOFA)
 
 # SonicVolume::Playback: the OpenAL Soft player (AudioPlayer), its own library so that only
-# what plays sound links OpenAL.
-find_package(Threads REQUIRED)
-pkg_check_modules(SONIC_OPENAL REQUIRED IMPORTED_TARGET GLOBAL openal)
-add_library(SonicVolumePlayback STATIC
-  AudioPlayer.cxx
-  AudioPlayer.h)
-add_library(SonicVolume::Playback ALIAS SonicVolumePlayback)
-target_include_directories(SonicVolumePlayback PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_features(SonicVolumePlayback PUBLIC cxx_std_17)
-set_target_properties(SonicVolumePlayback PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(SonicVolumePlayback PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
-target_link_libraries(SonicVolumePlayback PRIVATE PkgConfig::SONIC_OPENAL Threads::Threads)
+# what plays sound links OpenAL (the VTK module SonicVolume::Player, on the client). Not built
+# without SONICVOLUME_BUILD_PLAYBACK: a server-only build needs no OpenAL.
+if (SONICVOLUME_BUILD_PLAYBACK)
+  find_package(Threads REQUIRED)
+  pkg_check_modules(SONIC_OPENAL REQUIRED IMPORTED_TARGET GLOBAL openal)
+  add_library(SonicVolumePlayback STATIC
+    AudioPlayer.cxx
+    AudioPlayer.h)
+  add_library(SonicVolume::Playback ALIAS SonicVolumePlayback)
+  target_include_directories(SonicVolumePlayback PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_features(SonicVolumePlayback PUBLIC cxx_std_17)
+  set_target_properties(SonicVolumePlayback PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(SonicVolumePlayback PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+  target_link_libraries(SonicVolumePlayback PRIVATE PkgConfig::SONIC_OPENAL Threads::Threads)
+endif ()

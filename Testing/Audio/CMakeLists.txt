@@ -31,21 +31,24 @@ gtest_discover_tests(SonicVolumeAudioTestBinaural TEST_PREFIX "Audio." DISCOVERY
 # Playback (AudioPlayer, OpenAL Soft): the loopback device renders into memory. Tests that
 # need their own OpenAL configuration (read once per process) run AudioPlayerEnvCheck with
 # their environment: no usable backend, and the wave-file backend (real time, 0.25 s).
-add_executable(SonicVolumeAudioTestAudioPlayer TestAudioPlayer.cxx)
-target_link_libraries(SonicVolumeAudioTestAudioPlayer PRIVATE SonicVolume::Playback GTest::gtest_main)
-gtest_discover_tests(SonicVolumeAudioTestAudioPlayer TEST_PREFIX "Audio." DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "ALSOFT_CONF=/dev/null")
-add_executable(SonicVolumeAudioPlayerEnvCheck AudioPlayerEnvCheck.cxx)
-target_link_libraries(SonicVolumeAudioPlayerEnvCheck PRIVATE SonicVolume::Playback)
-add_test(NAME Audio.PlayerNoDevice COMMAND SonicVolumeAudioPlayerEnvCheck nodevice)
-set_tests_properties(Audio.PlayerNoDevice PROPERTIES
-  ENVIRONMENT "ALSOFT_CONF=/dev/null;ALSOFT_DRIVERS=sonicvolume-no-such-backend" TIMEOUT 30)
-set(_sonic_wave_dir "${CMAKE_CURRENT_BINARY_DIR}/wave-backend")
-file(MAKE_DIRECTORY "${_sonic_wave_dir}")
-file(WRITE "${_sonic_wave_dir}/alsoft.conf"
-  "[general]\ndrivers=wave\nchannels=stereo\nsample-type=float32\nfrequency=48000\nhrtf=false\n"
-  "[wave]\nfile=${_sonic_wave_dir}/out.wav\n")
-add_test(NAME Audio.PlayerWaveBackend
-  COMMAND SonicVolumeAudioPlayerEnvCheck wave "${_sonic_wave_dir}/out.wav")
-set_tests_properties(Audio.PlayerWaveBackend PROPERTIES
-  ENVIRONMENT "ALSOFT_CONF=${_sonic_wave_dir}/alsoft.conf" TIMEOUT 30)
+# Built with SONICVOLUME_BUILD_PLAYBACK only (a server-only build has no player).
+if (SONICVOLUME_BUILD_PLAYBACK)
+  add_executable(SonicVolumeAudioTestAudioPlayer TestAudioPlayer.cxx)
+  target_link_libraries(SonicVolumeAudioTestAudioPlayer PRIVATE SonicVolume::Playback GTest::gtest_main)
+  gtest_discover_tests(SonicVolumeAudioTestAudioPlayer TEST_PREFIX "Audio." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "ALSOFT_CONF=/dev/null")
+  add_executable(SonicVolumeAudioPlayerEnvCheck AudioPlayerEnvCheck.cxx)
+  target_link_libraries(SonicVolumeAudioPlayerEnvCheck PRIVATE SonicVolume::Playback)
+  add_test(NAME Audio.PlayerNoDevice COMMAND SonicVolumeAudioPlayerEnvCheck nodevice)
+  set_tests_properties(Audio.PlayerNoDevice PROPERTIES
+    ENVIRONMENT "ALSOFT_CONF=/dev/null;ALSOFT_DRIVERS=sonicvolume-no-such-backend" TIMEOUT 30)
+  set(_sonic_wave_dir "${CMAKE_CURRENT_BINARY_DIR}/wave-backend")
+  file(MAKE_DIRECTORY "${_sonic_wave_dir}")
+  file(WRITE "${_sonic_wave_dir}/alsoft.conf"
+    "[general]\ndrivers=wave\nchannels=stereo\nsample-type=float32\nfrequency=48000\nhrtf=false\n"
+    "[wave]\nfile=${_sonic_wave_dir}/out.wav\n")
+  add_test(NAME Audio.PlayerWaveBackend
+    COMMAND SonicVolumeAudioPlayerEnvCheck wave "${_sonic_wave_dir}/out.wav")
+  set_tests_properties(Audio.PlayerWaveBackend PROPERTIES
+    ENVIRONMENT "ALSOFT_CONF=${_sonic_wave_dir}/alsoft.conf" TIMEOUT 30)
+endif ()

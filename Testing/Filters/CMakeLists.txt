@@ -14,8 +14,13 @@ target_link_libraries(SonicVolumeFilterTests PRIVATE
   GTest::gtest_main)
 gtest_discover_tests(SonicVolumeFilterTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 30)
 
-# Spatialisation on Ray Sonification and the client-side player (OpenAL loopback device).
-target_sources(SonicVolumeFilterTests PRIVATE TestRaySpatialization.cxx TestSonicAudioPlayer.cxx)
+# Spatialisation on Ray Sonification and the client-side player (OpenAL loopback device; the
+# player is the module SonicVolume::Player, built with SONICVOLUME_BUILD_PLAYBACK).
+target_sources(SonicVolumeFilterTests PRIVATE TestRaySpatialization.cxx)
+if (SONICVOLUME_BUILD_PLAYBACK)
+  target_sources(SonicVolumeFilterTests PRIVATE TestSonicAudioPlayer.cxx)
+  target_link_libraries(SonicVolumeFilterTests PRIVATE SonicVolume::Player)
+endif ()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/spatialization-tmp")
 target_compile_definitions(SonicVolumeFilterTests PRIVATE
   SONIC_FILTERS_TMP="${CMAKE_CURRENT_BINARY_DIR}/spatialization-tmp")

@@ -1,15 +1,45 @@
 """pvpython helpers for the SonicVolume plugin.
 
+The package ships inside the plugin: once ParaView has loaded SonicVolume (PV_PLUGIN_PATH, the
+plugin manager, or LoadPlugin), `import sonicvolume` works with no sys.path edit, and
+load_plugin() loads it on the server too when this client is connected to a pvserver:
+
+    # PV_PLUGIN_PATH=<prefix>/lib/paraview-5.11/plugins pvpython  (or LoadPlugin(path) first)
     from paraview.simple import *
     import sonicvolume
-    sonicvolume.load_plugin()                  # finds the built or installed plugin
-    midi = MIDIField(Input=source, Scalars=['POINTS', 'f'])
+    sonicvolume.load_plugin(ns=globals())      # also on the server when connected to one
+    midi = MIDIField(Input=Wavelet(), Scalars=['POINTS', 'RTData'])
+    Show(midi)
     sonicvolume.apply_piano_legend(midi)       # MIDIKey as a piano-scale legend with note names
+
+(tested as written by Testing/Install: ctest -R Install.Tree)
 """
 import colorsys
 import os
+import re
 
-__all__ = ["load_plugin", "piano_annotations", "piano_colors", "apply_piano_legend"]
+__all__ = ["load_plugin", "piano_annotations", "piano_colors", "apply_piano_legend",
+           "__version__"]
+
+PLUGIN_NAME = "SonicVolume"
+
+
+def _checkout_version():
+    """project(VERSION) of the source checkout this package is imported from."""
+    cmake = os.path.join(os.path.dirname(__file__), "..", "..", "..", "CMakeLists.txt")
+    with open(cmake) as f:
+        match = re.search(r"project\(SonicVolume VERSION ([0-9.]+)", f.read())
+    if match is None:
+        raise RuntimeError("no project(SonicVolume VERSION ...) in %s" % cmake)
+    return match.group(1)
+
+
+try:
+    # Configured by CMake from project(VERSION): the copy the plugin embeds.
+    from ._version import __version__
+except ImportError:
+    # Imported from the source tree (Plugin/Python on sys.path, as the tests and demos do).
+    __version__ = _checkout_version()
 
 _NOTE_NAMES = ["C", "C#", "D", "D#", "E", "F", "F#", "G", "G#", "A", "A#", "B"]
 
@@ -22,18 +52,56 @@ def key_name(key):
     return "%s%d" % (_NOTE_NAMES[key % 12], key // 12 - 1)
 
 
-def load_plugin(path=None, ns=None):
-    """Loads the SonicVolume plugin into the client (and the server of a builtin session).
+def _plugin_index(info):
+    """Index of SonicVolume in a vtkPVPluginsInformation, or None."""
+    for i in range(info.GetNumberOfPlugins()):
+        if info.GetPluginName(i) == PLUGIN_NAME:
+            return i
+    return None
 
-    path defaults to $SONICVOLUME_PLUGIN; ns receives the new proxy constructors
-    (MIDIField, ...) and defaults to paraview.simple's namespace."""
-    from paraview import simple
-    path = path or os.environ.get("SONICVOLUME_PLUGIN")
+
+def _loaded_file(info):
+    """The file of the SonicVolume plugin a process has loaded, or None."""
+    i = _plugin_index(info)
+    if i is not None and info.GetPluginLoaded(i):
+        return info.GetPluginFileName(i)
+    return None
+
+
+def load_plugin(path=None, ns=None, server_path=None):
+    """Loads the SonicVolume plugin on both sides of the session: on this client (the player,
+    the dock, the proxies' definitions) and, when connected to a pvserver, on the server,
+    where the filters run. In a builtin session both sides are this process.
+
+    path: the plugin file (SonicVolume.so); default $SONICVOLUME_PLUGIN, else the copy this
+    client has already loaded (PV_PLUGIN_PATH, the plugin manager, LoadPlugin).
+    server_path: the plugin file as the server sees it; default the copy the server has
+    already loaded (its PV_PLUGIN_PATH), else `path` (same machine or shared file system).
+    ns receives the new proxy constructors (MIDIField, ...), default paraview.simple's
+    namespace. Returns the client's path; raises RuntimeError naming the side that failed."""
+    from paraview import servermanager, simple
+    ns = ns if ns is not None else vars(simple)
+    connection = servermanager.ActiveConnection
+    if connection is None:
+        raise RuntimeError("no ParaView session: Connect() (or start pvpython) first")
+    plm = servermanager.vtkSMProxyManager.GetProxyManager().GetPluginManager()
+    path = path or os.environ.get("SONICVOLUME_PLUGIN") or _loaded_file(plm.GetLocalInformation())
     if not path or not os.path.exists(path):
         raise RuntimeError(
             "SonicVolume plugin not found: pass its path or set SONICVOLUME_PLUGIN "
             "(got %r)" % (path,))
-    simple.LoadPlugin(path, remote=False, ns=ns if ns is not None else vars(simple))
+    path = os.path.abspath(path)  # the server's working folder is not this one
+    simple.LoadPlugin(path, remote=False, ns=ns)
+    if connection.IsRemote():
+        remote_info = plm.GetRemoteInformation(connection.Session)
+        server_path = server_path or _loaded_file(remote_info) or path
+        try:
+            simple.LoadPlugin(server_path, remote=True, ns=ns)
+        except RuntimeError as error:
+            raise RuntimeError(
+                "the SonicVolume plugin loaded on this client but not on the server %s "
+                "(%s): its filters run there. Pass server_path= as the server sees the file."
+                % (connection.GetURI(), error))
     return path
 
 

@@ -24,7 +24,7 @@
 #ifndef vtkSonicAudioPlayer_h
 #define vtkSonicAudioPlayer_h
 
-#include "SonicVolumeFiltersModule.h" // for export macro
+#include "SonicVolumePlayerModule.h" // for export macro
 #include "vtkAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
@@ -33,7 +33,7 @@
 
 class vtkTable;
 
-class SONICVOLUMEFILTERS_EXPORT vtkSonicAudioPlayer : public vtkAlgorithm
+class SONICVOLUMEPLAYER_EXPORT vtkSonicAudioPlayer : public vtkAlgorithm
 {
 public:
   static vtkSonicAudioPlayer* New();

@@ -304,10 +304,21 @@ vtkTypeBool vtkRaySonification::ProcessRequest(
 int vtkRaySonification::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  // The sound matrix: MatrixColumns x NumberOfRays, produced whole.
-  vtkInformation* matrixInfo = outputVector->GetInformationObject(3);
-  const int extent[6] = { 0, std::max(1, this->MatrixColumns) - 1, 0,
+  // The sound matrix: MatrixColumns x NumberOfRays, produced whole on the first rank, where
+  // the modal areas are gathered. The other ranks' matrix stays empty, so its whole extent
+  // there is empty too: a non-empty one would be requested from an output that never holds
+  // it, and updating this port alone (ParaView updates each port, Show does) would re-run
+  // RequestData, a collective call, on those ranks only and hang a distributed session.
+  vtkMultiProcessController* controller = ParallelController();
+  const bool gathersHere = !controller || controller->GetLocalProcessId() == 0;
+  int extent[6] = { 0, std::max(1, this->MatrixColumns) - 1, 0,
     std::max(1, this->NumberOfRays) - 1, 0, 0 };
+  if (!gathersHere)
+  {
+    const int empty[6] = { 0, -1, 0, -1, 0, -1 };
+    std::copy(empty, empty + 6, extent);
+  }
+  vtkInformation* matrixInfo = outputVector->GetInformationObject(3);
   matrixInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   for (int port = 0; port < 4; ++port)
   {

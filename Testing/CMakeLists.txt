@@ -19,8 +19,19 @@ add_subdirectory(Core)
 add_subdirectory(Audio)
 add_subdirectory(Superconductor)
 add_subdirectory(Filters)
+if (NOT SONICVOLUME_BUILD_PLAYBACK)
+  # A server-only build (SONICVOLUME_BUILD_GUI=OFF): the layers above are what it has. The
+  # pvpython, GUI and benchmark folders play sound through the client's player.
+  return ()
+endif ()
 add_subdirectory(Fuzz)
 add_subdirectory(Python)
 add_subdirectory(Robustness)
-add_subdirectory(GUI)
+if (SONICVOLUME_BUILD_GUI)
+  add_subdirectory(GUI)
+endif ()
 add_subdirectory(Benchmarks)
+# Deployment (issue 13): client-server sessions against a local pvserver (one rank and
+# mpiexec -np 2), the installed tree, the version, the server-only build.
+add_subdirectory(ClientServer)
+add_subdirectory(Install)

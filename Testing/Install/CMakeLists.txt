@@ -1,0 +1,21 @@
+# Deployment checks (issue 13): the installed tree, used with PV_PLUGIN_PATH only, and one
+# version number everywhere.
+find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
+find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+find_program(SONICVOLUME_XVFB Xvfb REQUIRED)
+
+# Installs this build into a temporary prefix (removed afterwards) and runs the README's and
+# the package docstring's pvpython examples from there (run_install.py). The examples make a
+# legend, which creates a render view: under Xvfb (Debian's VTK needs an X server for views).
+add_test(NAME Install.Tree
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/run_install.py"
+          "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}"
+          "${PVPYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh"
+          "${SONICVOLUME_XVFB}" "${CMAKE_CURRENT_BINARY_DIR}/install")
+set_tests_properties(Install.Tree PROPERTIES LABELS "Install" TIMEOUT 600)
+
+add_test(NAME Install.Version
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_version.py"
+          "${PROJECT_VERSION}" "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(Install.Version PROPERTIES LABELS "Install" TIMEOUT 120
+  ENVIRONMENT "PV_PLUGIN_PATH=;PYTHONPATH=")

@@ -7,15 +7,17 @@
 #   bash setup.sh sanitize  install packages, build the core, the Filters module and their tests
 #                        with AddressSanitizer + UndefinedBehaviorSanitizer in build-sanitize/
 #                        and run them with ctest (any sanitizer report fails)
+#   bash setup.sh server install packages, build the server-only plugin (-DSONICVOLUME_BUILD_GUI=OFF:
+#                        no Qt, no OpenAL) in build-server/ and check it (ldd, a ray in pvbatch)
 # Environment: BUILD_DIR (default ./build), OUT_DIR (default ./out), JOBS (default nproc),
-# SANITIZE_BUILD_DIR (default ./build-sanitize).
+# SANITIZE_BUILD_DIR (default ./build-sanitize), SERVER_BUILD_DIR (default ./build-server).
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")"
 ACTION="${1:-build}"
 case "$ACTION" in
-  deps|build|demo|test|sanitize) ;;
-  *) echo "usage: bash setup.sh [deps|build|demo|test|sanitize]" >&2; exit 2 ;;
+  deps|build|demo|test|sanitize|server) ;;
+  *) echo "usage: bash setup.sh [deps|build|demo|test|sanitize|server]" >&2; exit 2 ;;
 esac
 BUILD_DIR="${BUILD_DIR:-$PWD/build}"
 OUT_DIR="${OUT_DIR:-$PWD/out}"
@@ -74,6 +76,18 @@ if [ "$ACTION" = sanitize ]; then
     -DCMAKE_C_FLAGS_DEBUG="-O1 -g" -DSONICVOLUME_SANITIZE=ON
   cmake --build "$SANITIZE_BUILD_DIR" -j "$JOBS"
   ctest --test-dir "$SANITIZE_BUILD_DIR" --output-on-failure -j "$JOBS"
+  exit 0
+fi
+
+if [ "$ACTION" = server ]; then
+  # The plugin a pvserver loads when the client has its own full build: the filters and their
+  # proxies only. Its own folder, no tests (the GoogleTest layers are the full build's).
+  SERVER_BUILD_DIR="${SERVER_BUILD_DIR:-$PWD/build-server}"
+  echo "setup.sh: configuring and building the server-only plugin in $SERVER_BUILD_DIR"
+  cmake -S . -B "$SERVER_BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DSONICVOLUME_BUILD_GUI=OFF \
+    -DBUILD_TESTING=OFF
+  cmake --build "$SERVER_BUILD_DIR" -j "$JOBS"
+  python3 Testing/Install/check_server_only.py "$SERVER_BUILD_DIR" "$(command -v pvbatch)"
   exit 0
 fi
 

@@ -87,7 +87,16 @@ if [ "$ACTION" = server ]; then
   cmake -S . -B "$SERVER_BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DSONICVOLUME_BUILD_GUI=OFF \
     -DBUILD_TESTING=OFF
   cmake --build "$SERVER_BUILD_DIR" -j "$JOBS"
-  python3 Testing/Install/check_server_only.py "$SERVER_BUILD_DIR" "$(command -v pvbatch)"
+  /usr/bin/python3 Testing/Install/check_server_only.py "$SERVER_BUILD_DIR" "$(command -v pvbatch)"
+  # With a full build beside it (bash setup.sh build): a pvserver with the server-only plugin
+  # and a client with the full one, the audio compared with a builtin session's.
+  FULL_PLUGIN="$BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so"
+  if [ -f "$FULL_PLUGIN" ]; then
+    SONICVOLUME_SERVER_PLUGIN="$SERVER_BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so" \
+      /usr/bin/python3 Testing/ClientServer/run_client_server.py "$(command -v pvserver)" \
+      "$(command -v pvpython)" "$(command -v mpiexec)" "$FULL_PLUGIN" \
+      "$SERVER_BUILD_DIR/client-server-check" 1
+  fi
   exit 0
 fi
 

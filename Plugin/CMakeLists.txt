@@ -31,14 +31,18 @@ if (SONICVOLUME_BUILD_GUI)
     pqTransportPanel.h)
 endif ()
 
-# The player: its module and proxy only where sound is played.
+# The player's module (vtkSonicAudioPlayer, OpenAL) only where sound is played. Its proxy
+# definition, XML/SonicPlayback.xml, is in every build: ParaView keeps proxy definitions on the
+# server (a client's own plugin XML is ignored in a client-server session), so a client with
+# the full plugin can create its client-only AudioPlayer only if the server's plugin, even a
+# server-only one, defines it. The server never instantiates it (processes="client").
 set(_sonic_player_modules)
 set(_sonic_player_module_files)
-set(_sonic_player_xml)
+set(SONICVOLUME_HAS_PLAYBACK_PY False)
 if (SONICVOLUME_BUILD_PLAYBACK)
   set(_sonic_player_modules SonicVolume::Player)
   set(_sonic_player_module_files "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/Player/vtk.module")
-  set(_sonic_player_xml "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")
+  set(SONICVOLUME_HAS_PLAYBACK_PY True)
 endif ()
 
 # The filters' proxies: the shared MIDI mapping block (XML/MIDIMappingSubProxy.xml.in) is put
@@ -69,7 +73,7 @@ endforeach ()
 
 # The pvpython package, embedded (PYTHON_MODULES): once the plugin is loaded, `import
 # sonicvolume` works with no sys.path edit (ParaView's import hook serves the modules). It is
-# staged in the build folder with _version.py configured from project(VERSION), and
+# staged in the build folder with _build.py configured (project(VERSION), playback or not), and
 # paraview_add_plugin names PYTHON_MODULES by their path relative to CMAKE_CURRENT_SOURCE_DIR
 # (sonicvolume/audio.py -> sonicvolume.audio), so the staging folder, this directory's binary
 # folder (CMake accepts it where the function sets directory properties), stands in for it
@@ -78,14 +82,14 @@ set(_sonic_python_src "${CMAKE_CURRENT_SOURCE_DIR}/Python/sonicvolume")
 set(_sonic_python_stage "${CMAKE_CURRENT_BINARY_DIR}")
 file(GLOB _sonic_python_files RELATIVE "${_sonic_python_src}" CONFIGURE_DEPENDS
   "${_sonic_python_src}/*.py")
-set(_sonic_python_modules sonicvolume/_version.py)
+set(_sonic_python_modules sonicvolume/_build.py)
 foreach (file IN LISTS _sonic_python_files)
   configure_file("${_sonic_python_src}/${file}" "${_sonic_python_stage}/sonicvolume/${file}"
     COPYONLY)
   list(APPEND _sonic_python_modules "sonicvolume/${file}")
 endforeach ()
-configure_file("${_sonic_python_src}/_version.py.in"
-  "${_sonic_python_stage}/sonicvolume/_version.py" @ONLY)
+configure_file("${_sonic_python_src}/_build.py.in"
+  "${_sonic_python_stage}/sonicvolume/_build.py" @ONLY)
 set(SONICVOLUME_PYTHON_STAGE "${_sonic_python_stage}" CACHE INTERNAL
   "The staged sonicvolume package's parent folder (what the plugin embeds)")
 
@@ -110,7 +114,7 @@ paraview_add_plugin(SonicVolume
     "${_sonic_plugin_source_dir}/../XML/SonicWriters.xml"
     "${_sonic_plugin_source_dir}/../XML/VortexDetection.xml"
     "${_sonic_plugin_source_dir}/../XML/VortexLattice.xml"
-    ${_sonic_player_xml})
+    "${_sonic_plugin_source_dir}/../XML/SonicPlayback.xml")
 set(CMAKE_CURRENT_SOURCE_DIR "${_sonic_plugin_source_dir}")
 
 if (SONICVOLUME_BUILD_GUI)

@@ -1,6 +1,6 @@
 """pvpython side of the client-server tests (run by run_client_server.py).
 
-Usage: pvpython --dr cs_client.py PLUGIN.so OUTDIR MODE [PORT]
+Usage: pvpython --dr cs_client.py PLUGIN.so OUTDIR MODE [PORT [SERVER_PLUGIN.so]]
   builtin     the reference: a builtin session sonifies the ray; OUTDIR/builtin.npy
   remote      connects to the pvserver on localhost:PORT, loads the plugin on both sides with
               sonicvolume.load_plugin(), sonifies the ray on the server, fetches the audio
@@ -19,6 +19,7 @@ import numpy as np
 
 plugin, outdir, mode = sys.argv[1:4]
 port = int(sys.argv[4]) if len(sys.argv) > 4 else 0
+server_plugin = sys.argv[5] if len(sys.argv) > 5 else None  # default: the client's file
 os.makedirs(outdir, exist_ok=True)
 
 from paraview import servermanager  # noqa: E402
@@ -68,7 +69,7 @@ if mode == "clientonly":
               "the error does not name the server side: %s" % text)
     finish()
 
-sonicvolume.load_plugin(ns=globals())  # the server side too, when connected
+sonicvolume.load_plugin(ns=globals(), server_path=server_plugin)  # the server too, if connected
 
 plm = servermanager.vtkSMProxyManager.GetProxyManager().GetPluginManager()
 infos = [("client", plm.GetLocalInformation())]

@@ -2,6 +2,8 @@
 waits until it listens, runs cs_client.py against it and compares with a builtin session.
 
 Usage: python3 run_client_server.py PVSERVER PVPYTHON MPIEXEC PLUGIN.so WORKDIR RANKS [clientonly]
+With SONICVOLUME_SERVER_PLUGIN set (bash setup.sh server), the server loads that plugin (a
+server-only build) and the client PLUGIN.so, as a deployment with two builds does.
 
 Tolerance of the comparison, sample for sample, of the server's audio with the builtin one:
 - 1 rank: bit-identical. The server runs the same plugin binary on the same data on the same
@@ -95,8 +97,12 @@ def stop_server(server):
             pass
 
 
+server_plugin = os.environ.get("SONICVOLUME_SERVER_PLUGIN", "")
+
+
 def run_client(mode, port, env=None):
-    return subprocess.run([pvpython, "--dr", client, plugin, work, mode, str(port)],
+    extra = [server_plugin] if server_plugin and mode == "remote" else []
+    return subprocess.run([pvpython, "--dr", client, plugin, work, mode, str(port)] + extra,
                           timeout=300, env=env).returncode
 
 

@@ -1,7 +1,7 @@
 """Checks a server-only build (-DSONICVOLUME_BUILD_GUI=OFF): the plugin and its libraries link
 no Qt, no ParaView GUI (pq) library, no OpenAL and no RtMidi (ldd), there is no player module,
 and pvbatch can load the plugin and sonify a ray with it (the server's job), while the
-client-side AudioPlayer proxy is absent.
+embedded package knows the build has no player and refuses to create one.
 
 Usage: python3 check_server_only.py BUILD_DIR PVBATCH     (run by `bash setup.sh server`)
 """
@@ -48,9 +48,13 @@ import sonicvolume
 ray = RaySonification(Input=Wavelet(), Scalars=["POINTS", "RTData"],
                       Point1=[-10, 0, 0], Point2=[10, 0, 0], TotalDuration=0.2)
 mono = np.asarray(dsa.WrapDataObject(servermanager.Fetch(ray, 0, idx=0)).RowData["Mono"])
-player = servermanager.ProxyManager().SMProxyManager.NewProxy("sonicvolume_players", "AudioPlayer")
+try:
+    sonicvolume.player()
+    refused = "no"
+except RuntimeError as error:
+    refused = "yes" if "no player" in str(error) else "other"
 print("samples", len(mono), "peak %.3f" % float(np.max(np.abs(mono))),
-      "player", player is not None, "version", sonicvolume.__version__)
+      "playback", sonicvolume.HAS_PLAYBACK, "refused", refused, "version", sonicvolume.__version__)
 '''
 with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as f:
     f.write(script)
@@ -60,12 +64,15 @@ try:
 finally:
     os.remove(f.name)
 print(run.stdout[-2000:])
-match = re.search(r"samples (\d+) peak ([0-9.]+) player (\w+)", run.stdout)
+match = re.search(r"samples (\d+) peak ([0-9.]+) playback (\w+) refused (\w+)", run.stdout)
 check(run.returncode == 0 and match is not None, "pvbatch ran a ray with the server-only plugin")
 if match:
     # 0.2 s at the default 48 kHz; the Wavelet's ray is far from silent.
     check(int(match.group(1)) == 9600 and float(match.group(2)) > 0.01,
           "the ray's audio: %s samples, peak %s" % (match.group(1), match.group(2)))
-    check(match.group(3) == "False", "no AudioPlayer proxy on the server side")
+    # The AudioPlayer's definition ships in every build (ParaView keeps definitions on the
+    # server); its class does not, and the package says so instead of creating it.
+    check(match.group(3) == "False" and match.group(4) == "yes",
+          "the package knows there is no player and sonicvolume.player() refuses clearly")
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

@@ -19,7 +19,7 @@ import os
 import re
 
 __all__ = ["load_plugin", "piano_annotations", "piano_colors", "apply_piano_legend",
-           "__version__"]
+           "__version__", "HAS_PLAYBACK"]
 
 PLUGIN_NAME = "SonicVolume"
 
@@ -35,11 +35,13 @@ def _checkout_version():
 
 
 try:
-    # Configured by CMake from project(VERSION): the copy the plugin embeds.
-    from ._version import __version__
+    # Configured by CMake: the copy the plugin embeds knows its build.
+    from ._build import HAS_PLAYBACK, __version__
 except ImportError:
-    # Imported from the source tree (Plugin/Python on sys.path, as the tests and demos do).
+    # Imported from the source tree (Plugin/Python on sys.path, as the tests and demos do,
+    # with the full build): the checkout's project(VERSION).
     __version__ = _checkout_version()
+    HAS_PLAYBACK = True
 
 _NOTE_NAMES = ["C", "C#", "D", "D#", "E", "F", "F#", "G", "G#", "A", "A#", "B"]
 

@@ -38,6 +38,11 @@ def player():
     """The session's AudioPlayer proxy (created on first use; client side only)."""
     global _PLAYER
     from paraview import servermanager
+    from . import HAS_PLAYBACK
+    if not HAS_PLAYBACK:
+        # The proxy is defined (its XML ships in every build) but its class is not built in.
+        raise RuntimeError("this SonicVolume build has no player (a server-only build, "
+                           "SONICVOLUME_BUILD_PLAYBACK=OFF): play on a client with the full plugin")
     if _PLAYER is None:
         pxm = servermanager.ProxyManager()
         sm = pxm.SMProxyManager.NewProxy("sonicvolume_players", "AudioPlayer")
@@ -74,6 +79,10 @@ def play(source, port=0, loop=False, gain=1.0, wait=False, device="", timeout=No
     if pm.GetProcessType() == pm.PROCESS_BATCH:
         _say("pvbatch plays no sound (batch runs have no listener); " + _wav_hint())
         return None
+    from . import HAS_PLAYBACK
+    if not HAS_PLAYBACK:
+        _say("this SonicVolume build has no player (server-only); " + _wav_hint())
+        return None
     # The filter gathers its result on the first rank: fetch that rank's output.
     table = servermanager.Fetch(source, 0, idx=port)
     p = player()
@@ -105,6 +114,10 @@ def play_notes(keys, seconds=0.6, a4=440.0, wait=False, device=""):
     pm = servermanager.vtkProcessModule
     if pm.GetProcessType() == pm.PROCESS_BATCH:
         _say("pvbatch plays no sound (batch runs have no listener).")
+        return None
+    from . import HAS_PLAYBACK
+    if not HAS_PLAYBACK:
+        _say("this SonicVolume build has no player (server-only).")
         return None
     p = player()
     sm = p.SMProxy

@@ -1,7 +1,7 @@
 # The ParaView plugin SonicVolume: the SonicVolume::Filters module and its proxies (what the
-# server runs), the client-side AudioPlayer proxy (module SonicVolume::Player, with
-# SONICVOLUME_BUILD_PLAYBACK), the "Sonification" dock (Qt, with SONICVOLUME_BUILD_GUI) that
-# drives them, and the pvpython package sonicvolume, embedded in the plugin.
+# server runs), the client-side AudioPlayer proxy (its class in the module SonicVolume::Player,
+# with SONICVOLUME_BUILD_PLAYBACK), the "Sonification" dock (Qt, with SONICVOLUME_BUILD_GUI)
+# that drives them, and the pvpython package sonicvolume, embedded in the plugin.
 set(_sonic_gui_sources)
 if (SONICVOLUME_BUILD_GUI)
   find_package(Qt5 REQUIRED COMPONENTS Widgets)
@@ -90,8 +90,6 @@ foreach (file IN LISTS _sonic_python_files)
 endforeach ()
 configure_file("${_sonic_python_src}/_build.py.in"
   "${_sonic_python_stage}/sonicvolume/_build.py" @ONLY)
-set(SONICVOLUME_PYTHON_STAGE "${_sonic_python_stage}" CACHE INTERNAL
-  "The staged sonicvolume package's parent folder (what the plugin embeds)")
 
 set(_sonic_plugin_source_dir "${CMAKE_CURRENT_SOURCE_DIR}")
 set(CMAKE_CURRENT_SOURCE_DIR "${_sonic_python_stage}")

@@ -6,9 +6,10 @@ Usage: pvpython --dr cs_client.py PLUGIN.so OUTDIR MODE [PORT [SERVER_PLUGIN.so]
               sonicvolume.load_plugin(), sonifies the ray on the server, fetches the audio
               (OUTDIR/remote.npy), plays it on this client through OpenAL's loopback device,
               then through the wave-file backend (ALSOFT_CONF) into OUTDIR/played.wav
-  clientonly  negative control: connected, the plugin loaded on this client only; creating
-              the filter must fail with ParaView's message, and sonicvolume.load_plugin with
-              a server path that does not exist must raise an error naming the server
+  clientonly  negative control: connected, the plugin loaded on this client only; the server
+              reports it missing, no filter is defined (the constructors do not exist), and
+              sonicvolume.load_plugin with a server path that does not exist raises an error
+              naming the server
 
 The sonicvolume package is imported from the plugin (PYTHON_MODULES), never from sys.path.
 """
@@ -58,6 +59,10 @@ if mode == "clientonly":
     on_server = [info.GetPluginLoaded(i) for i in range(info.GetNumberOfPlugins())
                  if info.GetPluginName(i) == "SonicVolume"]
     check(on_server in ([], [False]), "the server reports SonicVolume loaded: %s" % on_server)
+    # ParaView keeps proxy definitions on the server: a client-only load defines no filter
+    # (in a script, RaySonification is a NameError; in the GUI, no menu entry).
+    check("RaySonification" not in globals() and "MIDIField" not in globals(),
+          "the filters' constructors exist though the server lacks the plugin")
     try:
         sonicvolume.load_plugin(plugin, ns=globals(),
                                 server_path="/nonexistent/SonicVolume/SonicVolume.so")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SonicVolume set-up, the one script that installs anything. On a fresh Debian bookworm:
 #   bash setup.sh demo   install packages, build, run the demo (out/: .vti files, screenshot)
-#   bash setup.sh test   install packages, build, run the whole test suite with ctest
+#   bash setup.sh test   install packages, build, run the whole test suite with ctest, then
+#                        the server-only build and its checks (as `server`)
 #   bash setup.sh build  install packages and build only
 #   bash setup.sh deps   install packages only
 #   bash setup.sh sanitize  install packages, build the core, the Filters module and their tests
@@ -79,24 +80,30 @@ if [ "$ACTION" = sanitize ]; then
   exit 0
 fi
 
-if [ "$ACTION" = server ]; then
-  # The plugin a pvserver loads when the client has its own full build: the filters and their
-  # proxies only. Its own folder, no tests (the GoogleTest layers are the full build's).
+# The plugin a pvserver loads when the client has its own full build: the filters and their
+# proxies only (-DSONICVOLUME_BUILD_GUI=OFF: no Qt, no OpenAL), in its own folder without tests
+# (the GoogleTest layers are the full build's), checked with ldd and a ray in pvbatch; with a
+# full build beside it, a pvserver with this plugin serves a client with the full one and the
+# audio is compared with a builtin session's. Measured from scratch (no compiler cache):
+# configure 10 s and build 158 s of CPU, so about 1.5 min on 2 idle cores; `test` runs it too.
+server_only() {
   SERVER_BUILD_DIR="${SERVER_BUILD_DIR:-$PWD/build-server}"
   echo "setup.sh: configuring and building the server-only plugin in $SERVER_BUILD_DIR"
   cmake -S . -B "$SERVER_BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DSONICVOLUME_BUILD_GUI=OFF \
     -DBUILD_TESTING=OFF
   cmake --build "$SERVER_BUILD_DIR" -j "$JOBS"
   /usr/bin/python3 Testing/Install/check_server_only.py "$SERVER_BUILD_DIR" "$(command -v pvbatch)"
-  # With a full build beside it (bash setup.sh build): a pvserver with the server-only plugin
-  # and a client with the full one, the audio compared with a builtin session's.
-  FULL_PLUGIN="$BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so"
-  if [ -f "$FULL_PLUGIN" ]; then
+  local full_plugin="$BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so"
+  if [ -f "$full_plugin" ]; then
     SONICVOLUME_SERVER_PLUGIN="$SERVER_BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so" \
       /usr/bin/python3 Testing/ClientServer/run_client_server.py "$(command -v pvserver)" \
-      "$(command -v pvpython)" "$(command -v mpiexec)" "$FULL_PLUGIN" \
+      "$(command -v pvpython)" "$(command -v mpiexec)" "$full_plugin" \
       "$SERVER_BUILD_DIR/client-server-check" 1
   fi
+}
+
+if [ "$ACTION" = server ]; then
+  server_only
   exit 0
 fi
 
@@ -113,5 +120,6 @@ case "$ACTION" in
     ;;
   test)
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    server_only
     ;;
 esac

@@ -1,21 +1,24 @@
 #!/usr/bin/env bash
 # SonicVolume set-up, the one script that installs anything. On a fresh Debian bookworm:
 #   bash setup.sh demo   install packages, build, run the demo (out/: .vti files, screenshot)
-#   bash setup.sh test   install packages, build, run the whole test suite with ctest
+#   bash setup.sh test   install packages, build, run the whole test suite with ctest, then
+#                        the server-only build and its checks (as `server`)
 #   bash setup.sh build  install packages and build only
 #   bash setup.sh deps   install packages only
 #   bash setup.sh sanitize  install packages, build the core, the Filters module and their tests
 #                        with AddressSanitizer + UndefinedBehaviorSanitizer in build-sanitize/
 #                        and run them with ctest (any sanitizer report fails)
+#   bash setup.sh server install packages, build the server-only plugin (-DSONICVOLUME_BUILD_GUI=OFF:
+#                        no Qt, no OpenAL) in build-server/ and check it (ldd, a ray in pvbatch)
 # Environment: BUILD_DIR (default ./build), OUT_DIR (default ./out), JOBS (default nproc),
-# SANITIZE_BUILD_DIR (default ./build-sanitize).
+# SANITIZE_BUILD_DIR (default ./build-sanitize), SERVER_BUILD_DIR (default ./build-server).
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")"
 ACTION="${1:-build}"
 case "$ACTION" in
-  deps|build|demo|test|sanitize) ;;
-  *) echo "usage: bash setup.sh [deps|build|demo|test|sanitize]" >&2; exit 2 ;;
+  deps|build|demo|test|sanitize|server) ;;
+  *) echo "usage: bash setup.sh [deps|build|demo|test|sanitize|server]" >&2; exit 2 ;;
 esac
 BUILD_DIR="${BUILD_DIR:-$PWD/build}"
 OUT_DIR="${OUT_DIR:-$PWD/out}"
@@ -79,6 +82,33 @@ if [ "$ACTION" = sanitize ]; then
   exit 0
 fi
 
+# The plugin a pvserver loads when the client has its own full build: the filters and their
+# proxies only (-DSONICVOLUME_BUILD_GUI=OFF: no Qt, no OpenAL), in its own folder without tests
+# (the GoogleTest layers are the full build's), checked with ldd and a ray in pvbatch; with a
+# full build beside it, a pvserver with this plugin serves a client with the full one and the
+# audio is compared with a builtin session's. Measured from scratch (no compiler cache):
+# configure 10 s and build 158 s of CPU, so about 1.5 min on 2 idle cores; `test` runs it too.
+server_only() {
+  SERVER_BUILD_DIR="${SERVER_BUILD_DIR:-$PWD/build-server}"
+  echo "setup.sh: configuring and building the server-only plugin in $SERVER_BUILD_DIR"
+  cmake -S . -B "$SERVER_BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DSONICVOLUME_BUILD_GUI=OFF \
+    -DBUILD_TESTING=OFF
+  cmake --build "$SERVER_BUILD_DIR" -j "$JOBS"
+  /usr/bin/python3 Testing/Install/check_server_only.py "$SERVER_BUILD_DIR" "$(command -v pvbatch)"
+  local full_plugin="$BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so"
+  if [ -f "$full_plugin" ]; then
+    SONICVOLUME_SERVER_PLUGIN="$SERVER_BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so" \
+      /usr/bin/python3 Testing/ClientServer/run_client_server.py "$(command -v pvserver)" \
+      "$(command -v pvpython)" "$(command -v mpiexec)" "$full_plugin" \
+      "$SERVER_BUILD_DIR/client-server-check" 1
+  fi
+}
+
+if [ "$ACTION" = server ]; then
+  server_only
+  exit 0
+fi
+
 echo "setup.sh: configuring and building in $BUILD_DIR"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD_DIR" -j "$JOBS"
@@ -92,5 +122,6 @@ case "$ACTION" in
     ;;
   test)
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    server_only
     ;;
 esac

@@ -637,6 +637,10 @@ int vtkRaySonification::RequestData(
     return 0;
   }
   scan.ReleaseAudio();
+  // The audio carries the mapping too, so what reads only the audio (the Spectrogram's note
+  // lines, a saved table) knows the keys it was made of.
+  sonicvolume::adapter::RecordMapping(
+    scan.Mapping(), internal.ArrayName.c_str(), 0, audio->GetFieldData());
   sonicvolume::adapter::WriteModalSegments(segments, modeTable, scan, internal.ArrayName.c_str());
   const int columns = std::max(1, this->MatrixColumns);
   if (!sonicvolume::adapter::WriteSoundMatrix(

@@ -161,8 +161,17 @@ peak = int(np.argmax(ray0[:, frame]))
 check(abs(peak * bin_hz - hz[longest]) <= bin_hz / 2,
       "spectrogram peak %.1f Hz at %.3f s, the mode sounds at %.1f Hz (bin %.2f Hz)"
       % (peak * bin_hz, frame * 512 / rate, hz[longest], bin_hz))
-check(lines.GetNumberOfCells() == 108, "%d note lines, expected 108 (keys 0..107 up to 4 kHz)"
-      % lines.GetNumberOfCells())
+# Note lines at the mapping's keys: the ray's audio records its mapping (MIDI_Keys), so the
+# lines are those keys up to 4 kHz, not every key of the band (108 lines, keys 0..107).
+audio_keys = servermanager.Fetch(ray, idx=0).GetFieldData().GetArray("MIDI_Keys")
+check(audio_keys is not None, "the ray's audio records no MIDI_Keys")
+if audio_keys is not None:
+    mapped = [int(audio_keys.GetTuple1(i)) for i in range(audio_keys.GetNumberOfTuples())]
+    expected = [k for k in mapped if 440.0 * 2 ** ((k - 69) / 12.0) <= 4000.0]
+    line_keys = sorted(set(int(lines.GetCellData().GetArray("MIDIKey").GetTuple1(c))
+                           for c in range(lines.GetNumberOfCells())))
+    check(0 < len(expected) < 108 and line_keys == sorted(set(expected)),
+          "note lines at keys %s, the mapping's keys up to 4 kHz are %s" % (line_keys, expected))
 
 # 5. The views the GUI opens after Apply (pqApplyBehavior asks the same controller): the
 # audio in a line chart, the modes in a spreadsheet, the segments and matrix where the user is.

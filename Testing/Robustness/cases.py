@@ -394,6 +394,8 @@ assert open(path, "rb").read() == b"keep"
 ''', errors=["1 to 9999999 Hz"])
 case("MIDI.RayIndexMissing", ray_ok() + '''
 path = os.path.join(W, "ray5.mid")
+if os.path.exists(path):  # left by an earlier run: the assertion is about this one
+    os.remove(path)
 SaveData(path, proxy=OutputPort(ray, 2), Tracks="One Ray", RayIndex=5)
 assert not os.path.exists(path), "a file was written for a ray that does not exist"
 ''', errors=["RayIndex 5 does not exist"])

@@ -97,7 +97,9 @@ set_tests_properties(Python.DockStateRoundTrip PROPERTIES TIMEOUT 120)
 
 # Issue 13: the audio writers (WAV with the extensible header, FLAC, Ogg Vorbis, only for
 # audio tables), the MIDI writer's track per ray, and the Spectrogram filter.
+# Under Xvfb: the last check shows the sound matrix in a render view.
 add_test(NAME Python.AudioWriters
-  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_audio_writers.py"
+  COMMAND "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}"
+          "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_audio_writers.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/audio_writers_output")
 set_tests_properties(Python.AudioWriters PROPERTIES TIMEOUT 120)

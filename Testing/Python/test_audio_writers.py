@@ -181,6 +181,19 @@ preferred = [controller.GetPreferredViewType(ray.SMProxy, port) for port in rang
 check(preferred == ["XYChartView", None, "SpreadSheetView", None],
       "preferred views of Ray Sonification's ports: %s" % preferred)
 
+# The one-ray sound matrix (256 x 1 x 1) shown in a render view is a surface: the default Slice
+# representation of an image logs "Incorrect dimensionality" for a one-row image on every render.
+from paraview.vtk.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow  # noqa: E402
+messages = vtkStringOutputWindow()
+previous = vtkOutputWindow.GetInstance()
+vtkOutputWindow.SetInstance(messages)
+view = CreateRenderView()
+matrix_display = Show(OutputPort(ray, 3), view)
+Render(view)
+vtkOutputWindow.SetInstance(previous)
+check(matrix_display.Representation == "Surface" and "dimensionality" not in messages.GetOutput(),
+      "sound matrix shown as %s, messages: %s" % (matrix_display.Representation, messages.GetOutput()))
+
 if failures:
     print("%d failure(s)" % len(failures))
     sys.exit(1)

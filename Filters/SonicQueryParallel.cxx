@@ -35,23 +35,10 @@ namespace
 {
 using sonicvolume::GridLineScan;
 using sonicvolume::KeyRule;
+using sonicvolume::adapter::QueryKeyOf;
 using sonicvolume::PieceRuns;
 using sonicvolume::ScanLineSet;
 using sonicvolume::UnknownKey;
-
-template <typename TupleRangeT>
-inline int KeyOf(const TupleRangeT& tuples, vtkIdType id, const KeyRule& rule)
-{
-  using ValueT = typename TupleRangeT::ComponentType;
-  if constexpr (std::is_integral<ValueT>::value)
-  {
-    if (rule.existing)
-    {
-      return KeyRule::FromInteger(static_cast<ValueT>(tuples[id][rule.component]));
-    }
-  }
-  return rule.FromValue(sonicvolume::adapter::ScalarOf(tuples, id, rule.component));
-}
 
 // Where an image piece lies in the whole extent. Samples are points, or cells for cell data
 // (at least one per axis, as GridLineScan counts them); indices are whole-grid indices.
@@ -176,7 +163,7 @@ void SampleImage(const TupleRangeT& tuples, const ImagePiece& piece,
   mark = piece.LocalOf(whole.NearestId(x), piece.wholeSamples, piece.samples);
   if (!trilinear)
   {
-    key = mark < 0 ? UnknownKey : KeyOf(tuples, static_cast<vtkIdType>(mark), rule);
+    key = mark < 0 ? UnknownKey : QueryKeyOf(tuples, static_cast<vtkIdType>(mark), rule);
     return;
   }
   bool held = true;
@@ -290,7 +277,8 @@ struct PieceSampler
         const std::int64_t base = local.Base(r);
         for (std::int64_t j = 0; j < ns; ++j)
         {
-          keys[j] = KeyOf(tuples, static_cast<vtkIdType>(base + j * local.stride[local.axis]), this->Rule);
+          const auto id = static_cast<vtkIdType>(base + j * local.stride[local.axis]);
+          keys[j] = QueryKeyOf(tuples, id, this->Rule);
         }
         const std::int64_t ray = (r % nu + piece.offset[whole.u]) +
           whole.dims[whole.u] * (r / nu + piece.offset[whole.v]);

@@ -27,6 +27,7 @@ namespace
 {
 using sonicvolume::GridLineScan;
 using sonicvolume::KeyRule;
+using sonicvolume::adapter::QueryKeyOf;
 using sonicvolume::ScanLineSet;
 
 // Rays scanned together along the grid lines of image data, so that reading the samples of
@@ -97,21 +98,6 @@ void RunBatched(vtkIdType n, double samples, ScanContext& context,
   }
 }
 
-template <typename TupleRangeT>
-inline int KeyAt(const TupleRangeT& tuples, vtkIdType id, const KeyRule& rule)
-{
-  using ValueT = typename TupleRangeT::ComponentType;
-  if constexpr (std::is_integral<ValueT>::value)
-  {
-    if (rule.existing)
-    {
-      // Integer keys (MIDI Field's signed char MIDIKey): no conversion to double.
-      return KeyRule::FromInteger(static_cast<ValueT>(tuples[id][rule.component]));
-    }
-  }
-  return rule.FromValue(sonicvolume::adapter::ScalarOf(tuples, id, rule.component));
-}
-
 // ---- grid lines of image data ------------------------------------------------------------
 
 // keys[r * ns + j] = the key of sample j of ray r, for `count` rays starting at tuple `base`,
@@ -129,7 +115,7 @@ void GatherGroup(const TupleRangeT& tuples, const KeyRule rule, const vtkIdType 
     KeyT* __restrict column = keys + j;
     for (vtkIdType r = 0; r < count; ++r)
     {
-      column[r * ns] = static_cast<KeyT>(KeyAt(tuples, id + r * strideU, rule));
+      column[r * ns] = static_cast<KeyT>(QueryKeyOf(tuples, id + r * strideU, rule));
     }
   }
 }
@@ -286,7 +272,7 @@ struct ImageLineWorker
             const double x[3] = { i0[0] + t * di[0], i0[1] + t * di[1], i0[2] + t * di[2] };
             s.Marks[k] = grid.NearestId(x);
             s.Keys[k] = trilinear ? rule.FromValue(grid.Trilinear(x, valueAt))
-                                  : KeyAt(tuples, static_cast<vtkIdType>(s.Marks[k]), rule);
+                                  : QueryKeyOf(tuples, static_cast<vtkIdType>(s.Marks[k]), rule);
           }
           s.Collector.MatchLine(
             pattern, s.Keys.data(), ns, line, s.T.data(), p0, lines.dir, s.Marks.data());

@@ -7,9 +7,11 @@
 #define SonicQueryScan_h
 
 #include "PatternScan.h"
+#include "SonicFieldAccess.h" // ScalarOf
 
 #include <functional>
 #include <string>
+#include <type_traits>
 
 class vtkDataArray;
 class vtkDataSet;
@@ -18,6 +20,23 @@ namespace sonicvolume
 {
 namespace adapter
 {
+
+/// The query key of tuple `id` of a tuple range: integer keys (MIDI Field's signed char
+/// MIDIKey) taken as they are, with no round trip through double; other values mapped by
+/// `rule`. Shared by the serial scan and the distributed one, which must agree key for key.
+template <typename TupleRangeT>
+inline int QueryKeyOf(const TupleRangeT& tuples, vtkIdType id, const KeyRule& rule)
+{
+  using ValueT = typename TupleRangeT::ComponentType;
+  if constexpr (std::is_integral<ValueT>::value)
+  {
+    if (rule.existing)
+    {
+      return KeyRule::FromInteger(static_cast<ValueT>(tuples[id][rule.component]));
+    }
+  }
+  return rule.FromValue(ScalarOf(tuples, id, rule.component));
+}
 
 /// How the query scans.
 struct QueryScanSettings

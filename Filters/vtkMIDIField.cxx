@@ -311,7 +311,8 @@ int vtkMIDIField::RequestData(
       double range[2];
       sonicvolume::adapter::MappingHolder::RangeSource source;
       std::string ignored;
-      this->Mapping->ResolveRange(nullptr, 0, sonicvolume::adapter::ParallelController(), range, source, ignored);
+      this->Mapping->ResolveRange(
+        nullptr, 0, sonicvolume::adapter::ParallelController(), range, source, ignored);
       return 1;
     }
     vtkWarningMacro("MIDI Field: the input is empty; nothing to map.");

@@ -34,6 +34,24 @@ struct WavSpec
   std::vector<double> amplitudes; // one per channel
 };
 
+// One 440 Hz sine per amplitude (the header's formula), `frames` samples at `rate`.
+std::vector<std::vector<float>> SineChannels(
+  const std::vector<double>& amplitudes, int frames, int rate)
+{
+  const double pi = 3.14159265358979323846;
+  std::vector<std::vector<float>> channels;
+  for (double amplitude : amplitudes)
+  {
+    std::vector<float> samples(static_cast<std::size_t>(frames));
+    for (int n = 0; n < frames; ++n)
+    {
+      samples[n] = static_cast<float>(amplitude * std::sin(2.0 * pi * 440.0 * n / rate));
+    }
+    channels.push_back(std::move(samples));
+  }
+  return channels;
+}
+
 std::vector<Mode> MidiModes()
 {
   const auto mode = [](double onset, double duration, int key, double amplitude) {
@@ -65,7 +83,6 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::string dir = argv[1];
-  const double pi = 3.14159265358979323846;
   const std::vector<WavSpec> specs = {
     { "sine_pcm16_mono.wav", WavEncoding::PCM16, 44100, 11025, { 0.5 } },
     { "sine_pcm16_stereo.wav", WavEncoding::PCM16, 48000, 24000, { 0.5, 0.25 } },
@@ -75,16 +92,8 @@ int main(int argc, char* argv[])
   std::string error;
   for (const WavSpec& spec : specs)
   {
-    std::vector<std::vector<float>> channels;
-    for (double amplitude : spec.amplitudes)
-    {
-      std::vector<float> samples(static_cast<std::size_t>(spec.frames));
-      for (int n = 0; n < spec.frames; ++n)
-      {
-        samples[n] = static_cast<float>(amplitude * std::sin(2.0 * pi * 440.0 * n / spec.rate));
-      }
-      channels.push_back(std::move(samples));
-    }
+    const std::vector<std::vector<float>> channels =
+      SineChannels(spec.amplitudes, spec.frames, spec.rate);
     const std::string path = dir + "/" + spec.name;
     if (!WriteWav(path, channels, spec.rate, spec.encoding, error))
     {
@@ -116,16 +125,8 @@ int main(int argc, char* argv[])
   };
   for (const FormatSpec& spec : formats)
   {
-    std::vector<std::vector<float>> channels;
-    for (double amplitude : spec.amplitudes)
-    {
-      std::vector<float> samples(static_cast<std::size_t>(spec.frames));
-      for (int n = 0; n < spec.frames; ++n)
-      {
-        samples[n] = static_cast<float>(amplitude * std::sin(2.0 * pi * 440.0 * n / spec.rate));
-      }
-      channels.push_back(std::move(samples));
-    }
+    const std::vector<std::vector<float>> channels =
+      SineChannels(spec.amplitudes, spec.frames, spec.rate);
     AudioFileSettings settings;
     settings.container = spec.container;
     settings.encoding = spec.encoding;

@@ -4,6 +4,7 @@
 // keys of rays to match records and highlighted samples, with patterns planted at known
 // samples. Plain C++17 and GoogleTest; no VTK.
 #include "PatternScan.h"
+#include "PreparedPatternFor.h"
 #include "RayMarch.h"
 
 #include <gtest/gtest.h>
@@ -25,20 +26,6 @@ double Dot(const double a[3], const double b[3])
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-PreparedPattern Prepare(const std::string& text, MatchMode mode = MatchMode::Exact, int tolerance = 0,
-  int minRun = 1)
-{
-  PatternQuerySettings s;
-  s.text = text;
-  s.mode = mode;
-  s.tolerance = tolerance;
-  s.minimumRunLength = minRun;
-  PreparedPattern p;
-  std::vector<std::string> warnings;
-  std::string error;
-  EXPECT_TRUE(PreparePattern(s, p, warnings, error)) << error;
-  return p;
-}
 } // namespace
 
 // ---- line clipping ---------------------------------------------------------------------------

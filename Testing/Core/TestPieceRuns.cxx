@@ -3,6 +3,7 @@
 // samples and samples no piece holds, must match exactly as the whole rays match serially.
 // Plain C++17 and GoogleTest; no VTK.
 #include "PatternScan.h"
+#include "PreparedPatternFor.h"
 
 #include <gtest/gtest.h>
 
@@ -15,20 +16,6 @@ using namespace sonicvolume;
 
 namespace
 {
-PreparedPattern Prepare(const std::string& text, MatchMode mode, int tolerance, int minRun)
-{
-  PatternQuerySettings s;
-  s.text = text;
-  s.mode = mode;
-  s.tolerance = tolerance;
-  s.minimumRunLength = minRun;
-  PreparedPattern p;
-  std::vector<std::string> warnings;
-  std::string error;
-  EXPECT_TRUE(PreparePattern(s, p, warnings, error)) << error;
-  return p;
-}
-
 // (ray, first, last, keys) of every match, in order: what the outputs are made of.
 std::vector<std::vector<std::int64_t>> Records(PatternScanResults& r, std::size_t m)
 {

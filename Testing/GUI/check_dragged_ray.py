@@ -12,11 +12,13 @@ clearly worse (by at least 0.1 below the moved ray's correlation), so a drag tha
 reach the audio fails.
 Usage: pvpython --dr check_dragged_ray.py PLUGIN.so STATE.pvsm PLAYED.wav WORKDIR"""
 import os
-import subprocess
 import sys
 
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sox_audio import rate_of, samples  # noqa: E402
 
 plugin, state, played, work = sys.argv[1:5]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -53,14 +55,7 @@ ray.Point1 = snapped
 snapped_wav = reference("snapped.wav")
 
 
-def samples(path, rate):
-    raw = subprocess.run(["sox", path, "-t", "f32", "-c", "1", "-r", str(rate), "-"],
-                         check=True, capture_output=True).stdout
-    return np.frombuffer(raw, dtype=np.float32).astype(np.float64)
-
-
-rate = int(subprocess.run(["soxi", "-r", played], check=True, capture_output=True,
-                          text=True).stdout)
+rate = rate_of(played)
 heard = samples(played, rate)
 if np.max(np.abs(heard)) == 0.0:
     print("FAIL: the played file is silent")

@@ -5,13 +5,15 @@ resampled with sox and aligned by cross-correlation; the played signal must matc
 (normalised correlation >= 0.95) and in level (the dock's default gain 0.8, within 10 %).
 Usage: pvpython --dr check_played_wave.py PLUGIN.so PLAYED.wav WORKDIR"""
 import os
-import subprocess
 import sys
 
 import numpy as np
 from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403
 from vtkmodules.numpy_interface import dataset_adapter as dsa
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sox_audio import rate_of, samples  # noqa: E402
 
 plugin, played, work = sys.argv[1:4]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -30,14 +32,7 @@ reference = os.path.join(work, "reference.wav")
 SaveData(reference, proxy=OutputPort(ray, 0), Encoding="Float 32-bit")
 
 
-def samples(path, rate):
-    raw = subprocess.run(["sox", path, "-t", "f32", "-c", "1", "-r", str(rate), "-"],
-                         check=True, capture_output=True).stdout
-    return np.frombuffer(raw, dtype=np.float32).astype(np.float64)
-
-
-rate = int(subprocess.run(["soxi", "-r", played], check=True, capture_output=True,
-                          text=True).stdout)
+rate = rate_of(played)
 # The played file is stereo with the mono ray in both channels: sox -c 1 averages them.
 heard = samples(played, rate)
 expected = samples(reference, rate)

@@ -78,6 +78,21 @@ double ShownMaximum(double maximumFrequency, double rate)
 }
 
 // The note lines: keys from the mapping recorded in the field data, or every key of the band.
+// The positive SampleRate an audio table carries in its field data (false when it has none):
+// RequestInformation sizes the image with it, RequestData refuses a table without it.
+bool AudioSampleRate(vtkTable* table, double& hz)
+{
+  auto* rate = table
+    ? vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("SampleRate"))
+    : nullptr;
+  if (!rate || rate->GetNumberOfTuples() < 1 || !(rate->GetTuple1(0) > 0.0))
+  {
+    return false;
+  }
+  hz = rate->GetTuple1(0);
+  return true;
+}
+
 void WriteNoteLines(vtkPolyData* lines, vtkFieldData* fd, int mode, double t0, double t1,
   double maxHz)
 {
@@ -153,14 +168,11 @@ int vtkSpectrogram::RequestInformation(vtkInformationVector** inputs, vtkInforma
   }
   connection->GetProducer()->Update(connection->GetIndex());
   vtkTable* table = vtkTable::GetData(inputs[0]);
-  auto* rate = table
-    ? vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("SampleRate"))
-    : nullptr;
-  if (!rate || rate->GetNumberOfTuples() < 1 || !(rate->GetTuple1(0) > 0.0))
+  double hz = 0.0;
+  if (!AudioSampleRate(table, hz))
   {
     return 1; // RequestData reports the error
   }
-  const double hz = rate->GetTuple1(0);
   const int extent[6] = { 0, FrameCount(table->GetNumberOfRows(), this->Hop) - 1, 0,
     ShownBins(hz, this->WindowLength, ShownMaximum(this->MaximumFrequency, hz)) - 1, 0, 0 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
@@ -178,16 +190,14 @@ int vtkSpectrogram::RequestData(
     vtkErrorMacro("Spectrogram: needs a table input.");
     return 0;
   }
-  auto* rateArray =
-    vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("SampleRate"));
-  if (!rateArray || rateArray->GetNumberOfTuples() < 1 || !(rateArray->GetTuple1(0) > 0.0))
+  double rate = 0.0;
+  if (!AudioSampleRate(table, rate))
   {
     vtkErrorMacro("Spectrogram: the input is not an audio table (no positive SampleRate in "
                   "its field data). Use the Audio output (port 0) of Ray Sonification or "
                   "Symmetry Probe.");
     return 0;
   }
-  const double rate = rateArray->GetTuple1(0);
   double t0 = 0.0;
   if (auto* time = vtkDataArray::SafeDownCast(table->GetColumnByName("Time")))
   {

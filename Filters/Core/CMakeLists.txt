@@ -33,6 +33,8 @@ add_library(SonicVolumeCore STATIC
   ScaleMapping.h
   Spectrogram.cxx
   Spectrogram.h)
+# The sound matrix as chords (issue 16).
+target_sources(SonicVolumeCore PRIVATE SoundMatrixChords.cxx SoundMatrixChords.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)
 target_include_directories(SonicVolumeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(SonicVolumeCore PUBLIC cxx_std_17)

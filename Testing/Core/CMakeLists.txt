@@ -7,6 +7,11 @@ foreach (name IN ITEMS ScaleMapping BulkMapping RayMarch ModalSynth NotePattern 
   gtest_discover_tests(SonicVolumeCoreTest${name} TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 endforeach ()
 
+# The sound matrix as chords (issue 16).
+add_executable(SonicVolumeCoreTestSoundMatrixChords TestSoundMatrixChords.cxx)
+target_link_libraries(SonicVolumeCoreTestSoundMatrixChords PRIVATE SonicVolume::Core GTest::gtest_main)
+gtest_discover_tests(SonicVolumeCoreTestSoundMatrixChords TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
+
 # The layering rule: the plain C++ libraries must not include VTK. They are compiled without
 # any VTK include path, and these tests also fail if a VTK header name appears in an #include
 # in their folders.

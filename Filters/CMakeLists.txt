@@ -16,6 +16,9 @@ set(classes
 # guidance, and the symmetry probe.
 list(APPEND classes vtkSymmetryProbe vtkVortexDetection vtkVortexLatticeSource)
 
+# The sound matrix played as chords (issue 16).
+list(APPEND classes vtkSoundMatrixChords)
+
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
   SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicFieldAccess.cxx SonicFieldSampler.cxx

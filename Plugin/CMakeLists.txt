@@ -148,6 +148,7 @@ paraview_add_plugin(SonicVolume
     ${_sonic_mapped_xml}
     "${_sonic_plugin_source_dir}/../XML/SonicWriters.xml"
     "${_sonic_plugin_source_dir}/../XML/Spectrogram.xml"
+    "${_sonic_plugin_source_dir}/../XML/SoundMatrixChords.xml"
     "${_sonic_plugin_source_dir}/../XML/VortexDetection.xml"
     "${_sonic_plugin_source_dir}/../XML/VortexLattice.xml"
     "${_sonic_plugin_source_dir}/../XML/SonicPlayback.xml")

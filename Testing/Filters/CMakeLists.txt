@@ -27,3 +27,20 @@ target_compile_definitions(SonicVolumeFilterTests PRIVATE
 
 # Superconductor case study (issue 6): Vortex Lattice, Vortex Detection, Symmetry Probe.
 target_sources(SonicVolumeFilterTests PRIVATE TestVortexFilters.cxx TestSymmetryProbeFilter.cxx)
+
+# The sound matrix as chords (issue 16), on a real Ray Sonification matrix: its own executable,
+# linked with the core (the FFTW spectrum helper) and the audio library (the MIDI reader).
+add_executable(SonicVolumeChordFilterTests TestSoundMatrixChordsFilter.cxx)
+target_link_libraries(SonicVolumeChordFilterTests PRIVATE
+  SonicVolume::Filters
+  SonicVolume::Core
+  SonicVolume::Audio
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  VTK::IOCore
+  GTest::gtest_main)
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/chords-tmp")
+target_compile_definitions(SonicVolumeChordFilterTests PRIVATE
+  SONIC_CHORDS_TMP="${CMAKE_CURRENT_BINARY_DIR}/chords-tmp")
+gtest_discover_tests(SonicVolumeChordFilterTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 30)

@@ -11,6 +11,12 @@ add_test(NAME Python.RaySonification
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/ray_output")
 set_tests_properties(Python.RaySonification PROPERTIES TIMEOUT 120)
 
+# Issue 16: the sound matrix as chords through the proxies (the README's example), WAV and MIDI.
+add_test(NAME Python.SoundMatrixChords
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_sound_matrix_chords.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/chords_output")
+set_tests_properties(Python.SoundMatrixChords PROPERTIES TIMEOUT 120)
+
 # Issue 17: the Paper preset (sonicvolume.apply_paper_preset) through the pipeline and a state file.
 add_test(NAME Python.PaperPreset
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_paper_preset.py"

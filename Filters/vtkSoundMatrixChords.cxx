@@ -3,6 +3,7 @@
 #include "ModalSynth.h"
 #include "ScaleMapping.h"
 #include "SonicFieldAccess.h"
+#include "SonicScanParallel.h"
 #include "SoundMatrixChords.h"
 
 #include "vtkDataArray.h"
@@ -13,6 +14,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -239,6 +241,13 @@ int vtkSoundMatrixChords::RequestData(
   vtkTable* audio = vtkTable::GetData(outputVector, 0);
   vtkTable* chords = vtkTable::GetData(outputVector, 1);
   vtkTable* modeTable = vtkTable::GetData(outputVector, 2);
+  // Distributed (pvbatch under MPI): Ray Sonification holds the matrix whole on the first rank
+  // and leaves it empty on the others, whose outputs then stay empty without a word.
+  vtkMultiProcessController* controller = sonicvolume::adapter::ParallelController();
+  if (controller && controller->GetLocalProcessId() != 0 && input && input->GetNumberOfPoints() == 0)
+  {
+    return 1;
+  }
   std::string error;
   KeyMatrix matrix;
   if (!ReadMatrix(input, matrix, error))

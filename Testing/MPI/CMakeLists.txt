@@ -30,3 +30,11 @@ foreach (entry IN LISTS _sonic_mpi_cases)
   # -j2 on two cores does not starve them.
   set_tests_properties(MPI.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)
 endforeach ()
+
+# Sound Matrix Chords (issue 16): rank 1's empty sound matrix gives empty outputs, no error;
+# the fetched chords equal the serial ones bit for bit.
+add_test(NAME MPI.SoundMatrixChords
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_chords_distributed.py"
+          "${PVBATCH_EXECUTABLE}" "${MPIEXEC_PROGRAM}" "${SONICVOLUME_PLUGIN_FILE}"
+          "${CMAKE_CURRENT_BINARY_DIR}/chords")
+set_tests_properties(MPI.SoundMatrixChords PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)

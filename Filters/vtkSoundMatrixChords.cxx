@@ -232,6 +232,32 @@ bool WriteAudio(vtkTable* audio, const std::vector<float>& samples, double rate)
   audio->GetFieldData()->AddArray(sampleRate);
   return true;
 }
+// The filter's properties as the core's settings.
+sonicvolume::ChordSettings ChordsOf(vtkSoundMatrixChords* self)
+{
+  sonicvolume::ChordSettings settings;
+  settings.choice = static_cast<sonicvolume::RayChoice>(self->GetRaySelection());
+  settings.stride = self->GetRayStride();
+  settings.voiceLimit = self->GetVoiceLimit();
+  settings.priority = static_cast<sonicvolume::VoicePriority>(self->GetVoicePriority());
+  settings.holdNotes = self->GetHoldNotes();
+  return settings;
+}
+
+sonicvolume::SynthParameters SynthesisOf(vtkSoundMatrixChords* self)
+{
+  sonicvolume::SynthParameters synth;
+  synth.sampleRate = self->GetSampleRate();
+  synth.envelope = static_cast<sonicvolume::SynthParameters::Envelope>(self->GetEnvelope());
+  synth.decayLevel = self->GetDecayLevel();
+  synth.attack = self->GetAttack();
+  synth.release = self->GetRelease();
+  synth.normalization = static_cast<sonicvolume::SynthParameters::Normalization>(self->GetNormalization());
+  synth.peakLevel = self->GetPeakLevel();
+  synth.maxSamples = static_cast<std::int64_t>(
+    std::min(9e18, std::max(0.0, self->GetMaximumDuration() * self->GetSampleRate())));
+  return synth;
+}
 } // namespace
 
 int vtkSoundMatrixChords::RequestData(
@@ -277,12 +303,7 @@ int vtkSoundMatrixChords::RequestData(
     return 0;
   }
 
-  sonicvolume::ChordSettings settings;
-  settings.choice = static_cast<sonicvolume::RayChoice>(this->RaySelection);
-  settings.stride = this->RayStride;
-  settings.voiceLimit = this->VoiceLimit;
-  settings.priority = static_cast<sonicvolume::VoicePriority>(this->VoicePriority);
-  settings.holdNotes = this->HoldNotes;
+  sonicvolume::ChordSettings settings = ChordsOf(this);
   if (this->RaySelection == RAY_LIST && !sonicvolume::ParseRayList(this->RayList, settings.rayList, error))
   {
     vtkErrorMacro("Sound Matrix Chords: " << error << ".");
@@ -316,15 +337,7 @@ int vtkSoundMatrixChords::RequestData(
   const auto notes = sonicvolume::ChordNotes(frames, this->HoldNotes);
   const auto modes = sonicvolume::ChordModes(notes, timing, RecordedDegreeKeys(fd));
 
-  sonicvolume::SynthParameters synth;
-  synth.sampleRate = this->SampleRate;
-  synth.envelope = static_cast<sonicvolume::SynthParameters::Envelope>(this->Envelope);
-  synth.decayLevel = this->DecayLevel;
-  synth.attack = this->Attack;
-  synth.release = this->Release;
-  synth.normalization = static_cast<sonicvolume::SynthParameters::Normalization>(this->Normalization);
-  synth.peakLevel = this->PeakLevel;
-  synth.maxSamples = static_cast<std::int64_t>(std::min(9e18, std::max(0.0, this->MaximumDuration * this->SampleRate)));
+  const sonicvolume::SynthParameters synth = SynthesisOf(this);
   sonicvolume::NyquistCount nyquist;
   sonicvolume::CountAboveNyquist(modes, this->SampleRate, nyquist);
   const std::string nyquistText = sonicvolume::NyquistMessage(nyquist, this->SampleRate);

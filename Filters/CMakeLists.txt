@@ -10,6 +10,7 @@ set(classes
   vtkNotePatternQuery
   vtkRaySonification
   vtkSpectrogram
+  vtkTemporalSonification
   vtkWAVWriter)
 
 # Superconductor case study (issue 6): the vortex lattice source, vortex detection with scan
@@ -20,11 +21,11 @@ vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
   SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicFieldAccess.cxx SonicFieldSampler.cxx
     SonicMappingHolder.cxx SonicQueryOutputs.cxx SonicQueryScan.cxx SonicScanOutputs.cxx
-    SonicVortexOutputs.cxx
+    SonicVortexOutputs.cxx SonicTemporalOutputs.cxx SonicTemporalScan.cxx
     SonicScanParallel.cxx SonicQueryParallel.cxx SonicQueryExchange.cxx
   PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicFieldAccess.h SonicFieldSampler.h
     SonicMappingHolder.h SonicQueryOutputs.h SonicQueryScan.h SonicScanOutputs.h
-    SonicVortexOutputs.h
+    SonicVortexOutputs.h SonicTemporalOutputs.h SonicTemporalScan.h
     SonicScanParallel.h SonicQueryParallel.h SonicQueryExchange.h)
 
 # The plain libraries are linked privately: no VTK consumer sees their headers through this

@@ -98,7 +98,7 @@ set(_sonic_pitch_own "          <!-- Continuous Pitch: the probe's own property,
 set(_sonic_pitch_none "          <!-- no Continuous Pitch: the query matches keys only -->")
 set(_sonic_mapped_xml)
 foreach (pair IN ITEMS MIDIField:exposed NotePatternQuery:none RaySonification:exposed
-    SymmetryProbe:own)
+    SymmetryProbe:own TemporalSonification:exposed)
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 name)
   list(GET pair 1 pitch)

@@ -2,7 +2,8 @@
 add_executable(SonicVolumeFilterTests
   TestMIDIField.cxx
   TestNotePatternQuery.cxx
-  TestRaySonification.cxx)
+  TestRaySonification.cxx
+  TestTemporalSonification.cxx)
 target_link_libraries(SonicVolumeFilterTests PRIVATE
   SonicVolume::Filters
   VTK::CommonCore

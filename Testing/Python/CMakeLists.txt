@@ -103,3 +103,10 @@ add_test(NAME Python.AudioWriters
           "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_audio_writers.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/audio_writers_output")
 set_tests_properties(Python.AudioWriters PROPERTIES TIMEOUT 120)
+
+# Issue 14: Temporal Sonification on ParaView's readers (a .vti file series and a .pvd written
+# into the test's folder): the alarm's closed form, agreement with Ray Sonification per step.
+add_test(NAME Python.TemporalSonification
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_temporal_sonification.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/temporal_output")
+set_tests_properties(Python.TemporalSonification PROPERTIES TIMEOUT 120)

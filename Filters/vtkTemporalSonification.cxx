@@ -1,0 +1,400 @@
+#include "vtkTemporalSonification.h"
+
+#include "SonicAllCoresScope.h"
+#include "SonicLargeArrays.h"
+#include "SonicMappingHolder.h"
+#include "SonicScanParallel.h"
+#include "SonicTemporalOutputs.h"
+#include "SonicTemporalScan.h"
+#include "TemporalChange.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMIDIMapping.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkTemporalSonification);
+
+namespace
+{
+using sonicvolume::adapter::ParallelController;
+using sonicvolume::adapter::StepRow;
+using sonicvolume::adapter::StepSound;
+} // namespace
+
+struct vtkTemporalSonification::Internals
+{
+  std::vector<double> TimeSteps; // the input's, empty when it has none
+  int CurrentStep = 0;           // the step the sweep scans next
+  std::vector<double> StepTimes; // of the steps scanned so far in this sweep
+  std::vector<StepSound> Sounds;
+  sonicvolume::SequenceLayout Layout;
+  std::vector<int> MissedSteps; // steps the ray missed, for one warning per sweep
+  std::string AlarmTimes; // of the last complete sweep
+
+  int NumberOfSteps() const
+  {
+    return this->TimeSteps.empty() ? 1 : static_cast<int>(this->TimeSteps.size());
+  }
+};
+
+vtkTemporalSonification::vtkTemporalSonification()
+  : Mapping(new sonicvolume::adapter::MappingHolder)
+  , Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkTemporalSonification::~vtkTemporalSonification() = default;
+
+void vtkTemporalSonification::SetMapping(vtkMIDIMapping* mapping)
+{
+  if (this->Mapping->Set(mapping))
+  {
+    this->Modified();
+  }
+}
+
+vtkMIDIMapping* vtkTemporalSonification::GetMapping()
+{
+  return this->Mapping->Get();
+}
+
+const char* vtkTemporalSonification::GetLegendAnnotations()
+{
+  return this->Mapping->LegendAnnotations();
+}
+
+const char* vtkTemporalSonification::GetAlarmTimesText()
+{
+  return this->Internal->AlarmTimes.c_str();
+}
+
+vtkMTimeType vtkTemporalSonification::GetMTime()
+{
+  return this->Mapping->MTime(this->Superclass::GetMTime());
+}
+
+int vtkTemporalSonification::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+int vtkTemporalSonification::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+  return 1;
+}
+
+vtkTypeBool vtkTemporalSonification::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
+  {
+    return this->RequestInformation(request, inputVector, outputVector);
+  }
+  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
+  {
+    return this->RequestUpdateExtent(request, inputVector, outputVector);
+  }
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  {
+    return sonicvolume::adapter::ReportingOutOfMemory(this, "Temporal Sonification",
+      [&] { return this->RequestData(request, inputVector, outputVector); });
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+int vtkTemporalSonification::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& internal = *this->Internal;
+  internal.CurrentStep = 0;
+  internal.TimeSteps.clear();
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
+  {
+    const double* steps = inInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    const int count = inInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    internal.TimeSteps.assign(steps, steps + count);
+  }
+  // The outputs cover every step: they are not temporal. Without TIME_RANGE on an output,
+  // VTK's executive does not re-execute for a new UPDATE_TIME_STEP (NeedToExecuteBasedOnTime),
+  // so a new animation time does not re-run the sweep.
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkInformation* outInfo = outputVector->GetInformationObject(port);
+    outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+    outInfo->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  }
+  return 1;
+}
+
+int vtkTemporalSonification::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The step the sweep scans next (the piece request keeps the executive's default).
+  const Internals& internal = *this->Internal;
+  if (!internal.TimeSteps.empty())
+  {
+    const int last = static_cast<int>(internal.TimeSteps.size()) - 1;
+    inputVector[0]->GetInformationObject(0)->Set(
+      vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(),
+      internal.TimeSteps[std::min(internal.CurrentStep, last)]);
+  }
+  return 1;
+}
+
+void vtkTemporalSonification::StopSweep(vtkInformation* request)
+{
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  this->Internal->CurrentStep = 0;
+}
+
+bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector)
+{
+  Internals& internal = *this->Internal;
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkMultiProcessController* controller = ParallelController();
+  const int step = internal.CurrentStep;
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
+  const bool localEmpty = input->GetNumberOfPoints() == 0;
+  if (!array && !(localEmpty && controller))
+  {
+    vtkErrorMacro("Temporal Sonification: no scalar array to sonify at step "
+      << step << ". Choose a point or cell array in 'Scalars'.");
+    return false;
+  }
+  if (array && association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
+    association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
+  {
+    vtkErrorMacro("Temporal Sonification samples point or cell arrays only.");
+    return false;
+  }
+  if (this->MarchMethod == FIXED_STEP && !(this->StepSize > 0.0 && std::isfinite(this->StepSize)))
+  {
+    vtkErrorMacro("Temporal Sonification: StepSize must be a positive length, got "
+      << this->StepSize << ".");
+    return false;
+  }
+  sonicvolume::adapter::StepScanSettings settings =
+    sonicvolume::adapter::DefaultStepSettings(internal.Layout.scan, this->SampleRate);
+  std::copy(this->Point1, this->Point1 + 3, settings.point1);
+  std::copy(this->Point2, this->Point2 + 3, settings.point2);
+  settings.exactRequested = this->MarchMethod == EXACT;
+  settings.stepSize = this->StepSize;
+  const int steps = internal.NumberOfSteps();
+  auto progress = [this, step, steps](double done) {
+    this->UpdateProgress((step + done) / steps);
+    return !this->GetAbortExecute();
+  };
+  StepSound sound;
+  bool aborted = false;
+  std::string error;
+  if (!sonicvolume::adapter::ScanStep(input, array, association, *this->Mapping, settings,
+        controller, sound, aborted, error, progress))
+  {
+    if (!aborted)
+    {
+      vtkErrorMacro("Temporal Sonification, step " << step << ": " << error << ".");
+    }
+    return false;
+  }
+  for (const std::string& warning : sound.warnings)
+  {
+    vtkWarningMacro("Temporal Sonification, step " << step << ": " << warning << ".");
+  }
+  if (!sound.hit)
+  {
+    internal.MissedSteps.push_back(step);
+  }
+  vtkInformation* dataInfo = input->GetInformation();
+  const double time = dataInfo->Has(vtkDataObject::DATA_TIME_STEP())
+    ? dataInfo->Get(vtkDataObject::DATA_TIME_STEP())
+    : (internal.TimeSteps.empty() ? 0.0 : internal.TimeSteps[step]);
+  internal.StepTimes.push_back(time);
+  internal.Sounds.push_back(std::move(sound));
+  return true;
+}
+
+bool vtkTemporalSonification::FinishSweep(vtkInformationVector* outputVector)
+{
+  Internals& internal = *this->Internal;
+  const int steps = static_cast<int>(internal.Sounds.size());
+  if (!internal.MissedSteps.empty())
+  {
+    std::string list;
+    for (const int s : internal.MissedSteps)
+    {
+      list += (list.empty() ? "" : " ") + std::to_string(s);
+    }
+    vtkWarningMacro("Temporal Sonification: the ray from ("
+      << this->Point1[0] << ", " << this->Point1[1] << ", " << this->Point1[2] << ") to ("
+      << this->Point2[0] << ", " << this->Point2[1] << ", " << this->Point2[2]
+      << ") misses the data at step(s) " << list << "; those slots are silent.");
+  }
+  int reference = this->ReferenceStep;
+  if (reference < 0 || reference >= steps)
+  {
+    reference = std::clamp(reference, 0, steps - 1);
+    vtkWarningMacro("Temporal Sonification: ReferenceStep " << this->ReferenceStep
+                                                            << " is not a step of the input (0.."
+                                                            << steps - 1 << "); using "
+                                                            << reference << ".");
+  }
+  sonicvolume::AlarmRule rule;
+  rule.thresholdCents = this->AlarmThresholdCents;
+  rule.changedModes = this->AlarmChangedModes;
+  std::vector<StepRow> rows(static_cast<std::size_t>(steps));
+  std::vector<bool> alarms(static_cast<std::size_t>(steps), false);
+  std::vector<std::vector<float>> scans(static_cast<std::size_t>(steps));
+  for (int i = 0; i < steps; ++i)
+  {
+    const StepSound& sound = internal.Sounds[i];
+    StepRow& row = rows[i];
+    row.step = i;
+    row.time = internal.StepTimes[i];
+    row.sequenceOnset = internal.Layout.SlotStart(i);
+    row.notes = sonicvolume::NoteNames(sound.modes);
+    row.modes = static_cast<int>(std::count_if(
+      sound.modes.begin(), sound.modes.end(), sonicvolume::IsSoundingMode));
+    if (i > 0)
+    {
+      row.fromPrevious = sonicvolume::CompareSteps(internal.Sounds[i - 1].modes, sound.modes);
+    }
+    row.fromReference = sonicvolume::CompareSteps(internal.Sounds[reference].modes, sound.modes);
+    row.alarm = sonicvolume::IsAlarm(
+      this->AlarmAgainst == REFERENCE_STEP ? row.fromReference : row.fromPrevious, rule);
+    alarms[i] = row.alarm;
+    scans[i] = std::move(internal.Sounds[i].audio);
+  }
+  std::vector<float> sequence;
+  std::string error;
+  const sonicvolume::adapter::StepScanSettings settings =
+    sonicvolume::adapter::DefaultStepSettings(internal.Layout.scan, this->SampleRate);
+  const double a4 = this->GetMapping()->GetA4Frequency();
+  if (!sonicvolume::AssembleSequence(
+        internal.Layout, scans, alarms, a4, settings.synth, sequence, error))
+  {
+    vtkErrorMacro("Temporal Sonification: " << error << ".");
+    return false;
+  }
+  if (!sonicvolume::adapter::WriteSequenceAudio(
+        vtkTable::GetData(outputVector, 0), sequence, this->SampleRate))
+  {
+    vtkErrorMacro("Temporal Sonification: not enough memory for the audio ("
+      << sequence.size() << " samples); lower TotalDuration or SampleRate.");
+    return false;
+  }
+  sonicvolume::adapter::WriteStepTable(vtkTable::GetData(outputVector, 1), rows);
+  internal.AlarmTimes = sonicvolume::adapter::AlarmTimesText(rows);
+  return true;
+}
+
+int vtkTemporalSonification::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const sonicvolume::adapter::AllCoresScope allCores;
+  Internals& internal = *this->Internal;
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkTable* audio = vtkTable::GetData(outputVector, 0);
+  vtkTable* steps = vtkTable::GetData(outputVector, 1);
+  if (!input || !audio || !steps)
+  {
+    vtkErrorMacro("Temporal Sonification needs a vtkDataSet input.");
+    this->StopSweep(request);
+    return 0;
+  }
+  vtkMultiProcessController* controller = ParallelController();
+  if (input->GetNumberOfPoints() == 0 && !controller)
+  {
+    vtkErrorMacro("Temporal Sonification: the input is empty at step "
+      << internal.CurrentStep << "; there is nothing to sonify.");
+    this->StopSweep(request);
+    return 0;
+  }
+  const int count = internal.NumberOfSteps();
+  if (internal.CurrentStep == 0)
+  {
+    // A new sweep.
+    internal.StepTimes.clear();
+    internal.Sounds.clear();
+    internal.MissedSteps.clear();
+    internal.AlarmTimes.clear();
+    std::string error;
+    if (!(this->SampleRate > 0.0) || !std::isfinite(this->SampleRate))
+    {
+      error = "SampleRate must be positive";
+    }
+    if (!error.empty() || !sonicvolume::PlanSequence(count, this->TotalDuration,
+                            this->MarkerDuration, internal.Layout, error))
+    {
+      vtkErrorMacro("Temporal Sonification: " << error << ".");
+      this->StopSweep(request);
+      return 0;
+    }
+    if (internal.TimeSteps.empty())
+    {
+      vtkWarningMacro("Temporal Sonification: the input has no time steps; scanning it as "
+                      "one step.");
+    }
+  }
+  if (!this->ScanCurrentStep(inputVector))
+  {
+    this->StopSweep(request);
+    return 0;
+  }
+  if (internal.CurrentStep + 1 < count)
+  {
+    ++internal.CurrentStep;
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return 1;
+  }
+  this->StopSweep(request);
+  const bool gathersHere = !controller || controller->GetLocalProcessId() == 0;
+  if (gathersHere && !this->FinishSweep(outputVector))
+  {
+    return 0;
+  }
+  ++this->NumberOfSweeps;
+  internal.Sounds.clear();
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTemporalSonification::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Point1: " << this->Point1[0] << " " << this->Point1[1] << " " << this->Point1[2] << "\n";
+  os << indent << "Point2: " << this->Point2[0] << " " << this->Point2[1] << " " << this->Point2[2] << "\n";
+  os << indent << "MarchMethod: " << this->MarchMethod << "\n";
+  os << indent << "StepSize: " << this->StepSize << "\n";
+  os << indent << "TotalDuration: " << this->TotalDuration << "\n";
+  os << indent << "MarkerDuration: " << this->MarkerDuration << "\n";
+  os << indent << "ReferenceStep: " << this->ReferenceStep << "\n";
+  os << indent << "AlarmThresholdCents: " << this->AlarmThresholdCents << "\n";
+  os << indent << "AlarmChangedModes: " << this->AlarmChangedModes << "\n";
+  os << indent << "AlarmAgainst: " << this->AlarmAgainst << "\n";
+  os << indent << "SampleRate: " << this->SampleRate << "\n";
+  os << indent << "NumberOfSweeps: " << this->NumberOfSweeps << "\n";
+  os << indent << "Mapping:\n";
+  this->GetMapping()->PrintSelf(os, indent.GetNextIndent());
+}

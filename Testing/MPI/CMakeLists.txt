@@ -30,3 +30,12 @@ foreach (entry IN LISTS _sonic_mpi_cases)
   # -j2 on two cores does not starve them.
   set_tests_properties(MPI.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)
 endforeach ()
+
+# Issue 14: Temporal Sonification over a .pvd series, each step split across 2 ranks: the same
+# steps table and audio as serial pvbatch (test_temporal_distributed.py); the series is written
+# by the serial run with Testing/Python/temporal_series.py.
+add_test(NAME MPI.TemporalSonification
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_temporal_distributed.py"
+          "${PVBATCH_EXECUTABLE}" "${MPIEXEC_PROGRAM}" "${SONICVOLUME_PLUGIN_FILE}"
+          "${CMAKE_CURRENT_BINARY_DIR}/temporal" "${PROJECT_SOURCE_DIR}/Testing/Python")
+set_tests_properties(MPI.TemporalSonification PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)

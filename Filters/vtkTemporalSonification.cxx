@@ -174,6 +174,13 @@ bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkMultiProcessController* controller = ParallelController();
   const int step = internal.CurrentStep;
+  const int steps = internal.NumberOfSteps();
+  // Between steps too: a march may be too short to report progress.
+  this->UpdateProgress(static_cast<double>(step) / steps);
+  if (this->GetAbortExecute())
+  {
+    return false;
+  }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
   const bool localEmpty = input->GetNumberOfPoints() == 0;
@@ -201,7 +208,6 @@ bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector
   std::copy(this->Point2, this->Point2 + 3, settings.point2);
   settings.exactRequested = this->MarchMethod == EXACT;
   settings.stepSize = this->StepSize;
-  const int steps = internal.NumberOfSteps();
   auto progress = [this, step, steps](double done) {
     this->UpdateProgress((step + done) / steps);
     return !this->GetAbortExecute();

@@ -6,6 +6,7 @@
 #include "vtkRaySonification.h"
 #include "vtkTemporalSonification.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -254,6 +255,35 @@ TEST(TemporalSonification, AnimationTimeDoesNotRerunTheSweep)
   t.Filter->Update();
   EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 2);
   EXPECT_EQ(t.Source->Executions, executions + 8);
+}
+
+TEST(TemporalSonification, AbortStopsTheSweepAndTheNextUpdateStartsAgain)
+{
+  Temporal t;
+  t.Source->Value = [](double x, int step) { return x + step; };
+  // Abort once the sweep reaches step 3 (progress 3/8).
+  vtkNew<vtkCallbackCommand> abort;
+  abort->SetClientData(t.Filter.Get());
+  abort->SetCallback([](vtkObject*, unsigned long, void* filter, void* progress) {
+    if (*static_cast<double*>(progress) >= 3.0 / 8.0)
+    {
+      static_cast<vtkTemporalSonification*>(filter)->SetAbortExecute(1);
+    }
+  });
+  const unsigned long tag = t.Filter->AddObserver(vtkCommand::ProgressEvent, abort);
+  t.Filter->Update();
+  EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 0);
+  EXPECT_EQ(t.Source->Executions, 4); // steps 0..3 were read, nothing after
+  EXPECT_EQ(t.Steps()->GetNumberOfRows(), 0);
+  // Without the abort (VTK leaves resetting the flag to the caller) the next update sweeps
+  // every step from step 0.
+  t.Filter->RemoveObserver(tag);
+  t.Filter->SetAbortExecute(0);
+  t.Filter->Modified();
+  t.Filter->Update();
+  EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 1);
+  EXPECT_EQ(t.Steps()->GetNumberOfRows(), 8);
+  EXPECT_EQ(t.Number("Time", 0), 0.0);
 }
 
 TEST(TemporalSonification, BadInputsGiveClearMessages)

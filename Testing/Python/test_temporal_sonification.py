@@ -106,6 +106,35 @@ for label, reader in readers.items():
         Delete(pinned)
     check(len(notes[0].split()) > 2, "%s: the field gives several notes: %r" % (label, notes[0]))
 
+# The contract's pvpython names (the labels give them: "Alarm Threshold (cents)" would not).
+ts = temporal(readers["pvd"], "g")
+for name in ("AlarmThresholdCents", "AlarmChangedModes", "AlarmAgainst", "ReferenceStep",
+             "MarkerDuration", "TotalDuration", "SampleRate", "MarchMethod", "StepSize"):
+    check(hasattr(ts, name), "no pvpython property %s" % name)
+
+# The animation time, as ParaView's views ask for it, does not re-run the sweep.
+scene = GetAnimationScene()
+scene.UpdateAnimationUsingDataTimeSteps()
+view = CreateView("SpreadSheetView")
+Show(OutputPort(ts, 1), view)
+Render(view)
+
+
+def sweeps():
+    ts.UpdatePropertyInformation()
+    return ts.GetProperty("NumberOfSweepsInfo").GetElement(0)
+
+
+before = sweeps()
+for time in series.TIMES[1:4]:
+    scene.AnimationTime = time
+    Render(view)
+check(before == 1 and sweeps() == 1,
+      "sweeps %d then %d after three animation times" % (before, sweeps()))
+ts.MarkerDuration = 0.1
+Render(view)
+check(sweeps() == 2, "a property change gives a new sweep: %d" % sweeps())
+
 # The two readers give the same table (times aside: the file series numbers its steps).
 a, b = tables["vti series"], tables["pvd"]
 check(a[0] == b[0] and all(np.array_equal(x, y) for x, y in zip(a[1:], b[1:])),

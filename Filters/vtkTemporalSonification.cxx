@@ -32,6 +32,17 @@ namespace
 using sonicvolume::adapter::ParallelController;
 using sonicvolume::adapter::StepRow;
 using sonicvolume::adapter::StepSound;
+
+// "0 1 5": the steps a warning concerns.
+std::string StepList(const std::vector<int>& steps)
+{
+  std::string list;
+  for (const int s : steps)
+  {
+    list += (list.empty() ? "" : " ") + std::to_string(s);
+  }
+  return list;
+}
 } // namespace
 
 struct vtkTemporalSonification::Internals
@@ -42,6 +53,8 @@ struct vtkTemporalSonification::Internals
   std::vector<StepSound> Sounds;
   sonicvolume::SequenceLayout Layout;
   std::vector<int> MissedSteps; // steps the ray missed, for one warning per sweep
+  // Each step's warnings, gathered by text so that one warning names every step it concerns.
+  std::vector<std::pair<std::string, std::vector<int>>> Warnings;
   std::string AlarmTimes; // of the last complete sweep
 
   int NumberOfSteps() const
@@ -226,7 +239,14 @@ bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector
   }
   for (const std::string& warning : sound.warnings)
   {
-    vtkWarningMacro("Temporal Sonification, step " << step << ": " << warning << ".");
+    auto same = std::find_if(internal.Warnings.begin(), internal.Warnings.end(),
+      [&warning](const auto& entry) { return entry.first == warning; });
+    if (same == internal.Warnings.end())
+    {
+      internal.Warnings.emplace_back(warning, std::vector<int>());
+      same = internal.Warnings.end() - 1;
+    }
+    same->second.push_back(step);
   }
   if (!sound.hit)
   {
@@ -247,15 +267,11 @@ bool vtkTemporalSonification::FinishSweep(vtkInformationVector* outputVector)
   const int steps = static_cast<int>(internal.Sounds.size());
   if (!internal.MissedSteps.empty())
   {
-    std::string list;
-    for (const int s : internal.MissedSteps)
-    {
-      list += (list.empty() ? "" : " ") + std::to_string(s);
-    }
     vtkWarningMacro("Temporal Sonification: the ray from ("
       << this->Point1[0] << ", " << this->Point1[1] << ", " << this->Point1[2] << ") to ("
       << this->Point2[0] << ", " << this->Point2[1] << ", " << this->Point2[2]
-      << ") misses the data at step(s) " << list << "; those slots are silent.");
+      << ") misses the data at step(s) " << StepList(internal.MissedSteps)
+      << "; those slots are silent.");
   }
   int reference = this->ReferenceStep;
   if (reference < 0 || reference >= steps)
@@ -344,6 +360,7 @@ int vtkTemporalSonification::RequestData(
     internal.StepTimes.clear();
     internal.Sounds.clear();
     internal.MissedSteps.clear();
+    internal.Warnings.clear();
     internal.AlarmTimes.clear();
     std::string error;
     if (!(this->SampleRate > 0.0) || !std::isfinite(this->SampleRate))
@@ -375,6 +392,11 @@ int vtkTemporalSonification::RequestData(
     return 1;
   }
   this->StopSweep(request);
+  for (const auto& warning : internal.Warnings)
+  {
+    vtkWarningMacro("Temporal Sonification, step(s) " << StepList(warning.second) << ": "
+                                                      << warning.first << ".");
+  }
   const bool gathersHere = !controller || controller->GetLocalProcessId() == 0;
   if (gathersHere && !this->FinishSweep(outputVector))
   {

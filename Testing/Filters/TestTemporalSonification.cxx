@@ -8,6 +8,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDataSetTriangleFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -174,11 +175,17 @@ TEST(TemporalSonification, AlarmAtTheStepThatChangesWithTheClosedFormCents)
   EXPECT_STREQ(t.Filter->GetAlarmTimesText(), "");
 }
 
-TEST(TemporalSonification, EachStepAgreesWithRaySonificationAlone)
+namespace
 {
-  Temporal t;
+// Runs `t` on `input` (the source, or a filter after it) with `method`, then Ray Sonification
+// on each step of the same input alone, and compares the notes and each slot's audio.
+void ExpectAgreementWithRaySonification(Temporal& t, vtkAlgorithmOutput* input, int method)
+{
   // A field with several notes that drift over time: the boundaries and pitches move.
   t.Source->Value = [](double x, int step) { return std::sin(0.6 * x + 0.35 * step) + 0.05 * x; };
+  t.Filter->SetInputConnection(input);
+  t.Filter->SetMarchMethod(method);
+  t.Filter->SetStepSize(0.05);
   t.Filter->Update();
   ASSERT_TRUE(t.Log->Errors.empty()) << t.Log->All();
   vtkFloatArray* sequence = vtkFloatArray::SafeDownCast(t.Audio()->GetColumnByName("Mono"));
@@ -187,10 +194,12 @@ TEST(TemporalSonification, EachStepAgreesWithRaySonificationAlone)
   EXPECT_EQ(sequence->GetNumberOfTuples(), 8 * 48000);
 
   vtkNew<vtkRaySonification> ray;
-  ray->SetInputConnection(t.Source->GetOutputPort());
+  ray->SetInputConnection(input);
   ray->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
   ray->SetPoint1(0.0, 1.0, 1.0);
   ray->SetPoint2(10.0, 1.0, 1.0);
+  ray->SetMarchMethod(method);
+  ray->SetStepSize(0.05);
   ray->SetTotalDuration(0.8); // the scan's share of each 1 s slot
   int alarms = 0;
   for (int s = 0; s < 8; ++s)
@@ -230,6 +239,23 @@ TEST(TemporalSonification, EachStepAgreesWithRaySonificationAlone)
     EXPECT_EQ(worst, 0.0) << "step " << s;
   }
   EXPECT_GT(alarms, 0) << "the drifting notes should raise alarms";
+}
+} // namespace
+
+TEST(TemporalSonification, EachStepAgreesWithRaySonificationAlone)
+{
+  Temporal t;
+  ExpectAgreementWithRaySonification(t, t.Source->GetOutputPort(), vtkTemporalSonification::EXACT);
+}
+
+TEST(TemporalSonification, EachStepAgreesWithRaySonificationOnUnstructuredData)
+{
+  // Tetrahedra: the fixed-step march through the dataset's own cells, at every step.
+  Temporal t;
+  vtkNew<vtkDataSetTriangleFilter> tetrahedra;
+  tetrahedra->SetInputConnection(t.Source->GetOutputPort());
+  ExpectAgreementWithRaySonification(
+    t, tetrahedra->GetOutputPort(), vtkTemporalSonification::FIXED_STEP);
 }
 
 TEST(TemporalSonification, AnimationTimeDoesNotRerunTheSweep)
@@ -304,7 +330,26 @@ TEST(TemporalSonification, BadInputsGiveClearMessages)
     t.Filter->SetPoint1(0.0, 50.0, 1.0);
     t.Filter->SetPoint2(10.0, 50.0, 1.0);
     t.Filter->Update();
-    EXPECT_TRUE(t.Log->HasWarning("misses the data at step(s) 0 1 2")) << t.Log->All();
+    EXPECT_TRUE(t.Log->HasWarning("misses the data at step(s) 0 1 2 3 4 5 6 7;"))
+      << t.Log->All();
+    EXPECT_EQ(t.Log->Warnings.size(), 1u) << t.Log->All();
+  }
+  {
+    // Unstructured input with the Exact method: one warning for the whole sweep, naming the
+    // steps; a reference step beyond the last one is the last one, with a warning.
+    Temporal t;
+    t.Source->Value = [](double x, int) { return x; };
+    vtkNew<vtkDataSetTriangleFilter> tetrahedra;
+    tetrahedra->SetInputConnection(t.Source->GetOutputPort());
+    t.Filter->SetInputConnection(tetrahedra->GetOutputPort());
+    t.Filter->SetReferenceStep(20);
+    t.Filter->Update();
+    EXPECT_TRUE(t.Log->HasWarning("step(s) 0 1 2 3 4 5 6 7: exact crossings need image point "
+                                  "data")) << t.Log->All();
+    EXPECT_TRUE(t.Log->HasWarning("ReferenceStep 20 is not a step of the input (0..7); using 7"))
+      << t.Log->All();
+    EXPECT_EQ(t.Log->Warnings.size(), 2u) << t.Log->All();
+    EXPECT_EQ(t.Steps()->GetNumberOfRows(), 8);
   }
   {
     // NaN on the ray and a constant field.
@@ -313,8 +358,8 @@ TEST(TemporalSonification, BadInputsGiveClearMessages)
       return step == 2 && x > 4.0 && x < 5.0 ? std::nan("") : (step == 3 ? 1.0 : x);
     };
     t.Filter->Update();
-    EXPECT_TRUE(t.Log->HasWarning("step 2: the ray crosses NaN")) << t.Log->All();
-    EXPECT_TRUE(t.Log->HasWarning("step 3: 'f' is constant")) << t.Log->All();
+    EXPECT_TRUE(t.Log->HasWarning("step(s) 2: the ray crosses NaN")) << t.Log->All();
+    EXPECT_TRUE(t.Log->HasWarning("step(s) 3: 'f' is constant")) << t.Log->All();
     EXPECT_TRUE(t.Log->Errors.empty()) << t.Log->All();
   }
   {

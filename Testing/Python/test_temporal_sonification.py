@@ -4,6 +4,7 @@ closed-form cents, the per-step notes and audio against Ray Sonification of each
 and AlarmTimesInfo. Usage: pvpython --dr test_temporal_sonification.py PLUGIN.so OUTDIR"""
 import os
 import sys
+import wave
 
 import numpy as np
 from paraview import servermanager
@@ -81,6 +82,13 @@ for label, reader in readers.items():
     audio = dsa.WrapDataObject(servermanager.Fetch(ts_g, idx=0))
     mono = column(audio, "Mono")
     check(len(mono) == 8 * 16000, "%s: sequence of %d samples" % (label, len(mono)))
+    # The sequence through the WAV writer, as Ray Sonification's audio (16-bit PCM mono).
+    path = os.path.join(outdir, "sequence_%s.wav" % label.replace(" ", "_"))
+    SaveData(path, proxy=OutputPort(ts_g, 0))
+    with wave.open(path) as sound:
+        check((sound.getnframes(), sound.getframerate(), sound.getnchannels()) == (len(mono), 16000, 1),
+              "%s: WAV %d frames at %d Hz, %d channels" % (label, sound.getnframes(),
+                                                          sound.getframerate(), sound.getnchannels()))
     onsets = column(steps_g, "SequenceOnset")
     notes = notes_of(steps_g)
     tables[label] = (notes, column(steps_g, "Alarm"), column(steps_g, "MaxCentsFromPrevious"),

@@ -154,6 +154,22 @@ TEST(TemporalSonification, AlarmAtTheStepThatChangesWithTheClosedFormCents)
     EXPECT_EQ(t.Number("AddedFromPrevious", s) + t.Number("RemovedFromPrevious", s), 0);
     EXPECT_EQ(t.Number("MaxOnsetShiftFromPrevious", s), 0.0);
   }
+  // The sequence: step 5's slot starts with the earcon (four loud tones), the others with the
+  // soft tick: over the 0.2 s markers, more than 10 times the energy (0.5 against 0.15 in
+  // amplitude, 160 ms of tones against 20 ms: about 90 times before the envelopes).
+  vtkFloatArray* mono = vtkFloatArray::SafeDownCast(t.Audio()->GetColumnByName("Mono"));
+  ASSERT_NE(mono, nullptr);
+  const auto markerEnergy = [mono](int step) {
+    double e = 0.0;
+    for (vtkIdType k = 48000 * step; k < 48000 * step + 9600; ++k)
+    {
+      e += double(mono->GetValue(k)) * mono->GetValue(k);
+    }
+    return e;
+  };
+  EXPECT_GT(markerEnergy(4), 0.0);
+  EXPECT_GT(markerEnergy(5), 10.0 * markerEnergy(4));
+  EXPECT_NEAR(markerEnergy(6), markerEnergy(4), 1e-9 * markerEnergy(4));
   char five[32];
   std::snprintf(five, sizeof(five), "%.17g", TemporalField::TimeOf(5));
   EXPECT_EQ(std::string(t.Filter->GetAlarmTimesText()), five);

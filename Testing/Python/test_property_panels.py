@@ -113,8 +113,9 @@ def default_rows(proxy):
 PANELS = [("filters", "MIDIField"), ("filters", "RaySonification"), ("filters", "SymmetryProbe"),
           ("filters", "NotePatternQuery"), ("filters", "VortexDetection"),
           ("sources", "VortexLattice"), ("writers", "SonicWAVWriter"),
-          ("writers", "SonicMIDIFileWriter")]
-MAPPED = {"MIDIField", "RaySonification", "SymmetryProbe", "NotePatternQuery"}
+          ("writers", "SonicMIDIFileWriter"), ("filters", "TemporalSonification")]
+MAPPED = {"MIDIField", "RaySonification", "SymmetryProbe", "NotePatternQuery",
+          "TemporalSonification"}
 for group_name, proxy_name in PANELS:
     proxy = new_proxy(group_name, proxy_name)
     if proxy is None:

@@ -32,7 +32,9 @@ add_library(SonicVolumeCore STATIC
   ScaleMapping.cxx
   ScaleMapping.h
   Spectrogram.cxx
-  Spectrogram.h)
+  Spectrogram.h
+  TemporalChange.cxx
+  TemporalChange.h)
 # The sound matrix as chords (issue 16).
 target_sources(SonicVolumeCore PRIVATE SoundMatrixChords.cxx SoundMatrixChords.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)

@@ -4,6 +4,7 @@
 #include "SonicScanParallel.h"
 #include "ScaleMapping.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
@@ -138,7 +139,60 @@ vtkMTimeType MappingHolder::MTime(vtkMTimeType own) const
   return std::max(own, this->Mapping->GetMTime());
 }
 
+bool MappingHolder::WantsAllTimeSteps() const
+{
+  return !this->Mapping->GetUseCustomRange() && this->Mapping->GetRangeOverTime();
+}
+
+void MappingHolder::RequestTimeSteps(
+  vtkAlgorithm* self, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (this->WantsAllTimeSteps() && inInfo && outInfo)
+  {
+    this->Sweep.RequestUpdateExtent(inInfo, outInfo,
+      TimeRangeSweep::SelectionKey(
+        self, this->Mapping->GetVectorMode(), this->Mapping->GetComponent()));
+  }
+}
+
+bool MappingHolder::SweepTimeSteps(vtkAlgorithm* self, const char* filterName,
+  vtkInformation* request, vtkDataArray* array, int component,
+  vtkMultiProcessController* controller)
+{
+  if (!this->WantsAllTimeSteps())
+  {
+    return false;
+  }
+  if (request && this->Sweep.Collect(request, array, component, controller, self))
+  {
+    return true;
+  }
+  if (!this->Sweep.HasTimeSteps())
+  {
+    vtkWarningWithObjectMacro(self, << filterName
+                                    << ": Range Over All Time Steps is on, but the input has "
+                                       "no time steps; the current data's range is used.");
+  }
+  return false;
+}
+
+void MappingHolder::RecordRangeSource(vtkFieldData* fieldData) const
+{
+  static const char* const names[] = { "Custom", "Data", "AllTimeSteps", "NoFiniteValue" };
+  AddValue<std::string, vtkStringArray>(
+    fieldData, "MIDI_RangeSource", names[static_cast<int>(this->LastSource)]);
+}
+
 bool MappingHolder::ResolveRange(vtkDataArray* array, int component,
+  vtkMultiProcessController* controller, double range[2], RangeSource& source,
+  std::string& error) const
+{
+  const bool resolved = this->ResolveRangeOf(array, component, controller, range, source, error);
+  this->LastSource = source;
+  return resolved;
+}
+
+bool MappingHolder::ResolveRangeOf(vtkDataArray* array, int component,
   vtkMultiProcessController* controller, double range[2], RangeSource& source,
   std::string& error) const
 {
@@ -156,20 +210,24 @@ bool MappingHolder::ResolveRange(vtkDataArray* array, int component,
     }
     return true;
   }
-  range[0] = std::numeric_limits<double>::infinity();
-  range[1] = -std::numeric_limits<double>::infinity();
-  if (array)
+  const bool allSteps = this->WantsAllTimeSteps() && this->Sweep.Range(range);
+  if (!allSteps)
   {
-    FiniteRange(array, component, range);
+    range[0] = std::numeric_limits<double>::infinity();
+    range[1] = -std::numeric_limits<double>::infinity();
+    if (array)
+    {
+      FiniteRange(array, component, range);
+    }
+    ReduceIntervals(controller, range, 1);
   }
-  ReduceIntervals(controller, range, 1);
   if (!(range[0] <= range[1]))
   {
     range[0] = range[1] = 0.0;
     source = RangeSource::NoFiniteValue;
     return true;
   }
-  source = RangeSource::Data;
+  source = allSteps ? RangeSource::AllTimeSteps : RangeSource::Data;
   return true;
 }
 

@@ -9,12 +9,16 @@
 #ifndef SonicMappingHolder_h
 #define SonicMappingHolder_h
 
+#include "SonicTimeRangeSweep.h"
+
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <string>
 
+class vtkAlgorithm;
 class vtkDataArray;
+class vtkInformation;
 class vtkFieldData;
 class vtkMIDIMapping;
 class vtkMultiProcessController;
@@ -54,12 +58,33 @@ public:
   /// Where ResolveRange took the range from.
   enum class RangeSource
   {
-    Custom,       // the mapping's CustomRange
-    Data,         // the finite range of the array (over every rank)
-    NoFiniteValue // not one finite value anywhere: [0, 0], every value follows OutsideRange
+    Custom,        // the mapping's CustomRange
+    Data,          // the finite range of the array (over every rank)
+    AllTimeSteps,  // the finite range over all the input's time steps (RangeOverTime)
+    NoFiniteValue  // not one finite value anywhere: [0, 0], every value follows OutsideRange
   };
+
+  /// True when the mapping asks for the range over all time steps (RangeOverTime on, custom
+  /// range off).
+  bool WantsAllTimeSteps() const;
+  /// From the filter's RequestUpdateExtent (any filter with input port 0): with
+  /// WantsAllTimeSteps, drives the sweep over the input's time steps (TimeRangeSweep).
+  void RequestTimeSteps(vtkAlgorithm* self, vtkInformation* inInfo, vtkInformation* outInfo);
+  /// From the filter's RequestData, first thing: true while the sweep visits more steps (the
+  /// filter then returns 1 at once, with no output). False when the filter runs as usual;
+  /// then, with WantsAllTimeSteps on an input without time steps, warns that the current
+  /// step's range is used. `filterName` starts the warning.
+  bool SweepTimeSteps(vtkAlgorithm* self, const char* filterName, vtkInformation* request,
+    vtkDataArray* array, int component, vtkMultiProcessController* controller);
+  /// How many sweeps over the time steps ran (tests).
+  int NumberOfTimeSweeps() const { return this->Sweep.NumberOfSweeps(); }
+  /// Adds MIDI_RangeSource ("Custom", "Data", "AllTimeSteps" or "NoFiniteValue": the source
+  /// of the last ResolveRange) to `fieldData`.
+  void RecordRangeSource(vtkFieldData* fieldData) const;
   /// The value range to map: the custom range (false, with `error`, unless both ends are finite
-  /// and min < max), else the finite range of `array`'s mapped value (`component`, -1 for the
+  /// and min < max), else with WantsAllTimeSteps the swept range over all time steps (already
+  /// reduced over the ranks: no collective call) when the input has time steps, else the
+  /// finite range of `array`'s mapped value (`component`, -1 for the
   /// magnitude) reduced over every rank of `controller` (null: this process alone; `array` may
   /// be null on a rank without data).
   bool ResolveRange(vtkDataArray* array, int component, vtkMultiProcessController* controller,
@@ -70,8 +95,12 @@ public:
 private:
   MappingHolder(const MappingHolder&) = delete;
   MappingHolder& operator=(const MappingHolder&) = delete;
+  bool ResolveRangeOf(vtkDataArray* array, int component, vtkMultiProcessController* controller,
+    double range[2], RangeSource& source, std::string& error) const;
 
   vtkSmartPointer<vtkMIDIMapping> Mapping;
+  TimeRangeSweep Sweep;
+  mutable RangeSource LastSource = RangeSource::Data;
 };
 
 } // namespace adapter

@@ -215,6 +215,20 @@ void AttachOutputs(vtkDataSetAttributes* attributes, vtkSignedCharArray* keys,
 }
 } // namespace
 
+bool vtkMIDIField::SweepTimeSteps(vtkInformation* request, vtkInformationVector** inputVector)
+{
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  int component = -1;
+  std::string ignored; // a missing component is reported when the requested step runs
+  if (scalars && !sonicvolume::adapter::SelectComponent(this->GetMapping(), scalars, component, ignored))
+  {
+    scalars = nullptr;
+  }
+  return this->Mapping->SweepTimeSteps(this, "MIDI Field", request, scalars, component,
+    sonicvolume::adapter::ParallelController());
+}
+
 bool vtkMIDIField::ConfigureMapping(
   vtkDataArray* scalars, int& component, sonicvolume::ScaleMapping& mapping)
 {
@@ -286,8 +300,16 @@ bool vtkMIDIField::AllocateOutputs(vtkIdType numTuples, vtkSignedCharArray*& key
   return true;
 }
 
-int vtkMIDIField::RequestData(
+int vtkMIDIField::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Mapping->RequestTimeSteps(
+    this, inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
+  return 1;
+}
+
+int vtkMIDIField::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const sonicvolume::adapter::AllCoresScope allCores;
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
@@ -296,6 +318,10 @@ int vtkMIDIField::RequestData(
   {
     vtkErrorMacro("MIDI Field needs a vtkDataSet input.");
     return 0;
+  }
+  if (this->SweepTimeSteps(request, inputVector))
+  {
+    return 1; // a step of the sweep over the time steps; the requested one comes last
   }
   output->ShallowCopy(input);
   // A private field-data object: the input's must not receive our MIDI_* arrays.
@@ -374,6 +400,7 @@ int vtkMIDIField::RequestData(
 
   // The mapping record, read by downstream filters and the legend.
   sonicvolume::adapter::RecordMapping(mapping, scalars->GetName(), component, fieldData);
+  this->Mapping->RecordRangeSource(fieldData);
   return 1;
 }
 

@@ -88,14 +88,18 @@ protected:
   vtkMIDIField();
   ~vtkMIDIField() override;
 
+  // With the mapping's RangeOverTime: asks for each time step in turn (SonicTimeRangeSweep.h).
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
   vtkMIDIField(const vtkMIDIField&) = delete;
   void operator=(const vtkMIDIField&) = delete;
 
-  // RequestData's steps: the component, range and core mapping of `scalars` (errors and
+  // RequestData's steps: one visit of the sweep over the time steps (true: return at once),
+  // the component, range and core mapping of `scalars` (errors and
   // warnings reported), and the output arrays the scene asked for.
+  bool SweepTimeSteps(vtkInformation* request, vtkInformationVector** inputVector);
   bool ConfigureMapping(vtkDataArray* scalars, int& component, sonicvolume::ScaleMapping& mapping);
   bool AllocateOutputs(vtkIdType numTuples, vtkSignedCharArray*& keys,
     vtkSignedCharArray*& degrees, vtkDoubleArray*& hz);

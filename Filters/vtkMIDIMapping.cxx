@@ -69,6 +69,7 @@ void vtkMIDIMapping::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "A4Frequency: " << this->A4Frequency << "\n";
   os << indent << "UseCustomRange: " << this->UseCustomRange << "\n";
   os << indent << "CustomRange: " << this->CustomRange[0] << " " << this->CustomRange[1] << "\n";
+  os << indent << "RangeOverTime: " << this->RangeOverTime << "\n";
   os << indent << "OutsideRange: " << this->OutsideRange << "\n";
   os << indent << "VectorMode: " << this->VectorMode << "\n";
   os << indent << "Component: " << this->Component << "\n";

@@ -98,6 +98,17 @@ public:
   ///@}
 
   ///@{
+  /// With UseCustomRange off: take the finite range over ALL the input's time steps (swept
+  /// once per input and cached, see SonicTimeRangeSweep.h), so that a value gives the same
+  /// note at every step and a slow drift stays audible. Off (default): each step is mapped
+  /// over its own range, as before. An input without time steps falls back to its current
+  /// range with a warning. Ignored while UseCustomRange is on.
+  vtkSetMacro(RangeOverTime, bool);
+  vtkGetMacro(RangeOverTime, bool);
+  vtkBooleanMacro(RangeOverTime, bool);
+  ///@}
+
+  ///@{
   /// What values outside the range, NaN and Inf become (default TONIC).
   vtkSetClampMacro(OutsideRange, int, TONIC, SILENT);
   vtkGetMacro(OutsideRange, int);
@@ -169,6 +180,7 @@ private:
   double A4Frequency = 440.0;
   bool UseCustomRange = false;
   double CustomRange[2] = { 0.0, 1.0 };
+  bool RangeOverTime = false;
   int OutsideRange = TONIC;
   int VectorMode = MAGNITUDE;
   int Component = 0;

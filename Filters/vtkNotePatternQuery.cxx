@@ -306,8 +306,16 @@ int vtkNotePatternQuery::RequestDataObject(
   return 1;
 }
 
-int vtkNotePatternQuery::RequestData(
+int vtkNotePatternQuery::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Mapping->RequestTimeSteps(
+    this, inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
+  return 1;
+}
+
+int vtkNotePatternQuery::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const sonicvolume::adapter::AllCoresScope allCores;
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
@@ -323,6 +331,25 @@ int vtkNotePatternQuery::RequestData(
   {
     vtkErrorMacro("Note Pattern Query needs a vtkDataSet input.");
     return 0;
+  }
+  if (this->Mapping->WantsAllTimeSteps())
+  {
+    // A visit of the sweep over the time steps (true: more to come). Existing keys are not
+    // mapped, so their range is not taken.
+    vtkDataArray* swept = this->GetInputArrayToProcess(0, inputVector);
+    int component = 0;
+    std::string ignored; // reported below on the requested step
+    if (swept &&
+      (ReadsExistingKeys(this->KeySource, swept) ||
+        !sonicvolume::adapter::SelectComponent(this->GetMapping(), swept, component, ignored)))
+    {
+      swept = nullptr;
+    }
+    if (this->Mapping->SweepTimeSteps(this, "Note Pattern Query", request, swept, component,
+          sonicvolume::adapter::ParallelController()))
+    {
+      return 1;
+    }
   }
   output->ShallowCopy(input);
   vtkNew<vtkFieldData> fieldData; // private: the input's must not receive our arrays
@@ -441,6 +468,7 @@ int vtkNotePatternQuery::RequestData(
   {
     sonicvolume::adapter::RecordMapping(
       keys.Mapping, keys.ArrayName.c_str(), keys.Rule.component, fieldData);
+    this->Mapping->RecordRangeSource(fieldData);
   }
   const std::string tooFew =
     sonicvolume::TooFewRunsWarning(pattern.keys.size(), this->MaximumRunsPerRay);

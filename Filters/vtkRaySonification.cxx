@@ -338,6 +338,9 @@ int vtkRaySonification::RequestUpdateExtent(
   const int fromPort = request->Has(vtkExecutive::FROM_OUTPUT_PORT())
     ? request->Get(vtkExecutive::FROM_OUTPUT_PORT())
     : 0;
+  // With the mapping's RangeOverTime: each time step in turn (SonicTimeRangeSweep.h).
+  this->Mapping->RequestTimeSteps(
+    this, inInfo, outputVector->GetInformationObject(std::max(0, fromPort)));
   int pieces = inInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
     ? inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
     : 1;
@@ -536,7 +539,7 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
 }
 
 int vtkRaySonification::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const sonicvolume::adapter::AllCoresScope allCores;
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
@@ -550,6 +553,21 @@ int vtkRaySonification::RequestData(
     return 0;
   }
   vtkMultiProcessController* controller = ParallelController();
+  if (this->Mapping->WantsAllTimeSteps())
+  {
+    // A visit of the sweep over the time steps (true: more to come, return at once).
+    vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
+    int component = 0;
+    std::string ignored; // reported by March on the requested step
+    if (array && !sonicvolume::adapter::SelectComponent(this->GetMapping(), array, component, ignored))
+    {
+      array = nullptr;
+    }
+    if (this->Mapping->SweepTimeSteps(this, "Ray Sonification", request, array, component, controller))
+    {
+      return 1;
+    }
+  }
   if (input->GetNumberOfPoints() == 0 && !controller)
   {
     vtkErrorMacro("Ray Sonification: the input is empty; there is nothing to sonify.");
@@ -641,6 +659,7 @@ int vtkRaySonification::RequestData(
   // lines, a saved table) knows the keys it was made of.
   sonicvolume::adapter::RecordMapping(
     scan.Mapping(), internal.ArrayName.c_str(), 0, audio->GetFieldData());
+  this->Mapping->RecordRangeSource(audio->GetFieldData());
   sonicvolume::adapter::WriteModalSegments(segments, modeTable, scan, internal.ArrayName.c_str());
   const int columns = std::max(1, this->MatrixColumns);
   if (!sonicvolume::adapter::WriteSoundMatrix(

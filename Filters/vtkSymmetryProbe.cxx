@@ -278,6 +278,9 @@ vtkTypeBool vtkSymmetryProbe::ProcessRequest(
   {
     sonicvolume::adapter::RequestWholeExtent(
       inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
+    // With the mapping's RangeOverTime: each time step in turn (SonicTimeRangeSweep.h).
+    this->Mapping->RequestTimeSteps(
+      this, inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
     return 1;
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
@@ -402,7 +405,7 @@ bool vtkSymmetryProbe::RayB(
 }
 
 int vtkSymmetryProbe::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const sonicvolume::adapter::AllCoresScope allCores;
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
@@ -417,6 +420,22 @@ int vtkSymmetryProbe::RequestData(
   {
     vtkErrorMacro("Symmetry Probe needs vtkImageData input.");
     return 0;
+  }
+  if (this->Mapping->WantsAllTimeSteps())
+  {
+    // A visit of the sweep over the time steps (true: more to come). Piece 0 holds the whole
+    // field, so no reduction over the ranks (as for the probe's own range).
+    vtkDataArray* swept = this->GetInputArrayToProcess(0, inputVector);
+    int component = 0;
+    std::string ignored; // reported below on the requested step
+    if (swept && !sonicvolume::adapter::SelectComponent(this->GetMapping(), swept, component, ignored))
+    {
+      swept = nullptr;
+    }
+    if (this->Mapping->SweepTimeSteps(this, "Symmetry Probe", request, swept, component, nullptr))
+    {
+      return 1;
+    }
   }
   if (!sonicvolume::adapter::IsFirstPiece(outputVector->GetInformationObject(0)))
   {

@@ -113,6 +113,24 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="RangeOverTime" panel_visibility="advanced" label="Range Over All Time Steps"
+                         command="SetRangeOverTime" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="UseCustomRange" value="0"/>
+        </Hints>
+        <Documentation>
+          With Use Custom Range off. Off (default): each time step is mapped over its own
+          finite range, so a slow drift of the whole field sounds the same at every step. On:
+          the range [f_min, f_max] is the finite range over all the input's time steps (read
+          once per input when the input, the array or the time steps change, then cached), so
+          the same value gives the same note at every step. An input without time steps uses
+          its current range, with a warning. The outputs' field data array MIDI_RangeSource
+          says which range was used.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="OutsideRange" panel_visibility="advanced" label="Outside Range" command="SetOutsideRange"
                          number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

@@ -27,3 +27,6 @@ target_compile_definitions(SonicVolumeFilterTests PRIVATE
 
 # Superconductor case study (issue 6): Vortex Lattice, Vortex Detection, Symmetry Probe.
 target_sources(SonicVolumeFilterTests PRIVATE TestVortexFilters.cxx TestSymmetryProbeFilter.cxx)
+
+# Issue 14: the range over all time steps (Filters/SonicTimeRangeSweep.h).
+target_sources(SonicVolumeFilterTests PRIVATE TestTimeRange.cxx)

@@ -30,3 +30,10 @@ foreach (entry IN LISTS _sonic_mpi_cases)
   # -j2 on two cores does not starve them.
   set_tests_properties(MPI.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)
 endforeach ()
+
+# Issue 14: the range over all time steps, reduced over the ranks (time_range_job.py).
+add_test(NAME MPI.TimeRange
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_time_range.py"
+          "${PVBATCH_EXECUTABLE}" "${MPIEXEC_PROGRAM}" "${SONICVOLUME_PLUGIN_FILE}"
+          "${CMAKE_CURRENT_BINARY_DIR}/time-range")
+set_tests_properties(MPI.TimeRange PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)

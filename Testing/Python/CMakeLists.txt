@@ -103,3 +103,10 @@ add_test(NAME Python.AudioWriters
           "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_audio_writers.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/audio_writers_output")
 set_tests_properties(Python.AudioWriters PROPERTIES TIMEOUT 120)
+
+# Issue 14: the range over all time steps (RangeOverTime) on a drift series read from disk,
+# through MIDI Field, Ray Sonification and a state file.
+add_test(NAME Python.TimeRange
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_time_range.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/time_range")
+set_tests_properties(Python.TimeRange PROPERTIES TIMEOUT 120)

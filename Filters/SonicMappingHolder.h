@@ -76,6 +76,9 @@ public:
   /// step's range is used. `filterName` starts the warning.
   bool SweepTimeSteps(vtkAlgorithm* self, const char* filterName, vtkInformation* request,
     vtkDataArray* array, int component, vtkMultiProcessController* controller);
+  /// Whether the sweep over the time steps is under way (a filter with its own sweep over the
+  /// steps, Temporal Sonification, lets it finish before its own).
+  bool TimeSweepInProgress() const { return this->Sweep.InProgress(); }
   /// How many sweeps over the time steps ran (tests).
   int NumberOfTimeSweeps() const { return this->Sweep.NumberOfSweeps(); }
   /// Adds MIDI_RangeSource ("Custom", "Data", "AllTimeSteps" or "NoFiniteValue": the source

@@ -59,6 +59,8 @@ public:
 
   /// The range over all steps for the current input (false: none, e.g. no time steps).
   bool Range(double range[2]) const;
+  /// Whether a sweep is under way (started by RequestUpdateExtent, ended by Collect).
+  bool InProgress() const { return this->Sweeping; }
   /// Whether the input had TIME_STEPS at the last RequestUpdateExtent.
   bool HasTimeSteps() const { return this->InputHasTimeSteps; }
   /// How many sweeps ran (each one visits every step once); for tests and benchmarks.

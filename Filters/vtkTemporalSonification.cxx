@@ -148,7 +148,7 @@ int vtkTemporalSonification::RequestInformation(
 }
 
 int vtkTemporalSonification::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // The step the sweep scans next (the piece request keeps the executive's default).
   const Internals& internal = *this->Internal;
@@ -159,6 +159,10 @@ int vtkTemporalSonification::RequestUpdateExtent(
       vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(),
       internal.TimeSteps[std::min(internal.CurrentStep, last)]);
   }
+  // With the mapping's RangeOverTime, a stale range is swept first (SonicTimeRangeSweep.h):
+  // its visits ask for their own step, over the one above.
+  this->Mapping->RequestTimeSteps(this, inputVector[0]->GetInformationObject(0),
+    outputVector->GetInformationObject(0));
   return 1;
 }
 
@@ -330,6 +334,21 @@ int vtkTemporalSonification::RequestData(
       << internal.CurrentStep << "; there is nothing to sonify.");
     this->StopSweep(request);
     return 0;
+  }
+  if (this->Mapping->TimeSweepInProgress())
+  {
+    // A visit of the range sweep over all time steps; the scan of every step follows it, the
+    // range then known for step 0 already (ResolveStepRange).
+    vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
+    int component = 0;
+    std::string ignored; // reported by the scan of the step
+    if (array && !sonicvolume::adapter::SelectComponent(this->GetMapping(), array, component, ignored))
+    {
+      array = nullptr;
+    }
+    this->Mapping->SweepTimeSteps(this, "Temporal Sonification", request, array, component, controller);
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return 1;
   }
   const int count = internal.NumberOfSteps();
   if (internal.CurrentStep == 0)

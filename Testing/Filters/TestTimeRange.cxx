@@ -8,11 +8,13 @@
 #include "vtkNotePatternQuery.h"
 #include "vtkRaySonification.h"
 #include "vtkSymmetryProbe.h"
+#include "vtkTemporalSonification.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageAlgorithm.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -358,4 +360,55 @@ TEST(TimeRange, NotePatternQueryMapsOverAllSteps)
   EXPECT_EQ(RangeSource(out->GetFieldData()), "AllTimeSteps");
   EXPECT_EQ(source->Executions, DriftSource::Steps);
   EXPECT_TRUE(log->Errors.empty()) << log->All();
+}
+
+TEST(TimeRange, TemporalSonificationAlarmsOnlyOverAllSteps)
+{
+  // The ray along the middle row at every step. Per-step ranges: the same notes at every step,
+  // so no alarm. Over all steps the drift moves notes by whole degrees (>= 100 cents, over the
+  // default 50-cent threshold), so some step alarms.
+  for (bool overTime : { false, true })
+  {
+    vtkNew<DriftSource> source;
+    vtkNew<vtkTemporalSonification> temporal;
+    vtkNew<SonicMessageLog> log;
+    log->Watch(temporal);
+    temporal->SetInputConnection(source->GetOutputPort());
+    temporal->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+    temporal->SetPoint1(0, 1, 0);
+    temporal->SetPoint2(1, 1, 0);
+    temporal->GetMapping()->SetRangeOverTime(overTime);
+    temporal->Update();
+    // Over all steps: the range sweep (every step; then the request, which had no time: one
+    // more visit of the filter, for which the source, up to date without a time, does not
+    // run) before the scan of every step.
+    EXPECT_EQ(source->Executions, overTime ? 2 * DriftSource::Steps : DriftSource::Steps);
+    auto* steps = vtkTable::SafeDownCast(temporal->GetOutputDataObject(1));
+    ASSERT_NE(steps, nullptr);
+    ASSERT_EQ(steps->GetNumberOfRows(), DriftSource::Steps) << log->All();
+    auto* alarm = vtkIntArray::SafeDownCast(steps->GetColumnByName("Alarm"));
+    auto* cents = vtkDoubleArray::SafeDownCast(steps->GetColumnByName("MaxCentsFromReference"));
+    ASSERT_NE(alarm, nullptr);
+    ASSERT_NE(cents, nullptr);
+    int alarms = 0;
+    for (vtkIdType r = 0; r < steps->GetNumberOfRows(); ++r)
+    {
+      alarms += alarm->GetValue(r);
+    }
+    if (overTime)
+    {
+      EXPECT_GT(alarms, 0);
+      EXPECT_GE(cents->GetValue(DriftSource::Steps - 1), 100.0 - 1e-6);
+    }
+    else
+    {
+      EXPECT_EQ(alarms, 0);
+      EXPECT_LT(cents->GetValue(DriftSource::Steps - 1), 1e-6); // round-off of shifted doubles
+    }
+    // A change of the alarm alone re-runs the scan, not the range sweep.
+    temporal->SetAlarmThresholdCents(200);
+    temporal->Update();
+    EXPECT_EQ(source->Executions, overTime ? 3 * DriftSource::Steps : 2 * DriftSource::Steps);
+    EXPECT_TRUE(log->Errors.empty()) << log->All();
+  }
 }

@@ -119,6 +119,8 @@ case "$ACTION" in
     # Rendering needs an X server: Debian's VTK cannot render offscreen without one.
     xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Data/demo.py "$OUT_DIR" --plugin "$PLUGIN"
     xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Data/vortex_demo.py "$OUT_DIR" --plugin "$PLUGIN"
+    # Issue 14: the vortex approaching a ray, one sequence over the time steps, alarm checked.
+    pvpython --dr Data/temporal_demo.py "$OUT_DIR" --plugin "$PLUGIN"
     ;;
   test)
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"

@@ -117,3 +117,10 @@ add_test(NAME Python.TemporalSonification
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_temporal_sonification.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/temporal_output")
 set_tests_properties(Python.TemporalSonification PROPERTIES TIMEOUT 120)
+
+# Issue 14: the temporal demo (Data/temporal_demo.py, run by `bash setup.sh demo`) into the test's
+# folder: the shipped vortex series, the alarm at the generator's known first step and none before.
+add_test(NAME Python.TemporalDemo
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${PROJECT_SOURCE_DIR}/Data/temporal_demo.py"
+          "${CMAKE_CURRENT_BINARY_DIR}/temporal_demo" --plugin "${SONICVOLUME_PLUGIN_FILE}")
+set_tests_properties(Python.TemporalDemo PROPERTIES TIMEOUT 120)

@@ -6,7 +6,9 @@
 #include "vtkRaySonification.h"
 #include "vtkTemporalSonification.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDataSetTriangleFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -152,6 +154,22 @@ TEST(TemporalSonification, AlarmAtTheStepThatChangesWithTheClosedFormCents)
     EXPECT_EQ(t.Number("AddedFromPrevious", s) + t.Number("RemovedFromPrevious", s), 0);
     EXPECT_EQ(t.Number("MaxOnsetShiftFromPrevious", s), 0.0);
   }
+  // The sequence: step 5's slot starts with the earcon (four loud tones), the others with the
+  // soft tick: over the 0.2 s markers, more than 10 times the energy (0.5 against 0.15 in
+  // amplitude, 160 ms of tones against 20 ms: about 90 times before the envelopes).
+  vtkFloatArray* mono = vtkFloatArray::SafeDownCast(t.Audio()->GetColumnByName("Mono"));
+  ASSERT_NE(mono, nullptr);
+  const auto markerEnergy = [mono](int step) {
+    double e = 0.0;
+    for (vtkIdType k = 48000 * step; k < 48000 * step + 9600; ++k)
+    {
+      e += double(mono->GetValue(k)) * mono->GetValue(k);
+    }
+    return e;
+  };
+  EXPECT_GT(markerEnergy(4), 0.0);
+  EXPECT_GT(markerEnergy(5), 10.0 * markerEnergy(4));
+  EXPECT_NEAR(markerEnergy(6), markerEnergy(4), 1e-9 * markerEnergy(4));
   char five[32];
   std::snprintf(five, sizeof(five), "%.17g", TemporalField::TimeOf(5));
   EXPECT_EQ(std::string(t.Filter->GetAlarmTimesText()), five);
@@ -173,11 +191,17 @@ TEST(TemporalSonification, AlarmAtTheStepThatChangesWithTheClosedFormCents)
   EXPECT_STREQ(t.Filter->GetAlarmTimesText(), "");
 }
 
-TEST(TemporalSonification, EachStepAgreesWithRaySonificationAlone)
+namespace
 {
-  Temporal t;
+// Runs `t` on `input` (the source, or a filter after it) with `method`, then Ray Sonification
+// on each step of the same input alone, and compares the notes and each slot's audio.
+void ExpectAgreementWithRaySonification(Temporal& t, vtkAlgorithmOutput* input, int method)
+{
   // A field with several notes that drift over time: the boundaries and pitches move.
   t.Source->Value = [](double x, int step) { return std::sin(0.6 * x + 0.35 * step) + 0.05 * x; };
+  t.Filter->SetInputConnection(input);
+  t.Filter->SetMarchMethod(method);
+  t.Filter->SetStepSize(0.05);
   t.Filter->Update();
   ASSERT_TRUE(t.Log->Errors.empty()) << t.Log->All();
   vtkFloatArray* sequence = vtkFloatArray::SafeDownCast(t.Audio()->GetColumnByName("Mono"));
@@ -186,10 +210,12 @@ TEST(TemporalSonification, EachStepAgreesWithRaySonificationAlone)
   EXPECT_EQ(sequence->GetNumberOfTuples(), 8 * 48000);
 
   vtkNew<vtkRaySonification> ray;
-  ray->SetInputConnection(t.Source->GetOutputPort());
+  ray->SetInputConnection(input);
   ray->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
   ray->SetPoint1(0.0, 1.0, 1.0);
   ray->SetPoint2(10.0, 1.0, 1.0);
+  ray->SetMarchMethod(method);
+  ray->SetStepSize(0.05);
   ray->SetTotalDuration(0.8); // the scan's share of each 1 s slot
   int alarms = 0;
   for (int s = 0; s < 8; ++s)
@@ -230,6 +256,23 @@ TEST(TemporalSonification, EachStepAgreesWithRaySonificationAlone)
   }
   EXPECT_GT(alarms, 0) << "the drifting notes should raise alarms";
 }
+} // namespace
+
+TEST(TemporalSonification, EachStepAgreesWithRaySonificationAlone)
+{
+  Temporal t;
+  ExpectAgreementWithRaySonification(t, t.Source->GetOutputPort(), vtkTemporalSonification::EXACT);
+}
+
+TEST(TemporalSonification, EachStepAgreesWithRaySonificationOnUnstructuredData)
+{
+  // Tetrahedra: the fixed-step march through the dataset's own cells, at every step.
+  Temporal t;
+  vtkNew<vtkDataSetTriangleFilter> tetrahedra;
+  tetrahedra->SetInputConnection(t.Source->GetOutputPort());
+  ExpectAgreementWithRaySonification(
+    t, tetrahedra->GetOutputPort(), vtkTemporalSonification::FIXED_STEP);
+}
 
 TEST(TemporalSonification, AnimationTimeDoesNotRerunTheSweep)
 {
@@ -256,6 +299,35 @@ TEST(TemporalSonification, AnimationTimeDoesNotRerunTheSweep)
   EXPECT_EQ(t.Source->Executions, executions + 8);
 }
 
+TEST(TemporalSonification, AbortStopsTheSweepAndTheNextUpdateStartsAgain)
+{
+  Temporal t;
+  t.Source->Value = [](double x, int step) { return x + step; };
+  // Abort once the sweep reaches step 3 (progress 3/8).
+  vtkNew<vtkCallbackCommand> abort;
+  abort->SetClientData(t.Filter.Get());
+  abort->SetCallback([](vtkObject*, unsigned long, void* filter, void* progress) {
+    if (*static_cast<double*>(progress) >= 3.0 / 8.0)
+    {
+      static_cast<vtkTemporalSonification*>(filter)->SetAbortExecute(1);
+    }
+  });
+  const unsigned long tag = t.Filter->AddObserver(vtkCommand::ProgressEvent, abort);
+  t.Filter->Update();
+  EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 0);
+  EXPECT_EQ(t.Source->Executions, 4); // steps 0..3 were read, nothing after
+  EXPECT_EQ(t.Steps()->GetNumberOfRows(), 0);
+  // Without the abort (VTK leaves resetting the flag to the caller) the next update sweeps
+  // every step from step 0.
+  t.Filter->RemoveObserver(tag);
+  t.Filter->SetAbortExecute(0);
+  t.Filter->Modified();
+  t.Filter->Update();
+  EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 1);
+  EXPECT_EQ(t.Steps()->GetNumberOfRows(), 8);
+  EXPECT_EQ(t.Number("Time", 0), 0.0);
+}
+
 TEST(TemporalSonification, BadInputsGiveClearMessages)
 {
   {
@@ -274,7 +346,26 @@ TEST(TemporalSonification, BadInputsGiveClearMessages)
     t.Filter->SetPoint1(0.0, 50.0, 1.0);
     t.Filter->SetPoint2(10.0, 50.0, 1.0);
     t.Filter->Update();
-    EXPECT_TRUE(t.Log->HasWarning("misses the data at step(s) 0 1 2")) << t.Log->All();
+    EXPECT_TRUE(t.Log->HasWarning("misses the data at step(s) 0 1 2 3 4 5 6 7;"))
+      << t.Log->All();
+    EXPECT_EQ(t.Log->Warnings.size(), 1u) << t.Log->All();
+  }
+  {
+    // Unstructured input with the Exact method: one warning for the whole sweep, naming the
+    // steps; a reference step beyond the last one is the last one, with a warning.
+    Temporal t;
+    t.Source->Value = [](double x, int) { return x; };
+    vtkNew<vtkDataSetTriangleFilter> tetrahedra;
+    tetrahedra->SetInputConnection(t.Source->GetOutputPort());
+    t.Filter->SetInputConnection(tetrahedra->GetOutputPort());
+    t.Filter->SetReferenceStep(20);
+    t.Filter->Update();
+    EXPECT_TRUE(t.Log->HasWarning("step(s) 0 1 2 3 4 5 6 7: exact crossings need image point "
+                                  "data")) << t.Log->All();
+    EXPECT_TRUE(t.Log->HasWarning("ReferenceStep 20 is not a step of the input (0..7); using 7"))
+      << t.Log->All();
+    EXPECT_EQ(t.Log->Warnings.size(), 2u) << t.Log->All();
+    EXPECT_EQ(t.Steps()->GetNumberOfRows(), 8);
   }
   {
     // NaN on the ray and a constant field.
@@ -283,8 +374,8 @@ TEST(TemporalSonification, BadInputsGiveClearMessages)
       return step == 2 && x > 4.0 && x < 5.0 ? std::nan("") : (step == 3 ? 1.0 : x);
     };
     t.Filter->Update();
-    EXPECT_TRUE(t.Log->HasWarning("step 2: the ray crosses NaN")) << t.Log->All();
-    EXPECT_TRUE(t.Log->HasWarning("step 3: 'f' is constant")) << t.Log->All();
+    EXPECT_TRUE(t.Log->HasWarning("step(s) 2: the ray crosses NaN")) << t.Log->All();
+    EXPECT_TRUE(t.Log->HasWarning("step(s) 3: 'f' is constant")) << t.Log->All();
     EXPECT_TRUE(t.Log->Errors.empty()) << t.Log->All();
   }
   {

@@ -4,6 +4,7 @@ closed-form cents, the per-step notes and audio against Ray Sonification of each
 and AlarmTimesInfo. Usage: pvpython --dr test_temporal_sonification.py PLUGIN.so OUTDIR"""
 import os
 import sys
+import wave
 
 import numpy as np
 from paraview import servermanager
@@ -81,6 +82,13 @@ for label, reader in readers.items():
     audio = dsa.WrapDataObject(servermanager.Fetch(ts_g, idx=0))
     mono = column(audio, "Mono")
     check(len(mono) == 8 * 16000, "%s: sequence of %d samples" % (label, len(mono)))
+    # The sequence through the WAV writer, as Ray Sonification's audio (16-bit PCM mono).
+    path = os.path.join(outdir, "sequence_%s.wav" % label.replace(" ", "_"))
+    SaveData(path, proxy=OutputPort(ts_g, 0))
+    with wave.open(path) as sound:
+        check((sound.getnframes(), sound.getframerate(), sound.getnchannels()) == (len(mono), 16000, 1),
+              "%s: WAV %d frames at %d Hz, %d channels" % (label, sound.getnframes(),
+                                                          sound.getframerate(), sound.getnchannels()))
     onsets = column(steps_g, "SequenceOnset")
     notes = notes_of(steps_g)
     tables[label] = (notes, column(steps_g, "Alarm"), column(steps_g, "MaxCentsFromPrevious"),
@@ -105,6 +113,35 @@ for label, reader in readers.items():
         Delete(ray)
         Delete(pinned)
     check(len(notes[0].split()) > 2, "%s: the field gives several notes: %r" % (label, notes[0]))
+
+# The contract's pvpython names (the labels give them: "Alarm Threshold (cents)" would not).
+ts = temporal(readers["pvd"], "g")
+for name in ("AlarmThresholdCents", "AlarmChangedModes", "AlarmAgainst", "ReferenceStep",
+             "MarkerDuration", "TotalDuration", "SampleRate", "MarchMethod", "StepSize"):
+    check(hasattr(ts, name), "no pvpython property %s" % name)
+
+# The animation time, as ParaView's views ask for it, does not re-run the sweep.
+scene = GetAnimationScene()
+scene.UpdateAnimationUsingDataTimeSteps()
+view = CreateView("SpreadSheetView")
+Show(OutputPort(ts, 1), view)
+Render(view)
+
+
+def sweeps():
+    ts.UpdatePropertyInformation()
+    return ts.GetProperty("NumberOfSweepsInfo").GetElement(0)
+
+
+before = sweeps()
+for time in series.TIMES[1:4]:
+    scene.AnimationTime = time
+    Render(view)
+check(before == 1 and sweeps() == 1,
+      "sweeps %d then %d after three animation times" % (before, sweeps()))
+ts.MarkerDuration = 0.1
+Render(view)
+check(sweeps() == 2, "a property change gives a new sweep: %d" % sweeps())
 
 # The two readers give the same table (times aside: the file series numbers its steps).
 a, b = tables["vti series"], tables["pvd"]

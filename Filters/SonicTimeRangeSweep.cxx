@@ -5,6 +5,8 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
@@ -21,6 +23,51 @@ namespace adapter
 {
 
 using SDDP = vtkStreamingDemandDrivenPipeline;
+
+namespace
+{
+// Finite min and max of contiguous values in one pass. VTK's GetFiniteRange takes ~170 ms for
+// 128^3 floats here (80 ns a value), the sweep's whole cost on a fresh array every step; this
+// loop is a few ms, and min/max are exact either way (the same values, no arithmetic).
+template <typename T>
+bool ContiguousFiniteRange(const T* values, vtkIdType count, double range[2])
+{
+  T lo = std::numeric_limits<T>::max();
+  T hi = std::numeric_limits<T>::lowest();
+  bool any = false;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const T v = values[i];
+    if (v - v == T(0)) // finite: NaN - NaN and Inf - Inf are NaN
+    {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+      any = true;
+    }
+  }
+  range[0] = lo;
+  range[1] = hi;
+  return any;
+}
+
+// The finite range of the mapped value of `array`: the loop above for one-component float and
+// double arrays, VTK's (cached) range for the rest.
+bool StepRange(vtkDataArray* array, int component, double range[2])
+{
+  if (array->GetNumberOfComponents() == 1)
+  {
+    if (auto* floats = vtkFloatArray::FastDownCast(array))
+    {
+      return ContiguousFiniteRange(floats->GetPointer(0), floats->GetNumberOfTuples(), range);
+    }
+    if (auto* doubles = vtkDoubleArray::FastDownCast(array))
+    {
+      return ContiguousFiniteRange(doubles->GetPointer(0), doubles->GetNumberOfTuples(), range);
+    }
+  }
+  return FiniteRange(array, component, range);
+}
+} // namespace
 
 bool TimeRangeSweep::Key::operator==(const Key& other) const
 {
@@ -124,7 +171,7 @@ bool TimeRangeSweep::Collect(vtkInformation* request, vtkDataArray* array, int c
   if (this->Next < this->Order.size())
   {
     double range[2];
-    if (array && FiniteRange(array, component, range))
+    if (array && StepRange(array, component, range))
     {
       this->Accumulated[0] = std::min(this->Accumulated[0], range[0]);
       this->Accumulated[1] = std::max(this->Accumulated[1], range[1]);

@@ -5,7 +5,8 @@ reads come from the page cache after the first round) against reading the series
     pvpython --dr Testing/Benchmarks/bench_time_range.py PLUGIN.so [ROUNDS] [STEPS] [SIZE]
 
 Prints the median and range over ROUNDS (default 5) of:
-  read      a plain XML image reader, UpdatePipeline at every step (the series read once);
+  read      a plain XML image reader (no filter on it), UpdatePipeline at every step after
+            the reader was modified (the series read once);
   sweep     MIDI Field with RangeOverTime after the reader was modified: the sweep (every step
             read and its range taken) plus the mapping of the requested step;
   cached    the same MIDI Field at another step once the range is cached (one read + one map);
@@ -51,9 +52,13 @@ try:
         for t in range(steps):
             reader.UpdatePipeline(t)
 
+    # Each timed pipeline has its own reader: a filter proxy on the plain reader would make
+    # ParaView gather the reader's data information (array ranges, bounds) after every
+    # UpdatePipeline for the filter's array domain, ~180 ms a step here, which is not reading.
     sweep_reader = XMLImageDataReader(FileName=files)
     midi = MIDIField(Input=sweep_reader, Scalars=["POINTS", "f"], RangeOverTime=1)
-    per_step = MIDIField(Input=reader, Scalars=["POINTS", "f"])
+    step_reader = XMLImageDataReader(FileName=files)
+    per_step = MIDIField(Input=step_reader, Scalars=["POINTS", "f"])
 
     def sweep(r):
         sweep_reader.GetClientSideObject().Modified()
@@ -63,7 +68,7 @@ try:
         midi.UpdatePipeline(1 + r % (steps - 1))
 
     def one_step(r):
-        plain.Modified()
+        step_reader.GetClientSideObject().Modified()
         per_step.UpdatePipeline(1 + r % (steps - 1))
 
     read_all(0)  # warm the page cache

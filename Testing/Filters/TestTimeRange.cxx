@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,7 @@ public:
   static double Value(int i, int t) { return 0.05 * i + Drift * t; }
   int Executions = 0;
   bool HasTimeSteps = true;
+  bool NonFinite = false; // step 3 then holds NaN, +Inf and -Inf at points 0, 1, 2
 
 protected:
   DriftSource() { this->SetNumberOfInputPorts(0); }
@@ -96,6 +98,12 @@ protected:
       {
         f->SetValue(j * Points + i, Value(i, t));
       }
+    }
+    if (this->NonFinite && t == 3)
+    {
+      f->SetValue(0, std::numeric_limits<double>::quiet_NaN());
+      f->SetValue(1, std::numeric_limits<double>::infinity());
+      f->SetValue(2, -std::numeric_limits<double>::infinity());
     }
     image->GetPointData()->SetScalars(f);
     if (this->HasTimeSteps)
@@ -227,6 +235,18 @@ TEST(TimeRange, SweepsOncePerInput)
   auto* range =
     vtkDoubleArray::SafeDownCast(run.At(2.5)->GetFieldData()->GetArray("MIDI_Range"));
   ASSERT_NE(range, nullptr);
+  EXPECT_EQ(range->GetValue(1), DriftSource::Value(DriftSource::Points - 1, DriftSource::Steps - 1));
+}
+
+TEST(TimeRange, NonFiniteValuesStayOutOfTheRange)
+{
+  // NaN and +-Inf at one step: the range is still the finite min/max over all steps, exactly
+  // (the sweep's own min/max loop, not VTK's, reads these double arrays).
+  MIDIFieldRun run(true);
+  run.Source->NonFinite = true;
+  auto* range = vtkDoubleArray::SafeDownCast(run.At(5)->GetFieldData()->GetArray("MIDI_Range"));
+  ASSERT_NE(range, nullptr);
+  EXPECT_EQ(range->GetValue(0), 0.0);
   EXPECT_EQ(range->GetValue(1), DriftSource::Value(DriftSource::Points - 1, DriftSource::Steps - 1));
 }
 

@@ -47,6 +47,9 @@ for r, p in enumerate(pieces):
     check(p["source"][0] == "AllTimeSteps", "rank %d: range source %s" % (r, p["source"][0]))
 check(np.array_equal(pieces[0]["ray_range"], serial["ray_range"]) and serial["ray_range"].size == 2,
       "Ray Sonification on rank 0: %r = serial %r" % (pieces[0]["ray_range"], serial["ray_range"]))
+for r, p in enumerate(pieces):
+    check(np.array_equal(p["query_range"], serial["query_range"]) and serial["query_range"].size == 2,
+          "Note Pattern Query on rank %d: %r = serial %r" % (r, p["query_range"], serial["query_range"]))
 if failures:
     print("%d check(s) failed" % len(failures))
     sys.exit(1)

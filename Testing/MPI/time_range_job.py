@@ -4,7 +4,8 @@ pvbatch --mpi --symmetric --dr time_range_job.py ... (every rank saves what it h
 With OUT_PREFIX "write" it only writes the drift series into SERIES_DIR (serially, once).
 Saved per rank: the MIDI Field's MIDI_Range and MIDI_RangeSource at step 3, the number of
 points this rank holds, this rank's own finite range of f over every step (read here, to show
-that the ranks' pieces differ), and Ray Sonification's MIDI_Range on rank 0."""
+that the ranks' pieces differ), Ray Sonification's MIDI_Range on rank 0 and Note Pattern
+Query's MIDI_Range on every rank."""
 import glob
 import os
 import sys
@@ -48,4 +49,9 @@ ray.UpdatePipeline(2)
 audio = ray.GetClientSideObject().GetOutputDataObject(0)
 ray_range = audio.GetFieldData().GetArray("MIDI_Range")
 saved["ray_range"] = np.array([ray_range.GetValue(i) for i in range(2)]) if ray_range else np.zeros(0)
+query = NotePatternQuery(Input=reader, Scalars=["POINTS", "f"], Pattern="C4 D4", RangeOverTime=1)
+query.UpdatePipeline(4)
+query_out = query.GetClientSideObject().GetOutputDataObject(0)
+query_range = query_out.GetFieldData().GetArray("MIDI_Range")
+saved["query_range"] = np.array([query_range.GetValue(i) for i in range(2)]) if query_range else np.zeros(0)
 np.savez(prefix + "_rank%d.npz" % rank, **saved)

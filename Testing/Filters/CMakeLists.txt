@@ -45,3 +45,5 @@ file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/chords-tmp")
 target_compile_definitions(SonicVolumeChordFilterTests PRIVATE
   SONIC_CHORDS_TMP="${CMAKE_CURRENT_BINARY_DIR}/chords-tmp")
 gtest_discover_tests(SonicVolumeChordFilterTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 30)
+# Issue 14: the range over all time steps (Filters/SonicTimeRangeSweep.h).
+target_sources(SonicVolumeFilterTests PRIVATE TestTimeRange.cxx)

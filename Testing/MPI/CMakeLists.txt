@@ -38,6 +38,13 @@ add_test(NAME MPI.SoundMatrixChords
           "${PVBATCH_EXECUTABLE}" "${MPIEXEC_PROGRAM}" "${SONICVOLUME_PLUGIN_FILE}"
           "${CMAKE_CURRENT_BINARY_DIR}/chords")
 set_tests_properties(MPI.SoundMatrixChords PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)
+# Issue 14: the range over all time steps, reduced over the ranks (time_range_job.py).
+add_test(NAME MPI.TimeRange
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_time_range.py"
+          "${PVBATCH_EXECUTABLE}" "${MPIEXEC_PROGRAM}" "${SONICVOLUME_PLUGIN_FILE}"
+          "${CMAKE_CURRENT_BINARY_DIR}/time-range")
+set_tests_properties(MPI.TimeRange PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)
+
 # Issue 14: Temporal Sonification over a .pvd series, each step split across 2 ranks: the same
 # steps table and audio as serial pvbatch (test_temporal_distributed.py); the series is written
 # by the serial run with Testing/Python/temporal_series.py.

@@ -29,6 +29,8 @@ add_library(SonicVolumeCore STATIC
   RayMarchDetail.h
   RayScan.cxx
   RayScan.h
+  RayVoices.cxx
+  RayVoices.h
   ScaleMapping.cxx
   ScaleMapping.h
   Spectrogram.cxx

@@ -236,37 +236,60 @@ bool RayScan::SetRays(const std::vector<std::array<double, 6>>& ends, std::strin
   return true;
 }
 
+namespace
+{
+// The exact areas of `ray` through `field` with `mapping` (in world distances from p1).
+std::vector<ModalArea> ExactAreas(const ScanRay& ray, const GridField& field,
+  const ScaleMapping& mapping, MarchReport& report, const ProgressCallback& progress)
+{
+  if (!field.toGrid)
+  {
+    return sonicvolume::MarchExact(field.grid, mapping, ray.p1, ray.p2, report, progress);
+  }
+  // The grid's frame: the ray is a straight line there too (the transform is affine), with
+  // the same parameter in [0, 1]; distances scale by the ratio of the lengths.
+  double q1[3], q2[3];
+  field.toGrid(ray.p1, q1);
+  field.toGrid(ray.p2, q2);
+  std::vector<ModalArea> areas =
+    sonicvolume::MarchExact(field.grid, mapping, q1, q2, report, progress);
+  const double world =
+    std::hypot(ray.p2[0] - ray.p1[0], ray.p2[1] - ray.p1[1], ray.p2[2] - ray.p1[2]);
+  const double local = std::hypot(q2[0] - q1[0], q2[1] - q1[1], q2[2] - q1[2]);
+  if (local > 0.0 && std::isfinite(local) && world != local)
+  {
+    const double scale = world / local;
+    for (ModalArea& area : areas)
+    {
+      area.start *= scale;
+      area.end *= scale;
+    }
+    report.entry *= scale;
+    report.exit *= scale;
+  }
+  return areas;
+}
+
+// Multiplies the modes' amplitudes by gain (nothing for 1: the default voice stays
+// bit-identical).
+void ApplyGain(std::vector<Mode>& modes, double gain)
+{
+  if (gain == 1.0)
+  {
+    return;
+  }
+  for (Mode& mode : modes)
+  {
+    mode.amplitude *= gain;
+  }
+}
+} // namespace
+
 bool RayScan::MarchExact(std::size_t j, const GridField& field, const ProgressCallback& progress)
 {
   ScanRay& ray = this->RayList.at(j);
   MarchReport report;
-  if (!field.toGrid)
-  {
-    ray.areas = sonicvolume::MarchExact(field.grid, this->Map, ray.p1, ray.p2, report, progress);
-  }
-  else
-  {
-    // The grid's frame: the ray is a straight line there too (the transform is affine), with
-    // the same parameter in [0, 1]; distances scale by the ratio of the lengths.
-    double q1[3], q2[3];
-    field.toGrid(ray.p1, q1);
-    field.toGrid(ray.p2, q2);
-    ray.areas = sonicvolume::MarchExact(field.grid, this->Map, q1, q2, report, progress);
-    const double world =
-      std::hypot(ray.p2[0] - ray.p1[0], ray.p2[1] - ray.p1[1], ray.p2[2] - ray.p1[2]);
-    const double local = std::hypot(q2[0] - q1[0], q2[1] - q1[1], q2[2] - q1[2]);
-    if (local > 0.0 && std::isfinite(local) && world != local)
-    {
-      const double scale = world / local;
-      for (ModalArea& area : ray.areas)
-      {
-        area.start *= scale;
-        area.end *= scale;
-      }
-      report.entry *= scale;
-      report.exit *= scale;
-    }
-  }
+  ray.areas = ExactAreas(ray, field, this->Map, report, progress);
   ray.aborted = report.aborted;
   if (report.aborted)
   {
@@ -276,6 +299,40 @@ bool RayScan::MarchExact(std::size_t j, const GridField& field, const ProgressCa
   ray.entry = report.entry;
   ray.exit = report.exit;
   return true;
+}
+
+bool RayScan::MarchVoiceExact(
+  std::size_t v, std::size_t j, const GridField& field, const ProgressCallback& progress)
+{
+  ScanVoice& voice = this->Voices.at(v);
+  const ScanRay& ray = this->RayList.at(j);
+  voice.areas.resize(this->RayList.size());
+  voice.areas[j].clear();
+  if (!ray.hit)
+  {
+    return true;
+  }
+  MarchReport report;
+  voice.areas[j] = ExactAreas(ray, field, voice.mapping, report, progress);
+  return !report.aborted;
+}
+
+bool RayScan::MarchVoiceFixedStep(std::size_t v, std::size_t j,
+  const std::function<double(double)>& sampleAt, double step, std::int64_t maxSamples,
+  std::string& error, const ProgressCallback& progress)
+{
+  ScanVoice& voice = this->Voices.at(v);
+  const ScanRay& ray = this->RayList.at(j);
+  voice.areas.resize(this->RayList.size());
+  voice.areas[j].clear();
+  if (!ray.hit)
+  {
+    return true;
+  }
+  MarchReport report;
+  voice.areas[j] = sonicvolume::MarchFixedStep(
+    sampleAt, voice.mapping, ray.entry, ray.exit, step, maxSamples, report, error, progress);
+  return error.empty();
 }
 
 bool RayScan::MarchFixedStep(std::size_t j, const std::function<double(double)>& sampleAt,
@@ -328,6 +385,7 @@ bool RayScan::BuildModes(const TimeMapping& time, const AmplitudeModel& amplitud
   const std::size_t rays = this->RayList.size();
   this->ModeList.assign(rays, std::vector<Mode>());
   this->DurationList.assign(rays, 0.0);
+  this->VoiceList.assign(rays, std::vector<int>());
   const bool scanSpeed = time.mode == TimeMapping::ScanSpeed;
   for (std::size_t j = 0; j < rays; ++j)
   {
@@ -343,10 +401,32 @@ bool RayScan::BuildModes(const TimeMapping& time, const AmplitudeModel& amplitud
       }
       continue;
     }
-    if (!sonicvolume::BuildModes(
-          ray.areas, this->Map, ray.entry, ray.exit, time, amplitude, this->ModeList[j], error))
+    std::vector<Mode>& modes = this->ModeList[j];
+    if (!sonicvolume::BuildModes(ray.areas, this->Map, ray.entry, ray.exit, time, amplitude, modes, error))
     {
       return false;
+    }
+    ApplyGain(modes, this->Gain);
+    this->VoiceList[j].assign(modes.size(), 1);
+    // The extra voices: each its own mapping and gain; Absorption in place of Compositing.
+    AmplitudeModel voiceAmplitude = amplitude;
+    voiceAmplitude.mode = AmplitudeModel::Absorption;
+    for (std::size_t v = 0; v < this->Voices.size(); ++v)
+    {
+      const ScanVoice& voice = this->Voices[v];
+      if (j >= voice.areas.size())
+      {
+        continue;
+      }
+      std::vector<Mode> voiceModes;
+      if (!sonicvolume::BuildModes(voice.areas[j], voice.mapping, ray.entry, ray.exit, time,
+            voiceAmplitude, voiceModes, error))
+      {
+        return false;
+      }
+      ApplyGain(voiceModes, voice.gain);
+      modes.insert(modes.end(), voiceModes.begin(), voiceModes.end());
+      this->VoiceList[j].resize(modes.size(), static_cast<int>(v) + 2);
     }
     this->DurationList[j] = scanSpeed ? (ray.exit - ray.entry) / time.speed : time.totalDuration;
   }

@@ -76,6 +76,16 @@ struct ScanSpatialSettings
   std::shared_ptr<const HrtfSource> hrtf; // required for SpatialMode::Hrtf (opened by the caller)
 };
 
+/// A voice of a scan besides the field itself (issue 16; the quantities in RayVoices.h): its
+/// own mapping and gain, and its modal areas along the same rays.
+struct ScanVoice
+{
+  std::string label; // what it says, e.g. "GradientMagnitude(f)", for the outputs
+  ScaleMapping mapping;
+  double gain = 1.0;
+  std::vector<std::vector<ModalArea>> areas; // per ray
+};
+
 /// Sorts areas gathered from several pieces by start and joins neighbours of the same key and
 /// degree that are at most `tolerance` apart.
 void MergeAreas(std::vector<ModalArea>& areas, double tolerance);
@@ -138,12 +148,37 @@ public:
   /// Where ray j is inside `bounds`, as distances from p1; false when it misses them.
   bool SpanInBounds(std::size_t j, const double bounds[6], double& entry, double& exit) const;
 
+  // ---- voices (the field is voice 1; ExtraVoices are voices 2, 3, ...) ----
+  /// Voice 1's gain: its modes' amplitudes are multiplied by it (1, the default, leaves them
+  /// untouched).
+  void SetFieldGain(double gain) { this->Gain = gain; }
+  double FieldGain() const { return this->Gain; }
+  /// The caller sets each extra voice's label, mapping and gain, then marches it ray by ray
+  /// after the ray itself (the voice keeps the ray's entry and exit). Empty by default.
+  std::vector<ScanVoice>& ExtraVoices() { return this->Voices; }
+  const std::vector<ScanVoice>& ExtraVoices() const { return this->Voices; }
+  /// The exact march of extra voice v along ray j through `field` (a grid with the field's
+  /// geometry, e.g. DerivedGrid). A ray that missed the data gets no areas. False when aborted.
+  bool MarchVoiceExact(std::size_t v, std::size_t j, const GridField& field,
+    const ProgressCallback& progress = nullptr);
+  /// The fixed-step march of extra voice v over ray j's entry..exit. False with a message.
+  bool MarchVoiceFixedStep(std::size_t v, std::size_t j,
+    const std::function<double(double)>& sampleAt, double step, std::int64_t maxSamples,
+    std::string& error, const ProgressCallback& progress = nullptr);
+
   // ---- modes ----
   /// Modes of every ray, and each ray's audio duration (the part inside the data at the scan
-  /// speed, or the total duration; a missed ray is silent for the whole ray's time).
+  /// speed, or the total duration; a missed ray is silent for the whole ray's time). With extra
+  /// voices, a ray's modes are the field's followed by each voice's (not sorted by onset; the
+  /// synthesiser visits them by onset), each voice's amplitudes times its gain. Under
+  /// Compositing the extra voices take Absorption with the same A_ini and m: the opacity
+  /// function is a function of the field's value, not of a derived quantity.
   bool BuildModes(const TimeMapping& time, const AmplitudeModel& amplitude, std::string& error);
   const std::vector<std::vector<Mode>>& Modes() const { return this->ModeList; }
   const std::vector<double>& Durations() const { return this->DurationList; }
+  /// The voice of each mode of ray j, in Modes()'s order: 1 for the field, 2.. for the extra
+  /// voices.
+  const std::vector<std::vector<int>>& ModeVoices() const { return this->VoiceList; }
   /// NyquistMessage over the modes of every ray (empty when none is at or above Nyquist).
   std::string NyquistWarning(double sampleRate) const;
 
@@ -178,6 +213,9 @@ private:
   ScaleMapping Map;
   std::vector<std::vector<Mode>> ModeList;
   std::vector<double> DurationList;
+  std::vector<std::vector<int>> VoiceList;
+  std::vector<ScanVoice> Voices;
+  double Gain = 1.0;
   std::vector<std::vector<float>> ChannelList;
   std::vector<float> LeftChannel, RightChannel;
   std::string Description = "mono";

@@ -1,0 +1,80 @@
+// SonicVolume core: the derived quantities a scan ray can voice besides the field itself
+// (issue 16, the paper's future work: "mapping the field and its additional derived features
+// (gradient, curvature) to sound"), computed only at the nodes of the cells the ray crosses.
+//
+// The closed form. The trilinear interpolant of the field is linear along each axis inside a
+// cell, so its own second derivative along x is 0 there and its gradient jumps between cells:
+// differentiating the interpolant cannot say "curvature 2" on f = x^2. Instead the derivatives
+// are taken at the grid nodes by finite differences that are exact for quadratics,
+//   first:  (f[i+1] - f[i-1]) / 2h, and (-3 f[0] + 4 f[1] - f[2]) / 2h at the ends (mirrored),
+//   second: (f[i+1] - 2 f[i] + f[i-1]) / h^2, the nearest interior stencil at the ends,
+//   mixed:  the first-difference operator along a applied to the first difference along b,
+// and these node values are interpolated trilinearly like the field (a derived voice is again
+// a trilinear field, so MarchExact finds its crossings exactly). On f = x^2 this gives the
+// gradient 2x exactly (linear node values interpolate to themselves) and the curvature
+// d.H.d = 2 d_x^2 everywhere. An axis with 2 points has the one-sided first difference and
+// no second derivative; an axis with 1 point (a 2D or 1D grid) no derivative at all.
+//
+//   GradientMagnitude: |grad f| at the nodes, interpolated (not |interpolated grad f|: the
+//                      node form keeps the voice trilinear, and both agree at the nodes).
+//   Curvature:         the second directional derivative d.H.d along the ray's unit
+//                      direction d (in the grid's frame), Hessian H at the nodes.
+// Plain C++17, no VTK.
+#ifndef SonicVolume_RayVoices_h
+#define SonicVolume_RayVoices_h
+
+#include "RayMarch.h"
+
+#include <cstdint>
+#include <functional>
+
+namespace sonicvolume
+{
+
+/// What a voice of a scan says along the ray.
+enum class VoiceQuantity : int
+{
+  Field = 0,             // the scanned field itself (its own mapping)
+  GradientMagnitude = 1, // |grad f|, node closed form above
+  Curvature = 2,         // d.H.d along the ray, node closed form above
+  PointArray = 3         // another point array (one component or the magnitude)
+};
+
+/// "Field", "GradientMagnitude", "Curvature" or "PointArray".
+const char* VoiceQuantityName(VoiceQuantity quantity);
+
+/// The gradient of the field at node (i, j, k) by the differences above (grid units of the
+/// field per world unit along each grid axis).
+void NodeGradient(const RegularGrid& field, int i, int j, int k, double gradient[3]);
+
+/// The Hessian of the field at node (i, j, k) by the differences above (symmetric).
+void NodeHessian(const RegularGrid& field, int i, int j, int k, double hessian[3][3]);
+
+/// A grid whose node values are `quantity` of `field` at its nodes (GradientMagnitude or
+/// Curvature; Field and PointArray give `field` back). `direction` is the ray's direction in
+/// the grid's frame (normalised here; used by Curvature). Nodes are computed when the march
+/// first reads them and kept, so the march and NodeRangeAlongSegment pay for each node of the
+/// crossed cells once and nothing else of the volume is touched. Copies share the cache.
+RegularGrid DerivedGrid(const RegularGrid& field, VoiceQuantity quantity, const double direction[3]);
+
+/// Calls visit(i, j, k) once for each cell of `grid` that the segment q1 -> q2 (in the grid's
+/// frame) crosses with a part of positive length, in order along the segment. A flat axis (1
+/// point) has cell index 0. False when the segment misses the grid.
+bool ForEachCrossedCell(const RegularGrid& grid, const double q1[3], const double q2[3],
+  const std::function<void(int, int, int)>& visit);
+
+/// Widens `range` (start it at {+inf, -inf}) to the finite node values at the corners of the
+/// cells the segment crosses: the range of the trilinear interpolant over those cells, which
+/// contains its values along the ray. False when no corner value is finite (or a miss).
+bool NodeRangeAlongSegment(
+  const RegularGrid& grid, const double q1[3], const double q2[3], double range[2]);
+
+/// Widens `range` to the finite values of `sampleAt` at the distances MarchFixedStep samples
+/// (entry + (k + 1/2) step, the last clamped to exit, at most maxSamples). False when none is
+/// finite.
+bool SampleRangeAlongRay(const std::function<double(double)>& sampleAt, double entry,
+  double exit, double step, std::int64_t maxSamples, double range[2]);
+
+} // namespace sonicvolume
+
+#endif

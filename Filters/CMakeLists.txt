@@ -22,10 +22,12 @@ vtk_module_add_module(SonicVolume::Filters
     SonicMappingHolder.cxx SonicQueryOutputs.cxx SonicQueryScan.cxx SonicScanOutputs.cxx
     SonicVortexOutputs.cxx
     SonicScanParallel.cxx SonicQueryParallel.cxx SonicQueryExchange.cxx
+    SonicVoices.cxx
   PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicFieldAccess.h SonicFieldSampler.h
     SonicMappingHolder.h SonicQueryOutputs.h SonicQueryScan.h SonicScanOutputs.h
     SonicVortexOutputs.h
-    SonicScanParallel.h SonicQueryParallel.h SonicQueryExchange.h)
+    SonicScanParallel.h SonicQueryParallel.h SonicQueryExchange.h
+    SonicVoices.h)
 
 # The plain libraries are linked privately: no VTK consumer sees their headers through this
 # module.

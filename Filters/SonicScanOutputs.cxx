@@ -2,6 +2,7 @@
 
 #include "SonicFieldAccess.h"
 #include "SonicMappingHolder.h"
+#include "SonicVoices.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -183,19 +184,24 @@ void WriteModalSegments(
   vtkSmartPointer<vtkDataArray> cellKey = makeInt("MIDIKey"), cellDegree = makeInt("ScaleDegree"),
                                 cellRay = makeInt("RayIndex"), cellHz = makeDouble("Frequency"),
                                 cellOnset = makeDouble("Onset"), cellDur = makeDouble("Duration"),
-                                cellAmp = makeDouble("Amplitude");
+                                cellAmp = makeDouble("Amplitude"), cellVoice = makeInt("Voice");
   vtkSmartPointer<vtkDataArray> tRay = makeInt("RayIndex"), tDist = makeDouble("Distance"),
                                 tLen = makeDouble("Length"), tOnset = makeDouble("Onset"),
                                 tDur = makeDouble("Duration"), tDegree = makeInt("ScaleDegree"),
                                 tKey = makeInt("MIDIKey"), tHz = makeDouble("Frequency"),
-                                tAmp = makeDouble("Amplitude");
+                                tAmp = makeDouble("Amplitude"), tVoice = makeInt("Voice");
   vtkNew<vtkStringArray> tNote;
   tNote->SetName("Note");
   for (std::size_t j = 0; j < scan.Rays().size(); ++j)
   {
     const ScanRay& ray = scan.Rays()[j];
-    for (const Mode& m : scan.Modes()[j])
+    const std::vector<int>* voices = j < scan.ModeVoices().size() ? &scan.ModeVoices()[j] : nullptr;
+    for (std::size_t i = 0; i < scan.Modes()[j].size(); ++i)
     {
+      const Mode& m = scan.Modes()[j][i];
+      const int voice = voices && i < voices->size() ? (*voices)[i] : 1;
+      cellVoice->InsertNextTuple1(voice);
+      tVoice->InsertNextTuple1(voice);
       double a[3], b[3];
       ray.PointAt(m.distance, a);
       ray.PointAt(m.distance + m.length, b);
@@ -223,18 +229,20 @@ void WriteModalSegments(
   segments->SetPoints(points);
   segments->SetLines(lines);
   for (vtkDataArray* a : { cellKey.Get(), cellDegree.Get(), cellHz.Get(), cellOnset.Get(),
-         cellDur.Get(), cellAmp.Get(), cellRay.Get() })
+         cellDur.Get(), cellAmp.Get(), cellRay.Get(), cellVoice.Get() })
   {
     segments->GetCellData()->AddArray(a);
   }
   segments->GetCellData()->SetActiveScalars("MIDIKey");
   RecordMapping(scan.Mapping(), arrayName, 0, segments->GetFieldData());
+  RecordVoices(scan, segments->GetFieldData());
+  RecordVoices(scan, modeTable->GetFieldData());
   for (vtkAbstractArray* a : { static_cast<vtkAbstractArray*>(tRay.Get()),
          static_cast<vtkAbstractArray*>(tDist.Get()), static_cast<vtkAbstractArray*>(tLen.Get()),
          static_cast<vtkAbstractArray*>(tOnset.Get()), static_cast<vtkAbstractArray*>(tDur.Get()),
          static_cast<vtkAbstractArray*>(tDegree.Get()), static_cast<vtkAbstractArray*>(tKey.Get()),
          static_cast<vtkAbstractArray*>(tHz.Get()), static_cast<vtkAbstractArray*>(tAmp.Get()),
-         static_cast<vtkAbstractArray*>(tNote.Get()) })
+         static_cast<vtkAbstractArray*>(tNote.Get()), static_cast<vtkAbstractArray*>(tVoice.Get()) })
   {
     modeTable->AddColumn(a);
   }

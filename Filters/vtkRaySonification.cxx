@@ -12,6 +12,7 @@
 #include "SonicMappingHolder.h"
 #include "SonicScanOutputs.h"
 #include "SonicScanParallel.h"
+#include "SonicVoices.h"
 
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
@@ -163,6 +164,7 @@ struct vtkRaySonification::Internals
 {
   sonicvolume::RayScan Scan;
   std::string ArrayName;
+  sonicvolume::adapter::VoiceSettings Voices; // of the last march
   bool Valid = false;
 };
 
@@ -181,6 +183,9 @@ vtkRaySonification::vtkRaySonification()
 vtkRaySonification::~vtkRaySonification()
 {
   this->SetHRTFFile(nullptr);
+  this->SetVoice2Array(nullptr);
+  this->SetVoice3Array(nullptr);
+  this->SetVoice4Array(nullptr);
 }
 
 bool vtkRaySonification::DataBounds(
@@ -530,6 +535,13 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
       return false;
     }
   }
+  // Voices 2-4 along the same rays (SonicVoices.h).
+  const bool onPoints = association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  if (!sonicvolume::adapter::MarchVoices(this, input,
+        { array, onPoints, component, internal.ArrayName }, controller, scan, internal.Voices))
+  {
+    return false;
+  }
   ++this->NumberOfMarches;
   internal.Valid = true;
   return true;
@@ -560,7 +572,8 @@ int vtkRaySonification::RequestData(
   Internals& internal = *this->Internal;
   const bool needMarch = !internal.Valid || input->GetMTime() != this->LastInputMTime ||
     this->GetMapping()->GetMTime() > this->LastMarchTime ||
-    this->MarchParametersTime > this->LastMarchTime;
+    this->MarchParametersTime > this->LastMarchTime ||
+    sonicvolume::adapter::ReadVoiceSettings(this) != internal.Voices;
   if (needMarch)
   {
     if (!this->March(input, inputVector))
@@ -594,6 +607,10 @@ int vtkRaySonification::RequestData(
   }
   sonicvolume::RayScan& scan = internal.Scan;
   std::string error;
+  if (!sonicvolume::adapter::ApplyVoiceGains(this, scan))
+  {
+    return 0;
+  }
   if (!scan.BuildModes(time, amplitude, error))
   {
     vtkErrorMacro("Ray Sonification: " << error << ".");
@@ -675,6 +692,7 @@ void vtkRaySonification::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ListenerForward: " << this->ListenerForward[0] << " " << this->ListenerForward[1] << " " << this->ListenerForward[2] << "\n";
   os << indent << "ListenerUp: " << this->ListenerUp[0] << " " << this->ListenerUp[1] << " " << this->ListenerUp[2] << "\n";
   os << indent << "ReferenceDistance: " << this->ReferenceDistance << "\n";
+  os << indent << "NumberOfVoices: " << this->NumberOfVoices << "\n";
   os << indent << "NumberOfMarches: " << this->NumberOfMarches << "\n";
   os << indent << "Mapping:\n";
   this->GetMapping()->PrintSelf(os, indent.GetNextIndent());

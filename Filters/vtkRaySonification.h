@@ -26,7 +26,8 @@
  *  1  the rays as polydata, one line per modal area, cell data MIDIKey, ScaleDegree,
  *     Frequency, Onset, Duration, Amplitude, RayIndex; field data MIDI_* (the mapping).
  *  2  the modes, vtkTable: RayIndex, Distance, Length, Onset, Duration, ScaleDegree, MIDIKey,
- *     Frequency, Amplitude, Note.
+ *     Frequency, Amplitude, Note, Voice (1 = the field; 2-4 see NumberOfVoices; output 1 has
+ *     Voice as cell data too, and both record voices 2-4 as Voice<n>_* field data).
  *  3  the sound matrix, vtkImageData MatrixColumns x NumberOfRays, point data MIDIKey (-1
  *     outside the data): column c is the key at distance (c + 1/2)/C * |Point2 - Point1|.
  *
@@ -283,6 +284,52 @@ public:
   vtkGetMacro(ReferenceDistance, double);
   ///@}
 
+  ///@{
+  /// Voices (issue 16): up to four voices along the same rays, mixed into one audio. Voice 1 is
+  /// the field with the Mapping subproxy; voices 2-4 (index 0-2 of the Voice* vectors) each say
+  /// a VoiceQuantity (FIELD, GRADIENT_MAGNITUDE, CURVATURE = the second derivative along the
+  /// ray, POINT_ARRAY = the array Voice<n>Array, component VoiceComponent, -1 magnitude) with
+  /// its own VoiceScale (a built-in Scale value), VoiceTonic (MIDI key), VoiceOctaves and
+  /// range: VoiceCustomRange (min, max per voice) when VoiceUseCustomRange, else the finite
+  /// range of its values along the rays. A4, OutsideRange, continuous pitch and top note
+  /// follow the Mapping. VoiceGain multiplies each voice's amplitudes (voices 1-4). Derived
+  /// quantities come from the trilinear interpolant's node closed forms (RayVoices.h) on
+  /// image point data, computed only in the crossed cells; other inputs voice point arrays
+  /// at StepSize and warn for derived ones (use ParaView's Gradient filter upstream). One voice
+  /// (the default) gives the audio of the field alone; NumberOfVoices > 1 under MPI is an error.
+  enum VoiceQuantities
+  {
+    FIELD = 0,
+    GRADIENT_MAGNITUDE = 1,
+    CURVATURE = 2,
+    POINT_ARRAY = 3
+  };
+  vtkSetClampMacro(NumberOfVoices, int, 1, 4);
+  vtkGetMacro(NumberOfVoices, int);
+  vtkSetVector4Macro(VoiceGain, double);
+  vtkGetVector4Macro(VoiceGain, double);
+  vtkSetVector3Macro(VoiceQuantity, int);
+  vtkGetVector3Macro(VoiceQuantity, int);
+  vtkSetStringMacro(Voice2Array);
+  vtkGetStringMacro(Voice2Array);
+  vtkSetStringMacro(Voice3Array);
+  vtkGetStringMacro(Voice3Array);
+  vtkSetStringMacro(Voice4Array);
+  vtkGetStringMacro(Voice4Array);
+  vtkSetVector3Macro(VoiceComponent, int);
+  vtkGetVector3Macro(VoiceComponent, int);
+  vtkSetVector3Macro(VoiceScale, int);
+  vtkGetVector3Macro(VoiceScale, int);
+  vtkSetVector3Macro(VoiceTonic, int);
+  vtkGetVector3Macro(VoiceTonic, int);
+  vtkSetVector3Macro(VoiceOctaves, int);
+  vtkGetVector3Macro(VoiceOctaves, int);
+  vtkSetVector3Macro(VoiceUseCustomRange, int);
+  vtkGetVector3Macro(VoiceUseCustomRange, int);
+  vtkSetVector6Macro(VoiceCustomRange, double);
+  vtkGetVector6Macro(VoiceCustomRange, double);
+  ///@}
+
   /// How many times the rays were marched (a test hook: audio-only changes must not march).
   vtkGetMacro(NumberOfMarches, int);
 
@@ -345,6 +392,20 @@ private:
   double ListenerForward[3] = { 0.0, 0.0, -1.0 };
   double ListenerUp[3] = { 0.0, 1.0, 0.0 };
   double ReferenceDistance = 0.0;
+
+  // Voices 2-4 (see NumberOfVoices): a bass gradient, a high curvature, the field again.
+  int NumberOfVoices = 1;
+  double VoiceGain[4] = { 1.0, 0.5, 0.5, 0.5 };
+  int VoiceQuantity[3] = { GRADIENT_MAGNITUDE, CURVATURE, FIELD };
+  char* Voice2Array = nullptr;
+  char* Voice3Array = nullptr;
+  char* Voice4Array = nullptr;
+  int VoiceComponent[3] = { 0, 0, 0 };
+  int VoiceScale[3] = { 0, 0, 0 };
+  int VoiceTonic[3] = { 36, 84, 48 };
+  int VoiceOctaves[3] = { 2, 1, 1 };
+  int VoiceUseCustomRange[3] = { 0, 0, 0 };
+  double VoiceCustomRange[6] = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
 
   int NumberOfMarches = 0;
   vtkTimeStamp MarchParametersTime;

@@ -27,3 +27,7 @@ target_compile_definitions(SonicVolumeFilterTests PRIVATE
 
 # Superconductor case study (issue 6): Vortex Lattice, Vortex Detection, Symmetry Probe.
 target_sources(SonicVolumeFilterTests PRIVATE TestVortexFilters.cxx TestSymmetryProbeFilter.cxx)
+
+# Voices along a ray (issue 16): the FFT check uses the Spectrogram core (FFTW).
+target_sources(SonicVolumeFilterTests PRIVATE TestRaySonificationVoices.cxx)
+target_link_libraries(SonicVolumeFilterTests PRIVATE SonicVolume::Core)

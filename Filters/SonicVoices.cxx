@@ -1,0 +1,370 @@
+#include "SonicVoices.h"
+
+#include "RayVoices.h"
+#include "SonicFieldSampler.h"
+#include "SonicMappingHolder.h"
+#include "vtkRaySonification.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+namespace sonicvolume
+{
+namespace adapter
+{
+namespace
+{
+// MarchFixedStepRay's bound on the samples of one ray (SonicScanParallel.cxx).
+constexpr std::int64_t MaximumSamples = static_cast<std::int64_t>(1) << 31;
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// A voice's range from values that differ by rounding only (a constant curvature computed in
+// float) would spread rounding noise over every degree: such a range counts as constant.
+void CollapseRoundingRange(double range[2])
+{
+  const double scale = std::max(std::abs(range[0]), std::abs(range[1]));
+  if (range[1] - range[0] <= 1e-9 * scale)
+  {
+    range[1] = range[0];
+  }
+}
+
+// A field a voice is marched through: a grid for the exact march or a sampler.
+struct VoiceField
+{
+  bool exact = false;
+  GridField grid;
+  std::unique_ptr<FieldSampler> sampler;
+};
+
+// The ray's end points in the grid's frame.
+void GridEnds(const GridField& field, const ScanRay& ray, double q1[3], double q2[3])
+{
+  if (field.toGrid)
+  {
+    field.toGrid(ray.p1, q1);
+    field.toGrid(ray.p2, q2);
+    return;
+  }
+  std::copy(ray.p1, ray.p1 + 3, q1);
+  std::copy(ray.p2, ray.p2 + 3, q2);
+}
+
+// The finite range of the voice's values along every ray that hits the data.
+bool RangeAlongRays(const VoiceField& field, const RayScan& scan, double stepSize, double range[2])
+{
+  range[0] = Infinity;
+  range[1] = -Infinity;
+  bool any = false;
+  for (const ScanRay& ray : scan.Rays())
+  {
+    if (!ray.hit)
+    {
+      continue;
+    }
+    if (field.exact)
+    {
+      double q1[3], q2[3];
+      GridEnds(field.grid, ray, q1, q2);
+      any = NodeRangeAlongSegment(field.grid.grid, q1, q2, range) || any;
+      continue;
+    }
+    FieldSampler* sampler = field.sampler.get();
+    const auto sampleAt = RayScan::AlongRay(
+      ray, [sampler](const double x[3], double& v) { return sampler->Sample(x, v); });
+    any = SampleRangeAlongRay(sampleAt, ray.entry, ray.exit, stepSize, MaximumSamples, range) || any;
+  }
+  return any;
+}
+
+// The array a PointArray voice names: point data first, then cell data. Null with a message.
+vtkDataArray* VoiceArray(vtkDataSet* input, const std::string& name, bool& onPoints,
+  std::string& error)
+{
+  if (name.empty())
+  {
+    error = "names no array (set its Voice Array)";
+    return nullptr;
+  }
+  onPoints = true;
+  vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
+  if (!array)
+  {
+    onPoints = false;
+    array = input->GetCellData()->GetArray(name.c_str());
+  }
+  if (!array)
+  {
+    error = "names the array '" + name + "', which the input has neither as point nor as cell data";
+  }
+  return array;
+}
+
+std::string VoiceLabel(VoiceQuantity quantity, const std::string& source, int component)
+{
+  const std::string name = VoiceQuantityName(quantity);
+  if (quantity == VoiceQuantity::PointArray)
+  {
+    return source + (component < 0 ? "[magnitude]" : "[" + std::to_string(component) + "]");
+  }
+  return name + "(" + source + ")";
+}
+} // namespace
+
+bool VoiceSettings::operator==(const VoiceSettings& o) const
+{
+  if (this->count != o.count)
+  {
+    return false;
+  }
+  for (int v = 0; v < this->count; ++v)
+  {
+    if (this->quantity[v] != o.quantity[v] || this->array[v] != o.array[v] ||
+      this->component[v] != o.component[v] || this->scale[v] != o.scale[v] ||
+      this->tonic[v] != o.tonic[v] || this->octaves[v] != o.octaves[v] ||
+      this->useCustomRange[v] != o.useCustomRange[v] ||
+      this->customRange[2 * v] != o.customRange[2 * v] ||
+      this->customRange[2 * v + 1] != o.customRange[2 * v + 1])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+VoiceSettings ReadVoiceSettings(vtkRaySonification* filter)
+{
+  VoiceSettings s;
+  s.count = std::min(3, std::max(0, filter->GetNumberOfVoices() - 1));
+  const char* names[3] = { filter->GetVoice2Array(), filter->GetVoice3Array(),
+    filter->GetVoice4Array() };
+  for (int v = 0; v < s.count; ++v)
+  {
+    s.quantity[v] = filter->GetVoiceQuantity()[v];
+    s.array[v] = names[v] ? names[v] : "";
+    s.component[v] = filter->GetVoiceComponent()[v];
+    s.scale[v] = filter->GetVoiceScale()[v];
+    s.tonic[v] = filter->GetVoiceTonic()[v];
+    s.octaves[v] = filter->GetVoiceOctaves()[v];
+    s.useCustomRange[v] = filter->GetVoiceUseCustomRange()[v];
+    s.customRange[2 * v] = filter->GetVoiceCustomRange()[2 * v];
+    s.customRange[2 * v + 1] = filter->GetVoiceCustomRange()[2 * v + 1];
+  }
+  return s;
+}
+
+bool ApplyVoiceGains(vtkRaySonification* filter, RayScan& scan)
+{
+  const double* gains = filter->GetVoiceGain();
+  const std::size_t voices = 1 + scan.ExtraVoices().size();
+  for (std::size_t v = 0; v < voices; ++v)
+  {
+    if (!(gains[v] >= 0.0) || !std::isfinite(gains[v]))
+    {
+      vtkErrorWithObjectMacro(filter, "Ray Sonification: the gain of voice "
+          << v + 1 << " must be a finite number >= 0, got " << gains[v] << ".");
+      return false;
+    }
+  }
+  scan.SetFieldGain(gains[0]);
+  for (std::size_t v = 1; v < voices; ++v)
+  {
+    scan.ExtraVoices()[v - 1].gain = gains[v];
+  }
+  return true;
+}
+
+bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedField& scanned,
+  vtkMultiProcessController* controller, RayScan& scan, VoiceSettings& used)
+{
+  used = ReadVoiceSettings(filter);
+  const VoiceSettings& settings = used;
+  const double stepSize = filter->GetStepSize();
+  scan.ExtraVoices().clear();
+  if (settings.count == 0)
+  {
+    return true;
+  }
+  if (controller)
+  {
+    vtkErrorWithObjectMacro(filter, "Ray Sonification: NumberOfVoices > 1 is not supported in "
+                                    "distributed (MPI) runs yet; the gather carries the field "
+                                    "voice only. Set NumberOfVoices to 1, or run in serial.");
+    return false;
+  }
+  vtkImageData* image = vtkImageData::SafeDownCast(input);
+  for (int v = 0; v < settings.count; ++v)
+  {
+    const int number = v + 2;
+    const int q = settings.quantity[v];
+    if (q < 0 || q > static_cast<int>(VoiceQuantity::PointArray))
+    {
+      vtkErrorWithObjectMacro(filter, "Ray Sonification: voice " << number
+          << " has an unknown quantity " << q
+          << " (0 Field, 1 GradientMagnitude, 2 Curvature, 3 PointArray).");
+      return false;
+    }
+    const auto quantity = static_cast<VoiceQuantity>(q);
+    vtkDataArray* array = scanned.array;
+    bool onPoints = scanned.onPoints;
+    int component = scanned.component;
+    std::string source = scanned.name, error;
+    if (quantity == VoiceQuantity::PointArray)
+    {
+      array = VoiceArray(input, settings.array[v], onPoints, error);
+      component = array && array->GetNumberOfComponents() == 1 ? 0 : settings.component[v];
+      if (array && (component < -1 || component >= array->GetNumberOfComponents()))
+      {
+        error = "asks for component " + std::to_string(component) + " of '" + settings.array[v] +
+          "', which has " + std::to_string(array->GetNumberOfComponents()) +
+          " (-1 is the magnitude)";
+      }
+      if (!error.empty())
+      {
+        vtkErrorWithObjectMacro(filter, "Ray Sonification: voice " << number << " " << error << ".");
+        return false;
+      }
+      source = settings.array[v];
+    }
+    const bool derived =
+      quantity == VoiceQuantity::GradientMagnitude || quantity == VoiceQuantity::Curvature;
+    VoiceField field;
+    field.exact = image && onPoints && array;
+    ScanVoice voice;
+    voice.label = VoiceLabel(quantity, source, component);
+    if (derived && !field.exact)
+    {
+      vtkWarningWithObjectMacro(filter, "Ray Sonification: voice "
+          << number << " (" << VoiceQuantityName(quantity)
+          << ") is computed on the fly on image point data only; for this input apply "
+             "ParaView's Gradient filter upstream (it also gives the Hessian for curvature) "
+             "and voice its output with Quantity PointArray. Voice "
+          << number << " is silent.");
+    }
+    else if (field.exact)
+    {
+      field.grid = ImageField(image, array, component);
+      if (derived)
+      {
+        const ScanRay& ray = scan.Rays()[0];
+        double q1[3], q2[3];
+        GridEnds(field.grid, ray, q1, q2);
+        const double direction[3] = { q2[0] - q1[0], q2[1] - q1[1], q2[2] - q1[2] };
+        field.grid.grid = DerivedGrid(field.grid.grid, quantity, direction);
+      }
+    }
+    else if (array)
+    {
+      field.sampler.reset(new FieldSampler(input, array, onPoints, component));
+    }
+    const bool marched = field.exact || field.sampler;
+
+    // The voice's mapping: the field voice's settings (A4, outside policy, continuous pitch,
+    // top note) with this voice's scale, tonic, octaves and range.
+    MappingParameters params = scan.Mapping().Parameters();
+    params.scale = static_cast<Scale>(settings.scale[v]);
+    params.customSteps.clear();
+    params.tonicKey = settings.tonic[v];
+    params.octaves = settings.octaves[v];
+    double range[2] = { 0.0, 1.0 };
+    if (settings.useCustomRange[v])
+    {
+      range[0] = settings.customRange[2 * v];
+      range[1] = settings.customRange[2 * v + 1];
+      if (!(range[0] < range[1]) || !std::isfinite(range[0]) || !std::isfinite(range[1]))
+      {
+        vtkErrorWithObjectMacro(filter, "Ray Sonification: voice " << number
+            << " needs a custom range with finite min < max, got [" << range[0] << ", "
+            << range[1] << "].");
+        return false;
+      }
+    }
+    else if (marched && !RangeAlongRays(field, scan, stepSize, range))
+    {
+      vtkWarningWithObjectMacro(filter, "Ray Sonification: voice "
+          << number << " (" << voice.label
+          << ") has no finite value along the rays; it follows the OutsideRange policy.");
+      range[0] = range[1] = 0.0;
+    }
+    CollapseRoundingRange(range);
+    params.rangeMin = range[0];
+    params.rangeMax = range[1];
+    if (params.scale == Scale::Custom || settings.scale[v] < 0 ||
+      settings.scale[v] > static_cast<int>(Scale::Custom) ||
+      !voice.mapping.Configure(params, error))
+    {
+      vtkErrorWithObjectMacro(filter, "Ray Sonification: voice "
+          << number << ": "
+          << (error.empty() ? "the scale must be a built-in one (0 Major .. 6 Whole Tone)" : error)
+          << ".");
+      return false;
+    }
+    scan.ExtraVoices().push_back(std::move(voice));
+    for (std::size_t j = 0; j < scan.Rays().size(); ++j)
+    {
+      if (!marched)
+      {
+        scan.ExtraVoices().back().areas.resize(scan.Rays().size());
+        continue;
+      }
+      if (field.exact)
+      {
+        if (!scan.MarchVoiceExact(v, j, field.grid))
+        {
+          return false;
+        }
+        continue;
+      }
+      FieldSampler* sampler = field.sampler.get();
+      const auto sampleAt = RayScan::AlongRay(
+        scan.Rays()[j], [sampler](const double x[3], double& value) { return sampler->Sample(x, value); });
+      if (!scan.MarchVoiceFixedStep(v, j, sampleAt, stepSize, MaximumSamples, error))
+      {
+        vtkErrorWithObjectMacro(filter, "Ray Sonification: voice " << number << ": " << error << ".");
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+void RecordVoices(const RayScan& scan, vtkFieldData* fieldData)
+{
+  for (std::size_t v = 0; v < scan.ExtraVoices().size(); ++v)
+  {
+    const ScanVoice& voice = scan.ExtraVoices()[v];
+    const std::string prefix = "Voice" + std::to_string(v + 2) + "_";
+    vtkNew<vtkFieldData> own;
+    RecordMapping(voice.mapping, voice.label.c_str(), 0, own);
+    for (int a = 0; a < own->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* array = own->GetAbstractArray(a);
+      array->SetName((prefix + array->GetName()).c_str());
+      fieldData->AddArray(array);
+    }
+    vtkNew<vtkStringArray> label;
+    label->SetName((prefix + "Quantity").c_str());
+    label->InsertNextValue(voice.label);
+    fieldData->AddArray(label);
+    vtkNew<vtkDoubleArray> gain;
+    gain->SetName((prefix + "Gain").c_str());
+    gain->InsertNextValue(voice.gain);
+    fieldData->AddArray(gain);
+  }
+}
+
+} // namespace adapter
+} // namespace sonicvolume

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 namespace sonicvolume
@@ -209,19 +208,27 @@ RegularGrid DerivedGrid(const RegularGrid& field, VoiceQuantity quantity, const 
     d[a] = norm > 0.0 ? direction[a] / norm : 0.0;
   }
   // The march reads each corner of each crossed cell, and neighbouring cells share corners:
-  // keep the node values (a node of a curvature voice costs up to 19 field reads).
-  auto cache = std::make_shared<std::unordered_map<std::int64_t, double>>();
+  // a small direct-mapped cache of node values (a curvature node costs up to 21 field reads).
+  // The cells come in order along the ray, so the few nodes in use at a time stay cached; a
+  // collision only recomputes a node (the values are a pure function of the node). Smaller
+  // than a hash map's nodes and without an allocation per node.
+  struct Slot
+  {
+    std::int64_t node = -1;
+    double value = 0.0;
+  };
+  constexpr std::size_t Slots = 4096; // 64 KiB: heap memory that the next march reuses
+  auto cache = std::make_shared<std::vector<Slot>>(Slots);
   const std::int64_t nx = field.dims[0], nxy = nx * field.dims[1];
   derived.value = [field, quantity, d, cache, nx, nxy](int i, int j, int k) {
-    const std::int64_t key = i + nx * j + nxy * k;
-    const auto found = cache->find(key);
-    if (found != cache->end())
+    const std::int64_t node = i + nx * j + nxy * k;
+    Slot& slot = (*cache)[static_cast<std::size_t>(node * 0x9E3779B97F4A7C15ull >> 52) % Slots];
+    if (slot.node != node)
     {
-      return found->second;
+      slot.value = DerivedAt(field, quantity, d.data(), i, j, k);
+      slot.node = node;
     }
-    const double value = DerivedAt(field, quantity, d.data(), i, j, k);
-    cache->emplace(key, value);
-    return value;
+    return slot.value;
   };
   return derived;
 }

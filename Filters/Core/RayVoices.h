@@ -53,8 +53,9 @@ void NodeHessian(const RegularGrid& field, int i, int j, int k, double hessian[3
 /// A grid whose node values are `quantity` of `field` at its nodes (GradientMagnitude or
 /// Curvature; Field and PointArray give `field` back). `direction` is the ray's direction in
 /// the grid's frame (normalised here; used by Curvature). Nodes are computed when the march
-/// first reads them and kept, so the march and NodeRangeAlongSegment pay for each node of the
-/// crossed cells once and nothing else of the volume is touched. Copies share the cache.
+/// reads them (a small cache keeps the nodes of the last cells), so only the nodes of the
+/// crossed cells and their stencils are touched, nothing else of the volume. Copies share the
+/// cache; not for concurrent use.
 RegularGrid DerivedGrid(const RegularGrid& field, VoiceQuantity quantity, const double direction[3]);
 
 /// Calls visit(i, j, k) once for each cell of `grid` that the segment q1 -> q2 (in the grid's

@@ -121,10 +121,65 @@ double SecondDerivative(const RegularGrid& g, const int node[3], int a, int b)
   return sum;
 }
 
+// The derived quantity at a node at least one point away from every face of a grid with 3 or
+// more points along each axis (most nodes): the same central differences as the stencils,
+// written out, reading only the points they need.
+double InteriorDerivedAt(
+  const RegularGrid& g, VoiceQuantity quantity, const double d[3], int i, int j, int k)
+{
+  const auto f = [&g, i, j, k](int di, int dj, int dk) { return g.value(i + di, j + dj, k + dk); };
+  const double* h = g.spacing;
+  if (quantity == VoiceQuantity::GradientMagnitude)
+  {
+    const double gx = (f(1, 0, 0) - f(-1, 0, 0)) * (0.5 / h[0]);
+    const double gy = (f(0, 1, 0) - f(0, -1, 0)) * (0.5 / h[1]);
+    const double gz = (f(0, 0, 1) - f(0, 0, -1)) * (0.5 / h[2]);
+    return std::sqrt(gx * gx + gy * gy + gz * gz);
+  }
+  const double centre = f(0, 0, 0);
+  const int unit[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  double sum = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (d[a] == 0.0)
+    {
+      continue;
+    }
+    const int* ea = unit[a];
+    const double haa = (f(ea[0], ea[1], ea[2]) - 2.0 * centre + f(-ea[0], -ea[1], -ea[2])) /
+      (h[a] * h[a]);
+    sum += d[a] * d[a] * haa;
+    for (int b = a + 1; b < 3; ++b)
+    {
+      if (d[b] == 0.0)
+      {
+        continue;
+      }
+      const int* eb = unit[b];
+      const double hab = (f(ea[0] + eb[0], ea[1] + eb[1], ea[2] + eb[2]) -
+                           f(ea[0] - eb[0], ea[1] - eb[1], ea[2] - eb[2]) -
+                           f(eb[0] - ea[0], eb[1] - ea[1], eb[2] - ea[2]) +
+                           f(-ea[0] - eb[0], -ea[1] - eb[1], -ea[2] - eb[2])) /
+        (4.0 * h[a] * h[b]);
+      sum += 2.0 * d[a] * d[b] * hab;
+    }
+  }
+  return sum;
+}
+
 // The derived quantity at one node.
 double DerivedAt(const RegularGrid& g, VoiceQuantity quantity, const double d[3], int i, int j, int k)
 {
   const int node[3] = { i, j, k };
+  bool interior = true;
+  for (int a = 0; a < 3; ++a)
+  {
+    interior = interior && g.dims[a] >= 3 && node[a] >= 1 && node[a] <= g.dims[a] - 2;
+  }
+  if (interior)
+  {
+    return InteriorDerivedAt(g, quantity, d, i, j, k);
+  }
   if (quantity == VoiceQuantity::GradientMagnitude)
   {
     double sum = 0.0;

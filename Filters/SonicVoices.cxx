@@ -200,10 +200,14 @@ bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedFie
   }
   if (controller)
   {
+    // Reported on every rank, but the request still succeeds with the field voice: a failed
+    // request is retried per output port a different number of times on different ranks,
+    // and the field's collectives would then hang the session.
     vtkErrorWithObjectMacro(filter, "Ray Sonification: NumberOfVoices > 1 is not supported in "
-                                    "distributed (MPI) runs yet; the gather carries the field "
-                                    "voice only. Set NumberOfVoices to 1, or run in serial.");
-    return false;
+                                    "distributed (MPI) runs yet (the gather carries the field "
+                                    "voice only); the audio has the field voice alone. Set "
+                                    "NumberOfVoices to 1, or run in serial.");
+    return true;
   }
   vtkImageData* image = vtkImageData::SafeDownCast(input);
   for (int v = 0; v < settings.count; ++v)

@@ -65,7 +65,8 @@ struct ScannedField
 /// rays (see NodeRangeAlongSegment; a range narrower than rounding counts as constant).
 /// Gradient magnitude and curvature need image point data: on other inputs a warning names
 /// ParaView's Gradient filter and the voice stays silent. Under MPI (`controller` set) more
-/// than one voice is an error. False after a vtkErrorMacro.
+/// than one voice is an error message, and the scan goes on with the field voice alone (true).
+/// False after a vtkErrorMacro.
 bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedField& field,
   vtkMultiProcessController* controller, RayScan& scan, VoiceSettings& used);
 

@@ -296,7 +296,8 @@ public:
   /// quantities come from the trilinear interpolant's node closed forms (RayVoices.h) on
   /// image point data, computed only in the crossed cells; other inputs voice point arrays
   /// at StepSize and warn for derived ones (use ParaView's Gradient filter upstream). One voice
-  /// (the default) gives the audio of the field alone; NumberOfVoices > 1 under MPI is an error.
+  /// (the default) gives the audio of the field alone; NumberOfVoices > 1 under MPI is an error
+  /// message, and the audio is the field voice alone.
   enum VoiceQuantities
   {
     FIELD = 0,

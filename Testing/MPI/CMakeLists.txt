@@ -30,3 +30,11 @@ foreach (entry IN LISTS _sonic_mpi_cases)
   # -j2 on two cores does not starve them.
   set_tests_properties(MPI.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)
 endforeach ()
+
+# Voices (issue 16): NumberOfVoices > 1 under MPI is an error on every rank, with the field
+# voice's audio and no hang; one voice then gives the same modes and audio.
+add_test(NAME MPI.RaySonificationVoices
+  COMMAND "${MPIEXEC_PROGRAM}" --allow-run-as-root --oversubscribe -np 2 "${PVBATCH_EXECUTABLE}"
+          --mpi --symmetric --dr "${CMAKE_CURRENT_SOURCE_DIR}/voices_distributed.py"
+          "${SONICVOLUME_PLUGIN_FILE}")
+set_tests_properties(MPI.RaySonificationVoices PROPERTIES TIMEOUT 300 RUN_SERIAL ON LABELS mpi)

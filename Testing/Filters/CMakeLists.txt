@@ -47,3 +47,6 @@ target_compile_definitions(SonicVolumeChordFilterTests PRIVATE
 gtest_discover_tests(SonicVolumeChordFilterTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 30)
 # Issue 14: the range over all time steps (Filters/SonicTimeRangeSweep.h).
 target_sources(SonicVolumeFilterTests PRIVATE TestTimeRange.cxx)
+# Voices along a ray (issue 16): the FFT check uses the Spectrogram core (FFTW).
+target_sources(SonicVolumeFilterTests PRIVATE TestRaySonificationVoices.cxx)
+target_link_libraries(SonicVolumeFilterTests PRIVATE SonicVolume::Core)

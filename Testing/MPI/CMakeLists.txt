@@ -53,3 +53,10 @@ add_test(NAME MPI.TemporalSonification
           "${PVBATCH_EXECUTABLE}" "${MPIEXEC_PROGRAM}" "${SONICVOLUME_PLUGIN_FILE}"
           "${CMAKE_CURRENT_BINARY_DIR}/temporal" "${PROJECT_SOURCE_DIR}/Testing/Python")
 set_tests_properties(MPI.TemporalSonification PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)
+# Voices (issue 16): NumberOfVoices > 1 under MPI is an error on every rank, with the field
+# voice's audio and no hang; one voice then gives the same modes and audio.
+add_test(NAME MPI.RaySonificationVoices
+  COMMAND "${MPIEXEC_PROGRAM}" --allow-run-as-root --oversubscribe -np 2 "${PVBATCH_EXECUTABLE}"
+          --mpi --symmetric --dr "${CMAKE_CURRENT_SOURCE_DIR}/voices_distributed.py"
+          "${SONICVOLUME_PLUGIN_FILE}")
+set_tests_properties(MPI.RaySonificationVoices PROPERTIES TIMEOUT 300 RUN_SERIAL ON LABELS mpi)

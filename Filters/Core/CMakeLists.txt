@@ -19,6 +19,7 @@ add_library(SonicVolumeCore STATIC
   NotePattern.cxx
   NotePattern.h
   NotePatternMatch.cxx
+  NotePatternPrepare.cxx
   NotePatternRuns.cxx
   PatternScan.cxx
   PatternScan.h

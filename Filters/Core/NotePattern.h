@@ -4,7 +4,9 @@
 //   scan ray (a modal area counts once however long it is). Keys from a .mid file come from
 //   Filters/Audio/MidiFileReader.h.
 //
-// As in the paper only the key of each note counts: velocities and durations are ignored.
+// As in the paper only the key of each note counts: velocities and durations of the pattern
+// are ignored. A pattern may also bound how long each matched run lasts ("C4{5,}": held at
+// least 5 samples), the paper's "smooth/fast gradient changes detection".
 //
 // Keys of a ray outside 0..127 (the Silent key -1 of OutsideRange = Silent, a point that a
 // probe line misses, a stray value of an existing key array) are "no note": they match no
@@ -37,14 +39,47 @@ inline bool IsNoteKey(int key)
 /// including a key outside 0..127 ("G#9" = 128).
 bool ParseNoteName(const std::string& token, int& key, std::string& reason);
 
+/// How many samples one run matched by a pattern note may last: minimum .. maximum, both
+/// inclusive. The default bounds nothing (every run of the note's key qualifies).
+struct RunBounds
+{
+  static constexpr std::size_t NoMaximum = static_cast<std::size_t>(-1);
+  std::size_t minimum = 1;
+  std::size_t maximum = NoMaximum;
+
+  bool Bounded() const { return this->minimum > 1 || this->maximum != NoMaximum; }
+  bool Contains(std::size_t length) const
+  {
+    return length >= this->minimum && length <= this->maximum;
+  }
+  bool operator==(const RunBounds& o) const
+  {
+    return this->minimum == o.minimum && this->maximum == o.maximum;
+  }
+};
+
+/// The largest bound a pattern may give (a scan has at most 2e9 samples, PatternScan.h).
+constexpr std::size_t MaximumRunBound = 2000000000;
+
+/// "{5,}", "{,2}", "{3,8}", "{4}"; empty for unbounded bounds.
+std::string RunBoundsToString(const RunBounds& bounds);
+
 /// Parses a note pattern: tokens separated by white space, commas or semicolons; each token is
 /// a note name (see ParseNoteName) or a MIDI key number 0..127; both kinds may be mixed
-/// ("C4 64, G4"). Returns false with a message naming the token and its 1-based position:
+/// ("C4 64, G4"). A token may end in run-length bounds in braces, in samples along the scan:
+/// "C4{5,}" (at least 5), "C4{,2}" (at most 2), "C4{3,8}" (3 to 8), "C4{4}" (exactly 4);
+/// commas and spaces inside the braces do not separate tokens. Returns false with a message
+/// naming the token and its 1-based position:
 ///   "unknown note 'H4' at token 2 (character 4)"
 ///   "note 'C' at token 1 (character 1) has no octave: ..."
 ///   "MIDI key 200 at token 3 (character 7) is outside 0..127"
+///   "run-length bounds '{3,1}' of 'C4{3,1}' at token 1 (character 1): ..."
 ///   "the pattern is empty: ..."
-/// `keys` is cleared first.
+/// `keys` and `bounds` (one per key; unbounded for a note without braces) are cleared first.
+bool ParseNotePattern(const std::string& text, std::vector<int>& keys,
+  std::vector<RunBounds>& bounds, std::string& error);
+
+/// The same for callers that take the keys only: bounds are checked, then not returned.
 bool ParseNotePattern(const std::string& text, std::vector<int>& keys, std::string& error);
 
 /// "60 64 67" and "C4 E4 G4" (KeyName of ScaleMapping.h; "-" for a key outside 0..127).
@@ -55,6 +90,12 @@ std::string KeysToNoteNames(const std::vector<int>& keys);
 /// differ in key, so a repeated note could never match exactly or transposed; returns the
 /// number of keys removed.
 std::size_t CollapseRepeatedKeys(std::vector<int>& keys);
+
+/// The same with the notes' run-length bounds (one per key, or empty for none): a merged note
+/// lasts as long as the notes it replaces together, so its bounds are their sums ("C4{2,3}
+/// C4{4}" -> "C4{6,7}"; an unbounded maximum stays unbounded), except that notes without
+/// bounds merge into one note without bounds ("C4 C4" -> "C4", as without bounds).
+std::size_t CollapseRepeatedKeys(std::vector<int>& keys, std::vector<RunBounds>& bounds);
 
 // ---------------------------------------------------------------------------------------------
 // Run-length encoding of a ray
@@ -148,18 +189,42 @@ public:
   /// "KMP" or "Shift-And": the algorithm Find uses.
   const char* Algorithm() const { return this->UseShiftAnd ? "Shift-And" : "KMP"; }
 
+  /// Run-length bounds, one per pattern key (after Configure, which clears them): a match
+  /// then also needs run i to last within bounds[i]. False with a message when the count
+  /// differs from the pattern's or a bound is empty (minimum above maximum, maximum 0).
+  bool SetRunBounds(const std::vector<RunBounds>& bounds, std::string& error);
+  /// Whether any note has bounds (then Find needs the run lengths).
+  bool HasRunBounds() const { return !this->BoundsValue.empty(); }
+  const std::vector<RunBounds>& Bounds() const { return this->BoundsValue; }
+
   /// Appends the matches in runKeys[0..n) (the keys of consecutive runs) to `matches`.
-  void Find(const int* runKeys, std::size_t n, std::vector<RunMatch>& matches) const;
+  /// runLengths[0..n): the runs' lengths in samples, tested against the run bounds when
+  /// there are any (null: not tested). Matching stays that of the keys (KMP or Shift-And);
+  /// each key match is then kept only when its runs last within the bounds, O(m) per key
+  /// match.
+  void Find(const int* runKeys, const std::size_t* runLengths, std::size_t n,
+    std::vector<RunMatch>& matches) const;
+  void Find(const int* runKeys, std::size_t n, std::vector<RunMatch>& matches) const
+  {
+    this->Find(runKeys, nullptr, n, matches);
+  }
   void Find(const std::vector<int>& runKeys, std::vector<RunMatch>& matches) const
   {
-    this->Find(runKeys.data(), runKeys.size(), matches);
+    this->Find(runKeys.data(), nullptr, runKeys.size(), matches);
+  }
+  void Find(const std::vector<int>& runKeys, const std::vector<std::size_t>& runLengths,
+    std::vector<RunMatch>& matches) const
+  {
+    this->Find(runKeys.data(), runLengths.data(), runKeys.size(), matches);
   }
 
 private:
+  void FindKeys(const int* keys, std::size_t n, std::vector<RunMatch>& matches) const;
   void FindKmp(const int* keys, std::size_t n, std::vector<RunMatch>& matches) const;
   void FindShiftAnd(const int* keys, std::size_t n, std::vector<RunMatch>& matches) const;
 
   std::vector<int> Keys;
+  std::vector<RunBounds> BoundsValue; // one per key when any is bounded, else empty
   MatchMode ModeValue = MatchMode::Exact;
   int Tol = 0;
   bool Configured = false;

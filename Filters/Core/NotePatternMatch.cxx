@@ -1,5 +1,5 @@
-// SonicVolume core: matching a note pattern against run-length encoded keys
-// (NotePatternMatcher, MatchModeName; see NotePattern.h).
+// SonicVolume core: matching a note pattern against run-length encoded keys, with optional
+// bounds on each note's run length (NotePatternMatcher, MatchModeName; see NotePattern.h).
 #include "NotePattern.h"
 
 #include <algorithm>
@@ -53,6 +53,7 @@ bool NotePatternMatcher::Configure(
     return false;
   }
   this->Keys = pattern;
+  this->BoundsValue.clear();
   this->ModeValue = mode;
   this->Tol = tolerance;
   this->Symbols.clear();
@@ -146,12 +147,72 @@ struct SymbolText
 };
 } // namespace
 
-void NotePatternMatcher::Find(const int* keys, std::size_t n, std::vector<RunMatch>& matches) const
+bool NotePatternMatcher::SetRunBounds(const std::vector<RunBounds>& bounds, std::string& error)
+{
+  if (!this->Configured)
+  {
+    error = "run-length bounds need a configured pattern";
+    return false;
+  }
+  if (bounds.size() != this->Keys.size())
+  {
+    error = std::to_string(bounds.size()) + " run-length bounds for a pattern of " +
+      std::to_string(this->Keys.size()) + " notes";
+    return false;
+  }
+  bool any = false;
+  for (std::size_t i = 0; i < bounds.size(); ++i)
+  {
+    const RunBounds& b = bounds[i];
+    if (b.maximum == 0 || b.minimum > b.maximum)
+    {
+      error = "the run-length bounds of note " + std::to_string(i + 1) + " (" +
+        std::to_string(b.minimum) + " to " + std::to_string(b.maximum) +
+        " samples) admit no run";
+      return false;
+    }
+    any = any || b.Bounded();
+  }
+  this->BoundsValue.clear();
+  if (any)
+  {
+    this->BoundsValue = bounds;
+  }
+  return true;
+}
+
+void NotePatternMatcher::Find(const int* keys, const std::size_t* lengths, std::size_t n,
+  std::vector<RunMatch>& matches) const
 {
   if (!this->Configured || n == 0)
   {
     return;
   }
+  const std::size_t before = matches.size();
+  this->FindKeys(keys, n, matches);
+  if (!lengths || this->BoundsValue.empty())
+  {
+    return;
+  }
+  // The key matches whose runs also last within the bounds, in place.
+  const RunBounds* bounds = this->BoundsValue.data();
+  const auto within = [&](const RunMatch& m) {
+    for (std::size_t r = m.beginRun; r < m.endRun; ++r)
+    {
+      if (!bounds[r - m.beginRun].Contains(lengths[r]))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  matches.erase(std::remove_if(matches.begin() + static_cast<std::ptrdiff_t>(before),
+                  matches.end(), [&](const RunMatch& m) { return !within(m); }),
+    matches.end());
+}
+
+void NotePatternMatcher::FindKeys(const int* keys, std::size_t n, std::vector<RunMatch>& matches) const
+{
   if (this->Symbols.empty())
   {
     // A one-note transposed pattern: any note is that note transposed.

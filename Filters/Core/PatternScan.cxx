@@ -12,69 +12,6 @@
 namespace sonicvolume
 {
 
-// ---- the pattern -----------------------------------------------------------------------------
-
-bool PreparePattern(const PatternQuerySettings& settings, PreparedPattern& pattern,
-  std::vector<std::string>& warnings, std::string& error)
-{
-  std::vector<int>& keys = pattern.keys;
-  keys.clear();
-  if (settings.fromMidiFile)
-  {
-    if (settings.file.empty())
-    {
-      error = "Pattern Source is MIDI File but no Pattern File is set.";
-      return false;
-    }
-    if (!settings.fileReadable)
-    {
-      error = settings.fileError + ".";
-      return false;
-    }
-    keys = settings.fileKeys;
-  }
-  else if (!ParseNotePattern(settings.text, keys, error))
-  {
-    error += ".";
-    return false;
-  }
-  if (settings.tolerance == 0)
-  {
-    const std::vector<int> given = keys;
-    if (CollapseRepeatedKeys(keys) > 0)
-    {
-      warnings.push_back("the pattern repeats notes (" + KeysToNoteNames(given) +
-        "); neighbouring runs never share a key, so repeated notes were merged: searching for " +
-        KeysToNoteNames(keys) + ".");
-    }
-  }
-  if (!pattern.matcher.Configure(keys, settings.mode, settings.tolerance, error))
-  {
-    error += ".";
-    return false;
-  }
-  if (keys.size() == 1 && settings.mode == MatchMode::Transposed)
-  {
-    warnings.push_back("a one-note pattern in Transposed mode matches every run.");
-  }
-  pattern.minRun = static_cast<std::size_t>(std::max(1, settings.minimumRunLength));
-  return true;
-}
-
-std::string TooFewRunsWarning(std::size_t patternNotes, std::int64_t maximumRunsPerRay)
-{
-  if (maximumRunsPerRay >= static_cast<std::int64_t>(patternNotes))
-  {
-    return std::string();
-  }
-  std::ostringstream os;
-  os << "the pattern has " << patternNotes << " notes but no ray has more than "
-     << maximumRunsPerRay
-     << " runs of one key: no match. Try a shorter pattern, a smaller Minimum Run Length or "
-        "more octaves in the mapping.";
-  return os.str();
-}
-
 // ---- scan geometry ---------------------------------------------------------------------------
 
 GridLineScan GridLineScan::Make(const std::int64_t pointDims[3], bool cells, int axis)
@@ -305,8 +242,18 @@ void RayMatchCollector::MatchEncoded(const PreparedPattern& pattern, std::int64_
   {
     this->RunKeys[r] = this->Runs[r].key;
   }
+  const bool lengths = pattern.NeedsRunLengths();
+  if (lengths)
+  {
+    this->RunLengths.resize(this->Runs.size());
+    for (std::size_t r = 0; r < this->Runs.size(); ++r)
+    {
+      this->RunLengths[r] = this->Runs[r].Length();
+    }
+  }
   this->Matches.clear();
-  pattern.matcher.Find(this->RunKeys, this->Matches);
+  pattern.matcher.Find(this->RunKeys.data(), lengths ? this->RunLengths.data() : nullptr,
+    this->RunKeys.size(), this->Matches);
   for (const RunMatch& m : this->Matches)
   {
     FoundMatch f;
@@ -317,6 +264,12 @@ void RayMatchCollector::MatchEncoded(const PreparedPattern& pattern, std::int64_
     this->pool.keys.insert(this->pool.keys.end(),
       this->RunKeys.begin() + static_cast<long>(m.beginRun),
       this->RunKeys.begin() + static_cast<long>(m.endRun));
+    if (pattern.recordRunLengths)
+    {
+      this->pool.lengths.insert(this->pool.lengths.end(),
+        this->RunLengths.begin() + static_cast<long>(m.beginRun),
+        this->RunLengths.begin() + static_cast<long>(m.endRun));
+    }
     if (t)
     {
       for (int c = 0; c < 3; ++c)

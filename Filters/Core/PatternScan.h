@@ -46,15 +46,26 @@ struct PatternQuerySettings
   MatchMode mode = MatchMode::Exact;
   int tolerance = 0;        // semitones per note (exact) or per interval (transposed)
   int minimumRunLength = 1; // runs shorter than this many samples are dropped
+  // Run-length bounds (samples) for every note without bounds of its own ("C4{5,}" in the
+  // text); 0 = no bound. Lengths are those of the runs after minimumRunLength.
+  int heldAtLeast = 0;
+  int heldAtMost = 0;
+  bool reportRunLengths = false; // record each matched run's length (FoundMatch, the pool)
 };
 
 /// A pattern ready to be searched for.
 struct PreparedPattern
 {
   std::vector<int> keys; // after merging repeated notes (tolerance 0)
-  NotePatternMatcher matcher;
+  NotePatternMatcher matcher; // with the run-length bounds, if any
   std::size_t minRun = 1;
+  bool recordRunLengths = false; // MatchPool::lengths is filled
+  /// Whether matching needs each run's length (bounds or their report).
+  bool NeedsRunLengths() const { return this->recordRunLengths || this->matcher.HasRunBounds(); }
 };
+
+/// "C4{5,} E4 G4{,2}": the notes with their bounds, as ParseNotePattern reads them.
+std::string PatternWithBounds(const std::vector<int>& keys, const std::vector<RunBounds>& bounds);
 
 /// Takes the keys (parsed text, or the keys read from the .mid file), merges repeated notes when the tolerance is 0 and configures the
 /// matcher. Warnings (full sentences) are appended to `warnings`, also on failure; on failure
@@ -274,6 +285,7 @@ struct FoundMatch
 struct MatchPool
 {
   std::vector<int> keys;
+  std::vector<std::int64_t> lengths; // the runs' lengths, at keyOffset too (recordRunLengths)
   std::vector<std::int64_t> marks;
 };
 
@@ -308,6 +320,7 @@ private:
 
   std::vector<KeyRun> Runs;
   std::vector<int> RunKeys;
+  std::vector<std::size_t> RunLengths; // filled when the pattern NeedsRunLengths
   std::vector<RunMatch> Matches;
 };
 
@@ -325,6 +338,11 @@ struct PatternScanResults
   /// Match ids follow the rays in order, then the position along the ray.
   void SortInOrder();
   const int* KeysOf(const FoundMatch& f) const { return this->pools[f.pool].keys.data() + f.keyOffset; }
+  /// The matched runs' lengths; only when the pattern recorded them.
+  const std::int64_t* LengthsOf(const FoundMatch& f) const
+  {
+    return this->pools[f.pool].lengths.data() + f.keyOffset;
+  }
   const std::int64_t* MarksOf(const FoundMatch& f) const
   {
     return this->pools[f.pool].marks.data() + f.markOffset;

@@ -6,7 +6,8 @@
 // The first byte selects the target, the rest is its input:
 //   0  pattern text       ParseNotePattern: success => keys non-empty, all 0..127, and the
 //                         keys written back as numbers parse to the same keys; failure =>
-//                         keys empty and a message.
+//                         keys empty and a message. Run-length bounds ("C4{3,8}"): one per
+//                         key, non-empty, and written back they parse to the same bounds.
 //   1  .mid bytes         ReadMidiNoteKeys: success => keys non-empty, all 0..127.
 //   2  keys and pattern   RunLengthEncode invariants; NotePatternMatcher::Find equals the
 //                         naive matcher for both modes and the tolerance encoded in the input.
@@ -54,6 +55,27 @@ void FuzzPattern(const std::string& text)
   {
     Require(keys.empty());
     Require(!error.empty());
+  }
+  // Run-length bounds: one per key, never empty, and written back they parse the same.
+  std::vector<RunBounds> bounds;
+  std::string boundsError;
+  if (ParseNotePattern(text, keys, bounds, boundsError))
+  {
+    Require(bounds.size() == keys.size());
+    std::string written;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+    {
+      Require(bounds[i].minimum >= 1 && bounds[i].minimum <= bounds[i].maximum);
+      written += std::to_string(keys[i]) + RunBoundsToString(bounds[i]) + " ";
+    }
+    std::vector<int> againKeys;
+    std::vector<RunBounds> againBounds;
+    Require(ParseNotePattern(written, againKeys, againBounds, boundsError));
+    Require(againKeys == keys && againBounds == bounds);
+  }
+  else
+  {
+    Require(keys.empty() && bounds.empty() && !boundsError.empty());
   }
 }
 

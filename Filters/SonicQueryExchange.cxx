@@ -54,14 +54,20 @@ void GatherOnRoot(vtkMultiProcessController* controller, const PieceRuns& mine,
   }
 }
 
-// Matches as records: ray, first and last sample, the matched keys.
-void PackMatches(const PatternScanResults& found, std::size_t patternLength, std::vector<std::int64_t>& packed)
+// Matches as records: ray, first and last sample, the matched keys (and run lengths).
+void PackMatches(const PatternScanResults& found, std::size_t patternLength, bool runLengths,
+  std::vector<std::int64_t>& packed)
 {
   for (const FoundMatch& f : found.found)
   {
     packed.insert(packed.end(), { f.ray, f.firstSample, f.lastSample });
     const int* keys = found.KeysOf(f);
     packed.insert(packed.end(), keys, keys + patternLength);
+    if (runLengths)
+    {
+      const std::int64_t* lengths = found.LengthsOf(f);
+      packed.insert(packed.end(), lengths, lengths + patternLength);
+    }
   }
 }
 

@@ -23,8 +23,10 @@ void GatherOnRoot(vtkMultiProcessController* controller, const PieceRuns& mine,
   const std::vector<std::int64_t>& records, std::int64_t maxRuns, PieceRuns& all,
   std::vector<std::int64_t>& allRecords, std::int64_t& allMaxRuns);
 
-/// Appends the records of `found`'s matches to `packed`.
-void PackMatches(const PatternScanResults& found, std::size_t patternLength, std::vector<std::int64_t>& packed);
+/// Appends the records of `found`'s matches to `packed`: ray, first and last sample, the
+/// matched keys, and with runLengths the matched runs' lengths.
+void PackMatches(const PatternScanResults& found, std::size_t patternLength, bool runLengths,
+  std::vector<std::int64_t>& packed);
 
 /// Records (`stride` values each) in ray order, then along the ray, each once (a ray two
 /// pieces both hold whole is matched by both, identically).

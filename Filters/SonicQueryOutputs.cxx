@@ -117,7 +117,7 @@ vtkSmartPointer<vtkDataArray> WritePatternMatch(const PatternScanResults& result
 }
 
 void WriteMatchRecords(const PatternScanResults& results, std::size_t patternLength,
-  vtkTable* table, vtkPolyData* segments)
+  bool runLengths, vtkTable* table, vtkPolyData* segments)
 {
   // Allocated once and filled in parallel.
   const vtkIdType count = static_cast<vtkIdType>(results.found.size());
@@ -144,6 +144,9 @@ void WriteMatchRecords(const PatternScanResults& results, std::size_t patternLen
   vtkNew<vtkStringArray> notesColumn;
   notesColumn->SetName("Notes");
   notesColumn->SetNumberOfValues(count);
+  vtkNew<vtkStringArray> lengthsColumn;
+  lengthsColumn->SetName("RunLengths");
+  lengthsColumn->SetNumberOfValues(runLengths ? count : 0);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(2 * count);
@@ -160,6 +163,7 @@ void WriteMatchRecords(const PatternScanResults& results, std::size_t patternLen
   vtkIdType* conn = connectivity->GetPointer(0);
   vtkStdString* keyText = keysColumn->GetPointer(0);
   vtkStdString* noteText = notesColumn->GetPointer(0);
+  vtkStdString* lengthText = runLengths ? lengthsColumn->GetPointer(0) : nullptr;
   off[count] = 2 * count;
   vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
     std::vector<int> keys(patternLength);
@@ -177,6 +181,16 @@ void WriteMatchRecords(const PatternScanResults& results, std::size_t patternLen
       endColumn->SetTypedTuple(n, f.end);
       keyText[n] = KeysToString(keys); // distinct elements: no race
       noteText[n] = KeysToNoteNames(keys);
+      if (runLengths)
+      {
+        const std::int64_t* l = results.LengthsOf(f);
+        std::string text;
+        for (std::size_t j = 0; j < patternLength; ++j)
+        {
+          text += (j > 0 ? " " : "") + std::to_string(l[j]);
+        }
+        lengthText[n] = text; // distinct elements: no race
+      }
       std::copy(f.start, f.start + 3, pointData + 6 * n);
       std::copy(f.end, f.end + 3, pointData + 6 * n + 3);
       off[n] = 2 * n;
@@ -199,6 +213,11 @@ void WriteMatchRecords(const PatternScanResults& results, std::size_t patternLen
   table->AddColumn(endColumn);
   table->AddColumn(keysColumn);
   table->AddColumn(notesColumn);
+  if (runLengths)
+  {
+    lengthsColumn->DataChanged();
+    table->AddColumn(lengthsColumn);
+  }
 
   segments->SetPoints(points);
   segments->SetLines(lineCells);

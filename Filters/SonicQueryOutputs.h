@@ -41,10 +41,11 @@ struct KeptPatternMarks
 vtkSmartPointer<vtkDataArray> WritePatternMatch(const PatternScanResults& results,
   const GridLineScan* grid, vtkIdType numTuples, KeptPatternMarks kept, std::string& error);
 
-/// The match table (MatchId, RayIndex, FirstSample, LastSample, Start, End, Keys, Notes) and
-/// the segments (one line Start -> End per match, cell data MatchId and RayIndex).
+/// The match table (MatchId, RayIndex, FirstSample, LastSample, Start, End, Keys, Notes, and
+/// with runLengths the RunLengths the results recorded) and the segments (one line Start ->
+/// End per match, cell data MatchId and RayIndex).
 void WriteMatchRecords(const PatternScanResults& results, std::size_t patternLength,
-  vtkTable* table, vtkPolyData* segments);
+  bool runLengths, vtkTable* table, vtkPolyData* segments);
 
 /// NotePattern_Keys and NotePattern_NumberOfMatches.
 void WritePatternRecord(const std::vector<int>& pattern, vtkIdType matches, vtkFieldData* fieldData);

@@ -511,9 +511,10 @@ bool ScanForPatternDistributed(vtkMultiProcessController* controller, vtkDataSet
     whole.Collect(c);
   }
   const std::size_t m = pattern.matcher.Pattern().size();
-  const std::size_t stride = 3 + m;
+  const bool lengths = pattern.recordRunLengths;
+  const std::size_t stride = 3 + (lengths ? 2 : 1) * m;
   std::vector<std::int64_t> wholePacked;
-  PackMatches(whole, m, wholePacked);
+  PackMatches(whole, m, lengths, wholePacked);
 
   // ---- on rank 0: the parts of rays joined and matched, with every piece's whole rays
   PieceRuns all;
@@ -532,7 +533,7 @@ bool ScanForPatternDistributed(vtkMultiProcessController* controller, vtkDataSet
     PatternScanResults joined;
     MatchPieceRuns(pattern, all, scan.NumberOfRays(), samplesOf, joined);
     maxRuns = std::max(maxRuns, joined.maxRuns);
-    PackMatches(joined, m, packed);
+    PackMatches(joined, m, lengths, packed);
     SortRecords(packed, stride);
   }
   BroadcastMatches(controller, packed, maxRuns);
@@ -571,6 +572,10 @@ bool ScanForPatternDistributed(vtkMultiProcessController* controller, vtkDataSet
     for (std::size_t k = 0; k < m; ++k)
     {
       pool.keys.push_back(static_cast<int>(p[3 + k]));
+    }
+    if (lengths)
+    {
+      pool.lengths.insert(pool.lengths.end(), p + 3 + m, p + 3 + 2 * m);
     }
     f.markOffset = pool.marks.size();
     if (scan.onGridLines)

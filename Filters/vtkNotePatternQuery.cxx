@@ -205,6 +205,9 @@ sonicvolume::PatternQuerySettings PatternSettingsOf(vtkNotePatternQuery* self)
   query.mode = static_cast<sonicvolume::MatchMode>(self->GetMatchMode());
   query.tolerance = self->GetTolerance();
   query.minimumRunLength = self->GetMinimumRunLength();
+  query.heldAtLeast = self->GetHeldAtLeast();
+  query.heldAtMost = self->GetHeldAtMost();
+  query.reportRunLengths = self->GetReportRunLengths();
   return query;
 }
 
@@ -350,7 +353,7 @@ int vtkNotePatternQuery::RequestData(
     return 0;
   }
   this->PatternKeys = sonicvolume::KeysToString(pattern.keys);
-  this->PatternNotes = sonicvolume::KeysToNoteNames(pattern.keys);
+  this->PatternNotes = sonicvolume::PatternWithBounds(pattern.keys, pattern.matcher.Bounds());
 
   // ---- the keys
   // In a distributed run every rank takes part in the scan, a piece without points too.
@@ -429,7 +432,8 @@ int vtkNotePatternQuery::RequestData(
   }
   const bool writesRecords = !controller || controller->GetLocalProcessId() == 0;
   sonicvolume::adapter::WriteMatchRecords(
-    writesRecords ? results : sonicvolume::PatternScanResults(), pattern.keys.size(), table, segments);
+    writesRecords ? results : sonicvolume::PatternScanResults(), pattern.keys.size(),
+    pattern.recordRunLengths, table, segments);
   this->NumberOfMatches = static_cast<vtkIdType>(results.found.size());
   vtkDataSetAttributes* attributes = cells
     ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
@@ -461,6 +465,9 @@ void vtkNotePatternQuery::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MatchMode: " << this->MatchMode << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MinimumRunLength: " << this->MinimumRunLength << "\n";
+  os << indent << "HeldAtLeast: " << this->HeldAtLeast << "\n";
+  os << indent << "HeldAtMost: " << this->HeldAtMost << "\n";
+  os << indent << "ReportRunLengths: " << this->ReportRunLengths << "\n";
   os << indent << "ScanDirection: " << this->ScanDirection << "\n";
   os << indent << "Direction: " << this->Direction[0] << " " << this->Direction[1] << " "
      << this->Direction[2] << "\n";

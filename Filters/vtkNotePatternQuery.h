@@ -24,6 +24,16 @@
  * +-Tolerance semitones per note (exact) or per interval (transposed). MinimumRunLength > 1
  * ignores flickers: runs shorter than that many samples are dropped before matching and the
  * neighbours they separated merge when they share a key (see sonicvolume::RunLengthEncode).
+ *
+ * Run-length (gradient) queries, the paper's "smooth/fast gradient changes detection": a
+ * pattern note may bound how many samples its run lasts, "C4{5,}" (at least 5), "C4{,2}" (at
+ * most 2), "C4{3,8}", "C4{4}" (exactly 4); HeldAtLeast / HeldAtMost bound every note without
+ * bounds of its own (0: none). A sample is a grid point (cell) of an X/Y/Z scan of image data
+ * and one StepSize along a line scan; the length is that of the run as matched (after
+ * MinimumRunLength, merged flickers included) and, distributed, of the run joined across
+ * piece borders. The keys are matched as without bounds, then a match is kept when each of
+ * its runs lasts within its note's bounds. ReportRunLengths adds the matched runs' lengths to
+ * the match table.
  * All occurrences are found, overlapping ones included. Cost: linear in the number of
  * samples for the run-length encoding and the KMP match (tolerance 0); O(runs * ceil(m/64))
  * for the Shift-And match with a tolerance (m = pattern length). Rays run in parallel
@@ -56,7 +66,8 @@
  *     record of the mapping when the keys were mapped.
  *  1  the matches, vtkTable: MatchId, RayIndex, FirstSample, LastSample (sample indices
  *     along the ray), Start and End (3-vectors, world coordinates of those samples), Keys
- *     (the matched run keys, "60 64 67") and Notes ("C4 E4 G4").
+ *     (the matched run keys, "60 64 67") and Notes ("C4 E4 G4"); with ReportRunLengths also
+ *     RunLengths (the matched runs' lengths in samples, "3 12 3").
  *  2  the matched segments, vtkPolyData: one line from Start to End per match, cell data
  *     MatchId and RayIndex.
  * Match ids follow the rays in order (ray index: the first of the two other axes runs
@@ -173,6 +184,20 @@ public:
   ///@}
 
   ///@{
+  /// Run-length (gradient) queries: every pattern note without {..} bounds of its own must
+  /// be held at least HeldAtLeast and at most HeldAtMost samples (0, the default: no bound).
+  /// Not clamped: a negative value or HeldAtLeast above HeldAtMost is a pattern error.
+  vtkSetMacro(HeldAtLeast, int);
+  vtkGetMacro(HeldAtLeast, int);
+  vtkSetMacro(HeldAtMost, int);
+  vtkGetMacro(HeldAtMost, int);
+  /// Adds the RunLengths column (each matched note's run length) to the match table.
+  vtkSetMacro(ReportRunLengths, bool);
+  vtkGetMacro(ReportRunLengths, bool);
+  vtkBooleanMacro(ReportRunLengths, bool);
+  ///@}
+
+  ///@{
   /// X, Y (default) or Z grid lines, or ARBITRARY lines along Direction (default 0 1 0).
   vtkSetClampMacro(ScanDirection, int, X, ARBITRARY);
   vtkGetMacro(ScanDirection, int);
@@ -193,7 +218,8 @@ public:
   ///@}
 
   /// Results of the last execution: matches, rays, the most runs on one ray, and the
-  /// pattern searched ("60 64 67" and "C4 E4 G4").
+  /// pattern searched ("60 64 67" and "C4 E4 G4", the latter with any run-length bounds,
+  /// "C4 E4{5,} G4").
   vtkGetMacro(NumberOfMatches, vtkIdType);
   vtkGetMacro(NumberOfRays, vtkIdType);
   vtkGetMacro(MaximumRunsPerRay, vtkIdType);
@@ -230,6 +256,9 @@ private:
   int MatchMode = EXACT;
   int Tolerance = 0;
   int MinimumRunLength = 1;
+  int HeldAtLeast = 0;
+  int HeldAtMost = 0;
+  bool ReportRunLengths = false;
   int ScanDirection = Y;
   double Direction[3] = { 0.0, 1.0, 0.0 };
   double StepSize = 0.0;

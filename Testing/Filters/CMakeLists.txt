@@ -2,6 +2,7 @@
 add_executable(SonicVolumeFilterTests
   TestMIDIField.cxx
   TestNotePatternQuery.cxx
+  TestRunLengthQueryFilter.cxx
   TestRaySonification.cxx)
 target_link_libraries(SonicVolumeFilterTests PRIVATE
   SonicVolume::Filters

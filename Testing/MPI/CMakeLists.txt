@@ -30,3 +30,10 @@ foreach (entry IN LISTS _sonic_mpi_cases)
   # -j2 on two cores does not starve them.
   set_tests_properties(MPI.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)
 endforeach ()
+
+# Run-length (gradient) queries: slow and fast ramps whose runs the piece border cuts.
+add_test(NAME MPI.NotePatternQuery.RunLengths
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/run_length_distributed.py"
+          "${PVBATCH_EXECUTABLE}" "${MPIEXEC_PROGRAM}" "${SONICVOLUME_PLUGIN_FILE}"
+          "${CMAKE_CURRENT_BINARY_DIR}/runlength")
+set_tests_properties(MPI.NotePatternQuery.RunLengths PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)

@@ -24,6 +24,9 @@
 //   NotePatternQuery/Y/Exact              the query, keys mapped on the fly, KMP
 //   NotePatternQuery/Y/TransposedTol1     transposed with tolerance 1 (Shift-And)
 //   NotePatternQuery/Y/ExactMinRun2       exact with MinimumRunLength 2
+//   NotePatternQuery/Y/ExactHeldAtMostN   exact with HeldAtMost = N: a run-length query whose
+//                                         bound keeps every match (the length test's own cost)
+//   NotePatternQuery/Y/ExactHeldAtLeast4  exact with HeldAtLeast 4 (a slow-gradient query)
 //   NotePatternQuery/Y/ExistingKeys       exact on a precomputed int MIDIKey array (no mapping)
 //   NotePatternQuery/X/Exact, Z/Exact     the other axes (contiguous rays, and stride nx*ny)
 //   Core/RunLengthKmpAlongY               the core's RLE + KMP over precomputed keys, rays
@@ -165,7 +168,9 @@ enum Variant
   EXACT = 0,
   TRANSPOSED_TOL1 = 1,
   EXACT_MINRUN2 = 2,
-  EXISTING_KEYS = 3
+  EXISTING_KEYS = 3,
+  EXACT_HELD_ALL = 4, // HeldAtMost = N: every note bounded, every match kept (the test's cost)
+  EXACT_HELD_SLOW = 5 // HeldAtLeast 4: a slow-gradient query (drops the short-run matches)
 };
 
 void BM_QueryUpdate(benchmark::State& state)
@@ -186,6 +191,14 @@ void BM_QueryUpdate(benchmark::State& state)
   {
     filter->SetMinimumRunLength(2);
   }
+  if (variant == EXACT_HELD_ALL)
+  {
+    filter->SetHeldAtMost(gSize);
+  }
+  if (variant == EXACT_HELD_SLOW)
+  {
+    filter->SetHeldAtLeast(4);
+  }
   filter->Update();
   for (auto _ : state)
   {
@@ -195,7 +208,9 @@ void BM_QueryUpdate(benchmark::State& state)
   }
   vtkDataSet* out = vtkDataSet::SafeDownCast(filter->GetOutputDataObject(0));
   vtkDataArray* marks = out->GetPointData()->GetArray("PatternMatch");
-  if (!marks || marks->GetNumberOfTuples() != field.Voxels || filter->GetNumberOfMatches() < 1)
+  // A slow query may drop every match of the pattern; the others find it at least once.
+  const vtkIdType least = variant == EXACT_HELD_SLOW ? 0 : 1;
+  if (!marks || marks->GetNumberOfTuples() != field.Voxels || filter->GetNumberOfMatches() < least)
   {
     state.SkipWithError("vtkNotePatternQuery gave no PatternMatch array or no match");
     return;
@@ -250,6 +265,8 @@ BENCHMARK(BM_MIDIFieldUpdate)->Name("MIDIField/Update")->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/Exact")->Args({ 1, EXACT })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/TransposedTol1")->Args({ 1, TRANSPOSED_TOL1 })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/ExactMinRun2")->Args({ 1, EXACT_MINRUN2 })->Apply(Common);
+BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/ExactHeldAtMostN")->Args({ 1, EXACT_HELD_ALL })->Apply(Common);
+BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/ExactHeldAtLeast4")->Args({ 1, EXACT_HELD_SLOW })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/ExistingKeys")->Args({ 1, EXISTING_KEYS })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/X/Exact")->Args({ 0, EXACT })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Z/Exact")->Args({ 2, EXACT })->Apply(Common);

@@ -248,6 +248,10 @@ sonicvolume_add_gui_test(DockQueryTolerance 10)
 # image: the assertion is the text.
 sonicvolume_add_gui_check_test(DockQueryBadPattern)
 
+# A malformed run-length bound ("E4{3,1}") shows the parser's message under the pattern field
+# (pqcheck of its text) and no match count, as a malformed note does.
+sonicvolume_add_gui_check_test(DockQueryBadBound)
+
 # The cursor follows the animation time (optional, "Cursor follows animation time"): three Next
 # Frame steps of the default scene (time 1/3 of 0..1) must put the cursor 1.67 s into the 5 s
 # scan, checked on the Position label (pqcheck; 2 decimals, so a wrong frame, 1.11 or 2.22 s,

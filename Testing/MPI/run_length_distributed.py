@@ -96,7 +96,8 @@ def main(pvbatch, mpiexec, plugin, work):
               "%s: the piece border (z %d | %d) cuts the D4 runs" % (name, extents[0][5], extents[1][4]))
         # Rank 0 holds every match record (as serially); every rank knows the count.
         for c in ("RayIndex", "FirstSample", "LastSample", "RunLengths"):
-            joined = np.concatenate([p[name + "/" + c] for p in pieces if p[name + "/" + c].size])
+            parts = [p[name + "/" + c] for p in pieces if p[name + "/" + c].size]
+            joined = np.concatenate(parts) if parts else np.zeros(0)
             check(np.array_equal(joined, serial[name + "/" + c]), "%s/%s: 2 ranks equal serial" % (name, c))
         for r, p in enumerate(pieces):
             check(int(p[name + "/count"][0]) == len(rays), "%s: rank %d NumberOfMatches %d" %

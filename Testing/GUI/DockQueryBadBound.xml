@@ -3,8 +3,10 @@
      field, where the user typed it, not a match count. Wavelet, MIDI Field, then
      "C4 E4{3,1} G4" and Run: the error line must read the core parser's message for the
      bounds of token 2 (the same text as PatternError in pvpython), and the match count
-     "no search". -->
+     "no search". Also the placeholder text, which shows the syntax. -->
 <pqevents>
+  <!-- Discoverable: the empty field's placeholder shows the run-length syntax. -->
+  <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/QuerySection/NoteQuery/PatternText" property="placeholderText" arguments="C4 E4 G4  or  60 64 67  or  C4{5,}" />
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuSources" />
   <pqevent object="pqClientMainWindow/menubar/menuSources/Alphabetical" command="activate" arguments="RTAnalyticSource" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />

@@ -31,6 +31,8 @@
 //   NotePatternQuery/X/Exact, Z/Exact     the other axes (contiguous rays, and stride nx*ny)
 //   Core/RunLengthKmpAlongY               the core's RLE + KMP over precomputed keys, rays
 //                                         along Y copied to a contiguous buffer, one thread
+//   Core/RunLengthKmpAlongYHeldAtMostN    the same with every note bounded (at most N samples:
+//                                         every match kept), lengths gathered and tested
 #include "vtkMIDIField.h"
 #include "vtkNotePatternQuery.h"
 
@@ -229,9 +231,19 @@ void BM_CoreRunLengthKmp(benchmark::State& state)
   sonicvolume::NotePatternMatcher matcher;
   std::string error;
   matcher.Configure(field.Pattern, sonicvolume::MatchMode::Exact, 0, error);
+  // Bounded: every note at most N samples (keeps every match), so the run lengths are
+  // gathered and every key match tested: the cost a run-length query adds to the same scan.
+  const bool bounded = state.range(0) != 0;
+  sonicvolume::RunBounds atMostN;
+  atMostN.maximum = static_cast<std::size_t>(n);
+  if (bounded)
+  {
+    matcher.SetRunBounds(std::vector<sonicvolume::RunBounds>(field.Pattern.size(), atMostN), error);
+  }
   std::vector<int> ray(static_cast<std::size_t>(n));
   std::vector<sonicvolume::KeyRun> runs;
   std::vector<int> runKeys;
+  std::vector<std::size_t> runLengths;
   std::vector<sonicvolume::RunMatch> matches;
   std::size_t found = 0;
   for (auto _ : state)
@@ -247,7 +259,17 @@ void BM_CoreRunLengthKmp(benchmark::State& state)
         for (std::size_t r = 0; r < runs.size(); ++r)
           runKeys[r] = runs[r].key;
         matches.clear();
-        matcher.Find(runKeys, matches);
+        if (bounded)
+        {
+          runLengths.resize(runs.size());
+          for (std::size_t r = 0; r < runs.size(); ++r)
+            runLengths[r] = runs[r].Length();
+          matcher.Find(runKeys, runLengths, matches);
+        }
+        else
+        {
+          matcher.Find(runKeys, matches);
+        }
         found += matches.size();
       }
     benchmark::DoNotOptimize(found);
@@ -270,7 +292,8 @@ BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/ExactHeldAtLeast4")->Args({ 
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/ExistingKeys")->Args({ 1, EXISTING_KEYS })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/X/Exact")->Args({ 0, EXACT })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Z/Exact")->Args({ 2, EXACT })->Apply(Common);
-BENCHMARK(BM_CoreRunLengthKmp)->Name("Core/RunLengthKmpAlongY")->Apply(Common);
+BENCHMARK(BM_CoreRunLengthKmp)->Name("Core/RunLengthKmpAlongY")->Arg(0)->Apply(Common);
+BENCHMARK(BM_CoreRunLengthKmp)->Name("Core/RunLengthKmpAlongYHeldAtMostN")->Arg(1)->Apply(Common);
 
 } // namespace
 

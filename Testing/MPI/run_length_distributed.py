@@ -18,7 +18,10 @@ import sys
 
 import numpy as np
 
-QUERIES = {"slow": "C4{6,} D4{6,} E4{6,}", "fast": "C4{,3} D4{,3} E4{,3}"}
+# The pattern and the proxy properties of each query: per-note bounds, and the same slow and
+# fast queries through Held At Least / Held At Most (so the XML wires them).
+QUERIES = {"slow": ("C4{6,} D4{6,} E4{6,}", {}), "fast": ("C4{,3} D4{,3} E4{,3}", {}),
+           "heldslow": ("C4 D4 E4", {"HeldAtLeast": 6}), "heldfast": ("C4 D4 E4", {"HeldAtMost": 3})}
 KEYS = ("where(inputs[0].PointData['x'] >= 0,"
         " where((inputs[0].PointData['z'] >= -12) & (inputs[0].PointData['z'] < 12),"
         "  60 + 2*floor((inputs[0].PointData['z'] + 12) / 8), 50 + mod(inputs[0].PointData['z'] + 20, 2)),"
@@ -38,9 +41,10 @@ def job(plugin, prefix):
     z = Calculator(Input=x, Function="coordsZ", ResultArrayName="z")
     keys = PythonCalculator(Input=z, Expression=KEYS, ArrayName="k")  # doubles: keys rounded (a warning)
     saved = {}
-    for name, pattern in QUERIES.items():
+    for name, (pattern, properties) in QUERIES.items():
         query = globals()["NotePatternQuery"](Input=keys, Scalars=["POINTS", "k"], KeySource="Existing Keys",
-                                       Pattern=pattern, ScanDirection="Z", ReportRunLengths=1)
+                                              Pattern=pattern, ScanDirection="Z", ReportRunLengths=1,
+                                              **properties)
         query.UpdatePipeline()
         field = query.GetClientSideObject().GetOutputDataObject(0)
         table = query.GetClientSideObject().GetOutputDataObject(1)
@@ -83,6 +87,7 @@ def main(pvbatch, mpiexec, plugin, work):
     xs = np.arange(81) % 9 - 4
     expected = {"slow": (np.flatnonzero(xs >= 0), -12 + 20, 11 + 20, "8 8 8"),
                 "fast": (np.flatnonzero(xs < 0), -3 + 20, 2 + 20, "2 2 2")}
+    expected["heldslow"], expected["heldfast"] = expected["slow"], expected["fast"]
     for name, (rays, first, last, lengths) in expected.items():
         check(np.array_equal(serial[name + "/RayIndex"], rays),
               "%s: serially the %d planted rays match, no other (%d matches)"

@@ -202,7 +202,7 @@ bool ParseBound(std::string t, std::size_t& value, std::string& why)
   if (!t.empty() && t[0] == '-' && t.size() > 1 &&
     t.find_first_not_of("0123456789", 1) == std::string::npos)
   {
-    why = "the bound " + Quote(t) + " is negative: run lengths count samples (1 or more)";
+    why = "the bound " + Quote(t) + " is negative: bounds count samples";
     return false;
   }
   if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos)

@@ -24,10 +24,15 @@
 //   NotePatternQuery/Y/Exact              the query, keys mapped on the fly, KMP
 //   NotePatternQuery/Y/TransposedTol1     transposed with tolerance 1 (Shift-And)
 //   NotePatternQuery/Y/ExactMinRun2       exact with MinimumRunLength 2
+//   NotePatternQuery/Y/ExactHeldAtMostN   exact with HeldAtMost = N: a run-length query whose
+//                                         bound keeps every match (the length test's own cost)
+//   NotePatternQuery/Y/ExactHeldAtLeast4  exact with HeldAtLeast 4 (a slow-gradient query)
 //   NotePatternQuery/Y/ExistingKeys       exact on a precomputed int MIDIKey array (no mapping)
 //   NotePatternQuery/X/Exact, Z/Exact     the other axes (contiguous rays, and stride nx*ny)
 //   Core/RunLengthKmpAlongY               the core's RLE + KMP over precomputed keys, rays
 //                                         along Y copied to a contiguous buffer, one thread
+//   Core/RunLengthKmpAlongYHeldAtMostN    the same with every note bounded (at most N samples:
+//                                         every match kept), lengths gathered and tested
 #include "vtkMIDIField.h"
 #include "vtkNotePatternQuery.h"
 
@@ -165,7 +170,9 @@ enum Variant
   EXACT = 0,
   TRANSPOSED_TOL1 = 1,
   EXACT_MINRUN2 = 2,
-  EXISTING_KEYS = 3
+  EXISTING_KEYS = 3,
+  EXACT_HELD_ALL = 4, // HeldAtMost = N: every note bounded, every match kept (the test's cost)
+  EXACT_HELD_SLOW = 5 // HeldAtLeast 4: a slow-gradient query (drops the short-run matches)
 };
 
 void BM_QueryUpdate(benchmark::State& state)
@@ -186,6 +193,14 @@ void BM_QueryUpdate(benchmark::State& state)
   {
     filter->SetMinimumRunLength(2);
   }
+  if (variant == EXACT_HELD_ALL)
+  {
+    filter->SetHeldAtMost(gSize);
+  }
+  if (variant == EXACT_HELD_SLOW)
+  {
+    filter->SetHeldAtLeast(4);
+  }
   filter->Update();
   for (auto _ : state)
   {
@@ -195,7 +210,9 @@ void BM_QueryUpdate(benchmark::State& state)
   }
   vtkDataSet* out = vtkDataSet::SafeDownCast(filter->GetOutputDataObject(0));
   vtkDataArray* marks = out->GetPointData()->GetArray("PatternMatch");
-  if (!marks || marks->GetNumberOfTuples() != field.Voxels || filter->GetNumberOfMatches() < 1)
+  // A slow query may drop every match of the pattern; the others find it at least once.
+  const vtkIdType least = variant == EXACT_HELD_SLOW ? 0 : 1;
+  if (!marks || marks->GetNumberOfTuples() != field.Voxels || filter->GetNumberOfMatches() < least)
   {
     state.SkipWithError("vtkNotePatternQuery gave no PatternMatch array or no match");
     return;
@@ -214,9 +231,19 @@ void BM_CoreRunLengthKmp(benchmark::State& state)
   sonicvolume::NotePatternMatcher matcher;
   std::string error;
   matcher.Configure(field.Pattern, sonicvolume::MatchMode::Exact, 0, error);
+  // Bounded: every note at most N samples (keeps every match), so the run lengths are
+  // gathered and every key match tested: the cost a run-length query adds to the same scan.
+  const bool bounded = state.range(0) != 0;
+  sonicvolume::RunBounds atMostN;
+  atMostN.maximum = static_cast<std::size_t>(n);
+  if (bounded)
+  {
+    matcher.SetRunBounds(std::vector<sonicvolume::RunBounds>(field.Pattern.size(), atMostN), error);
+  }
   std::vector<int> ray(static_cast<std::size_t>(n));
   std::vector<sonicvolume::KeyRun> runs;
   std::vector<int> runKeys;
+  std::vector<std::size_t> runLengths;
   std::vector<sonicvolume::RunMatch> matches;
   std::size_t found = 0;
   for (auto _ : state)
@@ -232,7 +259,17 @@ void BM_CoreRunLengthKmp(benchmark::State& state)
         for (std::size_t r = 0; r < runs.size(); ++r)
           runKeys[r] = runs[r].key;
         matches.clear();
-        matcher.Find(runKeys, matches);
+        if (bounded)
+        {
+          runLengths.resize(runs.size());
+          for (std::size_t r = 0; r < runs.size(); ++r)
+            runLengths[r] = runs[r].Length();
+          matcher.Find(runKeys, runLengths, matches);
+        }
+        else
+        {
+          matcher.Find(runKeys, matches);
+        }
         found += matches.size();
       }
     benchmark::DoNotOptimize(found);
@@ -250,10 +287,13 @@ BENCHMARK(BM_MIDIFieldUpdate)->Name("MIDIField/Update")->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/Exact")->Args({ 1, EXACT })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/TransposedTol1")->Args({ 1, TRANSPOSED_TOL1 })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/ExactMinRun2")->Args({ 1, EXACT_MINRUN2 })->Apply(Common);
+BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/ExactHeldAtMostN")->Args({ 1, EXACT_HELD_ALL })->Apply(Common);
+BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/ExactHeldAtLeast4")->Args({ 1, EXACT_HELD_SLOW })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Y/ExistingKeys")->Args({ 1, EXISTING_KEYS })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/X/Exact")->Args({ 0, EXACT })->Apply(Common);
 BENCHMARK(BM_QueryUpdate)->Name("NotePatternQuery/Z/Exact")->Args({ 2, EXACT })->Apply(Common);
-BENCHMARK(BM_CoreRunLengthKmp)->Name("Core/RunLengthKmpAlongY")->Apply(Common);
+BENCHMARK(BM_CoreRunLengthKmp)->Name("Core/RunLengthKmpAlongY")->Arg(0)->Apply(Common);
+BENCHMARK(BM_CoreRunLengthKmp)->Name("Core/RunLengthKmpAlongYHeldAtMostN")->Arg(1)->Apply(Common);
 
 } // namespace
 

@@ -60,3 +60,9 @@ add_test(NAME MPI.RaySonificationVoices
           --mpi --symmetric --dr "${CMAKE_CURRENT_SOURCE_DIR}/voices_distributed.py"
           "${SONICVOLUME_PLUGIN_FILE}")
 set_tests_properties(MPI.RaySonificationVoices PROPERTIES TIMEOUT 300 RUN_SERIAL ON LABELS mpi)
+# Run-length (gradient) queries: slow and fast ramps whose runs the piece border cuts.
+add_test(NAME MPI.NotePatternQuery.RunLengths
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/run_length_distributed.py"
+          "${PVBATCH_EXECUTABLE}" "${MPIEXEC_PROGRAM}" "${SONICVOLUME_PLUGIN_FILE}"
+          "${CMAKE_CURRENT_BINARY_DIR}/runlength")
+set_tests_properties(MPI.NotePatternQuery.RunLengths PROPERTIES TIMEOUT 600 RUN_SERIAL ON LABELS mpi)

@@ -55,7 +55,8 @@ public:
   {
   }
 
-  bool Parse(std::vector<TimedKey>& notes, std::size_t& events, std::string& error)
+  bool Parse(std::vector<TimedKey>& notes, std::vector<MidiProgramChange>& programs,
+    std::size_t& events, std::string& error)
   {
     std::uint64_t tick = 0;
     unsigned running = 0;
@@ -153,6 +154,10 @@ public:
         {
           notes.push_back(TimedKey{ tick, this->Data[this->Pos] });
         }
+        if (high == 0xC0)
+        {
+          programs.push_back(MidiProgramChange{ this->Track, status & 0x0Fu, tick, this->Data[this->Pos] });
+        }
         this->Pos += count;
       }
     }
@@ -215,7 +220,15 @@ private:
 bool ReadMidiNoteKeys(const unsigned char* bytes, std::size_t size, std::vector<int>& keys,
   std::string& error)
 {
+  std::vector<MidiProgramChange> programs;
+  return ReadMidiNoteKeys(bytes, size, keys, programs, error);
+}
+
+bool ReadMidiNoteKeys(const unsigned char* bytes, std::size_t size, std::vector<int>& keys,
+  std::vector<MidiProgramChange>& programs, std::string& error)
+{
   keys.clear();
+  programs.clear();
   if (size < 4 || std::memcmp(bytes, "MThd", 4) != 0)
   {
     if (size >= 12 && std::memcmp(bytes, "RIFF", 4) == 0 && std::memcmp(bytes + 8, "RMID", 4) == 0)
@@ -281,7 +294,7 @@ bool ReadMidiNoteKeys(const unsigned char* bytes, std::size_t size, std::vector<
     {
       std::vector<TimedKey> trackNotes;
       TrackParser parser(bytes + pos + 8, length, pos + 8, found);
-      if (!parser.Parse(trackNotes, events, error))
+      if (!parser.Parse(trackNotes, programs, events, error))
       {
         error = "corrupt MIDI file: " + error;
         return false;

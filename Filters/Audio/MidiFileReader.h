@@ -5,6 +5,7 @@
 #define SonicVolume_MidiFileReader_h
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,19 @@ bool ReadMidiNoteKeys(const unsigned char* bytes, std::size_t size, std::vector<
   std::string& error);
 bool ReadMidiNoteKeys(const std::vector<unsigned char>& bytes, std::vector<int>& keys,
   std::string& error);
+
+/// A Program Change event (status 0xC0 | channel): which instrument a channel plays from `tick`.
+struct MidiProgramChange
+{
+  unsigned track = 0;     // 0-based index of the MTrk chunk
+  unsigned channel = 0;   // 0-15
+  std::uint64_t tick = 0; // absolute, in the track's own time line
+  int program = 0;        // 0-127, 0-based as in the file (GM's list is 1-based)
+};
+
+/// ReadMidiNoteKeys, and the file's program changes in file order (track after track).
+bool ReadMidiNoteKeys(const unsigned char* bytes, std::size_t size, std::vector<int>& keys,
+  std::vector<MidiProgramChange>& programs, std::string& error);
 
 /// ReadMidiNoteKeys on the contents of a file (at most 256 MiB).
 bool ReadMidiFileNoteKeys(const std::string& path, std::vector<int>& keys, std::string& error);

@@ -32,7 +32,9 @@ add_library(SonicVolumeCore STATIC
   ScaleMapping.cxx
   ScaleMapping.h
   Spectrogram.cxx
-  Spectrogram.h)
+  Spectrogram.h
+  Timbre.cxx
+  Timbre.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)
 target_include_directories(SonicVolumeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(SonicVolumeCore PUBLIC cxx_std_17)

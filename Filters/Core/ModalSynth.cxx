@@ -20,7 +20,13 @@
 //    fall over Tr = min(release, L_i / 2) that reaches 0 exactly at L_i. So the mode is faded
 //    out by the time its envelope reaches tailLevel (or by the end of the buffer): no step
 //    anywhere unless attack or release is 0.
-//  - Modes that cannot sound are skipped: key == SilentKey, frequency <= 0 or >= fs / 2 (it
+//  - Timbre (Timbre.h): each mode sounds as one voice per partial p, of frequency r_p f,
+//    amplitude A g a_p and rate k_i + c_p; everything below holds per partial voice (its own
+//    life, ramps and tail). Sine's partial {1, 1, 0} multiplies by 1 and adds 0: exactly the
+//    single-voice synthesis, bit for bit. Harmonic partials are not derived from the
+//    fundamental's rotator (a Chebyshev recurrence would be cheaper but couples their errors):
+//    each is a rotator of its own, one complex multiply per sample, no sin or exp per sample.
+//  - Voices that cannot sound are skipped: key == SilentKey, frequency <= 0 or >= fs / 2 (it
 //    would alias to a wrong pitch), duration <= 0, |amplitude| < 1e-30, onset past the end,
 //    or an amplitude more than 1e30 times below the loudest mode.
 //  - The tail criterion also ends a mode once |A_i| env_i would drop below 1e-30 of the
@@ -30,7 +36,7 @@
 //    recurrence; both are re-synchronised at every block from the exact phase (fractional
 //    cycles with f / fs split in two doubles and an exact product, see CyclesAt) and
 //    exp(), so the error never accumulates over more than 512 samples.
-//  - maxAliveModes: the largest number of modes sounding at one sample.
+//  - maxAliveModes: the largest number of modes (not partials) sounding at one sample.
 //  - Amplitudes are scaled by a power of two (exact) so the loudest is in [1, 2); samples are
 //    accumulated in double per block, stored as float, and scaled at the end by the
 //    normalisation gain. Limit with no scaling needed reproduces the double sum rounded once.
@@ -160,21 +166,23 @@ struct Context
 {
   double fs = 0.0;
   std::int64_t n = 0;
-  double scale = 1.0; // power of two applied to the amplitudes
+  double scale = 1.0;      // power of two applied to the amplitudes
+  double timbreGain = 1.0; // g = 1 / sum |a_p| (TimbreGain)
   const SynthParameters* params = nullptr;
 };
 
-/// Sets up a voice for a mode; false when the mode makes no sound.
-bool MakeVoice(const Mode& mode, const Context& ctx, Voice& v)
+/// Sets up the voice of one partial of a mode; false when it makes no sound.
+bool MakeVoice(const Mode& mode, const Partial& partial, const Context& ctx, Voice& v)
 {
   const double fs = ctx.fs;
   const SynthParameters& p = *ctx.params;
-  if (mode.key == SilentKey || !(mode.frequency > 0.0) || !(mode.frequency < 0.5 * fs) ||
+  const double frequency = mode.frequency * partial.ratio;
+  if (mode.key == SilentKey || !(frequency > 0.0) || !(frequency < 0.5 * fs) ||
     !(mode.duration > 0.0) || std::fabs(mode.amplitude) < TinyAmplitude)
   {
     return false;
   }
-  const double amp = mode.amplitude * ctx.scale;
+  const double amp = mode.amplitude * ctx.scale * (partial.amplitude * ctx.timbreGain);
   if (std::fabs(amp) < TinyAmplitude)
   {
     return false; // more than 1e30 below the loudest mode
@@ -190,8 +198,8 @@ bool MakeVoice(const Mode& mode, const Context& ctx, Voice& v)
   v.n0 = static_cast<std::int64_t>(n0d);
   v.d = (n0d - s) - se;
 
-  v.rh = mode.frequency / fs;
-  v.rl = std::fma(-v.rh, fs, mode.frequency) / fs;
+  v.rh = frequency / fs;
+  v.rl = std::fma(-v.rh, fs, frequency) / fs;
   v.c0 = v.rh * v.d + v.rl * v.d;
   v.cr = std::cos(TwoPi * v.rh);
   v.sr = std::sin(TwoPi * v.rh);
@@ -205,6 +213,7 @@ bool MakeVoice(const Mode& mode, const Context& ctx, Voice& v)
   {
     k = mode.durationDistance * mode.distancePerSecond;
   }
+  k += partial.decay;
   if (!(std::isfinite(k) && k >= 0.0))
   {
     return false; // a hand-made mode with a NaN or negative distance: it cannot sound
@@ -245,16 +254,24 @@ bool MakeVoice(const Mode& mode, const Context& ctx, Voice& v)
 
 } // namespace
 
-void CountAboveNyquist(const std::vector<Mode>& modes, double sampleRate, NyquistCount& count)
+void CountAboveNyquist(
+  const std::vector<Mode>& modes, double sampleRate, NyquistCount& count, const Timbre& timbre)
 {
+  count.partials = count.partials || timbre.partials.size() > 1;
   for (const Mode& m : modes)
   {
     if (m.key == SilentKey || !(m.duration > 0.0) || m.amplitude == 0.0)
     {
       continue;
     }
-    ++count.sounding;
-    count.above += m.frequency >= 0.5 * sampleRate ? 1 : 0;
+    for (const Partial& partial : timbre.partials)
+    {
+      if (partial.amplitude != 0.0)
+      {
+        ++count.sounding;
+        count.above += m.frequency * partial.ratio >= 0.5 * sampleRate ? 1 : 0;
+      }
+    }
   }
 }
 
@@ -266,7 +283,7 @@ std::string NyquistMessage(const NyquistCount& count, double sampleRate)
   }
   std::ostringstream message;
   message << count.above << " of " << count.sounding
-          << " modes are at or above the Nyquist frequency (" << 0.5 * sampleRate
+          << (count.partials ? " partials" : " modes") << " are at or above the Nyquist frequency (" << 0.5 * sampleRate
           << " Hz at SampleRate " << sampleRate << ") and are left out"
           << (count.above == count.sounding ? "; the audio is silent" : "");
   return message.str();
@@ -327,6 +344,12 @@ bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const Synt
     return Fail(error, "the peak level must be in (0, 1] (got " + Str(params.peakLevel) + ")");
   }
 
+  std::string timbreError;
+  if (!CheckTimbre(params.timbre, timbreError))
+  {
+    return Fail(error, timbreError);
+  }
+
   const double needed = std::ceil(totalDuration * fs);
   if (!(needed <= static_cast<double>(params.maxSamples)))
   {
@@ -381,6 +404,7 @@ bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const Synt
   ctx.fs = fs;
   ctx.n = n;
   ctx.params = &params;
+  ctx.timbreGain = TimbreGain(params.timbre);
   ctx.scale = maxAmplitude > 0.0 ? std::ldexp(1.0, -std::ilogb(maxAmplitude)) : 1.0;
 
   // Visit modes by onset; most callers pass them sorted, then no index is needed.
@@ -432,17 +456,28 @@ bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const Synt
         break;
       }
       ++next;
-      Voice v;
-      if (MakeVoice(mode, ctx, v))
+      // One voice per partial; the mode lives from their common first sample to the last end.
+      std::int64_t modeStart = 0;
+      std::int64_t modeEnd = -1;
+      for (const Partial& partial : params.timbre.partials)
       {
-        while (!ends.empty() && ends.top() <= v.n0)
+        Voice v;
+        if (MakeVoice(mode, partial, ctx, v))
+        {
+          modeStart = v.n0;
+          modeEnd = std::max(modeEnd, v.end);
+          active.push_back(v);
+        }
+      }
+      if (modeEnd >= 0)
+      {
+        while (!ends.empty() && ends.top() <= modeStart)
         {
           ends.pop();
         }
-        ends.push(v.end);
+        ends.push(modeEnd);
         report.maxAliveModes =
           std::max<std::int64_t>(report.maxAliveModes, static_cast<std::int64_t>(ends.size()));
-        active.push_back(v);
       }
     }
 

@@ -9,6 +9,7 @@
 #define SonicVolume_ModalSynth_h
 
 #include "RayMarch.h"
+#include "Timbre.h"
 
 #include <cstdint>
 #include <string>
@@ -110,6 +111,9 @@ struct SynthParameters
   } normalization = Limit;
   double peakLevel = 0.891; // -1 dBFS
   std::int64_t maxSamples = 48000LL * 60 * 20; // memory bound: 20 minutes at 48 kHz
+  /// The instrument: each mode sounds as the timbre's partials (Timbre.h). The default, Sine,
+  /// is the single partial of the paper's model.
+  Timbre timbre;
 };
 
 struct SynthReport
@@ -124,15 +128,19 @@ struct SynthReport
 /// Modes that would sound (a key, a positive duration and amplitude), and how many of them are
 /// at or above the Nyquist frequency sampleRate / 2, which Synthesize leaves out: they would
 /// alias to a wrong pitch. The filters warn with NyquistMessage instead of silent audio.
+/// With a timbre of several partials, the counts are of partials (`partials` true).
 struct NyquistCount
 {
   std::size_t sounding = 0;
   std::size_t above = 0;
+  bool partials = false;
 };
-/// Adds the modes of one sound to `count`.
-void CountAboveNyquist(const std::vector<Mode>& modes, double sampleRate, NyquistCount& count);
-/// "A of S modes are at or above the Nyquist frequency (X Hz at SampleRate R) and are left
-/// out" (and "; the audio is silent" when A == S); empty when no mode is.
+/// Adds the modes of one sound to `count`; with `timbre`, each sounding mode adds its partials
+/// of nonzero amplitude, at frequency ratio * f.
+void CountAboveNyquist(const std::vector<Mode>& modes, double sampleRate, NyquistCount& count,
+  const Timbre& timbre = Timbre());
+/// "A of S modes (or partials) are at or above the Nyquist frequency (X Hz at SampleRate R)
+/// and are left out" (and "; the audio is silent" when A == S); empty when none is.
 std::string NyquistMessage(const NyquistCount& count, double sampleRate);
 
 /// Renders the modes to `samples` (mono, length ceil(total duration * sampleRate)).

@@ -353,12 +353,12 @@ bool RayScan::BuildModes(const TimeMapping& time, const AmplitudeModel& amplitud
   return true;
 }
 
-std::string RayScan::NyquistWarning(double sampleRate) const
+std::string RayScan::NyquistWarning(double sampleRate, const Timbre& timbre) const
 {
   NyquistCount nyquist;
   for (const auto& rayModes : this->ModeList)
   {
-    CountAboveNyquist(rayModes, sampleRate, nyquist);
+    CountAboveNyquist(rayModes, sampleRate, nyquist, timbre);
   }
   return NyquistMessage(nyquist, sampleRate);
 }

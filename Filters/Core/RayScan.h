@@ -144,8 +144,9 @@ public:
   bool BuildModes(const TimeMapping& time, const AmplitudeModel& amplitude, std::string& error);
   const std::vector<std::vector<Mode>>& Modes() const { return this->ModeList; }
   const std::vector<double>& Durations() const { return this->DurationList; }
-  /// NyquistMessage over the modes of every ray (empty when none is at or above Nyquist).
-  std::string NyquistWarning(double sampleRate) const;
+  /// NyquistMessage over the modes of every ray (empty when none is at or above Nyquist),
+  /// counting the timbre's partials.
+  std::string NyquistWarning(double sampleRate, const Timbre& timbre = Timbre()) const;
 
   // ---- synthesis and spatialisation ----
   /// Mono audio of ray 0, or of every ray with `everyRay`. False with a message.

@@ -171,6 +171,69 @@ TEST(MidiBytes, RunningStatusMetaSysexAndVelocityZero)
   EXPECT_EQ(keys, (std::vector<int>{ 60, 62, 64, 67, 72 }));
 }
 
+TEST(MidiBytes, ProgramChangesAreReported)
+{
+  // The track above holds one program change (5 on channel 0) after t = 224 + 16 ticks.
+  std::vector<int> keys;
+  std::vector<MidiProgramChange> programs;
+  std::string error;
+  ASSERT_TRUE(ReadMidiNoteKeys(SingleTrack(RunningStatusTrack).data(),
+    SingleTrack(RunningStatusTrack).size(), keys, programs, error)) << error;
+  ASSERT_EQ(programs.size(), 1u);
+  EXPECT_EQ(programs[0].track, 0u);
+  EXPECT_EQ(programs[0].channel, 0u);
+  EXPECT_EQ(programs[0].tick, 240u);
+  EXPECT_EQ(programs[0].program, 5);
+  EXPECT_EQ(keys, (std::vector<int>{ 60, 62, 64, 67, 72 })); // the keys as without programs
+}
+
+TEST_F(MidiFiles, ProgramRoundTripsThroughWriteMidiFileTracks)
+{
+  // Three rays: a format-1 file, a conductor track, then one track per ray on channels 0, 1,
+  // 2, each starting with the program change (0-based 14, GM's 15th: Tubular Bells).
+  const std::vector<std::vector<Mode>> rays = { { MakeMode(60, 0.0, 0.5) },
+    { MakeMode(64, 0.25, 0.5) }, { MakeMode(67, 0.5, 0.5) } };
+  MidiFileParameters params;
+  params.program = 14;
+  const std::string path = (this->Dir / "bells.mid").string();
+  std::string error;
+  ASSERT_TRUE(WriteMidiFileTracks(path, rays, params, error)) << error;
+  std::vector<unsigned char> bytes;
+  {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    ASSERT_NE(f, nullptr);
+    int c;
+    while ((c = std::fgetc(f)) != EOF)
+    {
+      bytes.push_back(static_cast<unsigned char>(c));
+    }
+    std::fclose(f);
+  }
+  std::vector<int> keys;
+  std::vector<MidiProgramChange> programs;
+  ASSERT_TRUE(ReadMidiNoteKeys(bytes.data(), bytes.size(), keys, programs, error)) << error;
+  ASSERT_EQ(programs.size(), 3u);
+  for (unsigned r = 0; r < 3; ++r)
+  {
+    EXPECT_EQ(programs[r].track, r + 1) << r; // track 0 is the conductor track
+    EXPECT_EQ(programs[r].channel, r) << r;
+    EXPECT_EQ(programs[r].tick, 0u) << r;
+    EXPECT_EQ(programs[r].program, 14) << r;
+  }
+  // The bytes themselves: each ray's track (after its name meta event) holds delta 0, status
+  // 0xC0 | channel, program 0x0E, exactly once.
+  for (unsigned channel = 0; channel < 3; ++channel)
+  {
+    const unsigned char event[3] = { 0x00, static_cast<unsigned char>(0xC0 | channel), 0x0E };
+    std::size_t hits = 0;
+    for (std::size_t i = 0; i + 3 <= bytes.size(); ++i)
+    {
+      hits += std::memcmp(bytes.data() + i, event, 3) == 0 ? 1 : 0;
+    }
+    EXPECT_EQ(hits, 1u) << "channel " << channel;
+  }
+}
+
 TEST(MidiBytes, Format1MergesTracksByTime)
 {
   std::vector<unsigned char> file = Header(1, 3);

@@ -20,11 +20,11 @@ vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
   SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicFieldAccess.cxx SonicFieldSampler.cxx
     SonicMappingHolder.cxx SonicQueryOutputs.cxx SonicQueryScan.cxx SonicScanOutputs.cxx
-    SonicVortexOutputs.cxx
+    SonicVortexOutputs.cxx SonicTimbreFields.cxx
     SonicScanParallel.cxx SonicQueryParallel.cxx SonicQueryExchange.cxx
   PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicFieldAccess.h SonicFieldSampler.h
     SonicMappingHolder.h SonicQueryOutputs.h SonicQueryScan.h SonicScanOutputs.h
-    SonicVortexOutputs.h
+    SonicVortexOutputs.h SonicTimbreFields.h
     SonicScanParallel.h SonicQueryParallel.h SonicQueryExchange.h)
 
 # The plain libraries are linked privately: no VTK consumer sees their headers through this

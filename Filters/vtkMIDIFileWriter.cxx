@@ -3,6 +3,7 @@
 #include "AudioFormats.h"
 
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkTable.h"
@@ -80,13 +81,42 @@ void vtkMIDIFileWriter::WriteData()
     rays[this->Tracks == EVERY_RAY ? rayOfRow : 0].push_back(m);
   }
   sonicvolume::MidiFileParameters params;
-  params.program = this->Program;
+  if (!this->ResolveProgram(table, params.program))
+  {
+    return;
+  }
   params.tempoBpm = this->TempoBPM;
   std::string error;
   if (!sonicvolume::WriteMidiFileTracks(this->FileName, rays, params, error))
   {
     vtkErrorMacro("MIDI writer: " << error);
   }
+}
+
+bool vtkMIDIFileWriter::ResolveProgram(vtkTable* table, int& program)
+{
+  program = this->Program;
+  if (program >= 0)
+  {
+    return true; // the override
+  }
+  program = 0; // GM's default instrument when the input names none
+  vtkDataArray* recorded = table->GetFieldData()
+    ? vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("GMProgram"))
+    : nullptr;
+  if (!recorded || recorded->GetNumberOfTuples() < 1)
+  {
+    return true;
+  }
+  const double value = recorded->GetTuple1(0);
+  if (!(value >= 0.0 && value <= 127.0) || value != static_cast<int>(value))
+  {
+    vtkErrorMacro("MIDI writer: the input's GMProgram " << value << " is not a General MIDI "
+                  "program (0-127); set Program to override it. Nothing written.");
+    return false;
+  }
+  program = static_cast<int>(value);
+  return true;
 }
 
 void vtkMIDIFileWriter::PrintSelf(ostream& os, vtkIndent indent)

@@ -6,7 +6,9 @@
  * chosen tempo and resolution to one tick), velocity from Amplitude relative to the loudest
  * mode. Tracks = EVERY_RAY (default): one track per ray of the table (RayIndex column), a
  * format-1 file with a tempo track when there are several rays, format 0 for one; ONE_RAY:
- * ray RayIndex alone, format 0. Written atomically.
+ * ray RayIndex alone, format 0. Every track starts with a Program Change at time 0: the
+ * input's instrument (field data GMProgram, which Ray Sonification records from its Timbre)
+ * unless Program overrides it. Written atomically.
  */
 #ifndef vtkMIDIFileWriter_h
 #define vtkMIDIFileWriter_h
@@ -15,6 +17,8 @@
 #include "vtkWriter.h"
 
 #include <string> // for std::string
+
+class vtkTable;
 
 class SONICVOLUMEFILTERS_EXPORT vtkMIDIFileWriter : public vtkWriter
 {
@@ -40,8 +44,10 @@ public:
   vtkSetMacro(RayIndex, int);
   vtkGetMacro(RayIndex, int);
 
-  /// General MIDI program (default 0, acoustic grand piano) and tempo (default 120 BPM).
-  vtkSetClampMacro(Program, int, 0, 127);
+  /// General MIDI program of every track, 0-based as in the file (0-127; 0 is GM's first,
+  /// Acoustic Grand Piano), or -1 (default): the input's field data GMProgram, or 0 when the
+  /// input has none. Tempo: default 120 BPM.
+  vtkSetClampMacro(Program, int, -1, 127);
   vtkGetMacro(Program, int);
   vtkSetMacro(TempoBPM, double);
   vtkGetMacro(TempoBPM, double);
@@ -52,6 +58,9 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
+  /// Program, or the input's GMProgram for -1 (0 without one); false with an error when
+  /// the recorded value is not a GM program.
+  bool ResolveProgram(vtkTable* table, int& program);
 
 private:
   vtkMIDIFileWriter(const vtkMIDIFileWriter&) = delete;
@@ -60,7 +69,7 @@ private:
   std::string FileName;
   int Tracks = EVERY_RAY;
   int RayIndex = 0;
-  int Program = 0;
+  int Program = -1;
   double TempoBPM = 120.0;
 };
 

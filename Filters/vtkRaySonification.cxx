@@ -12,6 +12,7 @@
 #include "SonicMappingHolder.h"
 #include "SonicScanOutputs.h"
 #include "SonicScanParallel.h"
+#include "SonicTimbreFields.h"
 
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
@@ -90,6 +91,7 @@ bool ReadSoundSettings(vtkRaySonification* self, sonicvolume::TimeMapping& time,
   }
   const int envelope = self->GetEnvelope();
   synth.sampleRate = self->GetSampleRate();
+  synth.timbre = sonicvolume::MakeTimbre(self->GetTimbre());
   synth.envelope = envelope == vtkRaySonification::PAPER
     ? sonicvolume::SynthParameters::Paper
     : (envelope == vtkRaySonification::EXPONENTIAL_IN_TIME
@@ -140,9 +142,10 @@ bool ReadSpatialSettings(vtkRaySonification* self, const double bounds[6],
 
 // Modes at or above the Nyquist frequency would alias to a wrong pitch: the synthesiser leaves
 // them out. Say so, instead of silent audio without a word; and say when ray 0 is silent.
-void WarnAboutSound(vtkRaySonification* self, const sonicvolume::RayScan& scan)
+void WarnAboutSound(vtkRaySonification* self, const sonicvolume::RayScan& scan,
+  const sonicvolume::Timbre& timbre)
 {
-  const std::string nyquist = scan.NyquistWarning(self->GetSampleRate());
+  const std::string nyquist = scan.NyquistWarning(self->GetSampleRate(), timbre);
   if (!nyquist.empty())
   {
     vtkWarningWithObjectMacro(self, "Ray Sonification: " << nyquist
@@ -599,7 +602,7 @@ int vtkRaySonification::RequestData(
     vtkErrorMacro("Ray Sonification: " << error << ".");
     return 0;
   }
-  WarnAboutSound(this, scan);
+  WarnAboutSound(this, scan, synth.timbre);
   const bool spatial = this->Spatialization != MONO;
   const double share = spatial ? 0.1 : 0.2; // the rest: spatialisation
   auto synthProgress = [this, share](double done) {
@@ -642,6 +645,8 @@ int vtkRaySonification::RequestData(
   sonicvolume::adapter::RecordMapping(
     scan.Mapping(), internal.ArrayName.c_str(), 0, audio->GetFieldData());
   sonicvolume::adapter::WriteModalSegments(segments, modeTable, scan, internal.ArrayName.c_str());
+  sonicvolume::adapter::RecordTimbre(synth.timbre, audio->GetFieldData());
+  sonicvolume::adapter::RecordTimbre(synth.timbre, modeTable->GetFieldData());
   const int columns = std::max(1, this->MatrixColumns);
   if (!sonicvolume::adapter::WriteSoundMatrix(
         matrix, scan, columns, this->SweepVector, internal.ArrayName.c_str()))
@@ -665,6 +670,7 @@ void vtkRaySonification::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TotalDuration: " << this->TotalDuration << "\n";
   os << indent << "ScanSpeed: " << this->ScanSpeed << "\n";
   os << indent << "SampleRate: " << this->SampleRate << "\n";
+  os << indent << "Timbre: " << this->Timbre << "\n";
   os << indent << "AmplitudeMode: " << this->AmplitudeMode << "\n";
   os << indent << "Envelope: " << this->Envelope << "\n";
   os << indent << "AbsorptionOrigin: " << this->AbsorptionOrigin << "\n";

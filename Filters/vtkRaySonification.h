@@ -33,7 +33,7 @@
  * Skipping work: with a custom value range and one piece, only the sub-extent of image data
  * that the rays cross is requested upstream (with the data's own range the whole extent is
  * needed to know that range). Changing only audio settings (time, amplitude, envelope,
- * sample rate, normalisation) re-synthesises from the cached modal areas without re-marching.
+ * sample rate, timbre, normalisation) re-synthesises from the cached modal areas without re-marching.
  *
  * Spatialisation (paper section 3.3): the source sits at the scan position on ray 0 as time
  * advances; the listener is ListenerPosition/Forward/Up (ListenerMode EXPLICIT, e.g. the
@@ -181,6 +181,21 @@ public:
   ///@}
 
   ///@{
+  /// The instrument every mode sounds as (Filters/Core/Timbre.h): SINE (default, the paper's
+  /// decaying sine), HARMONIC (organ-like), BAR (struck free-free bar), BELL (church bell).
+  /// Field data Timbre and GMProgram on outputs 0 and 2 record it (the MIDI writer's program).
+  enum Timbres
+  {
+    SINE = 0,
+    HARMONIC = 1,
+    BAR = 2,
+    BELL = 3
+  };
+  vtkSetClampMacro(Timbre, int, SINE, BELL);
+  vtkGetMacro(Timbre, int);
+  ///@}
+
+  ///@{
   /// ABSORPTION (default): A_i = InitialAmplitude * exp(-Absorption * D_i), D_i from the entry
   /// (AbsorptionOrigin DATA_ENTRY, default) or from Point1 (RAY_START, the paper's). Default
   /// Absorption 0.05 per world unit: audible on the demo field (its 24-unit ray ends 10 dB down).
@@ -322,6 +337,7 @@ private:
   double ScanSpeed = 1.0;
   double TotalDuration = 5.0;
   double SampleRate = 48000.0;
+  int Timbre = SINE;
   int AmplitudeMode = ABSORPTION;
   double InitialAmplitude = 1.0;
   double Absorption = 0.05;

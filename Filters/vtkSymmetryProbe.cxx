@@ -10,6 +10,7 @@
 #include "SonicFieldAccess.h"
 #include "SonicMappingHolder.h"
 #include "SonicScanOutputs.h"
+#include "SonicTimbreFields.h"
 #include "SymmetryProbe.h"
 
 #include "vtkCellData.h"
@@ -95,6 +96,7 @@ bool ReadSynthSettings(vtkSymmetryProbe* self, sonicvolume::SynthParameters& syn
 {
   const int envelope = self->GetEnvelope();
   synth.sampleRate = self->GetSampleRate();
+  synth.timbre = sonicvolume::MakeTimbre(self->GetTimbre());
   synth.envelope = envelope == vtkSymmetryProbe::PAPER
     ? sonicvolume::SynthParameters::Paper
     : (envelope == vtkSymmetryProbe::EXPONENTIAL_IN_TIME
@@ -186,12 +188,13 @@ bool SoundingModes(vtkSymmetryProbe* self, sonicvolume::RayScan& scan,
 }
 
 // Modes at or above the Nyquist frequency are left out by the synthesiser: say so.
-void WarnAboveNyquist(vtkSymmetryProbe* self, const std::vector<std::vector<sonicvolume::Mode>>& sound)
+void WarnAboveNyquist(vtkSymmetryProbe* self, const std::vector<std::vector<sonicvolume::Mode>>& sound,
+  const sonicvolume::Timbre& timbre)
 {
   const double rate = self->GetSampleRate();
   sonicvolume::NyquistCount nyquist;
-  sonicvolume::CountAboveNyquist(sound[0], rate, nyquist);
-  sonicvolume::CountAboveNyquist(sound[1], rate, nyquist);
+  sonicvolume::CountAboveNyquist(sound[0], rate, nyquist, timbre);
+  sonicvolume::CountAboveNyquist(sound[1], rate, nyquist, timbre);
   const std::string message = sonicvolume::NyquistMessage(nyquist, rate);
   if (!message.empty())
   {
@@ -498,7 +501,7 @@ int vtkSymmetryProbe::RequestData(
   }
   const double durationA = scan.Durations()[0];
   const double durationB = this->Timing == COMMON ? durationA : scan.Durations()[1];
-  WarnAboveNyquist(this, sound);
+  WarnAboveNyquist(this, sound, synth.timbre);
   std::vector<std::vector<float>> channels;
   std::vector<sonicvolume::SynthReport> reports;
   auto synthProgress = [this](double done) {
@@ -528,6 +531,8 @@ int vtkSymmetryProbe::RequestData(
     soundPairs, ownPairs, ownA.size(), summary, this->Summary, std::max(1, this->Resolution),
     static_cast<double>(length) / this->SampleRate, mapping, array->GetName(), component);
   sonicvolume::adapter::WriteProbeRays(raysOut, rayA, rayB);
+  sonicvolume::adapter::RecordTimbre(synth.timbre, audio->GetFieldData());
+  sonicvolume::adapter::RecordTimbre(synth.timbre, perMode->GetFieldData());
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -541,6 +546,7 @@ void vtkSymmetryProbe::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RotationAngle: " << this->RotationAngle << "\n";
   os << indent << "Timing: " << this->Timing << "\n";
   os << indent << "PlayMode: " << this->PlayMode << "\n";
+  os << indent << "Timbre: " << this->Timbre << "\n";
   os << indent << "ContinuousPitch: " << this->ContinuousPitch << "\n";
   os << indent << "Summary: " << this->Summary << "\n";
 }

@@ -182,6 +182,21 @@ public:
   ///@}
 
   ///@{
+  /// The instrument both rays sound as, as in Ray Sonification (Filters/Core/Timbre.h): SINE
+  /// (default), HARMONIC, BAR or BELL; every partial of B is detuned from A's by the same
+  /// cents. Field data Timbre and GMProgram on outputs 0 and 2 record it.
+  enum Timbres
+  {
+    SINE = 0,
+    HARMONIC = 1,
+    BAR = 2,
+    BELL = 3
+  };
+  vtkSetClampMacro(Timbre, int, SINE, BELL);
+  vtkGetMacro(Timbre, int);
+  ///@}
+
+  ///@{
   /// Rows of the per-time comparison (default 512).
   vtkSetMacro(Resolution, int);
   vtkGetMacro(Resolution, int);
@@ -240,6 +255,7 @@ private:
   double Release = 0.005;
   double PeakLevel = 0.891;
   double MaximumDuration = 1200.0;
+  int Timbre = SINE;
   int Resolution = 512;
   std::string Summary;
   double MaximumCents = 0.0;

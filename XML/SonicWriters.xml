@@ -131,9 +131,15 @@
         </Hints>
         <Documentation>Which ray of a multi-ray mode table to write, with Tracks = One Ray.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Program" command="SetProgram" number_of_elements="1" default_values="0">
-        <IntRangeDomain name="range" min="0" max="127"/>
-        <Documentation>General MIDI program of every track (0 = acoustic grand piano).</Documentation>
+      <IntVectorProperty name="Program" command="SetProgram" number_of_elements="1" default_values="-1">
+        <IntRangeDomain name="range" min="-1" max="127"/>
+        <Documentation>
+          General MIDI program written as a Program Change at time 0 of every track, 0-based as
+          in the file (GM's 1-based list minus one: 0 Acoustic Grand Piano, 9 Glockenspiel, 14
+          Tubular Bells, 19 Church Organ). -1 (default): the program the input records in its
+          field data GMProgram (Ray Sonification and Symmetry Probe record their Timbre's), so
+          a synthesiser plays the instrument that was heard; 0 when the input records none.
+        </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TempoBPM" command="SetTempoBPM" number_of_elements="1" default_values="120">
         <DoubleRangeDomain name="range" min="1"/>

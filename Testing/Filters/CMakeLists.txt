@@ -27,3 +27,6 @@ target_compile_definitions(SonicVolumeFilterTests PRIVATE
 
 # Superconductor case study (issue 6): Vortex Lattice, Vortex Detection, Symmetry Probe.
 target_sources(SonicVolumeFilterTests PRIVATE TestVortexFilters.cxx TestSymmetryProbeFilter.cxx)
+
+# Timbres (issue 16): the Timbre property of Ray Sonification and Symmetry Probe, the MIDI program.
+target_sources(SonicVolumeFilterTests PRIVATE TestTimbreFilters.cxx)

@@ -103,3 +103,9 @@ add_test(NAME Python.AudioWriters
           "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_audio_writers.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/audio_writers_output")
 set_tests_properties(Python.AudioWriters PROPERTIES TIMEOUT 120)
+
+# Issue 16: the Timbre property from pvpython, the FFT of the audio, the MIDI Program Change.
+add_test(NAME Python.Timbre
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_timbre.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/timbre_output")
+set_tests_properties(Python.Timbre PROPERTIES TIMEOUT 120)

@@ -16,6 +16,8 @@ add_library(SonicVolumeCore STATIC
   ModalSynth.cxx
   ModalSynth.h
   ModalSynthDetail.h
+  ModalSynthVoices.cxx
+  ModalSynthVoices.h
   NotePattern.cxx
   NotePattern.h
   NotePatternMatch.cxx

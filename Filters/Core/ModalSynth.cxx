@@ -31,9 +31,10 @@
 //    or an amplitude more than 1e30 times below the loudest mode.
 //  - The tail criterion also ends a mode once |A_i| env_i would drop below 1e-30 of the
 //    loudest mode (matters only for tailLevel == 0): no denormal arithmetic, ever.
-//  - Only modes alive in the current block of 512 samples are touched. Each mode's oscillator
+//  - Only modes alive in the current block of 512 samples are touched. Each voice's oscillator
 //    is a complex rotator (one multiply per sample) and its envelope a multiplicative
-//    recurrence; both are re-synchronised at every block from the exact phase (fractional
+//    recurrence; with several partials, four voices are stepped together where all four are
+//    past their ramps (Steady4: the same recurrences, their latencies overlapped); both are re-synchronised at every block from the exact phase (fractional
 //    cycles with f / fs split in two doubles and an exact product, see CyclesAt) and
 //    exp(), so the error never accumulates over more than 512 samples.
 //  - maxAliveModes: the largest number of modes (not partials) sounding at one sample.
@@ -43,6 +44,7 @@
 //  - progress(fraction) is called every 65536 samples (from sample 0 on); false aborts.
 #include "ModalSynth.h"
 #include "ModalSynthDetail.h"
+#include "ModalSynthVoices.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -60,107 +62,16 @@ namespace sonicvolume
 namespace
 {
 
-constexpr double Pi = 3.14159265358979323846264338327950288;
-constexpr double TwoPi = 6.28318530717958647692528676655900577;
 constexpr std::int64_t BlockSize = 512;
 constexpr std::int64_t ProgressInterval = 65536; // a multiple of BlockSize
 
 using modal_detail::Fail;
+using modal_detail::RenderBlockGrouped;
+using modal_detail::RenderVoice;
+using modal_detail::TwoPi;
+using modal_detail::Voice;
 using modal_detail::Str;
 using modal_detail::TinyAmplitude;
-
-/// One sounding mode while it is alive. Times in samples, relative to the mode's first sample
-/// n0 (offset m = n - n0); tau_samples(m) = m + d is the time since the exact onset.
-struct Voice
-{
-  std::int64_t n0 = 0;  // first sample
-  std::int64_t end = 0; // one past the last sample (absolute)
-  double d = 0.0;       // n0 - exact onset sample, in [0, 1) up to rounding
-  double rh = 0.0;      // f / fs = rh + rl (rl the rounding error of rh)
-  double rl = 0.0;
-  double c0 = 0.0;      // cycles elapsed at m = 0: (f / fs) * d
-  double cr = 1.0;      // rotator step cos(2 pi f / fs), sin(2 pi f / fs)
-  double sr = 0.0;
-  double kps = 0.0;     // envelope decay per sample, k / fs
-  double q = 1.0;       // exp(-kps)
-  double amp = 0.0;     // amplitude (scaled so that the loudest mode is in [1, 2))
-  double taS = 0.0;     // attack, release and life in samples
-  double trS = 0.0;
-  double lifeS = 0.0;
-  std::int64_t mA = 0;  // [mA, mR): offsets certainly outside both ramps (steady loop)
-  std::int64_t mR = 0;
-};
-
-/// Fractional cycles of the oscillator at offset m: frac((f / fs) * (m + d)). The product
-/// rh * m is split exactly (fma) into p + e, and frac(p) is exact, so the result keeps full
-/// double precision for any m below 2^53 (about 6e-17 cycles instead of m * 1e-16).
-double CyclesAt(const Voice& v, std::int64_t m)
-{
-  const double md = static_cast<double>(m);
-  const double p = v.rh * md;
-  const double e = std::fma(v.rh, md, -p);
-  const double pf = p - std::floor(p);
-  double c = pf + (e + (v.rl * md + v.c0));
-  c -= std::floor(c);
-  return c;
-}
-
-/// Gain of the raised-cosine ramps at tau (samples since the exact onset).
-inline double RampGain(const Voice& v, double tauS)
-{
-  double g = 1.0;
-  if (tauS < v.taS)
-  {
-    g = tauS <= 0.0 ? 0.0 : 0.5 - 0.5 * std::cos(Pi * tauS / v.taS);
-  }
-  const double remaining = v.lifeS - tauS;
-  if (remaining < v.trS)
-  {
-    g *= remaining <= 0.0 ? 0.0 : 0.5 - 0.5 * std::cos(Pi * remaining / v.trS);
-  }
-  return g;
-}
-
-/// Adds the voice's samples in [a, b) (absolute, within its life) to acc[a - blockStart ...].
-void RenderVoice(const Voice& v, std::int64_t a, std::int64_t b, std::int64_t blockStart, double* acc)
-{
-  std::int64_t m = a - v.n0;
-  const std::int64_t mEnd = b - v.n0;
-  // Exact state at the first sample of this block: no error carried over between blocks.
-  const double angle = TwoPi * CyclesAt(v, m);
-  double s = std::sin(angle);
-  double c = std::cos(angle);
-  double env = std::exp(-v.kps * (static_cast<double>(m) + v.d));
-  const double cr = v.cr;
-  const double sr = v.sr;
-  const double q = v.q;
-  double* out = acc + (a - blockStart);
-
-  auto general = [&](std::int64_t stop)
-  {
-    for (; m < stop; ++m)
-    {
-      const double g = RampGain(v, static_cast<double>(m) + v.d);
-      *out++ += v.amp * g * env * s;
-      const double ns = s * cr + c * sr;
-      c = c * cr - s * sr;
-      s = ns;
-      env *= q;
-    }
-  };
-  general(std::min(mEnd, v.mA));
-  const std::int64_t steadyEnd = std::min(mEnd, v.mR);
-  const double amp = v.amp;
-  for (; m < steadyEnd; ++m)
-  {
-    *out++ += amp * env * s;
-    const double ns = s * cr + c * sr;
-    c = c * cr - s * sr;
-    s = ns;
-    env *= q;
-  }
-  general(mEnd);
-}
 
 struct Context
 {
@@ -405,6 +316,7 @@ bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const Synt
   ctx.n = n;
   ctx.params = &params;
   ctx.timbreGain = TimbreGain(params.timbre);
+  const bool grouped = params.timbre.partials.size() > 1;
   ctx.scale = maxAmplitude > 0.0 ? std::ldexp(1.0, -std::ilogb(maxAmplitude)) : 1.0;
 
   // Visit modes by onset; most callers pass them sorted, then no index is needed.
@@ -482,10 +394,18 @@ bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const Synt
     }
 
     std::fill(acc.begin(), acc.end(), 0.0);
+    if (grouped)
+    {
+      RenderBlockGrouped(active, b0, b1, acc.data());
+    }
+    // Sine: each voice rendered as it is visited, in this (swap-removal) order, as always.
     for (std::size_t i = 0; i < active.size();)
     {
       const Voice& v = active[i];
-      RenderVoice(v, std::max(v.n0, b0), std::min(v.end, b1), b0, acc.data());
+      if (!grouped)
+      {
+        RenderVoice(v, std::max(v.n0, b0), std::min(v.end, b1), b0, acc.data());
+      }
       if (v.end <= b1)
       {
         active[i] = active.back(); // its life ended: drop it

@@ -256,6 +256,54 @@ INSTANTIATE_TEST_SUITE_P(Presets, TimbrePartials,
   ::testing::Values(Timbre::Sine, Timbre::Harmonic, Timbre::Bar, Timbre::Bell),
   [](const ::testing::TestParamInfo<int>& info) { return MakeTimbre(info.param).name; });
 
+TEST(Timbre, AllPartialsTogetherEqualEachPartialAlone)
+{
+  // A timbre of several partials renders four voices at a time with recurrent ramps; each
+  // partial alone (a one-partial timbre, the single-voice path) is the reference. Modes with
+  // overlaps, short modes (shortened ramps), an onset in mid-block, a mode past the end:
+  // the sum of the partials rendered alone must equal the whole, to float rounding (each
+  // output sample is rounded to float once, the reference P times: |error| <= (P + 1) *
+  // 2^-24 * peak ~ 4e-7 for P = 7, peak 1; 1e-6 leaves margin, and a sample rendered twice
+  // or not at all would be off by ~1e-2).
+  for (int preset : { Timbre::Harmonic, Timbre::Bar, Timbre::Bell })
+  {
+    const Timbre whole = MakeTimbre(preset);
+    for (auto envelope : { SynthParameters::NonOverlapping, SynthParameters::Paper })
+    {
+      SynthParameters p;
+      p.envelope = envelope;
+      p.normalization = SynthParameters::Limit;
+      p.peakLevel = 1.0;
+      p.timbre = whole;
+      const std::vector<Mode> modes = sine_reference::Modes(0.25);
+      SynthReport report;
+      const std::vector<float> together = Render(modes, sine_reference::TotalDuration, p, &report);
+      ASSERT_EQ(report.gain, 1.0);
+      std::vector<double> sum(together.size(), 0.0);
+      const double g = TimbreGain(whole);
+      for (const Partial& partial : whole.partials)
+      {
+        Timbre alone; // a one-partial timbre is normalised to amplitude 1: weigh it after
+        alone.partials = { Partial{ partial.ratio, 1.0, partial.decay } };
+        p.timbre = alone;
+        const std::vector<float> one = Render(modes, sine_reference::TotalDuration, p, &report);
+        ASSERT_EQ(report.gain, 1.0);
+        for (std::size_t n = 0; n < one.size(); ++n)
+        {
+          sum[n] += partial.amplitude * g * one[n];
+        }
+      }
+      double worst = 0.0;
+      for (std::size_t n = 0; n < sum.size(); ++n)
+      {
+        worst = std::max(worst, std::fabs(sum[n] - together[n]));
+      }
+      EXPECT_LT(worst, 1e-6) << whole.name << " envelope " << envelope;
+      std::printf("%s, envelope %d: worst difference %.3g\n", whole.name.c_str(), envelope, worst);
+    }
+  }
+}
+
 TEST(Timbre, PartialsAtOrAboveNyquistAreLeftOutAndCounted)
 {
   // A 10 kHz mode with the Harmonic timbre at 48 kHz: partials 10 and 20 kHz sound, 30, 40,

@@ -6,6 +6,7 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
 
 namespace sonicvolume
 {
@@ -24,6 +25,16 @@ void RecordTimbre(const Timbre& timbre, vtkFieldData* fieldData)
   fieldData->RemoveArray("GMProgram");
   fieldData->AddArray(name);
   fieldData->AddArray(program);
+}
+
+void RecordProgramColumn(const Timbre& timbre, vtkTable* modes)
+{
+  vtkNew<vtkIntArray> program;
+  program->SetName("GMProgram");
+  program->SetNumberOfTuples(modes->GetNumberOfRows());
+  program->FillValue(timbre.gmProgram);
+  modes->RemoveColumnByName("GMProgram");
+  modes->AddColumn(program);
 }
 
 } // namespace adapter

@@ -66,6 +66,7 @@ void vtkMIDIFileWriter::WriteData()
   }
   // rays[r]: the modes of ray r (all of them with EVERY_RAY, ray RayIndex alone with ONE_RAY).
   std::vector<std::vector<sonicvolume::Mode>> rays(this->Tracks == EVERY_RAY ? lastRay + 1 : 1);
+  std::vector<vtkIdType> written; // the rows that become notes' modes
   for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
   {
     const int rayOfRow = ray ? static_cast<int>(ray->GetTuple1(r)) : 0;
@@ -79,9 +80,10 @@ void vtkMIDIFileWriter::WriteData()
     m.key = static_cast<int>(key->GetTuple1(r));
     m.amplitude = amplitude->GetTuple1(r);
     rays[this->Tracks == EVERY_RAY ? rayOfRow : 0].push_back(m);
+    written.push_back(r);
   }
   sonicvolume::MidiFileParameters params;
-  if (!this->ResolveProgram(table, params.program))
+  if (!this->ResolveProgram(table, written, params.program))
   {
     return;
   }
@@ -93,7 +95,8 @@ void vtkMIDIFileWriter::WriteData()
   }
 }
 
-bool vtkMIDIFileWriter::ResolveProgram(vtkTable* table, int& program)
+bool vtkMIDIFileWriter::ResolveProgram(
+  vtkTable* table, const std::vector<vtkIdType>& rows, int& program)
 {
   program = this->Program;
   if (program >= 0)
@@ -101,14 +104,33 @@ bool vtkMIDIFileWriter::ResolveProgram(vtkTable* table, int& program)
     return true; // the override
   }
   program = 0; // GM's default instrument when the input names none
-  vtkDataArray* recorded = table->GetFieldData()
+  // The column (Ray Sonification's mode table), read at the written rows; else field data.
+  vtkDataArray* column = vtkDataArray::SafeDownCast(table->GetColumnByName("GMProgram"));
+  vtkDataArray* field = table->GetFieldData()
     ? vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("GMProgram"))
     : nullptr;
-  if (!recorded || recorded->GetNumberOfTuples() < 1)
+  double value = 0.0;
+  if (column && !rows.empty())
+  {
+    value = column->GetTuple1(rows.front());
+    for (vtkIdType r : rows)
+    {
+      if (column->GetTuple1(r) != value)
+      {
+        vtkWarningMacro("MIDI writer: the modes have different GMProgram values; every track "
+                        "gets the first one, " << value << " (set Program to choose).");
+        break;
+      }
+    }
+  }
+  else if (field && field->GetNumberOfTuples() >= 1)
+  {
+    value = field->GetTuple1(0);
+  }
+  else
   {
     return true;
   }
-  const double value = recorded->GetTuple1(0);
   if (!(value >= 0.0 && value <= 127.0) || value != static_cast<int>(value))
   {
     vtkErrorMacro("MIDI writer: the input's GMProgram " << value << " is not a General MIDI "

@@ -7,8 +7,8 @@
  * mode. Tracks = EVERY_RAY (default): one track per ray of the table (RayIndex column), a
  * format-1 file with a tempo track when there are several rays, format 0 for one; ONE_RAY:
  * ray RayIndex alone, format 0. Every track starts with a Program Change at time 0: the
- * input's instrument (field data GMProgram, which Ray Sonification records from its Timbre)
- * unless Program overrides it. Written atomically.
+ * input's instrument (the GMProgram column Ray Sonification writes from its Timbre, or field
+ * data GMProgram) unless Program overrides it. Written atomically.
  */
 #ifndef vtkMIDIFileWriter_h
 #define vtkMIDIFileWriter_h
@@ -17,6 +17,7 @@
 #include "vtkWriter.h"
 
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkTable;
 
@@ -45,8 +46,9 @@ public:
   vtkGetMacro(RayIndex, int);
 
   /// General MIDI program of every track, 0-based as in the file (0-127; 0 is GM's first,
-  /// Acoustic Grand Piano), or -1 (default): the input's field data GMProgram, or 0 when the
-  /// input has none. Tempo: default 120 BPM.
+  /// Acoustic Grand Piano), or -1 (default): the input's, from its GMProgram column (the first
+  /// written row's; a warning if the written rows disagree) or else its field data GMProgram,
+  /// 0 when it has neither. Tempo: default 120 BPM.
   vtkSetClampMacro(Program, int, -1, 127);
   vtkGetMacro(Program, int);
   vtkSetMacro(TempoBPM, double);
@@ -58,9 +60,9 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
-  /// Program, or the input's GMProgram for -1 (0 without one); false with an error when
-  /// the recorded value is not a GM program.
-  bool ResolveProgram(vtkTable* table, int& program);
+  /// Program, or for -1 the input's GMProgram (column value of the rows `rows`, else field
+  /// data; 0 without one); false with an error when the recorded value is not a GM program.
+  bool ResolveProgram(vtkTable* table, const std::vector<vtkIdType>& rows, int& program);
 
 private:
   vtkMIDIFileWriter(const vtkMIDIFileWriter&) = delete;

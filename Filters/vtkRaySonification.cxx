@@ -646,7 +646,7 @@ int vtkRaySonification::RequestData(
     scan.Mapping(), internal.ArrayName.c_str(), 0, audio->GetFieldData());
   sonicvolume::adapter::WriteModalSegments(segments, modeTable, scan, internal.ArrayName.c_str());
   sonicvolume::adapter::RecordTimbre(synth.timbre, audio->GetFieldData());
-  sonicvolume::adapter::RecordTimbre(synth.timbre, modeTable->GetFieldData());
+  sonicvolume::adapter::RecordProgramColumn(synth.timbre, modeTable);
   const int columns = std::max(1, this->MatrixColumns);
   if (!sonicvolume::adapter::WriteSoundMatrix(
         matrix, scan, columns, this->SweepVector, internal.ArrayName.c_str()))

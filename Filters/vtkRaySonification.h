@@ -26,7 +26,7 @@
  *  1  the rays as polydata, one line per modal area, cell data MIDIKey, ScaleDegree,
  *     Frequency, Onset, Duration, Amplitude, RayIndex; field data MIDI_* (the mapping).
  *  2  the modes, vtkTable: RayIndex, Distance, Length, Onset, Duration, ScaleDegree, MIDIKey,
- *     Frequency, Amplitude, Note.
+ *     Frequency, Amplitude, Note, GMProgram (the Timbre's General MIDI program).
  *  3  the sound matrix, vtkImageData MatrixColumns x NumberOfRays, point data MIDIKey (-1
  *     outside the data): column c is the key at distance (c + 1/2)/C * |Point2 - Point1|.
  *
@@ -183,7 +183,8 @@ public:
   ///@{
   /// The instrument every mode sounds as (Filters/Core/Timbre.h): SINE (default, the paper's
   /// decaying sine), HARMONIC (organ-like), BAR (struck free-free bar), BELL (church bell).
-  /// Field data Timbre and GMProgram on outputs 0 and 2 record it (the MIDI writer's program).
+  /// Field data Timbre and GMProgram on output 0 and a GMProgram column on output 2 (the
+  /// modes; what the MIDI writer writes) record it.
   enum Timbres
   {
     SINE = 0,

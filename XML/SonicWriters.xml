@@ -136,9 +136,10 @@
         <Documentation>
           General MIDI program written as a Program Change at time 0 of every track, 0-based as
           in the file (GM's 1-based list minus one: 0 Acoustic Grand Piano, 9 Glockenspiel, 14
-          Tubular Bells, 19 Church Organ). -1 (default): the program the input records in its
-          field data GMProgram (Ray Sonification and Symmetry Probe record their Timbre's), so
-          a synthesiser plays the instrument that was heard; 0 when the input records none.
+          Tubular Bells, 19 Church Organ). -1 (default): the program the input records, in its
+          GMProgram column (Ray Sonification's mode table, from its Timbre) or else its field
+          data GMProgram, so a synthesiser plays the instrument that was heard; 0 when the
+          input records none.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TempoBPM" command="SetTempoBPM" number_of_elements="1" default_values="120">

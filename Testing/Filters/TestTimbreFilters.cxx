@@ -1,6 +1,6 @@
 // VTK-level tests of the Timbre property (issue 16): Ray Sonification re-synthesises with a
-// new timbre without re-marching and records it (Timbre, GMProgram) on its audio and mode
-// tables; Symmetry Probe records it too; the MIDI writer puts the recorded program (or its
+// new timbre without re-marching and records it (field data Timbre, GMProgram on the audio, a
+// GMProgram column on the mode table); Symmetry Probe records it too; the MIDI writer puts the recorded program (or its
 // Program override) into a Program Change at time 0, and refuses a recorded value that is
 // not a GM program. The partials' pitches are tested on the core (Testing/Core/TestTimbre).
 #include "vtkMIDIFileWriter.h"
@@ -70,6 +70,24 @@ std::pair<std::string, int> Recorded(vtkTable* table)
     program && program->GetNumberOfValues() == 1 ? program->GetValue(0) : -99 };
 }
 
+// The GMProgram column of a mode table: every row's value must be `program`.
+bool ProgramColumnIs(vtkTable* modes, int program)
+{
+  auto* column = vtkIntArray::SafeDownCast(modes->GetColumnByName("GMProgram"));
+  if (!column || column->GetNumberOfValues() != modes->GetNumberOfRows() || modes->GetNumberOfRows() == 0)
+  {
+    return false;
+  }
+  for (vtkIdType r = 0; r < column->GetNumberOfValues(); ++r)
+  {
+    if (column->GetValue(r) != program)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<unsigned char> ReadBytes(const std::string& path)
 {
   std::vector<unsigned char> bytes;
@@ -120,7 +138,9 @@ TEST(Timbre, RaySonificationReSynthesisesWithoutReMarchingAndRecordsIt)
   vtkTable* modes = vtkTable::SafeDownCast(ray->GetOutputDataObject(2));
   const std::vector<float> sine = Samples(audio, "Mono");
   EXPECT_EQ(Recorded(audio), std::make_pair(std::string("Sine"), 0));
-  EXPECT_EQ(Recorded(modes), std::make_pair(std::string("Sine"), 0));
+  EXPECT_TRUE(ProgramColumnIs(modes, 0));
+  // No field data on the mode table: that keeps the audio writers off its Save Data list.
+  EXPECT_EQ(modes->GetFieldData()->GetNumberOfArrays(), 0);
 
   ray->SetTimbre(vtkRaySonification::BELL);
   ray->Update();
@@ -129,7 +149,7 @@ TEST(Timbre, RaySonificationReSynthesisesWithoutReMarchingAndRecordsIt)
   ASSERT_EQ(bell.size(), sine.size());
   EXPECT_NE(bell, sine) << "but the audio is re-synthesised";
   EXPECT_EQ(Recorded(audio), std::make_pair(std::string("Bell"), 14));
-  EXPECT_EQ(Recorded(modes), std::make_pair(std::string("Bell"), 14));
+  EXPECT_TRUE(ProgramColumnIs(modes, 14));
 
   ray->SetTimbre(vtkRaySonification::SINE);
   ray->Update();
@@ -210,23 +230,41 @@ TEST(Timbre, MidiWriterWritesTheRecordedProgramOrTheOverride)
   writer->Write();
   EXPECT_EQ(ProgramChanges(ReadBytes(path)), std::vector<int>{ 73 });
 
-  // A table that records no program: GM's default, 0. One that records a bad value: refused.
+  // A table without the column: field data GMProgram (a table made elsewhere), else GM's
+  // default 0. A recorded value outside 0-127: refused.
   vtkNew<vtkTable> copy;
-  copy->ShallowCopy(vtkTable::SafeDownCast(ray->GetOutputDataObject(2)));
-  vtkNew<vtkFieldData> none;
-  copy->SetFieldData(none);
+  copy->DeepCopy(vtkTable::SafeDownCast(ray->GetOutputDataObject(2)));
+  copy->RemoveColumnByName("GMProgram");
   writer->SetInputData(copy);
   writer->SetProgram(-1);
   writer->Write();
   EXPECT_EQ(ProgramChanges(ReadBytes(path)), std::vector<int>{ 0 });
+  vtkNew<vtkIntArray> field;
+  field->SetName("GMProgram");
+  field->InsertNextValue(14);
+  copy->GetFieldData()->AddArray(field);
+  writer->Write();
+  EXPECT_EQ(ProgramChanges(ReadBytes(path)), std::vector<int>{ 14 });
   EXPECT_TRUE(log->Errors.empty()) << log->All();
 
-  vtkNew<vtkIntArray> bad;
-  bad->SetName("GMProgram");
-  bad->InsertNextValue(200);
-  copy->GetFieldData()->AddArray(bad);
+  field->SetValue(0, 200);
+  copy->Modified();
   std::remove(path.c_str());
   writer->Write();
   EXPECT_TRUE(log->HasError("GMProgram 200 is not a General MIDI program")) << log->All();
   EXPECT_TRUE(ReadBytes(path).empty()) << "nothing written";
+
+  // Rows that disagree: the first written row's program, and a warning.
+  copy->GetFieldData()->RemoveArray("GMProgram");
+  vtkNew<vtkIntArray> mixed;
+  mixed->SetName("GMProgram");
+  for (vtkIdType r = 0; r < copy->GetNumberOfRows(); ++r)
+  {
+    mixed->InsertNextValue(r == 0 ? 9 : 14);
+  }
+  copy->AddColumn(mixed);
+  ASSERT_GT(copy->GetNumberOfRows(), 1);
+  writer->Write();
+  EXPECT_EQ(ProgramChanges(ReadBytes(path)), std::vector<int>{ 9 });
+  EXPECT_TRUE(log->HasWarning("different GMProgram values")) << log->All();
 }

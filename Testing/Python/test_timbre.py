@@ -50,7 +50,7 @@ check(len(frequencies) == 1, "one mode expected, got %d" % len(frequencies))
 audio_object = servermanager.Fetch(ray, idx=0)
 check(field_value(audio_object, "Timbre") == "Bell", "audio Timbre %s" % field_value(audio_object, "Timbre"))
 check(field_value(audio_object, "GMProgram") == "14", "audio GMProgram %s" % field_value(audio_object, "GMProgram"))
-check(field_value(modes.VTKObject, "GMProgram") == "14", "modes GMProgram")
+check(list(np.asarray(modes.RowData["GMProgram"])) == [14], "modes GMProgram column")
 
 # FFT of the audio: Hann window, zero padding to 2^20 (bins of 0.046 Hz at 48 kHz), Gaussian
 # (log-parabolic) interpolation; 1 cent at the lowest partial (the hum, f/2 >= 130 Hz) is

@@ -25,11 +25,13 @@ vtk_module_add_module(SonicVolume::Filters
   SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicFieldAccess.cxx SonicFieldSampler.cxx
     SonicMappingHolder.cxx SonicQueryOutputs.cxx SonicQueryScan.cxx SonicScanOutputs.cxx
     SonicVortexOutputs.cxx SonicTemporalOutputs.cxx SonicTemporalScan.cxx SonicTimeRangeSweep.cxx
+    SonicTimbreFields.cxx
     SonicScanParallel.cxx SonicQueryParallel.cxx SonicQueryExchange.cxx
     SonicVoices.cxx
   PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicFieldAccess.h SonicFieldSampler.h
     SonicMappingHolder.h SonicQueryOutputs.h SonicQueryScan.h SonicScanOutputs.h
     SonicVortexOutputs.h SonicTemporalOutputs.h SonicTemporalScan.h SonicTimeRangeSweep.h
+    SonicTimbreFields.h
     SonicScanParallel.h SonicQueryParallel.h SonicQueryExchange.h
     SonicVoices.h)
 

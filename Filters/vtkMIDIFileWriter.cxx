@@ -3,6 +3,7 @@
 #include "AudioFormats.h"
 
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkTable.h"
@@ -65,6 +66,7 @@ void vtkMIDIFileWriter::WriteData()
   }
   // rays[r]: the modes of ray r (all of them with EVERY_RAY, ray RayIndex alone with ONE_RAY).
   std::vector<std::vector<sonicvolume::Mode>> rays(this->Tracks == EVERY_RAY ? lastRay + 1 : 1);
+  std::vector<vtkIdType> written; // the rows that become notes' modes
   for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
   {
     const int rayOfRow = ray ? static_cast<int>(ray->GetTuple1(r)) : 0;
@@ -78,15 +80,65 @@ void vtkMIDIFileWriter::WriteData()
     m.key = static_cast<int>(key->GetTuple1(r));
     m.amplitude = amplitude->GetTuple1(r);
     rays[this->Tracks == EVERY_RAY ? rayOfRow : 0].push_back(m);
+    written.push_back(r);
   }
   sonicvolume::MidiFileParameters params;
-  params.program = this->Program;
+  if (!this->ResolveProgram(table, written, params.program))
+  {
+    return;
+  }
   params.tempoBpm = this->TempoBPM;
   std::string error;
   if (!sonicvolume::WriteMidiFileTracks(this->FileName, rays, params, error))
   {
     vtkErrorMacro("MIDI writer: " << error);
   }
+}
+
+bool vtkMIDIFileWriter::ResolveProgram(
+  vtkTable* table, const std::vector<vtkIdType>& rows, int& program)
+{
+  program = this->Program;
+  if (program >= 0)
+  {
+    return true; // the override
+  }
+  program = 0; // GM's default instrument when the input names none
+  // The column (Ray Sonification's mode table), read at the written rows; else field data.
+  vtkDataArray* column = vtkDataArray::SafeDownCast(table->GetColumnByName("GMProgram"));
+  vtkDataArray* field = table->GetFieldData()
+    ? vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("GMProgram"))
+    : nullptr;
+  double value = 0.0;
+  if (column && !rows.empty())
+  {
+    value = column->GetTuple1(rows.front());
+    for (vtkIdType r : rows)
+    {
+      if (column->GetTuple1(r) != value)
+      {
+        vtkWarningMacro("MIDI writer: the modes have different GMProgram values; every track "
+                        "gets the first one, " << value << " (set Program to choose).");
+        break;
+      }
+    }
+  }
+  else if (field && field->GetNumberOfTuples() >= 1)
+  {
+    value = field->GetTuple1(0);
+  }
+  else
+  {
+    return true;
+  }
+  if (!(value >= 0.0 && value <= 127.0) || value != static_cast<int>(value))
+  {
+    vtkErrorMacro("MIDI writer: the input's GMProgram " << value << " is not a General MIDI "
+                  "program (0-127); set Program to override it. Nothing written.");
+    return false;
+  }
+  program = static_cast<int>(value);
+  return true;
 }
 
 void vtkMIDIFileWriter::PrintSelf(ostream& os, vtkIndent indent)

@@ -27,14 +27,15 @@
  *     Frequency, Onset, Duration, Amplitude, RayIndex; field data MIDI_* (the mapping).
  *  2  the modes, vtkTable: RayIndex, Distance, Length, Onset, Duration, ScaleDegree, MIDIKey,
  *     Frequency, Amplitude, Note, Voice (1 = the field; 2-4 see NumberOfVoices; output 1 has
- *     Voice as cell data too, and both record voices 2-4 as Voice<n>_* field data).
+ *     Voice as cell data too, and both record voices 2-4 as Voice<n>_* field data),
+ *     GMProgram (the Timbre's General MIDI program).
  *  3  the sound matrix, vtkImageData MatrixColumns x NumberOfRays, point data MIDIKey (-1
  *     outside the data): column c is the key at distance (c + 1/2)/C * |Point2 - Point1|.
  *
  * Skipping work: with a custom value range and one piece, only the sub-extent of image data
  * that the rays cross is requested upstream (with the data's own range the whole extent is
  * needed to know that range). Changing only audio settings (time, amplitude, envelope,
- * sample rate, normalisation) re-synthesises from the cached modal areas without re-marching.
+ * sample rate, timbre, normalisation) re-synthesises from the cached modal areas without re-marching.
  *
  * Spatialisation (paper section 3.3): the source sits at the scan position on ray 0 as time
  * advances; the listener is ListenerPosition/Forward/Up (ListenerMode EXPLICIT, e.g. the
@@ -179,6 +180,22 @@ public:
   /// Output sample rate in Hz (44100 or 48000; default 48000).
   vtkSetMacro(SampleRate, double);
   vtkGetMacro(SampleRate, double);
+  ///@}
+
+  ///@{
+  /// The instrument every mode sounds as (Filters/Core/Timbre.h): SINE (default, the paper's
+  /// decaying sine), HARMONIC (organ-like), BAR (struck free-free bar), BELL (church bell).
+  /// Field data Timbre and GMProgram on output 0 and a GMProgram column on output 2 (the
+  /// modes; what the MIDI writer writes) record it.
+  enum Timbres
+  {
+    SINE = 0,
+    HARMONIC = 1,
+    BAR = 2,
+    BELL = 3
+  };
+  vtkSetClampMacro(Timbre, int, SINE, BELL);
+  vtkGetMacro(Timbre, int);
   ///@}
 
   ///@{
@@ -370,6 +387,7 @@ private:
   double ScanSpeed = 1.0;
   double TotalDuration = 5.0;
   double SampleRate = 48000.0;
+  int Timbre = SINE;
   int AmplitudeMode = ABSORPTION;
   double InitialAmplitude = 1.0;
   double Absorption = 0.05;

@@ -16,6 +16,8 @@ add_library(SonicVolumeCore STATIC
   ModalSynth.cxx
   ModalSynth.h
   ModalSynthDetail.h
+  ModalSynthVoices.cxx
+  ModalSynthVoices.h
   NotePattern.cxx
   NotePattern.h
   NotePatternMatch.cxx
@@ -37,7 +39,9 @@ add_library(SonicVolumeCore STATIC
   Spectrogram.cxx
   Spectrogram.h
   TemporalChange.cxx
-  TemporalChange.h)
+  TemporalChange.h
+  Timbre.cxx
+  Timbre.h)
 # The sound matrix as chords (issue 16).
 target_sources(SonicVolumeCore PRIVATE SoundMatrixChords.cxx SoundMatrixChords.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)

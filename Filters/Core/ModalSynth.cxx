@@ -20,23 +20,31 @@
 //    fall over Tr = min(release, L_i / 2) that reaches 0 exactly at L_i. So the mode is faded
 //    out by the time its envelope reaches tailLevel (or by the end of the buffer): no step
 //    anywhere unless attack or release is 0.
-//  - Modes that cannot sound are skipped: key == SilentKey, frequency <= 0 or >= fs / 2 (it
+//  - Timbre (Timbre.h): each mode sounds as one voice per partial p, of frequency r_p f,
+//    amplitude A g a_p and rate k_i + c_p; everything below holds per partial voice (its own
+//    life, ramps and tail). Sine's partial {1, 1, 0} multiplies by 1 and adds 0: exactly the
+//    single-voice synthesis, bit for bit. Harmonic partials are not derived from the
+//    fundamental's rotator (a Chebyshev recurrence would be cheaper but couples their errors):
+//    each is a rotator of its own, one complex multiply per sample, no sin or exp per sample.
+//  - Voices that cannot sound are skipped: key == SilentKey, frequency <= 0 or >= fs / 2 (it
 //    would alias to a wrong pitch), duration <= 0, |amplitude| < 1e-30, onset past the end,
 //    or an amplitude more than 1e30 times below the loudest mode.
 //  - The tail criterion also ends a mode once |A_i| env_i would drop below 1e-30 of the
 //    loudest mode (matters only for tailLevel == 0): no denormal arithmetic, ever.
-//  - Only modes alive in the current block of 512 samples are touched. Each mode's oscillator
+//  - Only modes alive in the current block of 512 samples are touched. Each voice's oscillator
 //    is a complex rotator (one multiply per sample) and its envelope a multiplicative
-//    recurrence; both are re-synchronised at every block from the exact phase (fractional
+//    recurrence; with several partials, four voices are stepped together where all four are
+//    past their ramps (Steady4: the same recurrences, their latencies overlapped); both are re-synchronised at every block from the exact phase (fractional
 //    cycles with f / fs split in two doubles and an exact product, see CyclesAt) and
 //    exp(), so the error never accumulates over more than 512 samples.
-//  - maxAliveModes: the largest number of modes sounding at one sample.
+//  - maxAliveModes: the largest number of modes (not partials) sounding at one sample.
 //  - Amplitudes are scaled by a power of two (exact) so the loudest is in [1, 2); samples are
 //    accumulated in double per block, stored as float, and scaled at the end by the
 //    normalisation gain. Limit with no scaling needed reproduces the double sum rounded once.
 //  - progress(fraction) is called every 65536 samples (from sample 0 on); false aborts.
 #include "ModalSynth.h"
 #include "ModalSynthDetail.h"
+#include "ModalSynthVoices.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -54,127 +62,38 @@ namespace sonicvolume
 namespace
 {
 
-constexpr double Pi = 3.14159265358979323846264338327950288;
-constexpr double TwoPi = 6.28318530717958647692528676655900577;
 constexpr std::int64_t BlockSize = 512;
 constexpr std::int64_t ProgressInterval = 65536; // a multiple of BlockSize
 
 using modal_detail::Fail;
+using modal_detail::RenderBlockGrouped;
+using modal_detail::RenderVoice;
+using modal_detail::TwoPi;
+using modal_detail::Voice;
 using modal_detail::Str;
 using modal_detail::TinyAmplitude;
-
-/// One sounding mode while it is alive. Times in samples, relative to the mode's first sample
-/// n0 (offset m = n - n0); tau_samples(m) = m + d is the time since the exact onset.
-struct Voice
-{
-  std::int64_t n0 = 0;  // first sample
-  std::int64_t end = 0; // one past the last sample (absolute)
-  double d = 0.0;       // n0 - exact onset sample, in [0, 1) up to rounding
-  double rh = 0.0;      // f / fs = rh + rl (rl the rounding error of rh)
-  double rl = 0.0;
-  double c0 = 0.0;      // cycles elapsed at m = 0: (f / fs) * d
-  double cr = 1.0;      // rotator step cos(2 pi f / fs), sin(2 pi f / fs)
-  double sr = 0.0;
-  double kps = 0.0;     // envelope decay per sample, k / fs
-  double q = 1.0;       // exp(-kps)
-  double amp = 0.0;     // amplitude (scaled so that the loudest mode is in [1, 2))
-  double taS = 0.0;     // attack, release and life in samples
-  double trS = 0.0;
-  double lifeS = 0.0;
-  std::int64_t mA = 0;  // [mA, mR): offsets certainly outside both ramps (steady loop)
-  std::int64_t mR = 0;
-};
-
-/// Fractional cycles of the oscillator at offset m: frac((f / fs) * (m + d)). The product
-/// rh * m is split exactly (fma) into p + e, and frac(p) is exact, so the result keeps full
-/// double precision for any m below 2^53 (about 6e-17 cycles instead of m * 1e-16).
-double CyclesAt(const Voice& v, std::int64_t m)
-{
-  const double md = static_cast<double>(m);
-  const double p = v.rh * md;
-  const double e = std::fma(v.rh, md, -p);
-  const double pf = p - std::floor(p);
-  double c = pf + (e + (v.rl * md + v.c0));
-  c -= std::floor(c);
-  return c;
-}
-
-/// Gain of the raised-cosine ramps at tau (samples since the exact onset).
-inline double RampGain(const Voice& v, double tauS)
-{
-  double g = 1.0;
-  if (tauS < v.taS)
-  {
-    g = tauS <= 0.0 ? 0.0 : 0.5 - 0.5 * std::cos(Pi * tauS / v.taS);
-  }
-  const double remaining = v.lifeS - tauS;
-  if (remaining < v.trS)
-  {
-    g *= remaining <= 0.0 ? 0.0 : 0.5 - 0.5 * std::cos(Pi * remaining / v.trS);
-  }
-  return g;
-}
-
-/// Adds the voice's samples in [a, b) (absolute, within its life) to acc[a - blockStart ...].
-void RenderVoice(const Voice& v, std::int64_t a, std::int64_t b, std::int64_t blockStart, double* acc)
-{
-  std::int64_t m = a - v.n0;
-  const std::int64_t mEnd = b - v.n0;
-  // Exact state at the first sample of this block: no error carried over between blocks.
-  const double angle = TwoPi * CyclesAt(v, m);
-  double s = std::sin(angle);
-  double c = std::cos(angle);
-  double env = std::exp(-v.kps * (static_cast<double>(m) + v.d));
-  const double cr = v.cr;
-  const double sr = v.sr;
-  const double q = v.q;
-  double* out = acc + (a - blockStart);
-
-  auto general = [&](std::int64_t stop)
-  {
-    for (; m < stop; ++m)
-    {
-      const double g = RampGain(v, static_cast<double>(m) + v.d);
-      *out++ += v.amp * g * env * s;
-      const double ns = s * cr + c * sr;
-      c = c * cr - s * sr;
-      s = ns;
-      env *= q;
-    }
-  };
-  general(std::min(mEnd, v.mA));
-  const std::int64_t steadyEnd = std::min(mEnd, v.mR);
-  const double amp = v.amp;
-  for (; m < steadyEnd; ++m)
-  {
-    *out++ += amp * env * s;
-    const double ns = s * cr + c * sr;
-    c = c * cr - s * sr;
-    s = ns;
-    env *= q;
-  }
-  general(mEnd);
-}
 
 struct Context
 {
   double fs = 0.0;
   std::int64_t n = 0;
-  double scale = 1.0; // power of two applied to the amplitudes
+  double scale = 1.0;      // power of two applied to the amplitudes
+  double timbreGain = 1.0; // g = 1 / sum |a_p| (TimbreGain)
   const SynthParameters* params = nullptr;
 };
 
-/// Sets up a voice for a mode; false when the mode makes no sound.
-bool MakeVoice(const Mode& mode, const Context& ctx, Voice& v)
+/// Sets up the voice of one partial of a mode; false when it makes no sound.
+bool MakeVoice(const Mode& mode, const Partial& partial, const Context& ctx, Voice& v)
 {
   const double fs = ctx.fs;
   const SynthParameters& p = *ctx.params;
-  if (mode.key == SilentKey || !(mode.frequency > 0.0) || !(mode.frequency < 0.5 * fs) ||
+  const double frequency = mode.frequency * partial.ratio;
+  if (mode.key == SilentKey || !(frequency > 0.0) || !(frequency < 0.5 * fs) ||
     !(mode.duration > 0.0) || std::fabs(mode.amplitude) < TinyAmplitude)
   {
     return false;
   }
-  const double amp = mode.amplitude * ctx.scale;
+  const double amp = mode.amplitude * ctx.scale * (partial.amplitude * ctx.timbreGain);
   if (std::fabs(amp) < TinyAmplitude)
   {
     return false; // more than 1e30 below the loudest mode
@@ -190,8 +109,8 @@ bool MakeVoice(const Mode& mode, const Context& ctx, Voice& v)
   v.n0 = static_cast<std::int64_t>(n0d);
   v.d = (n0d - s) - se;
 
-  v.rh = mode.frequency / fs;
-  v.rl = std::fma(-v.rh, fs, mode.frequency) / fs;
+  v.rh = frequency / fs;
+  v.rl = std::fma(-v.rh, fs, frequency) / fs;
   v.c0 = v.rh * v.d + v.rl * v.d;
   v.cr = std::cos(TwoPi * v.rh);
   v.sr = std::sin(TwoPi * v.rh);
@@ -205,6 +124,7 @@ bool MakeVoice(const Mode& mode, const Context& ctx, Voice& v)
   {
     k = mode.durationDistance * mode.distancePerSecond;
   }
+  k += partial.decay;
   if (!(std::isfinite(k) && k >= 0.0))
   {
     return false; // a hand-made mode with a NaN or negative distance: it cannot sound
@@ -245,16 +165,24 @@ bool MakeVoice(const Mode& mode, const Context& ctx, Voice& v)
 
 } // namespace
 
-void CountAboveNyquist(const std::vector<Mode>& modes, double sampleRate, NyquistCount& count)
+void CountAboveNyquist(
+  const std::vector<Mode>& modes, double sampleRate, NyquistCount& count, const Timbre& timbre)
 {
+  count.partials = count.partials || timbre.partials.size() > 1;
   for (const Mode& m : modes)
   {
     if (m.key == SilentKey || !(m.duration > 0.0) || m.amplitude == 0.0)
     {
       continue;
     }
-    ++count.sounding;
-    count.above += m.frequency >= 0.5 * sampleRate ? 1 : 0;
+    for (const Partial& partial : timbre.partials)
+    {
+      if (partial.amplitude != 0.0)
+      {
+        ++count.sounding;
+        count.above += m.frequency * partial.ratio >= 0.5 * sampleRate ? 1 : 0;
+      }
+    }
   }
 }
 
@@ -266,7 +194,7 @@ std::string NyquistMessage(const NyquistCount& count, double sampleRate)
   }
   std::ostringstream message;
   message << count.above << " of " << count.sounding
-          << " modes are at or above the Nyquist frequency (" << 0.5 * sampleRate
+          << (count.partials ? " partials" : " modes") << " are at or above the Nyquist frequency (" << 0.5 * sampleRate
           << " Hz at SampleRate " << sampleRate << ") and are left out"
           << (count.above == count.sounding ? "; the audio is silent" : "");
   return message.str();
@@ -327,6 +255,12 @@ bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const Synt
     return Fail(error, "the peak level must be in (0, 1] (got " + Str(params.peakLevel) + ")");
   }
 
+  std::string timbreError;
+  if (!CheckTimbre(params.timbre, timbreError))
+  {
+    return Fail(error, timbreError);
+  }
+
   const double needed = std::ceil(totalDuration * fs);
   if (!(needed <= static_cast<double>(params.maxSamples)))
   {
@@ -381,6 +315,8 @@ bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const Synt
   ctx.fs = fs;
   ctx.n = n;
   ctx.params = &params;
+  ctx.timbreGain = TimbreGain(params.timbre);
+  const bool grouped = params.timbre.partials.size() > 1;
   ctx.scale = maxAmplitude > 0.0 ? std::ldexp(1.0, -std::ilogb(maxAmplitude)) : 1.0;
 
   // Visit modes by onset; most callers pass them sorted, then no index is needed.
@@ -432,25 +368,44 @@ bool Synthesize(const std::vector<Mode>& modes, double totalDuration, const Synt
         break;
       }
       ++next;
-      Voice v;
-      if (MakeVoice(mode, ctx, v))
+      // One voice per partial; the mode lives from their common first sample to the last end.
+      std::int64_t modeStart = 0;
+      std::int64_t modeEnd = -1;
+      for (const Partial& partial : params.timbre.partials)
       {
-        while (!ends.empty() && ends.top() <= v.n0)
+        Voice v;
+        if (MakeVoice(mode, partial, ctx, v))
+        {
+          modeStart = v.n0;
+          modeEnd = std::max(modeEnd, v.end);
+          active.push_back(v);
+        }
+      }
+      if (modeEnd >= 0)
+      {
+        while (!ends.empty() && ends.top() <= modeStart)
         {
           ends.pop();
         }
-        ends.push(v.end);
+        ends.push(modeEnd);
         report.maxAliveModes =
           std::max<std::int64_t>(report.maxAliveModes, static_cast<std::int64_t>(ends.size()));
-        active.push_back(v);
       }
     }
 
     std::fill(acc.begin(), acc.end(), 0.0);
+    if (grouped)
+    {
+      RenderBlockGrouped(active, b0, b1, acc.data());
+    }
+    // Sine: each voice rendered as it is visited, in this (swap-removal) order, as always.
     for (std::size_t i = 0; i < active.size();)
     {
       const Voice& v = active[i];
-      RenderVoice(v, std::max(v.n0, b0), std::min(v.end, b1), b0, acc.data());
+      if (!grouped)
+      {
+        RenderVoice(v, std::max(v.n0, b0), std::min(v.end, b1), b0, acc.data());
+      }
       if (v.end <= b1)
       {
         active[i] = active.back(); // its life ended: drop it

@@ -179,8 +179,9 @@ public:
   /// The voice of each mode of ray j, in Modes()'s order: 1 for the field, 2.. for the extra
   /// voices.
   const std::vector<std::vector<int>>& ModeVoices() const { return this->VoiceList; }
-  /// NyquistMessage over the modes of every ray (empty when none is at or above Nyquist).
-  std::string NyquistWarning(double sampleRate) const;
+  /// NyquistMessage over the modes of every ray (empty when none is at or above Nyquist),
+  /// counting the timbre's partials.
+  std::string NyquistWarning(double sampleRate, const Timbre& timbre = Timbre()) const;
 
   // ---- synthesis and spatialisation ----
   /// Mono audio of ray 0, or of every ray with `everyRay`. False with a message.

@@ -51,3 +51,5 @@ target_sources(SonicVolumeFilterTests PRIVATE TestTimeRange.cxx)
 # Voices along a ray (issue 16): the FFT check uses the Spectrogram core (FFTW).
 target_sources(SonicVolumeFilterTests PRIVATE TestRaySonificationVoices.cxx)
 target_link_libraries(SonicVolumeFilterTests PRIVATE SonicVolume::Core)
+# Timbres (issue 16): the Timbre property of Ray Sonification and Symmetry Probe, the MIDI program.
+target_sources(SonicVolumeFilterTests PRIVATE TestTimbreFilters.cxx)

@@ -130,3 +130,8 @@ add_test(NAME Python.TemporalDemo
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${PROJECT_SOURCE_DIR}/Data/temporal_demo.py"
           "${CMAKE_CURRENT_BINARY_DIR}/temporal_demo" --plugin "${SONICVOLUME_PLUGIN_FILE}")
 set_tests_properties(Python.TemporalDemo PROPERTIES TIMEOUT 120)
+# Issue 16: the Timbre property from pvpython, the FFT of the audio, the MIDI Program Change.
+add_test(NAME Python.Timbre
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_timbre.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/timbre_output")
+set_tests_properties(Python.Timbre PROPERTIES TIMEOUT 120)

@@ -63,6 +63,9 @@ if (SONICVOLUME_BUILD_GUI)
     pqSymmetryPanel.cxx
     pqSymmetryPanel.h
     pqSymmetryPanel.ui
+    pqTimeAlarmPanel.cxx
+    pqTimeAlarmPanel.h
+    pqTimeAlarmPanel.ui
     pqTransportPanel.cxx
     pqTransportPanel.h
     pqTransportPanel.ui)

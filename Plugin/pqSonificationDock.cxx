@@ -8,6 +8,7 @@
 #include "pqSonificationRayMessages.h"
 #include "pqSonificationTransport.h"
 #include "pqSymmetryPanel.h"
+#include "pqTimeAlarmPanel.h"
 #include "pqTransportPanel.h"
 
 #include "pqActiveObjects.h"
@@ -138,7 +139,7 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   this->Ui->setupUi(contents);
   this->setWidget(contents);
   for (auto* label : { this->Ui->RayStatus, this->Ui->LegendStatus, this->Ui->TransportStatus,
-         this->Ui->QueryStatus, this->Ui->SymmetryStatus })
+         this->Ui->TimeStatus, this->Ui->QueryStatus, this->Ui->SymmetryStatus })
   {
     SetStatus(label, QString());
   }
@@ -146,6 +147,7 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   const std::pair<pqExpanderButton*, QWidget*> sections[] = { { this->Ui->RaysHeader, this->Ui->RaysSection },
     { this->Ui->LegendHeader, this->Ui->LegendSection },
     { this->Ui->TransportHeader, this->Ui->TransportSection },
+    { this->Ui->TimeHeader, this->Ui->TimeSection },
     { this->Ui->QueryHeader, this->Ui->QuerySection },
     { this->Ui->SymmetryHeader, this->Ui->SymmetrySection } };
   for (const auto& section : sections)
@@ -273,10 +275,11 @@ void pqSonificationDock::hostPanels()
     this->Ui->PianoKeyboard, &pqPianoKeyboardWidget::setSoundingKey);
   this->TransportPanel = new pqTransportPanel(this->Transport, rays, selected, this->Ui->TransportSection);
   this->TransportPanel->installShortcuts(this->parentWidget() ? this->parentWidget() : this);
+  this->TimeAlarms = new pqTimeAlarmPanel(this->Transport, this->TransportPanel, this->Ui->TimeSection);
   this->Query = new pqNoteQueryPanel(this->Transport, this->Ui->QuerySection);
   this->Symmetry = new pqSymmetryPanel(this->Transport, rays, selected, this->Ui->SymmetrySection);
   const std::pair<QWidget*, QWidget*> hosted[] = { { this->TransportPanel, this->Ui->TransportSection },
-    { this->Query, this->Ui->QuerySection }, { this->Symmetry, this->Ui->SymmetrySection } };
+    { this->TimeAlarms, this->Ui->TimeSection }, { this->Query, this->Ui->QuerySection }, { this->Symmetry, this->Ui->SymmetrySection } };
   for (const auto& host : hosted)
   {
     // The section's header already names the panel: no second frame and title.
@@ -289,6 +292,8 @@ void pqSonificationDock::hostPanels()
   }
   QObject::connect(this->TransportPanel, &pqTransportPanel::status, this,
     [this](const QString& text) { SetStatus(this->Ui->TransportStatus, text); });
+  QObject::connect(this->TimeAlarms, &pqTimeAlarmPanel::status, this,
+    [this](const QString& text) { SetStatus(this->Ui->TimeStatus, text); });
   QObject::connect(this->Query, &pqNoteQueryPanel::status, this,
     [this](const QString& text) { SetStatus(this->Ui->QueryStatus, text); });
   QObject::connect(this->Symmetry, &pqSymmetryPanel::status, this,

@@ -1,6 +1,7 @@
-// The "Sonification" dock: five collapsible sections in a vertical scroll area
+// The "Sonification" dock: six collapsible sections in a vertical scroll area
 // (pqSonificationDock.ui): Rays (the scan rays, their actions and the parallel-ray settings),
-// the piano Legend, Transport (pqTransportPanel), note-pattern Query (pqNoteQueryPanel) and
+// the piano Legend, Transport (pqTransportPanel), Time (pqTimeAlarmPanel: a Temporal
+// Sonification's alarms, sound while animating), note-pattern Query (pqNoteQueryPanel) and
 // Symmetry (pqSymmetryPanel). It only drives proxies (so state files, undo and Python trace
 // record what it does) and calls client-side playback.
 //
@@ -22,6 +23,7 @@ class pqSonificationRayActions;
 class pqSonificationRayMessages;
 class pqSonificationTransport;
 class pqSymmetryPanel;
+class pqTimeAlarmPanel;
 class pqTransportPanel;
 class QLabel;
 class vtkEventQtSlotConnect;
@@ -81,6 +83,7 @@ private:
   pqSonificationRayMessages* Messages = nullptr;
   pqSonificationTransport* Transport = nullptr;
   pqTransportPanel* TransportPanel = nullptr;
+  pqTimeAlarmPanel* TimeAlarms = nullptr;
   pqNoteQueryPanel* Query = nullptr;
   pqSymmetryPanel* Symmetry = nullptr;
   vtkNew<vtkEventQtSlotConnect> RayObserver;

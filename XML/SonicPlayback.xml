@@ -62,6 +62,12 @@
         </Documentation>
       </Property>
 
+      <Property name="PlayAlarmCue" command="PlayAlarmCue">
+        <Documentation>
+          Plays the alarm cue: the earcon that marks an alarmed step in a Temporal Sonification's sequence (SonicVolume's core AlarmCueModes, a short figure unlike any field mode), tuned from Note A4 Frequency, mono at 48 kHz, through the same device, Loop and Gain. Like Play Notes it replaces what was playing, and Duration then gives the cue's length; the Sonification dock sounds it in "Sound while animating" when the animation enters an alarmed step. Failures (no device) are in Last Error.
+        </Documentation>
+      </Property>
+
       <DoubleVectorProperty name="Seek" command="Seek" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Moves the playing position to this many seconds from the start (playing or paused stays so).</Documentation>
@@ -85,7 +91,7 @@
       </IntVectorProperty>
       <StringVectorProperty name="Channels" command="GetChannels" information_only="1" number_of_elements="1">
         <SimpleStringInformationHelper/>
-        <Documentation>The column(s) playing: Left,Right or Mono (or another column name), or Notes after Play Notes.</Documentation>
+        <Documentation>The column(s) playing: Left,Right or Mono (or another column name), Notes after Play Notes, AlarmCue after Play Alarm Cue.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="LastError" command="GetLastError" information_only="1" number_of_elements="1">
         <SimpleStringInformationHelper/>

@@ -4,6 +4,7 @@
 #include "ModalSynth.h"
 #include "RayScan.h"
 #include "ScaleMapping.h"
+#include "TemporalChange.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -16,6 +17,20 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkSonicAudioPlayer);
+
+namespace
+{
+// The previews' synthesis: the core's modal synthesis, mono at 48 kHz, `seconds` long.
+bool RenderModes(const std::vector<sonicvolume::Mode>& modes, double seconds,
+  std::vector<float>& samples, double& rate, std::string& error)
+{
+  sonicvolume::SynthParameters params;
+  params.sampleRate = 48000.0;
+  rate = params.sampleRate;
+  sonicvolume::SynthReport report;
+  return sonicvolume::Synthesize(modes, seconds, params, samples, report, error);
+}
+} // namespace
 
 struct vtkSonicAudioPlayer::Internals
 {
@@ -335,29 +350,52 @@ bool vtkSonicAudioPlayer::PlayNotes()
   }
   const std::vector<sonicvolume::Mode> modes =
     sonicvolume::NoteSequenceModes(this->NoteKeys, seconds, this->NoteA4Frequency);
-  sonicvolume::SynthParameters params;
-  params.sampleRate = 48000.0;
   std::vector<float> samples;
-  sonicvolume::SynthReport report;
+  double rate = 0.0;
   std::string error;
-  if (!sonicvolume::Synthesize(
-        modes, seconds * static_cast<double>(modes.size()), params, samples, report, error))
+  if (!RenderModes(modes, seconds * static_cast<double>(modes.size()), samples, rate, error))
   {
     return this->Fail(error + ".");
   }
-  if (!this->EnsureDevice(params.sampleRate))
+  return this->PlaySamples(samples, rate, "Notes");
+}
+
+bool vtkSonicAudioPlayer::PlayAlarmCue()
+{
+  this->LastError.clear();
+  if (!(this->NoteA4Frequency > 0.0 && std::isfinite(this->NoteA4Frequency)))
+  {
+    return this->Fail("NoteA4Frequency must be a positive frequency.");
+  }
+  const std::vector<sonicvolume::Mode> modes =
+    sonicvolume::AlarmCueModes(0.0, this->NoteA4Frequency);
+  std::vector<float> samples;
+  double rate = 0.0;
+  std::string error;
+  if (!RenderModes(modes, sonicvolume::AlarmCueDuration, samples, rate, error))
+  {
+    return this->Fail(error + ".");
+  }
+  return this->PlaySamples(samples, rate, "AlarmCue");
+}
+
+bool vtkSonicAudioPlayer::PlaySamples(
+  const std::vector<float>& samples, double rate, const std::string& channels)
+{
+  if (!this->EnsureDevice(rate))
   {
     return false;
   }
   Internals& internal = *this->Internal;
-  if (!internal.Player.SetAudio(samples, {}, params.sampleRate, error))
+  std::string error;
+  if (!internal.Player.SetAudio(samples, {}, rate, error))
   {
     return this->Fail(error + ".");
   }
-  // The notes replace the loaded table: the next Play loads the table again.
+  // The synthesised audio replaces the loaded table: the next Play loads the table again.
   internal.Table = nullptr;
-  internal.Rate = params.sampleRate;
-  this->Channels = "Notes";
+  internal.Rate = rate;
+  this->Channels = channels;
   if (!internal.Player.Play(error))
   {
     return this->Fail(error + ".");

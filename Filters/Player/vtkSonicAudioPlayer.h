@@ -15,7 +15,9 @@
  *
  * PlayNotes synthesises a list of MIDI keys (NoteKeys, NoteDuration, NoteA4Frequency) with
  * the core and plays them the same way: the Sonification dock previews piano keys and matched
- * patterns through it, so the GUI and pvpython have one way to play.
+ * patterns through it, so the GUI and pvpython have one way to play. PlayAlarmCue plays the
+ * core's alarm earcon (sonicvolume::AlarmCueModes) the same way: the dock's background mode
+ * sounds it when the animation enters a Temporal Sonification's alarmed step.
  *
  * Streaming happens on a worker thread (SonicVolume::Playback), so no call blocks. The device
  * is opened at the first Play: with no sound card, Play fails, reports a clear error
@@ -104,6 +106,13 @@ public:
   bool PlayNotes();
   ///@}
 
+  /// The alarm cue: synthesises the core's earcon, sonicvolume::AlarmCueModes
+  /// (Filters/Core/TemporalChange.h, the figure that marks an alarmed step in a Temporal
+  /// Sonification's sequence, unlike any field mode), tuned from NoteA4Frequency, mono at
+  /// 48 kHz, and plays it like PlayNotes (same device, Loop and Gain; it replaces what was
+  /// playing; Duration then gives the cue's length). False, with LastError, without a device.
+  bool PlayAlarmCue();
+
   /// Loopback device only: renders `frames` frames of interleaved stereo float (tests).
   bool RenderLoopback(float* out, int frames);
 
@@ -121,6 +130,9 @@ private:
   bool Fail(const std::string& message);
   bool EnsureDevice(double rate);
   bool LoadTable();
+  /// Plays synthesised mono `samples` at `rate` in place of the table (the next Play loads the
+  /// table again); `channels` names them in GetChannels().
+  bool PlaySamples(const std::vector<float>& samples, double rate, const std::string& channels);
 
   std::string Device;
   std::vector<int> NoteKeys;

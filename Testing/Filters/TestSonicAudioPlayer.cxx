@@ -2,7 +2,8 @@
 // Sonification table plays its Left and Right columns bit for bit, a mono table plays Mono on
 // both channels, and a missing table, a table without audio or a device that does not exist
 // give clear errors; PlayNotes sounds each previewed MIDI key at its frequency (the DFT peak of
-// each note's slot within 1 Hz) in turn. The player core itself is tested in Testing/Core/TestAudioPlayer.cxx.
+// each note's slot within 1 Hz) in turn; PlayAlarmCue sounds the core's earcon. The player core
+// itself is tested in Testing/Core/TestAudioPlayer.cxx.
 #include "vtkMIDIMapping.h"
 #include "vtkRaySonification.h"
 #include "vtkSonicAudioPlayer.h"
@@ -270,4 +271,54 @@ TEST(SonicAudioPlayer, PlayNotesSoundsEachKeyAtItsFrequency)
   ASSERT_TRUE(player->PlayNotes()) << player->GetLastError();
   EXPECT_NEAR(player->GetDuration(), 0.6, 1.0 / 48000);
   EXPECT_EQ(errors->Messages.size(), 2u);
+}
+
+// The alarm cue (PlayAlarmCue, the dock's background mode): the core's earcon, four 40 ms tones
+// alternating A6 and D#7 (1760 and 2489 Hz at A4 = 440 Hz), tuned from NoteA4Frequency, and
+// then the table plays again. Each tone's peak is found in its slot without 5 ms at each end
+// (ramps): a 30 ms Hann window resolves a pure tone's peak to a few Hz, and 10 Hz is a tenth
+// of the semitone there, so a wrong tone or tuning fails.
+TEST(SonicAudioPlayer, PlayAlarmCuePlaysTheCoreEarcon)
+{
+  (void)ConfigureOpenAL;
+  vtkNew<vtkSonicAudioPlayer> player;
+  player->SetDevice("loopback");
+  for (const double a4 : { 440.0, 432.0 })
+  {
+    player->SetNoteA4Frequency(a4);
+    ASSERT_TRUE(player->PlayAlarmCue()) << player->GetLastError();
+    EXPECT_STREQ(player->GetChannels(), "AlarmCue");
+    EXPECT_NEAR(player->GetDuration(), 0.16, 1.0 / 48000);
+    const int frames = static_cast<int>(0.16 * 48000);
+    const std::vector<float> out = Render(player, frames + 480);
+    EXPECT_EQ(player->GetPlaying(), 0) << "stops after the cue";
+    double peak = 0.0;
+    for (int i = 0; i < frames; ++i)
+    {
+      peak = std::max(peak, static_cast<double>(std::abs(out[2 * i])));
+    }
+    // Measured 0.226: each 40 ms tone starts at amplitude 0.5 but has decayed by its end, so
+    // the ramp-in never reaches 0.5. Above 0.15 it is clearly audible (and not silent).
+    EXPECT_GT(peak, 0.15) << "audible";
+    EXPECT_LE(peak, 0.5 + 1e-6) << "each tone at amplitude 0.5";
+    for (int n = 0; n < 4; ++n)
+    {
+      std::vector<double> slot;
+      for (int i = n * 1920 + 240; i < (n + 1) * 1920 - 240; ++i)
+      {
+        slot.push_back(out[2 * i]);
+      }
+      const double expected = 4.0 * a4 * (n % 2 == 0 ? 1.0 : std::pow(2.0, 0.5));
+      EXPECT_NEAR(PeakFrequency(slot, 1500.0, 2800.0), expected, 10.0) << "tone " << n << ", A4 " << a4;
+    }
+  }
+  // Play afterwards loads the table again.
+  vtkSmartPointer<vtkTable> table = ConstantMono(0.25f, 100, 48000.0);
+  player->SetInputData(table);
+  ASSERT_TRUE(player->Play()) << player->GetLastError();
+  EXPECT_STREQ(player->GetChannels(), "Mono");
+  EXPECT_EQ(Render(player, 10)[0], 0.25f);
+  player->SetNoteA4Frequency(0.0);
+  EXPECT_FALSE(player->PlayAlarmCue());
+  EXPECT_NE(std::string(player->GetLastError()).find("positive frequency"), std::string::npos);
 }

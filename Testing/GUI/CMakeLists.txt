@@ -183,9 +183,11 @@ function (sonicvolume_add_gui_check_test name)
       "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
         "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
         "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/${name}.xml"
-        "--test-directory=${_sonicvolume_gui_test_dir}" --exit)
+        "--test-directory=${_sonicvolume_gui_test_dir}"
+        "--data-directory=${CMAKE_CURRENT_SOURCE_DIR}/Data" --exit)
   set_tests_properties(GUI.${name} PROPERTIES
-    LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object")
+    LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object"
+    ${ARGN})
 endfunction ()
 
 # The dock at ParaView's default window size (1152x762 on the 1280x1024 Xvfb screen), with a
@@ -258,3 +260,31 @@ sonicvolume_add_gui_check_test(DockCursorFollowsAnimationTime)
 # with one ray (Play pair needs two rays for "Another ray"), Other ray filled before any play,
 # Pause and Stop disabled while nothing plays.
 sonicvolume_add_gui_check_test(DockSymmetryControls)
+
+# The dock's alarm list (the Time section): on Data/alarm_series.pvd (made by
+# Data/make_alarm_series.py: four steps, the field on the ray changes at t = 30 only) a
+# Temporal Sonification with its defaults lists the one alarm, "t = 30 (step 2)"; selecting it
+# moves the animation to t = 30 (the Current Time toolbar) and Edit > Undo back to t = 10.
+sonicvolume_add_gui_check_test(DockListsAlarms)
+
+# Background mode: with "Sound while animating" on, two Next Frame steps on the same series
+# play the ray's audio at t = 20, then the alarm cue and the ray's audio at t = 30 (the
+# alarmed step); check_sounded_alarm.py finds the three, in that order, in what OpenAL's wave
+# backend wrote. Fixture steps as for DockPlaysThroughOpenAL.
+set(_sonicvolume_animated_wave "${_sonicvolume_gui_test_dir}/DockSoundsWhileAnimating.wav")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/alsoft-animated.conf"
+  "[general]\ndrivers=wave\n[wave]\nfile=${_sonicvolume_animated_wave}\n")
+add_test(NAME GUI.DockSoundsWhileAnimating.Clean
+  COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_animated_wave}")
+set_tests_properties(GUI.DockSoundsWhileAnimating.Clean PROPERTIES
+  FIXTURES_SETUP sonicvolume_animated_clean)
+sonicvolume_add_gui_check_test(DockSoundsWhileAnimating
+  ENVIRONMENT "ALSOFT_CONF=${CMAKE_CURRENT_BINARY_DIR}/alsoft-animated.conf"
+  FIXTURES_REQUIRED sonicvolume_animated_clean
+  FIXTURES_SETUP sonicvolume_animated)
+add_test(NAME GUI.DockSoundsWhileAnimating.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_sounded_alarm.py"
+    "${SONICVOLUME_PLUGIN_FILE}" "${_sonicvolume_animated_wave}"
+    "${CMAKE_CURRENT_BINARY_DIR}/animated_check")
+set_tests_properties(GUI.DockSoundsWhileAnimating.Check PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_animated)

@@ -185,7 +185,13 @@ void pqTimeAlarmPanel::refresh()
   }
   this->Updating = false;
   this->Ui->AlarmSource->setVisible(this->Source != nullptr);
-  this->Ui->AlarmList->setVisible(!this->AlarmTimes.isEmpty());
+  // As tall as its rows, up to five (then it scrolls): the dock has little height to spare.
+  QListWidget* list = this->Ui->AlarmList;
+  if (list->count() > 0)
+  {
+    list->setFixedHeight(std::min(list->count(), 5) * list->sizeHintForRow(0) + 2 * list->frameWidth());
+  }
+  list->setVisible(!this->AlarmTimes.isEmpty());
   this->Ui->AlarmEmpty->setText(why);
   this->Ui->AlarmEmpty->setVisible(!why.isEmpty());
 }

@@ -209,7 +209,7 @@ void pqTimeAlarmPanel::onAlarmChosen(QListWidgetItem* item)
   {
     return; // already there: no undo step
   }
-  // Recorded like the time toolbar's edit: an undo step, and AnimationTime in a Python trace.
+  // One undo step named after the jump, and AnimationTime in a Python trace.
   SCOPED_UNDO_SET(tr("Go to Alarm at t = %1").arg(t, 0, 'g', 6));
   SM_SCOPED_TRACE(PropertiesModified).arg("proxy", proxy);
   scene->setAnimationTime(t);

@@ -5,7 +5,9 @@
      Filters > Sonification with its defaults (alarm against the previous step) and Apply: the
      list must hold exactly the one alarm, "t = 30 (step 2)". Selecting it must move
      ParaView's animation there (the Current Time toolbar: time 30, index 2), and Edit > Undo
-     must bring the animation back to t = 10. -->
+     (one step: the filter stays) must bring the animation back to t = 10. Note: the
+     Undo check also passed with the dock's SCOPED_UNDO_SET removed (ParaView records the scene's
+     AnimationTime change itself); the dock's set only names the step. -->
 <pqevents>
   <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/TimeSection/TimeAlarm/AlarmEmpty" property="text" arguments="No Temporal Sonification: add one (Filters &gt; Sonification) on data with time steps to list the steps whose sound changes." />
   <pqevent object="pqClientMainWindow/MainControlsToolbar/actionOpenData" command="activate" arguments="" />
@@ -25,4 +27,5 @@
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
   <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionEditUndo" />
   <pqcheck object="pqClientMainWindow/currentTimeToolbar/AnimationTimeWidget/timeValue" property="text" arguments="10" />
+  <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/TimeSection/TimeAlarm/AlarmList" property="modelRowCount" arguments="1" />
 </pqevents>

@@ -27,13 +27,13 @@ vtk_module_add_module(SonicVolume::Filters
     SonicVortexOutputs.cxx SonicTemporalOutputs.cxx SonicTemporalScan.cxx SonicTimeRangeSweep.cxx
     SonicTimbreFields.cxx
     SonicScanParallel.cxx SonicQueryParallel.cxx SonicQueryExchange.cxx
-    SonicVoices.cxx
+    SonicVoices.cxx SonicRaySettings.cxx
   PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicFieldAccess.h SonicFieldSampler.h
     SonicMappingHolder.h SonicQueryOutputs.h SonicQueryScan.h SonicScanOutputs.h
     SonicVortexOutputs.h SonicTemporalOutputs.h SonicTemporalScan.h SonicTimeRangeSweep.h
     SonicTimbreFields.h
     SonicScanParallel.h SonicQueryParallel.h SonicQueryExchange.h
-    SonicVoices.h)
+    SonicVoices.h SonicRaySettings.h)
 
 # The plain libraries are linked privately: no VTK consumer sees their headers through this
 # module.

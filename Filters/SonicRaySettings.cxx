@@ -1,0 +1,126 @@
+#include "SonicRaySettings.h"
+
+#include "SofaHrtf.h"
+#include "Timbre.h"
+#include "vtkRaySonification.h"
+
+#include "vtkPiecewiseFunction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace sonicvolume
+{
+namespace adapter
+{
+
+// The audio settings of the filter as the core's parameters. False with a message.
+bool ReadSoundSettings(vtkRaySonification* self, sonicvolume::TimeMapping& time,
+  sonicvolume::AmplitudeModel& amplitude, sonicvolume::SynthParameters& synth)
+{
+  time.mode = self->GetTimeMode() == vtkRaySonification::SCAN_SPEED
+    ? sonicvolume::TimeMapping::ScanSpeed
+    : sonicvolume::TimeMapping::TotalDuration;
+  time.speed = self->GetScanSpeed();
+  time.totalDuration = self->GetTotalDuration();
+  const bool compositing = self->GetAmplitudeMode() == vtkRaySonification::COMPOSITING;
+  amplitude.mode = compositing ? sonicvolume::AmplitudeModel::Compositing
+                               : sonicvolume::AmplitudeModel::Absorption;
+  amplitude.initialAmplitude = self->GetInitialAmplitude();
+  amplitude.absorption = self->GetAbsorption();
+  amplitude.origin = self->GetAbsorptionOrigin() == vtkRaySonification::RAY_START
+    ? sonicvolume::AmplitudeModel::RayStart
+    : sonicvolume::AmplitudeModel::DataEntry;
+  if (compositing)
+  {
+    vtkPiecewiseFunction* opacity = self->GetScalarOpacityFunction();
+    if (!opacity || opacity->GetSize() == 0)
+    {
+      vtkErrorWithObjectMacro(
+        self, "Ray Sonification: Compositing needs a ScalarOpacityFunction with points.");
+      return false;
+    }
+    for (int i = 0; i < opacity->GetSize(); ++i)
+    {
+      double node[4];
+      opacity->GetNodeValue(i, node);
+      amplitude.opacity.x.push_back(node[0]);
+      amplitude.opacity.alpha.push_back(node[1]);
+    }
+    amplitude.opacity.unitDistance = self->GetOpacityUnitDistance();
+  }
+  const int envelope = self->GetEnvelope();
+  synth.sampleRate = self->GetSampleRate();
+  synth.timbre = sonicvolume::MakeTimbre(self->GetTimbre());
+  synth.envelope = envelope == vtkRaySonification::PAPER
+    ? sonicvolume::SynthParameters::Paper
+    : (envelope == vtkRaySonification::EXPONENTIAL_IN_TIME
+          ? sonicvolume::SynthParameters::ExponentialInTime
+          : sonicvolume::SynthParameters::NonOverlapping);
+  synth.decayLevel = self->GetDecayLevel();
+  synth.attack = self->GetAttack();
+  synth.release = self->GetRelease();
+  synth.normalization = self->GetNormalization() == vtkRaySonification::PEAK
+    ? sonicvolume::SynthParameters::Peak
+    : sonicvolume::SynthParameters::Limit;
+  synth.peakLevel = self->GetPeakLevel();
+  if (!(self->GetMaximumDuration() > 0.0) || !(self->GetSampleRate() > 0.0))
+  {
+    vtkErrorWithObjectMacro(
+      self, "Ray Sonification: SampleRate and MaximumDuration must be positive.");
+    return false;
+  }
+  synth.maxSamples =
+    static_cast<std::int64_t>(std::ceil(self->GetMaximumDuration() * self->GetSampleRate()));
+  return true;
+}
+
+// The spatial settings of the filter; HRTF opens the filter's SOFA file. False with a message.
+bool ReadSpatialSettings(vtkRaySonification* self, const double bounds[6],
+  sonicvolume::ScanSpatialSettings& settings, std::string& error)
+{
+  const bool hrtf = self->GetSpatialization() == vtkRaySonification::HRTF;
+  settings.mode = hrtf ? sonicvolume::SpatialMode::Hrtf : sonicvolume::SpatialMode::StereoPan;
+  settings.automaticListener = self->GetListenerMode() == vtkRaySonification::AUTOMATIC;
+  std::copy(bounds, bounds + 6, settings.bounds);
+  self->GetListenerPosition(settings.listener.position);
+  self->GetListenerForward(settings.listener.forward);
+  self->GetListenerUp(settings.listener.up);
+  settings.referenceDistance = self->GetReferenceDistance();
+  if (hrtf)
+  {
+    const char* file = self->GetHRTFFile();
+    settings.hrtf = sonicvolume::OpenSofaHrtf(file ? file : "", self->GetSampleRate(), error);
+    if (!settings.hrtf)
+    {
+      error += " (choose another HRTF File, or Spatialization Stereo Pan or Mono)";
+      return false;
+    }
+  }
+  return true;
+}
+
+// Modes at or above the Nyquist frequency would alias to a wrong pitch: the synthesiser leaves
+// them out. Say so, instead of silent audio without a word; and say when ray 0 is silent.
+void WarnAboutSound(vtkRaySonification* self, const sonicvolume::RayScan& scan,
+  const sonicvolume::Timbre& timbre)
+{
+  const std::string nyquist = scan.NyquistWarning(self->GetSampleRate(), timbre);
+  if (!nyquist.empty())
+  {
+    vtkWarningWithObjectMacro(self, "Ray Sonification: " << nyquist
+                                    << ". Lower A4Frequency or the keys, or raise SampleRate.");
+  }
+  if (!scan.Rays()[0].hit)
+  {
+    const double* p1 = self->GetPoint1();
+    const double* p2 = self->GetPoint2();
+    vtkWarningWithObjectMacro(self, "Ray Sonification: the ray from ("
+        << p1[0] << ", " << p1[1] << ", " << p1[2] << ") to (" << p2[0] << ", " << p2[1] << ", "
+        << p2[2] << ") misses the data; the audio is silent.");
+  }
+}
+
+} // namespace adapter
+} // namespace sonicvolume

@@ -1,0 +1,41 @@
+// Private to the SonicVolume::Filters module: Ray Sonification's properties read into the core
+// scan's settings (time mapping, amplitude model, synthesis, spatialization), and the warnings
+// it gives about the sound it made. Kept apart from vtkRaySonification.cxx so that the filter
+// keeps to its pipeline passes (march, modes, audio) and stays under the size rule.
+#ifndef SonicRaySettings_h
+#define SonicRaySettings_h
+
+#include "RayScan.h"
+
+#include <string>
+
+class vtkRaySonification;
+
+namespace sonicvolume
+{
+struct Timbre;
+
+namespace adapter
+{
+
+/// The audio settings of the filter as the core's parameters (time mapping, amplitude model
+/// incl. the compositing opacity, synthesis incl. the Timbre and the sample budget). False,
+/// with a vtkErrorMacro message on the filter, when Compositing has no opacity points or
+/// SampleRate / MaximumDuration are not positive.
+bool ReadSoundSettings(vtkRaySonification* self, TimeMapping& time, AmplitudeModel& amplitude,
+  SynthParameters& synth);
+
+/// The spatial settings of the filter for data of these bounds; HRTF opens the filter's SOFA
+/// file (cached by OpenSofaHrtf). False with the reason in error when the file cannot be used.
+bool ReadSpatialSettings(vtkRaySonification* self, const double bounds[6],
+  ScanSpatialSettings& settings, std::string& error);
+
+/// Warnings (not errors: the audio is still made) when modes reach the Nyquist frequency of
+/// the filter's SampleRate with this timbre (the synthesiser leaves them out), and when ray 0
+/// misses the data (silent audio).
+void WarnAboutSound(vtkRaySonification* self, const RayScan& scan, const Timbre& timbre);
+
+} // namespace adapter
+} // namespace sonicvolume
+
+#endif

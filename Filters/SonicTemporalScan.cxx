@@ -209,7 +209,7 @@ bool ScanStep(vtkDataSet* input, vtkDataArray* array, int association, const Map
   {
     return false;
   }
-  const std::string nyquist = scan.NyquistWarning(settings.synth.sampleRate);
+  const std::string nyquist = scan.NyquistWarning(settings.synth.sampleRate, settings.synth.timbre);
   if (!nyquist.empty())
   {
     sound.warnings.push_back(nyquist);

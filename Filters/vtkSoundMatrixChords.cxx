@@ -4,7 +4,9 @@
 #include "ScaleMapping.h"
 #include "SonicFieldAccess.h"
 #include "SonicScanParallel.h"
+#include "SonicTimbreFields.h"
 #include "SoundMatrixChords.h"
+#include "Timbre.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -248,6 +250,7 @@ sonicvolume::SynthParameters SynthesisOf(vtkSoundMatrixChords* self)
 {
   sonicvolume::SynthParameters synth;
   synth.sampleRate = self->GetSampleRate();
+  synth.timbre = sonicvolume::MakeTimbre(self->GetTimbre());
   synth.envelope = static_cast<sonicvolume::SynthParameters::Envelope>(self->GetEnvelope());
   synth.decayLevel = self->GetDecayLevel();
   synth.attack = self->GetAttack();
@@ -339,7 +342,7 @@ int vtkSoundMatrixChords::RequestData(
 
   const sonicvolume::SynthParameters synth = SynthesisOf(this);
   sonicvolume::NyquistCount nyquist;
-  sonicvolume::CountAboveNyquist(modes, this->SampleRate, nyquist);
+  sonicvolume::CountAboveNyquist(modes, this->SampleRate, nyquist, synth.timbre);
   const std::string nyquistText = sonicvolume::NyquistMessage(nyquist, this->SampleRate);
   if (!nyquistText.empty())
   {
@@ -369,6 +372,8 @@ int vtkSoundMatrixChords::RequestData(
   }
   WriteChordTable(chords, frames, columnSeconds);
   WriteModeTable(modeTable, notes, modes);
+  sonicvolume::adapter::RecordTimbre(synth.timbre, audio->GetFieldData());
+  sonicvolume::adapter::RecordProgramColumn(synth.timbre, modeTable);
   for (vtkTable* t : { audio, chords, modeTable })
   {
     PassMapping(fd, t->GetFieldData());
@@ -398,4 +403,5 @@ void vtkSoundMatrixChords::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Normalization: " << (this->Normalization == PEAK ? "PEAK" : "LIMIT") << "\n";
   os << indent << "PeakLevel: " << this->PeakLevel << "\n";
   os << indent << "MaximumDuration: " << this->MaximumDuration << "\n";
+  os << indent << "Timbre: " << this->Timbre << "\n";
 }

@@ -19,13 +19,13 @@
  * the chords keep time with the ray's own audio) or COLUMN_DURATION seconds per column.
  *
  * Outputs:
- *  0  audio, vtkTable: Time (double, s) and Mono (float); field data SampleRate (and the
- *     input's MIDI_* arrays): what the audio writers, the player and Spectrogram take.
+ *  0  audio, vtkTable: Time (double, s) and Mono (float); field data SampleRate, Timbre,
+ *     GMProgram (and the input's MIDI_* arrays): what the audio writers, the player and Spectrogram take.
  *  1  the chords, vtkTable, one row per column: Column, Onset, Duration, NumberOfNotes,
  *     Keys ("60 64 67", ascending), Notes ("C4 E4 G4"), Rays (the ray each key comes from).
  *  2  the notes as modes, vtkTable in Ray Sonification's output-2 layout (RayIndex, Distance,
- *     Length, Onset, Duration, ScaleDegree, MIDIKey, Frequency, Amplitude, Note), so the MIDI
- *     File Writer exports the chords (a track per ray).
+ *     Length, Onset, Duration, ScaleDegree, MIDIKey, Frequency, Amplitude, Note, GMProgram), so
+ *     the MIDI File Writer exports the chords (a track per ray) with the Timbre's program.
  *
  * Errors: no MIDIKey point array, not a 2-D image, a bad ray choice (empty, a ray that does
  * not exist), a silent matrix or silent chosen rays, audio beyond MaximumDuration. A 1-row
@@ -147,6 +147,21 @@ public:
   vtkGetMacro(MaximumDuration, double);
   ///@}
 
+  ///@{
+  /// The instrument every note sounds as, as in Ray Sonification (Filters/Core/Timbre.h): SINE
+  /// (default), HARMONIC, BAR, BELL. Field data Timbre and GMProgram on output 0 and a
+  /// GMProgram column on output 2 (what the MIDI File Writer writes) record it.
+  enum Timbres
+  {
+    SINE = 0,
+    HARMONIC = 1,
+    BAR = 2,
+    BELL = 3
+  };
+  vtkSetClampMacro(Timbre, int, SINE, BELL);
+  vtkGetMacro(Timbre, int);
+  ///@}
+
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 protected:
@@ -179,6 +194,7 @@ private:
   int Normalization = LIMIT;
   double PeakLevel = 0.891;
   double MaximumDuration = 1200.0;
+  int Timbre = SINE;
 };
 
 #endif

@@ -6,7 +6,9 @@
 #include "SonicScanParallel.h"
 #include "SonicTemporalOutputs.h"
 #include "SonicTemporalScan.h"
+#include "SonicTimbreFields.h"
 #include "TemporalChange.h"
+#include "Timbre.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
@@ -225,6 +227,7 @@ bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector
   std::copy(this->Point2, this->Point2 + 3, settings.point2);
   settings.exactRequested = this->MarchMethod == EXACT;
   settings.stepSize = this->StepSize;
+  settings.synth.timbre = sonicvolume::MakeTimbre(this->Timbre);
   auto progress = [this, step, steps](double done) {
     this->UpdateProgress((step + done) / steps);
     return !this->GetAbortExecute();
@@ -314,6 +317,8 @@ bool vtkTemporalSonification::FinishSweep(vtkInformationVector* outputVector)
   }
   std::vector<float> sequence;
   std::string error;
+  // The default settings' synthesis is sine: the markers and the earcon keep it whatever the
+  // Timbre of the steps' scans (they must stay distinct from the field's notes).
   const sonicvolume::adapter::StepScanSettings settings =
     sonicvolume::adapter::DefaultStepSettings(internal.Layout.scan, this->SampleRate);
   const double a4 = this->GetMapping()->GetA4Frequency();
@@ -330,6 +335,8 @@ bool vtkTemporalSonification::FinishSweep(vtkInformationVector* outputVector)
       << sequence.size() << " samples); lower TotalDuration or SampleRate.");
     return false;
   }
+  sonicvolume::adapter::RecordTimbre(
+    sonicvolume::MakeTimbre(this->Timbre), vtkTable::GetData(outputVector, 0)->GetFieldData());
   sonicvolume::adapter::WriteStepTable(vtkTable::GetData(outputVector, 1), rows);
   internal.AlarmTimes = sonicvolume::adapter::AlarmTimesText(rows);
   return true;
@@ -441,6 +448,7 @@ void vtkTemporalSonification::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AlarmChangedModes: " << this->AlarmChangedModes << "\n";
   os << indent << "AlarmAgainst: " << this->AlarmAgainst << "\n";
   os << indent << "SampleRate: " << this->SampleRate << "\n";
+  os << indent << "Timbre: " << this->Timbre << "\n";
   os << indent << "NumberOfSweeps: " << this->NumberOfSweeps << "\n";
   os << indent << "Mapping:\n";
   this->GetMapping()->PrintSelf(os, indent.GetNextIndent());

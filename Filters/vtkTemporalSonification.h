@@ -8,13 +8,13 @@
  * the value range resolved per step, custom or the step's own), with Ray Sonification's default
  * sound (absorption 0.05 per world unit, non-overlapping envelope, -1 dBFS limit) for a scan
  * lasting TotalDuration / steps - MarkerDuration seconds. So each step's modes and audio are
- * those of a Ray Sonification of that step alone with that TotalDuration.
+ * those of a Ray Sonification of that step alone with that TotalDuration (and its Timbre).
  *
  * The sequence (output 0): steps back to back, each in a slot of TotalDuration / steps seconds
  * that begins with a marker of MarkerDuration seconds: a soft tick, or for an alarmed step the
  * alarm earcon (TemporalChange.h: a fast high two-tone figure unlike any field mode), followed by
  * the step's scan. A vtkTable laid out as Ray Sonification's output 0: Time, Mono, field data
- * SampleRate.
+ * SampleRate, Timbre and GMProgram.
  *
  * The steps (output 1), one row per time step: Step, Time, SequenceOnset (where its slot, i.e.
  * its marker, starts in output 0), Notes, NumberOfModes, and against the previous step and the
@@ -131,6 +131,22 @@ public:
   vtkGetMacro(SampleRate, double);
   ///@}
 
+  ///@{
+  /// The instrument every step's modes sound as, as in Ray Sonification (Filters/Core/Timbre.h):
+  /// SINE (default), HARMONIC, BAR, BELL. The markers and the alarm earcon stay sine, so they
+  /// stay distinct from the field's notes. Field data Timbre and GMProgram on output 0 record it.
+  /// Like any property, changing it re-runs the sweep over the time steps (no step is cached).
+  enum Timbres
+  {
+    SINE = 0,
+    HARMONIC = 1,
+    BAR = 2,
+    BELL = 3
+  };
+  vtkSetClampMacro(Timbre, int, SINE, BELL);
+  vtkGetMacro(Timbre, int);
+  ///@}
+
   /// Space-separated %.17g times of the steps with Alarm 1 ("" when none), for the dock.
   const char* GetAlarmTimesText();
 
@@ -172,6 +188,7 @@ private:
   int AlarmChangedModes = 1;
   int AlarmAgainst = PREVIOUS_STEP;
   double SampleRate = 48000.0;
+  int Timbre = SINE;
   int NumberOfSweeps = 0;
 
   struct Internals;

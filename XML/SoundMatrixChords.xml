@@ -10,14 +10,15 @@
         sounds once (a doubled key is not louder: every note has the amplitude Note Amplitude),
         at most Voice Limit keys sound, and with Hold Notes a key kept by the same ray over
         consecutive columns is one note lasting those columns. Pitch: equal temperament from
-        the A4 the matrix records (MIDI_A4Frequency). The notes are the same decaying sine modes
-        as Ray Sonification's, with its envelopes and normalisation.
-        Outputs: 0 the audio (a table: Time and Mono, field data SampleRate; save it as .wav or
+        the A4 the matrix records (MIDI_A4Frequency). The notes are the same modes as Ray
+        Sonification's (decaying sines, or the partials of another Timbre), with its envelopes
+        and normalisation.
+        Outputs: 0 the audio (a table: Time and Mono, field data SampleRate, Timbre, GMProgram; save it as .wav or
         play it with the AudioPlayer); 1 the chords (a table, one row per column: Column,
         Onset, Duration, NumberOfNotes, Keys, Notes, Rays); 2 the notes as a mode table in
         Ray Sonification's layout (RayIndex, Distance, Length, Onset, Duration, ScaleDegree,
-        MIDIKey, Frequency, Amplitude, Note): save it as .mid for a MIDI file with a track per
-        ray. Errors: no MIDIKey point array, an empty ray choice, a silent matrix; a one-row
+        MIDIKey, Frequency, Amplitude, Note, GMProgram): save it as .mid for a MIDI file with a
+        track per ray and the Timbre's program. Errors: no MIDIKey point array, an empty ray choice, a silent matrix; a one-row
         matrix is a warning (a melody, not a chord).
       </Documentation>
 
@@ -137,6 +138,29 @@
           any positive rate. Notes at or above half of it are left out with a warning.
         </Documentation>
       </DoubleVectorProperty>
+      <!-- Advanced: the panel shows at most 12 rows by default (Python.PropertyPanels). -->
+      <IntVectorProperty name="Timbre" panel_visibility="advanced" command="SetTimbre" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Sine"/>
+          <Entry value="1" text="Harmonic (organ)"/>
+          <Entry value="2" text="Bar (glockenspiel)"/>
+          <Entry value="3" text="Bell"/>
+        </EnumerationDomain>
+        <Documentation>
+          The instrument every note sounds as, as in Ray Sonification: a list of partials
+          (frequency ratio, relative amplitude, extra decay). Sine (default): the paper's
+          decaying sine. Harmonic: an organ-like tone, 6 harmonics of amplitude 1/n, the higher
+          ones decaying faster. Bar: a struck free-free bar (ratios 1, 2.756, 5.404, 8.933,
+          13.34 after Fletcher and Rossing, section 2.15), as a glockenspiel. Bell: a tuned
+          church bell's hum, prime, tierce, quint, nominal, deciem and duodeciem (0.5, 1, 1.2,
+          1.5, 2, 2.5, 3 after Rossing and Perrin 1987). A note's peak stays that of the sine;
+          partials at or above the Nyquist frequency are left out (with a warning). The audio
+          table records it as field data Timbre and GMProgram (General MIDI, 0-based: Sine 0
+          Acoustic Grand Piano, Harmonic 19 Church Organ, Bar 9 Glockenspiel, Bell 14 Tubular
+          Bells), the note table (output 2) as a GMProgram column, which the
+          MIDI File Writer writes.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Envelope" panel_visibility="advanced" command="SetEnvelope" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Exponential In Time"/>
@@ -202,6 +226,7 @@
         <Property name="NoteAmplitude"/>
       </PropertyGroup>
       <PropertyGroup label="Synthesis">
+        <Property name="Timbre"/>
         <Property name="Envelope"/>
         <Property name="DecayLevel"/>
         <Property name="Attack"/>

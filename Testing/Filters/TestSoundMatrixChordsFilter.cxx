@@ -30,7 +30,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -388,4 +390,115 @@ TEST(SoundMatrixChordsFilter, BadInputGetsAClearMessage)
   EXPECT_TRUE(log->HasWarning("no MIDI_A4Frequency")) << log->All();
   EXPECT_TRUE(log->Errors.empty()) << log->All();
   EXPECT_EQ(vtkTable::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfRows(), 5 * 48000);
+}
+
+namespace
+{
+// FNV-1a over the bits of every sample: equal hashes mean sample-identical audio.
+std::uint64_t SampleHash(vtkFloatArray* samples)
+{
+  std::uint64_t hash = 14695981039346656037ull;
+  for (vtkIdType i = 0; samples && i < samples->GetNumberOfTuples(); ++i)
+  {
+    const float value = samples->GetValue(i);
+    unsigned char bytes[sizeof value];
+    std::memcpy(bytes, &value, sizeof value);
+    for (const unsigned char b : bytes)
+      hash = (hash ^ b) * 1099511628211ull;
+  }
+  return hash;
+}
+} // namespace
+
+// Issue 16: the Timbre property must leave the default sound alone. The default chords' audio
+// against its hash measured on the code before the property existed (commit 6d7a343, this
+// Debian bookworm x86-64 build and its libm): any change of a single sample bit fails.
+TEST(SoundMatrixChordsFilter, DefaultAudioIsSampleIdenticalToBeforeTheTimbre)
+{
+  Chords s;
+  s.Filter->Update();
+  ASSERT_TRUE(s.Log->Errors.empty()) << s.Log->All();
+  auto* mono = vtkFloatArray::SafeDownCast(s.Audio()->GetColumnByName("Mono"));
+  ASSERT_NE(mono, nullptr);
+  const std::uint64_t hash = SampleHash(mono);
+  std::printf("default chords hash %llu\n", static_cast<unsigned long long>(hash));
+  EXPECT_EQ(hash, 8206988443171508329ull);
+}
+
+// Issue 16: the Timbre on the chords. Ray 0 alone holds F4 over columns 6 and 7 (3 s to 4 s);
+// with Bell the FFT of the window of OneFramesSpectrumHasExactlyItsChordsFrequencies shows
+// every Bell partial (hum 0.5, prime 1, tierce 1.2, quint 1.5, nominal 2, deciem 2.5,
+// duodeciem 3 times F4, Filters/Core/Timbre.cxx) within 1 cent, as Testing/Core's Timbre tests
+// ask (the same interpolated-peak argument as above: each partial is a real envelope times a
+// sine, its neighbours >= 70 Hz, 45 bins, away). The audio records Timbre Bell and GMProgram
+// 14, the note table a GMProgram column of 14, and the MIDI file's Program Change is 14.
+TEST(SoundMatrixChordsFilter, ABellNoteHasTheBellsPartialsAndItsProgram)
+{
+  Chords s;
+  s.Filter->SetRaySelection(vtkSoundMatrixChords::RAY_LIST);
+  s.Filter->SetRayList("0");
+  EXPECT_EQ(s.Filter->GetTimbre(), vtkSoundMatrixChords::SINE);
+  s.Filter->SetTimbre(vtkSoundMatrixChords::BELL);
+  s.Filter->Update();
+  ASSERT_TRUE(s.Log->Errors.empty()) << s.Log->All();
+  ASSERT_EQ(Keys(s.Table(), 6), (std::vector<int>{ 65 }));
+  ASSERT_EQ(Keys(s.Table(), 7), (std::vector<int>{ 65 }));
+  auto* mono = vtkFloatArray::SafeDownCast(s.Audio()->GetColumnByName("Mono"));
+  ASSERT_NE(mono, nullptr);
+  const std::vector<float> x(mono->GetPointer(0), mono->GetPointer(0) + mono->GetNumberOfTuples());
+  const double rate = 48000.0;
+  const auto peaks = Peaks(x, static_cast<std::size_t>(3.34 * rate), static_cast<std::size_t>(4.0 * rate), rate, 20.0, 6000.0);
+  const double f4 = sonicvolume::EqualTemperedHz(65, 440.0);
+  double worstCents = 0.0, weakest = 0.0;
+  for (const double ratio : { 0.5, 1.0, 1.2, 1.5, 2.0, 2.5, 3.0 })
+  {
+    double bestCents = 1e9, level = -1e9;
+    for (const auto& pk : peaks)
+    {
+      const double cents = 1200.0 * std::log2(pk.first / (ratio * f4));
+      if (std::fabs(cents) < std::fabs(bestCents))
+      {
+        bestCents = cents;
+        level = pk.second;
+      }
+    }
+    EXPECT_LT(std::fabs(bestCents), 1.0) << "Bell partial " << ratio << " x F4";
+    // A partial, not a sidelobe or the noise floor: the weakest Bell partial in this window
+    // (duodeciem, amplitude 0.25 decaying 2/s faster than the nominal) is about -24 dB.
+    EXPECT_GT(level, -40.0) << "Bell partial " << ratio << " x F4";
+    worstCents = std::max(worstCents, std::fabs(bestCents));
+    weakest = std::min(weakest, level);
+  }
+  std::printf("Bell chord note: partials within %.4f cents, the weakest at %.1f dB\n", worstCents, weakest);
+
+  vtkFieldData* fd = s.Audio()->GetFieldData();
+  ASSERT_NE(fd->GetAbstractArray("Timbre"), nullptr);
+  EXPECT_EQ(fd->GetAbstractArray("Timbre")->GetVariantValue(0).ToString(), "Bell");
+  ASSERT_NE(fd->GetAbstractArray("GMProgram"), nullptr);
+  EXPECT_EQ(fd->GetAbstractArray("GMProgram")->GetVariantValue(0).ToInt(), 14);
+  const std::vector<double> programs = Values(s.Modes(), "GMProgram");
+  EXPECT_EQ(programs.size(), static_cast<std::size_t>(s.Modes()->GetNumberOfRows()));
+  EXPECT_TRUE(!programs.empty() && std::all_of(programs.begin(), programs.end(), [](double p) { return p == 14.0; }));
+
+  vtkNew<vtkMIDIFileWriter> writer;
+  writer->SetInputConnection(s.Filter->GetOutputPort(2));
+  const std::string path = std::string(SONIC_CHORDS_TMP) + "/bell-chords.mid";
+  std::remove(path.c_str());
+  writer->SetFileName(path.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  std::ifstream file(path, std::ios::binary);
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  // Program Change events (status 0xC0-0xCF after a delta time of 0) and their program.
+  std::set<int> changes;
+  for (std::size_t i = 22; i + 2 < bytes.size(); ++i)
+    if (bytes[i] == 0 && (bytes[i + 1] & 0xF0) == 0xC0 && bytes[i + 2] < 0x80)
+      changes.insert(bytes[i + 2]);
+  EXPECT_EQ(changes, (std::set<int>{ 14 }));
+
+  // Back to Sine: the default's samples again (the Timbre leaves nothing behind).
+  s.Filter->SetTimbre(vtkSoundMatrixChords::SINE);
+  s.Filter->SetRaySelection(vtkSoundMatrixChords::ALL_RAYS);
+  s.Filter->Update();
+  EXPECT_EQ(SampleHash(vtkFloatArray::SafeDownCast(s.Audio()->GetColumnByName("Mono"))), 8206988443171508329ull);
+  EXPECT_EQ(s.Audio()->GetFieldData()->GetAbstractArray("Timbre")->GetVariantValue(0).ToString(), "Sine");
 }

@@ -29,7 +29,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <vector>
@@ -394,4 +396,134 @@ TEST(TemporalSonification, BadInputsGiveClearMessages)
     t.Filter->Update();
     EXPECT_TRUE(t.Log->HasError("no scalar array")) << t.Log->All();
   }
+}
+
+namespace
+{
+// FNV-1a over the bits of every sample: equal hashes mean sample-identical audio.
+std::uint64_t SampleHash(vtkFloatArray* samples)
+{
+  std::uint64_t hash = 14695981039346656037ull;
+  for (vtkIdType i = 0; samples && i < samples->GetNumberOfTuples(); ++i)
+  {
+    const float value = samples->GetValue(i);
+    unsigned char bytes[sizeof value];
+    std::memcpy(bytes, &value, sizeof value);
+    for (const unsigned char b : bytes)
+    {
+      hash = (hash ^ b) * 1099511628211ull;
+    }
+  }
+  return hash;
+}
+
+// The drifting field of ExpectAgreementWithRaySonification: several notes per step and alarms,
+// so the sequence holds scans, ticks and earcons.
+void DriftingField(Temporal& t)
+{
+  t.Source->Value = [](double x, int step) { return std::sin(0.6 * x + 0.35 * step) + 0.05 * x; };
+}
+
+vtkFloatArray* Mono(vtkTable* audio)
+{
+  return vtkFloatArray::SafeDownCast(audio->GetColumnByName("Mono"));
+}
+} // namespace
+
+// Issue 16: the Timbre property must leave the default sound alone. The whole default
+// sequence (scans, ticks and earcons) against its hash measured on the code before the
+// property existed (commit 6d7a343, this Debian bookworm x86-64 build and its libm): any
+// change of a single sample bit fails.
+TEST(TemporalSonification, DefaultSequenceIsSampleIdenticalToBeforeTheTimbre)
+{
+  Temporal t;
+  DriftingField(t);
+  t.Filter->Update();
+  ASSERT_TRUE(t.Log->Errors.empty()) << t.Log->All();
+  ASSERT_GT(t.Number("Alarm", 1) + t.Number("Alarm", 2) + t.Number("Alarm", 3), 0.0)
+    << "the sequence should hold earcons";
+  const std::uint64_t hash = SampleHash(Mono(t.Audio()));
+  std::printf("default temporal sequence hash %llu\n", static_cast<unsigned long long>(hash));
+  EXPECT_EQ(hash, 18403785743952776742ull);
+}
+
+namespace
+{
+std::string FieldText(vtkTable* table, const char* name)
+{
+  vtkAbstractArray* a = table->GetFieldData()->GetAbstractArray(name);
+  return a ? a->GetVariantValue(0).ToString() : "(none)";
+}
+} // namespace
+
+// Issue 16: the Timbre sounds in every step, not in the markers. With Bell, each slot's scan
+// is Ray Sonification's Bell audio of that step alone, sample for sample (tolerance 0: the same
+// core modes and synthesis; Ray Sonification's Bell partials are checked by FFT in
+// Python.Timbre and Filters.Timbre*, Temporal Sonification's own in Python.Timbre too), and each
+// slot's marker (tick or earcon, the first 0.2 s) is the Sine sequence's, sample for sample:
+// the cues stay sine, distinct from the field's notes. The audio records Timbre and GMProgram.
+// A Timbre change re-runs the sweep, as any property does (the filter caches no step).
+TEST(TemporalSonification, TimbreSoundsInEveryStepAndTheMarkersStaySine)
+{
+  Temporal sine;
+  DriftingField(sine);
+  sine.Filter->Update();
+  ASSERT_TRUE(sine.Log->Errors.empty()) << sine.Log->All();
+  EXPECT_EQ(FieldText(sine.Audio(), "Timbre"), "Sine");
+  EXPECT_EQ(FieldText(sine.Audio(), "GMProgram"), "0");
+  vtkFloatArray* sineMono = Mono(sine.Audio());
+  ASSERT_NE(sineMono, nullptr);
+
+  Temporal bell;
+  DriftingField(bell);
+  EXPECT_EQ(bell.Filter->GetTimbre(), vtkTemporalSonification::SINE);
+  bell.Filter->Update();
+  const int executions = bell.Source->Executions;
+  bell.Filter->SetTimbre(vtkTemporalSonification::BELL);
+  bell.Filter->Update();
+  ASSERT_TRUE(bell.Log->Errors.empty()) << bell.Log->All();
+  EXPECT_EQ(bell.Filter->GetNumberOfSweeps(), 2);
+  EXPECT_EQ(bell.Source->Executions, 2 * executions) << "a Timbre change re-reads every step";
+  EXPECT_EQ(FieldText(bell.Audio(), "Timbre"), "Bell");
+  EXPECT_EQ(FieldText(bell.Audio(), "GMProgram"), "14");
+  vtkFloatArray* bellMono = Mono(bell.Audio());
+  ASSERT_NE(bellMono, nullptr);
+  ASSERT_EQ(bellMono->GetNumberOfTuples(), sineMono->GetNumberOfTuples());
+
+  vtkNew<vtkRaySonification> ray;
+  ray->SetInputConnection(bell.Source->GetOutputPort());
+  ray->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+  ray->SetPoint1(0.0, 1.0, 1.0);
+  ray->SetPoint2(10.0, 1.0, 1.0);
+  ray->SetTotalDuration(0.8); // the scan's share of each 1 s slot
+  ray->SetTimbre(vtkRaySonification::BELL);
+  int alarms = 0;
+  double scanDifference = 0.0; // Bell against Sine in the scans: the Timbre did change them
+  for (int s = 0; s < 8; ++s)
+  {
+    alarms += static_cast<int>(bell.Number("Alarm", s));
+    const vtkIdType slot = 48000 * s, scanStart = slot + 9600;
+    double markerWorst = 0.0;
+    for (vtkIdType k = slot; k < scanStart; ++k)
+    {
+      markerWorst = std::max(markerWorst, std::abs(double(bellMono->GetValue(k)) - sineMono->GetValue(k)));
+    }
+    EXPECT_EQ(markerWorst, 0.0) << "marker of step " << s;
+    ray->UpdateTimeStep(TemporalField::TimeOf(s));
+    vtkFloatArray* rayMono = Mono(vtkTable::SafeDownCast(ray->GetOutputDataObject(0)));
+    ASSERT_NE(rayMono, nullptr);
+    const vtkIdType n = std::min<vtkIdType>(rayMono->GetNumberOfTuples(), 48000 * (s + 1) - scanStart);
+    EXPECT_GE(n, 38400 - 1);
+    double scanWorst = 0.0;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      scanWorst = std::max(scanWorst, std::abs(double(bellMono->GetValue(scanStart + k)) - rayMono->GetValue(k)));
+      scanDifference = std::max(scanDifference, std::abs(double(bellMono->GetValue(scanStart + k)) - sineMono->GetValue(scanStart + k)));
+    }
+    EXPECT_EQ(scanWorst, 0.0) << "scan of step " << s;
+  }
+  EXPECT_GT(alarms, 0) << "some markers should be earcons";
+  // The partials of a Bell differ from a sine by far more than rounding: 0.05 of full scale
+  // is a loose floor (the notes peak near 0.9).
+  EXPECT_GT(scanDifference, 0.05);
 }

@@ -1,6 +1,5 @@
-// The mode lists and settings whose Sine synthesis TestTimbre compares, bit for bit, with
-// hashes recorded from the synthesiser as it was before timbres existed (commit 614f855):
-// the default timbre must not change a single sample. Varied on purpose: every envelope,
+// The mode lists and settings on which TestTimbre compares the synthesis with the default
+// timbre against the Sine preset and the presets' partials one by one. Varied on purpose: every envelope,
 // both normalisations, two rates, overlapping and unsorted modes, short modes (shortened
 // attack), a silent mode, a mode above Nyquist, and a mode running past the buffer's end.
 #ifndef SonicVolume_SineReferenceModes_h
@@ -8,8 +7,6 @@
 
 #include "ModalSynth.h"
 
-#include <cstdint>
-#include <cstring>
 #include <vector>
 
 namespace sonicvolume
@@ -46,8 +43,7 @@ struct Case
   double rate;
   SynthParameters::Envelope envelope;
   SynthParameters::Normalization normalization;
-  double scale;      // of the amplitudes (Modes)
-  std::uint64_t hash; // FNV-1a of the samples' float bits (Hash), recorded before timbres
+  double scale; // of the amplitudes (Modes)
 };
 
 constexpr double TotalDuration = 2.6; // the last mode runs past the end
@@ -59,21 +55,6 @@ inline SynthParameters Parameters(const Case& c)
   p.envelope = c.envelope;
   p.normalization = c.normalization;
   return p;
-}
-
-inline std::uint64_t Hash(const std::vector<float>& samples)
-{
-  std::uint64_t h = 1469598103934665603ULL;
-  for (float x : samples)
-  {
-    std::uint32_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    for (int b = 0; b < 4; ++b)
-    {
-      h = (h ^ ((bits >> (8 * b)) & 0xFFu)) * 1099511628211ULL;
-    }
-  }
-  return h;
 }
 
 } // namespace sine_reference

@@ -1,5 +1,4 @@
-// Core tests of the timbres (Timbre.h, issue 16): the default Sine reproduces the synthesis as
-// it was before timbres, bit for bit; every preset's partials are found by FFT within 1 cent
+// Core tests of the timbres (Timbre.h, issue 16): the default synthesis is the Sine preset; every preset's partials are found by FFT within 1 cent
 // with the amplitudes the model predicts; partials at or above Nyquist are left out and
 // counted; bad timbres are refused. Plain C++17, GoogleTest and the core's FFT; no VTK.
 #include "ModalSynth.h"
@@ -36,33 +35,36 @@ std::vector<float> Render(const std::vector<Mode>& modes, double total, const Sy
   return samples;
 }
 
-TEST(Timbre, SineIsBitIdenticalToTheSynthesisBeforeTimbres)
+// The default synthesis is the Sine preset, sample for sample, on every envelope, both
+// normalisations and two rates. (That the sine synthesis itself follows the paper's formulas is
+// TestModalSynth's job, against closed forms; that it did not change with timbres, the demo's
+// sha256 list.)
+TEST(Timbre, SinePresetIsTheDefaultSynthesis)
 {
   using sine_reference::Case;
-  // Hashes printed by the synthesiser of commit 614f855 (before timbres) for these cases.
   const Case cases[] = {
-    { 48000, SynthParameters::ExponentialInTime, SynthParameters::Peak, 1.00, 0x34bdaf01b8b08a88ULL },
-    { 48000, SynthParameters::ExponentialInTime, SynthParameters::Limit, 0.25, 0xea4f19d7746693eaULL },
-    { 48000, SynthParameters::NonOverlapping, SynthParameters::Peak, 1.00, 0x3739d797a37ff6cfULL },
-    { 48000, SynthParameters::NonOverlapping, SynthParameters::Limit, 0.25, 0x6badf156864fa800ULL },
-    { 48000, SynthParameters::Paper, SynthParameters::Peak, 1.00, 0x2b39e81a128b655eULL },
-    { 48000, SynthParameters::Paper, SynthParameters::Limit, 0.25, 0x7ea4677df6428229ULL },
-    { 44100, SynthParameters::ExponentialInTime, SynthParameters::Peak, 1.00, 0x9d81bf60b7269cbfULL },
-    { 44100, SynthParameters::ExponentialInTime, SynthParameters::Limit, 0.25, 0x8107e58cebfb4580ULL },
-    { 44100, SynthParameters::NonOverlapping, SynthParameters::Peak, 1.00, 0xc514bfebfb7e438eULL },
-    { 44100, SynthParameters::NonOverlapping, SynthParameters::Limit, 0.25, 0x141febc20ef2ad58ULL },
-    { 44100, SynthParameters::Paper, SynthParameters::Peak, 1.00, 0xe00940b9414f2a61ULL },
-    { 44100, SynthParameters::Paper, SynthParameters::Limit, 0.25, 0xe2b18413cf28c76aULL },
+    { 48000, SynthParameters::ExponentialInTime, SynthParameters::Peak, 1.00 },
+    { 48000, SynthParameters::ExponentialInTime, SynthParameters::Limit, 0.25 },
+    { 48000, SynthParameters::NonOverlapping, SynthParameters::Peak, 1.00 },
+    { 48000, SynthParameters::NonOverlapping, SynthParameters::Limit, 0.25 },
+    { 48000, SynthParameters::Paper, SynthParameters::Peak, 1.00 },
+    { 48000, SynthParameters::Paper, SynthParameters::Limit, 0.25 },
+    { 44100, SynthParameters::ExponentialInTime, SynthParameters::Peak, 1.00 },
+    { 44100, SynthParameters::ExponentialInTime, SynthParameters::Limit, 0.25 },
+    { 44100, SynthParameters::NonOverlapping, SynthParameters::Peak, 1.00 },
+    { 44100, SynthParameters::NonOverlapping, SynthParameters::Limit, 0.25 },
+    { 44100, SynthParameters::Paper, SynthParameters::Peak, 1.00 },
+    { 44100, SynthParameters::Paper, SynthParameters::Limit, 0.25 },
   };
   for (const Case& c : cases)
   {
     SynthParameters p = sine_reference::Parameters(c);
     const std::vector<Mode> modes = sine_reference::Modes(c.scale);
     const std::vector<float> byDefault = Render(modes, sine_reference::TotalDuration, p);
-    EXPECT_EQ(sine_reference::Hash(byDefault), c.hash)
-      << "rate " << c.rate << " envelope " << c.envelope << " normalisation " << c.normalization;
+    ASSERT_FALSE(byDefault.empty());
     p.timbre = MakeTimbre(Timbre::Sine); // the preset is the default, sample for sample
-    EXPECT_TRUE(Render(modes, sine_reference::TotalDuration, p) == byDefault);
+    EXPECT_TRUE(Render(modes, sine_reference::TotalDuration, p) == byDefault)
+      << "rate " << c.rate << " envelope " << c.envelope << " normalisation " << c.normalization;
   }
 }
 

@@ -400,23 +400,6 @@ TEST(TemporalSonification, BadInputsGiveClearMessages)
 
 namespace
 {
-// FNV-1a over the bits of every sample: equal hashes mean sample-identical audio.
-std::uint64_t SampleHash(vtkFloatArray* samples)
-{
-  std::uint64_t hash = 14695981039346656037ull;
-  for (vtkIdType i = 0; samples && i < samples->GetNumberOfTuples(); ++i)
-  {
-    const float value = samples->GetValue(i);
-    unsigned char bytes[sizeof value];
-    std::memcpy(bytes, &value, sizeof value);
-    for (const unsigned char b : bytes)
-    {
-      hash = (hash ^ b) * 1099511628211ull;
-    }
-  }
-  return hash;
-}
-
 // The drifting field of ExpectAgreementWithRaySonification: several notes per step and alarms,
 // so the sequence holds scans, ticks and earcons.
 void DriftingField(Temporal& t)
@@ -429,23 +412,6 @@ vtkFloatArray* Mono(vtkTable* audio)
   return vtkFloatArray::SafeDownCast(audio->GetColumnByName("Mono"));
 }
 } // namespace
-
-// Issue 16: the Timbre property must leave the default sound alone. The whole default
-// sequence (scans, ticks and earcons) against its hash measured on the code before the
-// property existed (commit 6d7a343, this Debian bookworm x86-64 build and its libm): any
-// change of a single sample bit fails.
-TEST(TemporalSonification, DefaultSequenceIsSampleIdenticalToBeforeTheTimbre)
-{
-  Temporal t;
-  DriftingField(t);
-  t.Filter->Update();
-  ASSERT_TRUE(t.Log->Errors.empty()) << t.Log->All();
-  ASSERT_GT(t.Number("Alarm", 1) + t.Number("Alarm", 2) + t.Number("Alarm", 3), 0.0)
-    << "the sequence should hold earcons";
-  const std::uint64_t hash = SampleHash(Mono(t.Audio()));
-  std::printf("default temporal sequence hash %llu\n", static_cast<unsigned long long>(hash));
-  EXPECT_EQ(hash, 18403785743952776742ull);
-}
 
 namespace
 {

@@ -106,12 +106,12 @@ StepScanSettings DefaultStepSettings(double seconds, double sampleRate)
   return settings;
 }
 
-bool ScanStep(vtkDataSet* input, vtkDataArray* array, int association, const MappingHolder& mapping,
-  const StepScanSettings& settings, vtkMultiProcessController* controller, StepSound& sound,
+bool MarchStep(vtkDataSet* input, vtkDataArray* array, int association, const MappingHolder& mapping,
+  const StepScanSettings& settings, vtkMultiProcessController* controller, StepMarch& march,
   bool& aborted, std::string& error, const ProgressCallback& progress)
 {
   aborted = false;
-  sound = StepSound();
+  march = StepMarch();
   const bool localEmpty = input->GetNumberOfPoints() == 0;
   int component = 0;
   if (array && !SelectComponent(mapping.Get(), array, component, error))
@@ -127,12 +127,12 @@ bool ScanStep(vtkDataSet* input, vtkDataArray* array, int association, const Map
   const std::string name = array && array->GetName() ? array->GetName() : "";
   if (source == MappingHolder::RangeSource::NoFiniteValue)
   {
-    sound.warnings.push_back("'" + name + "' has no finite value; the whole ray follows the "
+    march.warnings.push_back("'" + name + "' has no finite value; the whole ray follows the "
                                           "OutsideRange policy");
   }
   else if (source == MappingHolder::RangeSource::Data && range[0] == range[1])
   {
-    sound.warnings.push_back("'" + name + "' is constant (" + std::to_string(range[0]) +
+    march.warnings.push_back("'" + name + "' is constant (" + std::to_string(range[0]) +
       "): every point maps to the tonic; set a Custom Range to hear its value");
   }
   ScaleMapping scale;
@@ -153,7 +153,7 @@ bool ScanStep(vtkDataSet* input, vtkDataArray* array, int association, const Map
     association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
   if (settings.exactRequested && !exact && array)
   {
-    sound.warnings.push_back("exact crossings need image point data; marching at the fixed "
+    march.warnings.push_back("exact crossings need image point data; marching at the fixed "
                              "StepSize of " + std::to_string(settings.stepSize) + " instead");
   }
   GridField field;
@@ -196,14 +196,29 @@ bool ScanStep(vtkDataSet* input, vtkDataArray* array, int association, const Map
   }
   if (exact && !localEmpty && RayCrossesNonFinite(field, scan.Rays()[0]))
   {
-    sound.warnings.push_back("the ray crosses NaN or infinite values of '" + name +
+    march.warnings.push_back("the ray crosses NaN or infinite values of '" + name +
       "'; they follow the OutsideRange policy");
   }
-  sound.hit = scan.Rays()[0].hit;
-  if (controller && controller->GetLocalProcessId() != 0)
+  march.ray = scan.Rays()[0];
+  march.scale = scale;
+  return true;
+}
+
+bool SoundStep(const StepMarch& march, const StepScanSettings& settings, StepSound& sound,
+  std::string& error)
+{
+  sound = StepSound();
+  sound.hit = march.ray.hit;
+  sound.warnings = march.warnings;
+  RayScan scan;
+  scan.SetMapping(march.scale);
+  const double sweep[3] = { 0.0, 0.0, 0.0 };
+  if (!scan.SetParallelRays(march.ray.p1, march.ray.p2, sweep, 1, error))
   {
-    return true; // rank 0 holds the gathered areas and makes the sound
+    error = "Point1 and Point2 must be distinct finite points";
+    return false;
   }
+  scan.Rays()[0] = march.ray; // the marched areas, entry and exit
   if (!scan.BuildModes(settings.time, settings.amplitude, error) ||
     !scan.Synthesize(settings.synth, false, error))
   {

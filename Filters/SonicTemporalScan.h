@@ -7,6 +7,7 @@
 
 #include "ModalSynth.h"
 #include "RayScan.h"
+#include "ScaleMapping.h"
 #include "SonicMappingHolder.h"
 
 #include <string>
@@ -45,7 +46,17 @@ struct StepScanSettings
 /// `sampleRate`, bounded by Ray Sonification's default MaximumDuration (1200 s).
 StepScanSettings DefaultStepSettings(double seconds, double sampleRate);
 
-/// One step's result: its modes and mono audio (on the rank that gathers, rank 0, or the only
+/// One step's march, all its sound needs and nothing of its field: the ray (entry, exit, hit
+/// and modal areas; gathered on rank 0 under MPI) and the scale it was mapped with. Kept per step
+/// so that a change of the sound or the alarm re-sounds the steps without reading them again.
+struct StepMarch
+{
+  ScanRay ray;
+  ScaleMapping scale;
+  std::vector<std::string> warnings; // of the march (range, exact fallback, NaN crossings)
+};
+
+/// One step's sound: its modes and mono audio (on the rank that gathers, rank 0, or the only
 /// process), and what to warn about.
 struct StepSound
 {
@@ -55,13 +66,18 @@ struct StepSound
   std::vector<std::string> warnings;
 };
 
-/// Scans `input` (this rank's piece; `array` the chosen array of `association`, null on a rank
-/// without it) along the ray: range, mapping, exact or fixed-step march, gathers in parallel,
-/// then on the gathering rank the modes and the audio. False with `error`; `aborted` when the
-/// progress callback stopped it. A collective call under MPI.
-bool ScanStep(vtkDataSet* input, vtkDataArray* array, int association, const MappingHolder& mapping,
-  const StepScanSettings& settings, vtkMultiProcessController* controller, StepSound& sound,
+/// Marches `input` (this rank's piece; `array` the chosen array of `association`, null on a
+/// rank without it) along the ray: range, mapping, exact or fixed-step march, gathers in
+/// parallel. False with `error`; `aborted` when the progress callback stopped it. A collective
+/// call under MPI.
+bool MarchStep(vtkDataSet* input, vtkDataArray* array, int association, const MappingHolder& mapping,
+  const StepScanSettings& settings, vtkMultiProcessController* controller, StepMarch& march,
   bool& aborted, std::string& error, const ProgressCallback& progress);
+
+/// The modes and audio of a marched step with `settings`' time, amplitude and synthesis (on the
+/// gathering rank only: the other ranks hold no gathered areas). False with `error`.
+bool SoundStep(const StepMarch& march, const StepScanSettings& settings, StepSound& sound,
+  std::string& error);
 
 } // namespace adapter
 } // namespace sonicvolume

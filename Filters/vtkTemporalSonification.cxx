@@ -13,6 +13,9 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkDemandDrivenPipeline.h"
+#include "vtkExecutive.h"
+#include "vtkInformationExecutivePortKey.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIDIMapping.h"
@@ -32,8 +35,32 @@ vtkStandardNewMacro(vtkTemporalSonification);
 namespace
 {
 using sonicvolume::adapter::ParallelController;
+using sonicvolume::adapter::StepMarch;
 using sonicvolume::adapter::StepRow;
 using sonicvolume::adapter::StepSound;
+
+// What the cached marches depend on: the ray, the march, the mapping (scale and range, incl.
+// Range Over All Time Steps), the array selection, the upstream pipeline and its time steps.
+// Not the sound or alarm settings (TotalDuration, MarkerDuration, Timbre, SampleRate, the
+// alarm, ReferenceStep): a change of those only re-sounds the cached marches.
+struct MarchKey
+{
+  double point1[3] = { 0.0, 0.0, 0.0 };
+  double point2[3] = { 0.0, 0.0, 0.0 };
+  int marchMethod = 0;
+  double stepSize = 0.0;
+  vtkMTimeType mapping = 0;
+  vtkMTimeType arraySelection = 0;
+  vtkMTimeType upstream = 0;
+  std::vector<double> timeSteps;
+
+  bool operator==(const MarchKey& o) const
+  {
+    return std::equal(point1, point1 + 3, o.point1) && std::equal(point2, point2 + 3, o.point2) &&
+      marchMethod == o.marchMethod && stepSize == o.stepSize && mapping == o.mapping &&
+      arraySelection == o.arraySelection && upstream == o.upstream && timeSteps == o.timeSteps;
+  }
+};
 
 // "0 1 5": the steps a warning concerns.
 std::string StepList(const std::vector<int>& steps)
@@ -45,6 +72,30 @@ std::string StepList(const std::vector<int>& steps)
   }
   return list;
 }
+// The key of the pipeline as it stands now (before the upstream executes).
+MarchKey CurrentMarchKey(
+  vtkTemporalSonification* self, vtkInformation* inInfo, const std::vector<double>& timeSteps)
+{
+  MarchKey key;
+  self->GetPoint1(key.point1);
+  self->GetPoint2(key.point2);
+  key.marchMethod = self->GetMarchMethod();
+  key.stepSize = self->GetStepSize();
+  key.mapping = self->GetMapping()->GetMTime();
+  key.arraySelection = self->GetInputArrayInformation(0)->GetMTime();
+  // The producer's pipeline MTime: any change upstream (a reader's file, a source's property),
+  // known here before the upstream executes.
+  vtkExecutive* producer = nullptr;
+  int port = 0;
+  vtkExecutive::PRODUCER()->Get(inInfo, producer, port);
+  if (vtkDemandDrivenPipeline* ddp = vtkDemandDrivenPipeline::SafeDownCast(producer))
+  {
+    key.upstream = ddp->GetPipelineMTime();
+  }
+  key.timeSteps = timeSteps;
+  return key;
+}
+
 } // namespace
 
 struct vtkTemporalSonification::Internals
@@ -52,7 +103,13 @@ struct vtkTemporalSonification::Internals
   std::vector<double> TimeSteps; // the input's, empty when it has none
   int CurrentStep = 0;           // the step the sweep scans next
   std::vector<double> StepTimes; // of the steps scanned so far in this sweep
-  std::vector<StepSound> Sounds;
+  std::vector<StepMarch> Marches; // of the steps marched so far; the cache once complete
+  bool Sweeping = false;          // between the sweep's first RequestUpdateExtent and its end
+  bool Resound = false;           // this update re-sounds the cache instead of sweeping
+  bool CacheValid = false;        // Marches and StepTimes hold a complete sweep made with CachedKey
+  MarchKey PendingKey;            // of the sweep under way
+  MarchKey CachedKey;
+  std::vector<StepSound> Sounds; // while the outputs are made
   sonicvolume::SequenceLayout Layout;
   std::vector<int> MissedSteps; // steps the ray missed, for one warning per sweep
   // Each step's warnings, gathered by text so that one warning names every step it concerns.
@@ -141,6 +198,7 @@ int vtkTemporalSonification::RequestInformation(
 {
   Internals& internal = *this->Internal;
   internal.CurrentStep = 0;
+  internal.Sweeping = false;
   internal.TimeSteps.clear();
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   if (inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
@@ -165,8 +223,33 @@ int vtkTemporalSonification::RequestInformation(
 int vtkTemporalSonification::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  Internals& internal = *this->Internal;
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (!internal.Sweeping)
+  {
+    // A new update: re-sound the cached marches when nothing they depend on changed.
+    const MarchKey key = CurrentMarchKey(this, inInfo, internal.TimeSteps);
+    internal.Resound = internal.CacheValid && key == internal.CachedKey;
+    if (!internal.Resound)
+    {
+      internal.Sweeping = true;
+      internal.CacheValid = false;
+      internal.PendingKey = key;
+    }
+  }
+  if (internal.Resound)
+  {
+    // No sweep: keep the input at the step it holds, so the upstream does not execute for the
+    // animation time the executive copied from the output request.
+    vtkDataObject* held = inInfo->Get(vtkDataObject::DATA_OBJECT());
+    if (held && held->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+    {
+      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(),
+        held->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
+    }
+    return 1;
+  }
   // The step the sweep scans next (the piece request keeps the executive's default).
-  const Internals& internal = *this->Internal;
   if (!internal.TimeSteps.empty())
   {
     const int last = static_cast<int>(internal.TimeSteps.size()) - 1;
@@ -185,6 +268,7 @@ void vtkTemporalSonification::StopSweep(vtkInformation* request)
 {
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   this->Internal->CurrentStep = 0;
+  this->Internal->Sweeping = false;
 }
 
 bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector)
@@ -232,11 +316,11 @@ bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector
     this->UpdateProgress((step + done) / steps);
     return !this->GetAbortExecute();
   };
-  StepSound sound;
+  StepMarch march;
   bool aborted = false;
   std::string error;
-  if (!sonicvolume::adapter::ScanStep(input, array, association, *this->Mapping, settings,
-        controller, sound, aborted, error, progress))
+  if (!sonicvolume::adapter::MarchStep(input, array, association, *this->Mapping, settings,
+        controller, march, aborted, error, progress))
   {
     if (!aborted)
     {
@@ -244,28 +328,86 @@ bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector
     }
     return false;
   }
-  for (const std::string& warning : sound.warnings)
-  {
-    auto same = std::find_if(internal.Warnings.begin(), internal.Warnings.end(),
-      [&warning](const auto& entry) { return entry.first == warning; });
-    if (same == internal.Warnings.end())
-    {
-      internal.Warnings.emplace_back(warning, std::vector<int>());
-      same = internal.Warnings.end() - 1;
-    }
-    same->second.push_back(step);
-  }
-  if (!sound.hit)
-  {
-    internal.MissedSteps.push_back(step);
-  }
   vtkInformation* dataInfo = input->GetInformation();
   const double time = dataInfo->Has(vtkDataObject::DATA_TIME_STEP())
     ? dataInfo->Get(vtkDataObject::DATA_TIME_STEP())
     : (internal.TimeSteps.empty() ? 0.0 : internal.TimeSteps[step]);
   internal.StepTimes.push_back(time);
-  internal.Sounds.push_back(std::move(sound));
+  internal.Marches.push_back(std::move(march));
   return true;
+}
+
+bool vtkTemporalSonification::PlanLayout()
+{
+  std::string error;
+  if (!(this->SampleRate > 0.0) || !std::isfinite(this->SampleRate))
+  {
+    error = "SampleRate must be positive";
+  }
+  if (!error.empty() || !sonicvolume::PlanSequence(this->Internal->NumberOfSteps(),
+                          this->TotalDuration, this->MarkerDuration, this->Internal->Layout, error))
+  {
+    vtkErrorMacro("Temporal Sonification: " << error << ".");
+    return false;
+  }
+  return true;
+}
+
+bool vtkTemporalSonification::SoundMarches(vtkInformationVector* outputVector)
+{
+  Internals& internal = *this->Internal;
+  if (!this->PlanLayout())
+  {
+    return false;
+  }
+  vtkMultiProcessController* controller = ParallelController();
+  const bool gathersHere = !controller || controller->GetLocalProcessId() == 0;
+  sonicvolume::adapter::StepScanSettings settings =
+    sonicvolume::adapter::DefaultStepSettings(internal.Layout.scan, this->SampleRate);
+  settings.synth.timbre = sonicvolume::MakeTimbre(this->Timbre);
+  internal.Sounds.clear();
+  internal.MissedSteps.clear();
+  internal.Warnings.clear();
+  for (std::size_t step = 0; step < internal.Marches.size(); ++step)
+  {
+    StepSound sound;
+    std::string error;
+    if (!gathersHere)
+    {
+      // Only rank 0 holds the gathered areas; the others only report the march's warnings.
+      sound.hit = internal.Marches[step].ray.hit;
+      sound.warnings = internal.Marches[step].warnings;
+    }
+    else if (!sonicvolume::adapter::SoundStep(internal.Marches[step], settings, sound, error))
+    {
+      vtkErrorMacro("Temporal Sonification, step " << step << ": " << error << ".");
+      return false;
+    }
+    for (const std::string& warning : sound.warnings)
+    {
+      auto same = std::find_if(internal.Warnings.begin(), internal.Warnings.end(),
+        [&warning](const auto& entry) { return entry.first == warning; });
+      if (same == internal.Warnings.end())
+      {
+        internal.Warnings.emplace_back(warning, std::vector<int>());
+        same = internal.Warnings.end() - 1;
+      }
+      same->second.push_back(static_cast<int>(step));
+    }
+    if (!sound.hit)
+    {
+      internal.MissedSteps.push_back(static_cast<int>(step));
+    }
+    internal.Sounds.push_back(std::move(sound));
+  }
+  for (const auto& warning : internal.Warnings)
+  {
+    vtkWarningMacro("Temporal Sonification, step(s) " << StepList(warning.second) << ": "
+                                                      << warning.first << ".");
+  }
+  const bool finished = !gathersHere || this->FinishSweep(outputVector);
+  internal.Sounds.clear();
+  return finished;
 }
 
 bool vtkTemporalSonification::FinishSweep(vtkInformationVector* outputVector)
@@ -364,6 +506,13 @@ int vtkTemporalSonification::RequestData(
     this->StopSweep(request);
     return 0;
   }
+  if (internal.Resound)
+  {
+    // Only sound or alarm settings changed: the cached marches, no step read again.
+    internal.Resound = false;
+    internal.AlarmTimes.clear();
+    return this->SoundMarches(outputVector) ? 1 : 0;
+  }
   if (this->Mapping->TimeSweepInProgress())
   {
     // A visit of the range sweep over all time steps; the scan of every step follows it, the
@@ -382,21 +531,12 @@ int vtkTemporalSonification::RequestData(
   const int count = internal.NumberOfSteps();
   if (internal.CurrentStep == 0)
   {
-    // A new sweep.
+    // A new sweep (the layout checked first, so bad sound settings fail before any march).
     internal.StepTimes.clear();
-    internal.Sounds.clear();
-    internal.MissedSteps.clear();
-    internal.Warnings.clear();
+    internal.Marches.clear();
     internal.AlarmTimes.clear();
-    std::string error;
-    if (!(this->SampleRate > 0.0) || !std::isfinite(this->SampleRate))
+    if (!this->PlanLayout())
     {
-      error = "SampleRate must be positive";
-    }
-    if (!error.empty() || !sonicvolume::PlanSequence(count, this->TotalDuration,
-                            this->MarkerDuration, internal.Layout, error))
-    {
-      vtkErrorMacro("Temporal Sonification: " << error << ".");
       this->StopSweep(request);
       return 0;
     }
@@ -418,18 +558,13 @@ int vtkTemporalSonification::RequestData(
     return 1;
   }
   this->StopSweep(request);
-  for (const auto& warning : internal.Warnings)
-  {
-    vtkWarningMacro("Temporal Sonification, step(s) " << StepList(warning.second) << ": "
-                                                      << warning.first << ".");
-  }
-  const bool gathersHere = !controller || controller->GetLocalProcessId() == 0;
-  if (gathersHere && !this->FinishSweep(outputVector))
+  ++this->NumberOfSweeps;
+  internal.CachedKey = internal.PendingKey;
+  internal.CacheValid = true;
+  if (!this->SoundMarches(outputVector))
   {
     return 0;
   }
-  ++this->NumberOfSweeps;
-  internal.Sounds.clear();
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -135,7 +135,7 @@ public:
   /// The instrument every step's modes sound as, as in Ray Sonification (Filters/Core/Timbre.h):
   /// SINE (default), HARMONIC, BAR, BELL. The markers and the alarm earcon stay sine, so they
   /// stay distinct from the field's notes. Field data Timbre and GMProgram on output 0 record it.
-  /// Like any property, changing it re-runs the sweep over the time steps (no step is cached).
+  /// Changing it re-sounds the steps' cached marches without reading the steps again.
   enum Timbres
   {
     SINE = 0,
@@ -150,8 +150,8 @@ public:
   /// Space-separated %.17g times of the steps with Alarm 1 ("" when none), for the dock.
   const char* GetAlarmTimesText();
 
-  /// How many complete sweeps over the time steps ran (a test hook: a new animation time
-  /// must not start one).
+  /// How many complete sweeps over the time steps ran (a test hook: a new animation time, or a
+  /// change of only the sound or alarm settings, must not start one).
   vtkGetMacro(NumberOfSweeps, int);
 
   vtkMTimeType GetMTime() override;
@@ -173,6 +173,9 @@ private:
   void operator=(const vtkTemporalSonification&) = delete;
 
   bool ScanCurrentStep(vtkInformationVector** inputVector);
+  bool PlanLayout();
+  /// The outputs from the cached marches with the current sound and alarm settings.
+  bool SoundMarches(vtkInformationVector* outputVector);
   bool FinishSweep(vtkInformationVector* outputVector);
   void StopSweep(vtkInformation* request);
 

@@ -294,8 +294,12 @@ TEST(TemporalSonification, AnimationTimeDoesNotRerunTheSweep)
   }
   EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 1);
   EXPECT_EQ(t.Source->Executions, executions);
-  // A property change is a new sweep.
+  // A sound setting re-sounds the cached steps; a change of the ray is a new sweep.
   t.Filter->SetMarkerDuration(0.1);
+  t.Filter->Update();
+  EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 1);
+  EXPECT_EQ(t.Source->Executions, executions);
+  t.Filter->SetPoint2(9.0, 1.0, 1.0);
   t.Filter->Update();
   EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 2);
   EXPECT_EQ(t.Source->Executions, executions + 8);
@@ -428,7 +432,7 @@ std::string FieldText(vtkTable* table, const char* name)
 // Python.Timbre and Filters.Timbre*, Temporal Sonification's own in Python.Timbre too), and each
 // slot's marker (tick or earcon, the first 0.2 s) is the Sine sequence's, sample for sample:
 // the cues stay sine, distinct from the field's notes. The audio records Timbre and GMProgram.
-// A Timbre change re-runs the sweep, as any property does (the filter caches no step).
+// A Timbre change re-sounds the cached steps: no step is read again.
 TEST(TemporalSonification, TimbreSoundsInEveryStepAndTheMarkersStaySine)
 {
   Temporal sine;
@@ -448,8 +452,8 @@ TEST(TemporalSonification, TimbreSoundsInEveryStepAndTheMarkersStaySine)
   bell.Filter->SetTimbre(vtkTemporalSonification::BELL);
   bell.Filter->Update();
   ASSERT_TRUE(bell.Log->Errors.empty()) << bell.Log->All();
-  EXPECT_EQ(bell.Filter->GetNumberOfSweeps(), 2);
-  EXPECT_EQ(bell.Source->Executions, 2 * executions) << "a Timbre change re-reads every step";
+  EXPECT_EQ(bell.Filter->GetNumberOfSweeps(), 1);
+  EXPECT_EQ(bell.Source->Executions, executions) << "a Timbre change must not re-read a step";
   EXPECT_EQ(FieldText(bell.Audio(), "Timbre"), "Bell");
   EXPECT_EQ(FieldText(bell.Audio(), "GMProgram"), "14");
   vtkFloatArray* bellMono = Mono(bell.Audio());
@@ -492,4 +496,95 @@ TEST(TemporalSonification, TimbreSoundsInEveryStepAndTheMarkersStaySine)
   // The partials of a Bell differ from a sine by far more than rounding: 0.05 of full scale
   // is a loose floor (the notes peak near 0.9).
   EXPECT_GT(scanDifference, 0.05);
+}
+
+namespace
+{
+// Every cell of the steps table and every sample of the audio, exactly: a re-sounding runs the
+// same synthesis on the same marched areas as a fresh filter, so no tolerance is due.
+void ExpectSameOutputs(Temporal& a, Temporal& b)
+{
+  ASSERT_EQ(a.Steps()->GetNumberOfColumns(), b.Steps()->GetNumberOfColumns());
+  ASSERT_EQ(a.Steps()->GetNumberOfRows(), b.Steps()->GetNumberOfRows());
+  for (vtkIdType c = 0; c < a.Steps()->GetNumberOfColumns(); ++c)
+  {
+    vtkAbstractArray* x = a.Steps()->GetColumn(c);
+    vtkAbstractArray* y = b.Steps()->GetColumnByName(x->GetName());
+    ASSERT_NE(y, nullptr) << x->GetName();
+    for (vtkIdType r = 0; r < a.Steps()->GetNumberOfRows(); ++r)
+    {
+      EXPECT_EQ(x->GetVariantValue(r).ToString(), y->GetVariantValue(r).ToString())
+        << x->GetName() << " row " << r;
+    }
+  }
+  vtkFloatArray* monoA = Mono(a.Audio());
+  vtkFloatArray* monoB = Mono(b.Audio());
+  ASSERT_NE(monoA, nullptr);
+  ASSERT_NE(monoB, nullptr);
+  ASSERT_EQ(monoA->GetNumberOfValues(), monoB->GetNumberOfValues());
+  EXPECT_EQ(std::memcmp(monoA->GetPointer(0), monoB->GetPointer(0),
+              sizeof(float) * static_cast<std::size_t>(monoA->GetNumberOfValues())),
+    0);
+  EXPECT_EQ(FieldText(a.Audio(), "Timbre"), FieldText(b.Audio(), "Timbre"));
+  EXPECT_EQ(FieldText(a.Audio(), "SampleRate"), FieldText(b.Audio(), "SampleRate"));
+}
+} // namespace
+
+// The steps' marches are cached: a change of the alarm threshold, the total duration or the
+// timbre reads no step again and sweeps no more (source executions and NumberOfSweeps
+// unchanged), and gives exactly the outputs of a fresh filter with those settings; a change of
+// Point2 or of the mapping's scale sweeps again.
+TEST(TemporalSonification, SoundSettingsResoundTheCachedSteps)
+{
+  // Drifting steps (every step sounds different), the alarm on cents only: 230 cents at step 5
+  // alarms against 50 cents, not against 500.
+  auto base = [](Temporal& t) {
+    t.Source->Value = [](double x, int step) { return 0.2 * x + (step >= 5 ? 0.4 : 0.0); };
+    ContinuousMapping(t.Filter->GetMapping());
+    t.Filter->SetAlarmChangedModes(0);
+  };
+  using Change = std::function<void(vtkTemporalSonification*)>;
+  const std::vector<std::pair<const char*, Change>> changes = {
+    { "AlarmThresholdCents", [](vtkTemporalSonification* f) { f->SetAlarmThresholdCents(500.0); } },
+    { "TotalDuration", [](vtkTemporalSonification* f) { f->SetTotalDuration(6.0); } },
+    { "Timbre", [](vtkTemporalSonification* f) { f->SetTimbre(vtkTemporalSonification::BELL); } },
+  };
+  Temporal t;
+  base(t);
+  t.Filter->Update();
+  ASSERT_TRUE(t.Log->Errors.empty()) << t.Log->All();
+  ASSERT_EQ(t.Filter->GetNumberOfSweeps(), 1);
+  const int executions = t.Source->Executions;
+  EXPECT_STRNE(t.Filter->GetAlarmTimesText(), "") << "the threshold change must have an effect";
+  const vtkIdType samples = Mono(t.Audio())->GetNumberOfValues();
+  for (std::size_t k = 0; k < changes.size(); ++k)
+  {
+    SCOPED_TRACE(changes[k].first);
+    changes[k].second(t.Filter);
+    t.Filter->Update();
+    EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 1);
+    EXPECT_EQ(t.Source->Executions, executions);
+    Temporal fresh; // with every change so far
+    base(fresh);
+    for (std::size_t j = 0; j <= k; ++j)
+    {
+      changes[j].second(fresh.Filter);
+    }
+    fresh.Filter->Update();
+    ASSERT_TRUE(fresh.Log->Errors.empty()) << fresh.Log->All();
+    ExpectSameOutputs(t, fresh);
+  }
+  EXPECT_STREQ(t.Filter->GetAlarmTimesText(), "");
+  EXPECT_LT(Mono(t.Audio())->GetNumberOfValues(), samples); // 6 s instead of 8 s
+  EXPECT_TRUE(t.Log->Errors.empty()) << t.Log->All();
+
+  // The march parameters: the ray and the mapping sweep again over every step.
+  t.Filter->SetPoint2(9.0, 1.0, 1.0);
+  t.Filter->Update();
+  EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 2);
+  EXPECT_EQ(t.Source->Executions, executions + 8);
+  t.Filter->GetMapping()->SetScale(vtkMIDIMapping::NATURAL_MINOR);
+  t.Filter->Update();
+  EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 3);
+  EXPECT_EQ(t.Source->Executions, executions + 16);
 }

@@ -425,10 +425,10 @@ TEST(TimeRange, TemporalSonificationAlarmsOnlyOverAllSteps)
       EXPECT_EQ(alarms, 0);
       EXPECT_LT(cents->GetValue(DriftSource::Steps - 1), 1e-6); // round-off of shifted doubles
     }
-    // A change of the alarm alone re-runs the scan, not the range sweep.
+    // A change of the alarm alone re-sounds the cached steps: neither sweep runs again.
     temporal->SetAlarmThresholdCents(200);
     temporal->Update();
-    EXPECT_EQ(source->Executions, overTime ? 3 * DriftSource::Steps : 2 * DriftSource::Steps);
+    EXPECT_EQ(source->Executions, overTime ? 2 * DriftSource::Steps : DriftSource::Steps);
     EXPECT_TRUE(log->Errors.empty()) << log->All();
   }
 }

@@ -139,9 +139,13 @@ for time in series.TIMES[1:4]:
     Render(view)
 check(before == 1 and sweeps() == 1,
       "sweeps %d then %d after three animation times" % (before, sweeps()))
+# A sound setting re-sounds the cached steps; a change of the ray sweeps again.
 ts.MarkerDuration = 0.1
 Render(view)
-check(sweeps() == 2, "a property change gives a new sweep: %d" % sweeps())
+check(sweeps() == 1, "a MarkerDuration change re-sounds the cache: %d sweep(s)" % sweeps())
+ts.Point2 = [ts.Point2[0] * 0.9, ts.Point2[1], ts.Point2[2]]
+Render(view)
+check(sweeps() == 2, "a Point2 change gives a new sweep: %d" % sweeps())
 
 # The two readers give the same table (times aside: the file series numbers its steps).
 a, b = tables["vti series"], tables["pvd"]

@@ -587,4 +587,9 @@ TEST(TemporalSonification, SoundSettingsResoundTheCachedSteps)
   t.Filter->Update();
   EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 3);
   EXPECT_EQ(t.Source->Executions, executions + 16);
+  // And so does any change upstream (the producer's pipeline MTime).
+  t.Source->Modified();
+  t.Filter->Update();
+  EXPECT_EQ(t.Filter->GetNumberOfSweeps(), 4);
+  EXPECT_EQ(t.Source->Executions, executions + 24);
 }

@@ -29,7 +29,11 @@
  * scans it and sets CONTINUE_EXECUTING until the last step (as vtkTemporalStatistics). The
  * outputs are not temporal (no TIME_STEPS or TIME_RANGE): they cover every step, and VTK's
  * executive does not re-execute a filter without TIME_RANGE for a new time, so a new animation
- * time does not re-run the sweep; a change of the input or of a property does.
+ * time does not re-run the sweep; a change of the input or of a march parameter does.
+ * Each step's march (its ray's modal areas, entry, exit, hit, and the scale) is kept after a
+ * sweep, keyed by what it depends on (ray, MarchMethod, StepSize, array selection, mapping,
+ * upstream pipeline MTime, time steps): when only sound or alarm settings changed,
+ * RequestUpdateExtent starts no sweep and RequestData re-sounds the kept marches.
  * An input without time steps is scanned once, with a warning.
  *
  * Distributed (pvbatch under MPI): each rank marches its piece at each step and the modal areas

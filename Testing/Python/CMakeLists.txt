@@ -119,8 +119,12 @@ set_tests_properties(Python.TimeRange PROPERTIES TIMEOUT 120)
 
 # Issue 14: Temporal Sonification on ParaView's readers (a .vti file series and a .pvd written
 # into the test's folder): the alarm's closed form, agreement with Ray Sonification per step.
+# It renders a spreadsheet view at several animation times: under an X server of its own
+# (run_with_xvfb.sh), and without MPI (--no-mpi: it is serial; in one CI run Open MPI's
+# singleton start-up failed to spawn its daemon while GUI tests started and stopped Xvfb).
 add_test(NAME Python.TemporalSonification
-  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_temporal_sonification.py"
+  COMMAND "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}"
+          "${PVPYTHON_EXECUTABLE}" --no-mpi --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_temporal_sonification.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/temporal_output")
 set_tests_properties(Python.TemporalSonification PROPERTIES TIMEOUT 120)
 

@@ -88,20 +88,12 @@ bool ResolveStepRange(const MappingHolder& mapping, vtkDataArray* array, int com
 
 StepScanSettings DefaultStepSettings(double seconds, double sampleRate)
 {
+  // The core structs' defaults are Ray Sonification's (Total Duration, Absorption from the data
+  // entry, A_ini 1, Non Overlapping, Limit at -1 dBFS); only what differs is set here.
   StepScanSettings settings;
-  settings.time.mode = TimeMapping::TotalDuration;
   settings.time.totalDuration = seconds;
-  settings.amplitude.mode = AmplitudeModel::Absorption;
-  settings.amplitude.origin = AmplitudeModel::DataEntry;
-  settings.amplitude.initialAmplitude = 1.0;
   settings.amplitude.absorption = 0.05;
   settings.synth.sampleRate = sampleRate;
-  settings.synth.envelope = SynthParameters::NonOverlapping;
-  settings.synth.decayLevel = 1e-3;
-  settings.synth.attack = 0.005;
-  settings.synth.release = 0.005;
-  settings.synth.normalization = SynthParameters::Limit;
-  settings.synth.peakLevel = 0.891;
   settings.synth.maxSamples = static_cast<std::int64_t>(std::ceil(1200.0 * sampleRate));
   return settings;
 }

@@ -8,7 +8,35 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 
-find_package(ParaView 5.11 REQUIRED)
+# ParaView 5.11 (Qt 5) to 5.13 (Qt 6); the version-dependent calls are in
+# Plugin/pqSonicParaViewCompat.*. A ParaView of one's own or Kitware's SDK: -DParaView_DIR=...
+find_package(ParaView 5.11 CONFIG QUIET)
+if (NOT ParaView_FOUND)
+  # Debian sid's paraview-dev (6.1) ships ParaView's CMake config but no VTK config
+  # (vtk-config.cmake), which ParaView's config needs: say that, not CMake's generic message.
+  find_file(_sonic_paraview_config NAMES paraview-config.cmake
+    PATHS "${ParaView_DIR}" PATH_SUFFIXES "" NO_DEFAULT_PATH)
+  if (NOT _sonic_paraview_config)
+    file(GLOB _sonic_paraview_config "/usr/lib/*/cmake/paraview-*/paraview-config.cmake")
+  endif ()
+  file(GLOB _sonic_vtk_config "/usr/lib/*/cmake/paraview-*/vtk/vtk-config.cmake"
+    "/usr/lib/*/cmake/vtk-*/vtk-config.cmake")
+  if (_sonic_paraview_config AND NOT _sonic_vtk_config AND NOT VTK_DIR)
+    message(FATAL_ERROR "ParaView's CMake config was found (${_sonic_paraview_config}) but "
+      "not VTK's (no vtk-config.cmake): this ParaView's packaging is incomplete (Debian sid's "
+      "paraview-dev 6.1 is; see README, \"Supported ParaView\"). Build against a ParaView "
+      "that installs both, e.g. one you built yourself: -DParaView_DIR=<its lib/cmake/paraview-X.Y>.")
+  endif ()
+  # Any other cause: CMake's own report.
+  find_package(ParaView 5.11 CONFIG REQUIRED)
+endif ()
+# The Qt that ParaView's GUI uses: 5.13 and later export PARAVIEW_QT_MAJOR_VERSION; 5.11 is Qt 5.
+if (DEFINED PARAVIEW_QT_MAJOR_VERSION)
+  set(SONICVOLUME_QT_MAJOR_VERSION "${PARAVIEW_QT_MAJOR_VERSION}")
+else ()
+  set(SONICVOLUME_QT_MAJOR_VERSION 5)
+endif ()
+message(STATUS "SonicVolume: ParaView ${ParaView_VERSION}, Qt ${SONICVOLUME_QT_MAJOR_VERSION}")
 
 # What gets built. A ParaView deployment runs the filters on the server (pvserver, any rank
 # count) and the dock and playback on the client (paraview, pvpython), often from two builds:
@@ -102,9 +130,16 @@ foreach (wrapper IN LISTS _sonic_cs_wrappers)
     COMPONENT development)
 endforeach ()
 
-# Where the built plugin lands, for tests and the demo.
+# Where the built plugin lands, for tests and the demo. ParaView's layout names its version
+# (lib/paraview-5.11/..., lib/paraview-5.13/...), so <build>/SonicVolume links to the plugin's
+# folder: the README, the demo and the benchmarks name build/SonicVolume/SonicVolume.so on every
+# ParaView.
+set(SONICVOLUME_PLUGIN_SUBDIR
+  "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
 set(SONICVOLUME_PLUGIN_FILE
-  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/SonicVolume/SonicVolume.so")
+  "${CMAKE_BINARY_DIR}/${SONICVOLUME_PLUGIN_SUBDIR}/SonicVolume/SonicVolume.so")
+file(CREATE_LINK "${SONICVOLUME_PLUGIN_SUBDIR}/SonicVolume" "${CMAKE_BINARY_DIR}/SonicVolume"
+  SYMBOLIC)
 
 if (SONICVOLUME_SANITIZE AND TARGET SonicVolume)
   set_target_properties(SonicVolume PROPERTIES EXCLUDE_FROM_ALL ON)

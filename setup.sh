@@ -24,12 +24,42 @@ BUILD_DIR="${BUILD_DIR:-$PWD/build}"
 OUT_DIR="${OUT_DIR:-$PWD/out}"
 JOBS="${JOBS:-$(nproc)}"
 
+# The Debian release decides the package names (Qt 5 and ParaView 5.11 on bookworm, Qt 6 and
+# ParaView 5.13 on trixie); everything else is the same list on both.
+. /etc/os-release
+RELEASE="${VERSION_CODENAME:-unknown}"
+# sid (and testing) call themselves after the next release; /etc/debian_version says sid.
+case "$(cat /etc/debian_version 2>/dev/null)" in */sid) RELEASE=sid ;; esac
+case "$RELEASE" in
+  bookworm)
+    RELEASE_PACKAGES=(
+      # ParaView 5.11 is built with Qt 5
+      qtbase5-dev qttools5-dev qtxmlpatterns5-dev-tools libqt5svg5-dev libqt5opengl5-dev
+    ) ;;
+  trixie)
+    RELEASE_PACKAGES=(
+      # ParaView 5.13 is built with Qt 6 (Widgets, Core5Compat, Help, Svg in its CMake config);
+      # its proxy documentation still runs Qt 5's xmlpatterns
+      qt6-base-dev qt6-tools-dev qt6-svg-dev qt6-5compat-dev qtxmlpatterns5-dev-tools
+    ) ;;
+  sid)
+    echo "setup.sh: Debian sid is not supported: its paraview-dev (6.1) ships no VTK CMake config" >&2
+    echo "  (no vtk-config.cmake), so no ParaView plugin can be configured against it as packaged." >&2
+    echo "  Build against your own ParaView instead: cmake -S . -B build -DParaView_DIR=..." >&2
+    echo "  (README, \"Supported ParaView\")." >&2
+    exit 3 ;;
+  *)
+    echo "setup.sh: Debian $RELEASE is not one this script knows (bookworm, trixie);" >&2
+    echo "  see README, \"Supported ParaView\", to build against a ParaView of your own." >&2
+    exit 3 ;;
+esac
+
 PACKAGES=(
   # Build tools and test frameworks
   build-essential cmake git pkg-config libgtest-dev libgmock-dev libbenchmark-dev
-  # ParaView 5.11 and the development packages its CMake config insists on
+  # ParaView and the development packages its CMake config insists on
   paraview paraview-dev python3-paraview python3-numpy
-  qtbase5-dev qttools5-dev qtxmlpatterns5-dev-tools libqt5svg5-dev libqt5opengl5-dev
+  "${RELEASE_PACKAGES[@]}"
   libboost-dev libexpat1-dev libavformat-dev libavcodec-dev libavutil-dev libswscale-dev
   libswresample-dev libfreetype-dev libgdal-dev libgl2ps-dev libglew-dev libhdf5-dev libjpeg-dev
   liblz4-dev liblzma-dev libxml2-dev mpi-default-dev libnetcdf-dev libgl-dev libpng-dev
@@ -46,8 +76,8 @@ PACKAGES=(
   sox ffmpeg python3-mido
   # The dock's hardware MIDI keyboard input (ALSA through RtMidi)
   librtmidi-dev
-  # libFuzzer (clang's runtime) for the fuzz smoke test of the note-pattern parser
-  clang libclang-rt-14-dev
+  # libFuzzer (clang's runtime, the release's default clang) for the fuzz smoke tests
+  clang libclang-rt-dev
 )
 
 missing=()
@@ -64,6 +94,38 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
   echo "setup.sh: all packages present"
 fi
+
+# Debian trixie's ParaView packaging: VTKPython-targets.cmake and ParaViewPython*-targets.cmake
+# name each Python module without its ABI suffix (vtkmodules/vtkCommonCore.so; the file is
+# vtkCommonCore.cpython-313-x86_64-linux-gnu.so), and find_package(ParaView) stops on the first
+# missing file. Where, and only where, a named file is missing and the suffixed one is beside it,
+# a suffix-less symbolic link to it lets the config load. bookworm's files need none.
+link_python_modules() {
+  local config prefix made=0 missing=0 target
+  config=$(dpkg -L paraview-dev 2>/dev/null | grep -m1 '/paraview-config\.cmake$') || return 0
+  prefix=/usr
+  while read -r target; do
+    [ -e "$target" ] && continue
+    local suffixed=("${target%.so}".cpython-*.so)
+    if [ -e "${suffixed[0]}" ]; then
+      ${SUDO} ln -s "$(basename "${suffixed[0]}")" "$target"
+      made=$((made + 1))
+    else
+      missing=$((missing + 1))
+      echo "setup.sh: ParaView's CMake config names $target, which is missing" >&2
+    fi
+  done < <(grep -ho '"${_IMPORT_PREFIX}/lib/python3[^"]*\.so"' \
+             "$(dirname "$config")"/*Python*-targets-*.cmake \
+             "$(dirname "$config")"/vtk/*Python*-targets-*.cmake 2>/dev/null |
+           tr -d '"' | sed "s|\${_IMPORT_PREFIX}|$prefix|" | sort -u)
+  if [ "$made" -gt 0 ]; then
+    echo "setup.sh: linked $made Python modules of ParaView's CMake config to their ABI-suffixed" \
+      "files (Debian $RELEASE packaging: the targets name them without the suffix)"
+  fi
+}
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+link_python_modules
 
 [ "$ACTION" = deps ] && exit 0
 
@@ -95,9 +157,9 @@ server_only() {
     -DBUILD_TESTING=OFF
   cmake --build "$SERVER_BUILD_DIR" -j "$JOBS"
   /usr/bin/python3 Testing/Install/check_server_only.py "$SERVER_BUILD_DIR" "$(command -v pvbatch)"
-  local full_plugin="$BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so"
+  local full_plugin="$BUILD_DIR/SonicVolume/SonicVolume.so"
   if [ -f "$full_plugin" ]; then
-    SONICVOLUME_SERVER_PLUGIN="$SERVER_BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so" \
+    SONICVOLUME_SERVER_PLUGIN="$SERVER_BUILD_DIR/SonicVolume/SonicVolume.so" \
       /usr/bin/python3 Testing/ClientServer/run_client_server.py "$(command -v pvserver)" \
       "$(command -v pvpython)" "$(command -v mpiexec)" "$full_plugin" \
       "$SERVER_BUILD_DIR/client-server-check" 1
@@ -112,7 +174,7 @@ fi
 echo "setup.sh: configuring and building in $BUILD_DIR"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD_DIR" -j "$JOBS"
-PLUGIN="$BUILD_DIR/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so"
+PLUGIN="$BUILD_DIR/SonicVolume/SonicVolume.so"
 
 case "$ACTION" in
   demo)

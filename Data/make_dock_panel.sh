@@ -11,7 +11,9 @@ tmp=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$tmp"' EXIT
 # Settings of a fresh user (read without --dr): no welcome dialog, a 1280x1024 main window.
 mkdir -p "$tmp/home/config/ParaView"
-printf '[General]\nGeneralSettings.ShowWelcomeDialog=0\n[MainWindow]\nSize=@Size(1280 1024)\n' > "$tmp/home/config/ParaView/ParaView5.11.0.ini"
+# ParaView names its settings file after its full version (ParaView5.11.0.ini, ParaView5.13.2.ini).
+pv_version=$(pvpython --version 2>/dev/null | grep -o '[0-9][0-9.]*' | head -n 1)
+printf '[General]\nGeneralSettings.ShowWelcomeDialog=0\n[MainWindow]\nSize=@Size(1280 1024)\n' > "$tmp/home/config/ParaView/ParaView$pv_version.ini"
 printf '{"settings":{"GeneralSettings":{"ShowWelcomeDialog":0}}}\n' \
   > "$tmp/home/config/ParaView/ParaView-UserSettings.json"
 mkfifo "$tmp/displayfd"
@@ -33,7 +35,7 @@ shot() { # $1 = name, $2 = extra events
 XML
   rm -rf "$tmp/home/.cache"
   HOME=$tmp/home XDG_CONFIG_HOME=$tmp/home/config DISPLAY=:$display paraview \
-    "--plugin-search-paths=$build/lib/paraview-5.11/plugins/SonicVolume" --plugins=SonicVolume \
+    "--plugin-search-paths=$build/SonicVolume" --plugins=SonicVolume \
     "--test-script=$tmp/$1.xml" >"$tmp/$1.log" 2>&1 &
   local pid=$!
   # The script is done when the client says so; then let it paint.

@@ -5,7 +5,10 @@
 set(_sonic_gui_sources)
 set(_sonic_gui_interfaces)
 if (SONICVOLUME_BUILD_GUI)
-  find_package(Qt5 REQUIRED COMPONENTS Widgets)
+  # The Qt that ParaView was built with: 5.13 and later export PARAVIEW_QT_MAJOR_VERSION (Qt 6
+  # in Debian trixie); 5.11 predates it and is always Qt 5. (SONICVOLUME_QT_MAJOR_VERSION is
+  # set at the top level.)
+  find_package(Qt${SONICVOLUME_QT_MAJOR_VERSION} REQUIRED COMPONENTS Widgets)
   set(CMAKE_AUTOMOC ON)
   set(CMAKE_AUTOUIC ON) # the dock's and the panels' layouts, pq*.ui
 
@@ -44,6 +47,8 @@ if (SONICVOLUME_BUILD_GUI)
     pqSonicFileChooserPropertyWidget.h
     pqSonicKeyLegendBehavior.cxx
     pqSonicKeyLegendBehavior.h
+    pqSonicParaViewCompat.cxx
+    pqSonicParaViewCompat.h
     pqSonificationDock.cxx
     pqSonificationDock.h
     pqSonificationDock.ui
@@ -180,7 +185,7 @@ if (SONICVOLUME_BUILD_GUI)
       ParaView::pqCore
       ParaView::RemotingServerManager
       ParaView::RemotingViews
-      Qt5::Widgets)
+      Qt${SONICVOLUME_QT_MAJOR_VERSION}::Widgets)
   # No SonicVolume core library: the dock plays, previews notes and names keys through the
   # proxies (the AudioPlayer of SonicVolume::Player, vtkMIDIMapping), as pvpython does.
 endif ()

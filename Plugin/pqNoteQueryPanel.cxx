@@ -1,6 +1,7 @@
 #include "pqNoteQueryPanel.h"
 #include "ui_pqNoteQueryPanel.h"
 
+#include "pqSonicParaViewCompat.h"
 #include "pqSonificationMenu.h"
 #include "pqSonificationPanelWidgets.h"
 
@@ -22,7 +23,6 @@
 #include "vtkSMProperty.h"
 #include "vtkSMSessionProxyManager.h"
 #include "vtkSMTrace.h"
-#include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMParaViewPipelineControllerWithRendering.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMRenderViewProxy.h"
@@ -395,7 +395,7 @@ void pqNoteQueryPanel::showMatches(pqPipelineSource* field)
     vtkSMPropertyHelper(slice, "Representation").Set("Slice");
     vtkSMPropertyHelper(slice, "Opacity").Set(0.35);
     const int association = vtkSMPropertyHelper(proxy, "SelectInputScalars").GetAsInt(3);
-    vtkSMPVRepresentationProxy::SetScalarColoring(
+    pqSonicParaViewCompat::SetScalarColoring(
       slice, vtkSMPropertyHelper(proxy, "SelectInputScalars").GetAsString(4), association);
     slice->UpdateVTKObjects();
   }
@@ -404,7 +404,7 @@ void pqNoteQueryPanel::showMatches(pqPipelineSource* field)
         controller->Show(vtkSMSourceProxy::SafeDownCast(this->Highlight->getProxy()), 0, viewProxy))
   {
     vtkSMPropertyHelper(matches, "Representation").Set("Surface");
-    vtkSMPVRepresentationProxy::SetScalarColoring(matches, nullptr, vtkDataObject::POINT);
+    pqSonicParaViewCompat::SetScalarColoring(matches, nullptr, vtkDataObject::POINT);
     const double magenta[3] = { 1.0, 0.0, 1.0 };
     vtkSMPropertyHelper(matches, "DiffuseColor").Set(magenta, 3);
     vtkSMPropertyHelper(matches, "AmbientColor").Set(magenta, 3);

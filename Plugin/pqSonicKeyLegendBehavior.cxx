@@ -1,4 +1,5 @@
 #include "pqSonicKeyLegendBehavior.h"
+#include "pqSonicParaViewCompat.h"
 
 #include "vtkMIDIMapping.h"
 
@@ -9,7 +10,6 @@
 #include <pqPipelineSource.h>
 #include <pqServerManagerModel.h>
 #include <pqView.h>
-#include <vtkSMPVRepresentationProxy.h>
 #include <vtkSMPropertyHelper.h>
 #include <vtkSMProxy.h>
 #include <vtkSMTransferFunctionManager.h>
@@ -155,7 +155,7 @@ void pqSonicKeyLegendBehavior::apply(pqDataRepresentation* representation)
 {
   vtkSMProxy* proxy = representation->getProxy();
   if (!proxy->GetProperty("ColorArrayName") || !proxy->GetProperty("LookupTable") ||
-    !vtkSMPVRepresentationProxy::GetUsingScalarColoring(proxy))
+    !pqSonicParaViewCompat::UsingScalarColoring(proxy))
   {
     return;
   }
@@ -235,7 +235,7 @@ void pqSonicKeyLegendBehavior::apply(pqDataRepresentation* representation)
 
   if (view)
   {
-    vtkSMPVRepresentationProxy::SetScalarBarVisibility(proxy, view, true);
+    pqSonicParaViewCompat::SetScalarBarVisibility(proxy, view, true);
     if (vtkSMProxy* bar = vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, view))
     {
       ConfigureBar(bar);

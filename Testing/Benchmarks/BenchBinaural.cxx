@@ -30,6 +30,19 @@
 
 namespace
 {
+// Google Benchmark 1.8 replaced Run::error_occurred (1.7, Debian bookworm) by Run::skipped
+// (1.9, trixie); the overload that compiles against the installed version is the one chosen.
+template <typename R>
+auto RunFailed(const R& run, int) -> decltype(static_cast<bool>(run.skipped))
+{
+  return static_cast<bool>(run.skipped);
+}
+template <typename R>
+bool RunFailed(const R& run, long)
+{
+  return run.error_occurred;
+}
+
 constexpr double Rate = 48000.0;
 double AudioSeconds = 10.0;
 
@@ -201,7 +214,7 @@ public:
     for (const Run& r : runs)
     {
       const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
-      if (r.error_occurred || !(r.run_type == Run::RT_Iteration || median))
+      if (RunFailed(r, 0) || !(r.run_type == Run::RT_Iteration || median))
       {
         continue;
       }

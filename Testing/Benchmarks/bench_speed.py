@@ -12,7 +12,7 @@ A benchmark, not a test: it never fails on time (it fails only if a check fails)
 above is the driver: it runs every size in its own `pvpython --dr` process (this file again,
 with `--child N`), so that each size's peak RSS (getrusage ru_maxrss) is its own and one size's
 heap cannot slow the next. The driver needs no ParaView, so `python3 bench_speed.py ...` works
-too. The plugin defaults to <repo>/build/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so;
+too. The plugin defaults to <repo>/build/SonicVolume/SonicVolume.so;
 the driver copies it (and libSonicVolumeFilters.so) once it has not changed for 10 s and runs
 every size on that copy, so a rebuild during the run cannot mix builds (--no-snapshot: don't).
 
@@ -83,8 +83,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
-DEFAULT_PLUGIN = os.path.join(REPO, "build", "lib", "paraview-5.11", "plugins", "SonicVolume",
-                              "SonicVolume.so")
+DEFAULT_PLUGIN = os.path.join(REPO, "build", "SonicVolume", "SonicVolume.so")
 
 # The goals, as ratios of medians (ray_move: absolute).
 GOAL_RERUN = 2.0     # midi_rerun <= 2x copy

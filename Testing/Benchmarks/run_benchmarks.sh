@@ -44,7 +44,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 bench="${bench:-$build/bin/SonicVolumeBenchmarks}"
-plugin="${plugin:-$build/lib/paraview-5.11/plugins/SonicVolume/SonicVolume.so}"
+plugin="${plugin:-$build/SonicVolume/SonicVolume.so}"
 out="${out:-$build/Testing/Benchmarks/results}"
 for f in "$bench" "$plugin"; do
   [ -e "$f" ] || { echo "missing $f: build first (cmake --build $build)" >&2; exit 1; }

@@ -11,7 +11,8 @@ add_test(NAME Install.Tree
   COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/run_install.py"
           "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}"
           "${PVPYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh"
-          "${SONICVOLUME_XVFB}" "${CMAKE_CURRENT_BINARY_DIR}/install")
+          "${SONICVOLUME_XVFB}" "${CMAKE_CURRENT_BINARY_DIR}/install"
+          "${SONICVOLUME_PLUGIN_SUBDIR}")
 set_tests_properties(Install.Tree PROPERTIES LABELS "Install" TIMEOUT 600)
 
 add_test(NAME Install.Version

@@ -13,7 +13,8 @@ import sys
 import tempfile
 
 build, pvbatch = sys.argv[1:3]
-folder = os.path.join(build, "lib", "paraview-5.11", "plugins", "SonicVolume")
+# <build>/SonicVolume links to lib/paraview-X.Y/plugins/SonicVolume (CMakeLists.txt).
+folder = os.path.realpath(os.path.join(build, "SonicVolume"))
 plugin = os.path.join(folder, "SonicVolume.so")
 failures = []
 

@@ -1,7 +1,7 @@
 """Install test: `cmake --install BUILD --prefix P` into a fresh temporary prefix, then the tree is
 checked and used as a user would, with PV_PLUGIN_PATH only (no SONICVOLUME_PLUGIN, no
 PYTHONPATH, no sys.path edit):
-- the tree holds the plugin folder and SonicVolume.plugins.xml under lib/paraview-5.11/plugins
+- the tree holds the plugin folder and SonicVolume.plugins.xml under lib/paraview-X.Y/plugins (X.Y: the ParaView built against)
   and nothing else: no headers, no static libraries, no CMake package, no loose Python copy;
 - the README's pvpython example (the block after the marker in README.md's Install section) and
   the docstring example of sonicvolume/__init__.py run as written, and each must print the
@@ -9,6 +9,7 @@ PYTHONPATH, no sys.path edit):
 - SonicVolume.plugins.xml given as PV_PLUGIN_CONFIG_FILE loads the plugin too.
 
 Usage: python3 run_install.py CMAKE BUILD_DIR SOURCE_DIR PVPYTHON RUN_WITH_XVFB XVFB WORKDIR
+       PLUGIN_SUBDIR   (lib/paraview-X.Y/plugins, from CMake)
 """
 import ast
 import os
@@ -18,7 +19,7 @@ import subprocess
 import sys
 import tempfile
 
-cmake, build, source, pvpython, with_xvfb, xvfb, work = sys.argv[1:8]
+cmake, build, source, pvpython, with_xvfb, xvfb, work, plugin_subdir = sys.argv[1:9]
 os.makedirs(work, exist_ok=True)
 failures = []
 
@@ -73,14 +74,14 @@ prefix = tempfile.mkdtemp(prefix="sonicvolume-install-", dir=work)
 try:
     subprocess.run([cmake, "--install", build, "--prefix", prefix], check=True, timeout=300,
                    stdout=subprocess.DEVNULL)
-    plugins = os.path.join(prefix, "lib", "paraview-5.11", "plugins")
+    plugins = os.path.join(prefix, plugin_subdir)
     installed = sorted(os.path.relpath(os.path.join(d, f), prefix)
                        for d, _, files in os.walk(prefix) for f in files)
     print("installed:\n  " + "\n  ".join(installed))
     check(os.path.isfile(os.path.join(plugins, "SonicVolume", "SonicVolume.so")), "no plugin")
     check(os.path.isfile(os.path.join(plugins, "SonicVolume.plugins.xml")), "no .plugins.xml")
     for path in installed:
-        check(path.startswith(os.path.join("lib", "paraview-5.11", "plugins") + os.sep),
+        check(path.startswith(os.path.normpath(plugin_subdir) + os.sep),
               "installed outside the plugin folder: %s" % path)
         check(not re.search(r"\.(h|hxx|txx|a|cmake|py)$", path),
               "installed for no consumer: %s" % path)

@@ -4,7 +4,7 @@ The package ships inside the plugin: once ParaView has loaded SonicVolume (PV_PL
 plugin manager, or LoadPlugin), `import sonicvolume` works with no sys.path edit, and
 load_plugin() loads it on the server too when this client is connected to a pvserver:
 
-    # PV_PLUGIN_PATH=<prefix>/lib/paraview-5.11/plugins pvpython  (or LoadPlugin(path) first)
+    # PV_PLUGIN_PATH=<prefix>/lib/paraview-X.Y/plugins pvpython  (or LoadPlugin(path) first)
     from paraview.simple import *
     import sonicvolume
     sonicvolume.load_plugin(ns=globals())      # also on the server when connected to one

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# SonicVolume set-up, the one script that installs anything. On a fresh Debian bookworm:
+# SonicVolume set-up, the one script that installs anything. On a fresh Debian bookworm (ParaView
+# 5.11, Qt 5) or trixie (ParaView 5.13, Qt 6); the release is read from /etc/os-release:
 #   bash setup.sh demo   install packages, build, run the demo (out/: .vti files, screenshot)
 #   bash setup.sh test   install packages, build, run the whole test suite with ctest, then
 #                        the server-only build and its checks (as `server`)
@@ -10,6 +11,8 @@
 #                        and run them with ctest (any sanitizer report fails)
 #   bash setup.sh server install packages, build the server-only plugin (-DSONICVOLUME_BUILD_GUI=OFF:
 #                        no Qt, no OpenAL) in build-server/ and check it (ldd, a ray in pvbatch)
+#   bash setup.sh root-deps  install only what .ci/run needs to make Debian roots of other
+#                        releases (debootstrap), not the project's packages
 # Environment: BUILD_DIR (default ./build), OUT_DIR (default ./out), JOBS (default nproc),
 # SANITIZE_BUILD_DIR (default ./build-sanitize), SERVER_BUILD_DIR (default ./build-server).
 set -euo pipefail
@@ -17,9 +20,18 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 ACTION="${1:-build}"
 case "$ACTION" in
-  deps|build|demo|test|sanitize|server) ;;
-  *) echo "usage: bash setup.sh [deps|build|demo|test|sanitize|server]" >&2; exit 2 ;;
+  deps|build|demo|test|sanitize|server|root-deps) ;;
+  *) echo "usage: bash setup.sh [deps|build|demo|test|sanitize|server|root-deps]" >&2; exit 2 ;;
 esac
+
+if [ "$ACTION" = root-deps ]; then
+  if ! command -v debootstrap >/dev/null; then
+    [ "$(id -u)" -eq 0 ] || { echo "setup.sh root-deps: making Debian roots needs root" >&2; exit 1; }
+    apt-get update
+    DEBIAN_FRONTEND=noninteractive apt-get install -y debootstrap
+  fi
+  exit 0
+fi
 BUILD_DIR="${BUILD_DIR:-$PWD/build}"
 OUT_DIR="${OUT_DIR:-$PWD/out}"
 JOBS="${JOBS:-$(nproc)}"
@@ -38,9 +50,8 @@ case "$RELEASE" in
     ) ;;
   trixie)
     RELEASE_PACKAGES=(
-      # ParaView 5.13 is built with Qt 6 (Widgets, Core5Compat, Help, Svg in its CMake config);
-      # its proxy documentation still runs Qt 5's xmlpatterns
-      qt6-base-dev qt6-tools-dev qt6-svg-dev qt6-5compat-dev qtxmlpatterns5-dev-tools
+      # ParaView 5.13 is built with Qt 6 (Widgets, Core5Compat, Help, Svg in its CMake config)
+      qt6-base-dev qt6-tools-dev qt6-svg-dev qt6-5compat-dev
     ) ;;
   sid)
     echo "setup.sh: Debian sid is not supported: its paraview-dev (6.1) ships no VTK CMake config" >&2

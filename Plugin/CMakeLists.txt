@@ -9,6 +9,8 @@ if (SONICVOLUME_BUILD_GUI)
   # in Debian trixie); 5.11 predates it and is always Qt 5. (SONICVOLUME_QT_MAJOR_VERSION is
   # set at the top level.)
   find_package(Qt${SONICVOLUME_QT_MAJOR_VERSION} REQUIRED COMPONENTS Widgets)
+  message(STATUS "SonicVolume: the dock builds with Qt "
+    "${Qt${SONICVOLUME_QT_MAJOR_VERSION}Widgets_VERSION}")
   set(CMAKE_AUTOMOC ON)
   set(CMAKE_AUTOUIC ON) # the dock's and the panels' layouts, pq*.ui
 

@@ -41,9 +41,22 @@ file(MAKE_DIRECTORY "${_sonicvolume_gui_test_dir}")
 # baseline instead, after checking the new image.
 set(MIDIFieldFromMenu_THRESHOLD 10)
 
+# The baseline of a view: Baseline/<name>.png, drawn by ParaView 5.11, unless ParaView itself
+# draws that view differently in the version built against: then Baseline/<X.Y>/<name>.png
+# holds that version's picture (Baseline/README.md says which and why).
+function (sonicvolume_gui_baseline name out)
+  set(_versioned "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/${name}.png")
+  if (EXISTS "${_versioned}")
+    set(${out} "${_versioned}" PARENT_SCOPE)
+  else ()
+    set(${out} "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/${name}.png" PARENT_SCOPE)
+  endif ()
+endfunction ()
+
 # One recorded GUI test: the client plays Testing/GUI/<name>.xml and compares its render view
-# with Baseline/<name>.png.
+# with its baseline (above).
 function (sonicvolume_add_gui_test name threshold)
+  sonicvolume_gui_baseline(${name} _baseline)
   add_test(NAME GUI.${name}
     COMMAND ${_sonicvolume_with_xvfb}
       "$<TARGET_FILE:ParaView::paraview>"
@@ -52,7 +65,7 @@ function (sonicvolume_add_gui_test name threshold)
         "--plugin-search-paths=${_sonicvolume_plugin_dir}"
         --plugins=SonicVolume
         "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/${name}.xml"
-        "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baseline/${name}.png"
+        "--test-baseline=${_baseline}"
         "--test-threshold=${threshold}"
         "--test-directory=${_sonicvolume_gui_test_dir}"
         "--data-directory=${CMAKE_CURRENT_SOURCE_DIR}/Data"
@@ -162,13 +175,14 @@ add_test(NAME GUI.DockStateRoundTrip.Save
 set_tests_properties(GUI.DockStateRoundTrip.Save PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object"
   FIXTURES_SETUP sonicvolume_state_saved)
+sonicvolume_gui_baseline(DockStateRoundTrip _state_baseline)
 add_test(NAME GUI.DockStateRoundTrip
   COMMAND ${_sonicvolume_with_xvfb}
     "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
       "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
       "--state=${_sonicvolume_gui_test_dir}/DockStateRoundTrip.pvsm"
       "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/DockStateLoad.xml"
-      "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baseline/DockStateRoundTrip.png"
+      "--test-baseline=${_state_baseline}"
       --test-threshold=10
       "--test-directory=${_sonicvolume_gui_test_dir}" --exit)
 set_tests_properties(GUI.DockStateRoundTrip PROPERTIES

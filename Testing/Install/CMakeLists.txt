@@ -20,3 +20,15 @@ add_test(NAME Install.Version
           "${PROJECT_VERSION}" "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(Install.Version PROPERTIES LABELS "Install" TIMEOUT 120
   ENVIRONMENT "PV_PLUGIN_PATH=;PYTHONPATH=")
+
+# The ParaView and Qt in use, in the test output (`ctest -R Install.ParaViewVersion -V`) and
+# checked: pvpython runs the ParaView the plugin was built against, and the plugin links the Qt
+# major version of ParaView's own Qt libraries (check_paraview_version.py).
+set(_sonic_qt_major)
+if (SONICVOLUME_BUILD_GUI)
+  set(_sonic_qt_major "${SONICVOLUME_QT_MAJOR_VERSION}")
+endif ()
+add_test(NAME Install.ParaViewVersion
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_paraview_version.py"
+          "${ParaView_VERSION}" "${_sonic_qt_major}" "${SONICVOLUME_PLUGIN_FILE}")
+set_tests_properties(Install.ParaViewVersion PROPERTIES LABELS "Install" TIMEOUT 120)

@@ -7,6 +7,7 @@
 //                                          (0.25 s) is found in the file bit for bit
 // Exit status 0 on success; every failure says what differed.
 #include "AudioPlayer.h"
+#include "OpenALClickRemoval.h"
 
 #include <chrono>
 #include <cstdint>
@@ -180,12 +181,12 @@ int Wave(const std::string& out)
         std::to_string(right[i]) + ")");
     }
   }
-  for (size_t i = 2 * (at + frames); i < samples.size(); ++i)
+  // Then silence, but for OpenAL Soft's own fade of the last frame (1.20 and later).
+  size_t bad = 0;
+  if (!sonicvolume::testing::SilentAfterClickRemoval(samples, at + frames, samples.size() / 2, &bad))
   {
-    if (samples[i] != 0.0f)
-    {
-      return Fail("sound after the end of the buffer");
-    }
+    return Fail("sound after the end of the buffer, " + std::to_string(bad - at - frames) +
+      " frames after it: " + std::to_string(samples[2 * bad]));
   }
   std::printf("wave file: %zu frames, the buffer bit for bit from frame %zu\n", samples.size() / 2, at);
   return 0;

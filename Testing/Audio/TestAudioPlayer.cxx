@@ -3,10 +3,15 @@
 // mono goes to both channels, looping, seeking, pausing, the playing position, gain, and the
 // failure to open a device that does not exist. The wave-file backend and the no-backend
 // case need their own process environment: AudioPlayerEnvCheck.cxx. No timing assertions.
+// Where OpenAL Soft (1.20 and later) fades by itself around a pause, a resume, a restart or
+// the end, the few ms it fades are allowed for as OpenALClickRemoval.h says; everything else
+// must be the queued samples bit for bit on every version.
 #include "AudioPlayer.h"
+#include "OpenALClickRemoval.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -14,6 +19,9 @@
 #include <vector>
 
 using namespace sonicvolume;
+using sonicvolume::testing::OpenALGainRampFrames;
+using sonicvolume::testing::SilentAfterClickRemoval;
+using sonicvolume::testing::WithinGainRamp;
 
 namespace
 {
@@ -73,6 +81,23 @@ struct Loopback
   return ::testing::AssertionSuccess();
 }
 
+// Frames [outFrom, outFrom + OpenALGainRampFrames) of `out` are the channels from `from` scaled
+// by a gain in [0, 1] (OpenAL Soft's fade in or out), the rest of the n frames bit for bit.
+::testing::AssertionResult SameFramesAfterGainRamp(const std::vector<float>& out, size_t outFrom,
+  const std::vector<float>& left, const std::vector<float>& right, size_t from, size_t n)
+{
+  const size_t ramp = std::min(n, OpenALGainRampFrames);
+  for (size_t i = 0; i < ramp; ++i)
+  {
+    if (!WithinGainRamp(out[2 * (outFrom + i)], left[from + i]) ||
+      !WithinGainRamp(out[2 * (outFrom + i) + 1], right[from + i]))
+    {
+      return ::testing::AssertionFailure() << "frame " << outFrom + i << " is not a faded sample";
+    }
+  }
+  return SameFrames(out, outFrom + ramp, left, right, from + ramp, n - ramp);
+}
+
 bool Silent(const std::vector<float>& out, size_t fromFrame, size_t toFrame)
 {
   for (size_t i = 2 * fromFrame; i < 2 * toFrame; ++i)
@@ -101,7 +126,7 @@ TEST(PlayerLoopback, RendersTheStereoBufferBitExactly)
   EXPECT_TRUE(lb.player.IsPlaying());
   const std::vector<float> out = lb.Render(static_cast<int>(frames) + 5000, 777);
   EXPECT_TRUE(SameFrames(out, 0, left, right, 0, frames));
-  EXPECT_TRUE(Silent(out, frames, frames + 5000));
+  EXPECT_TRUE(SilentAfterClickRemoval(out, frames, frames + 5000));
   EXPECT_EQ(lb.player.GetState(), AudioPlayer::Stopped);
   EXPECT_NEAR(lb.player.Position(), lb.player.Duration(), 1e-12);
   // Play again after the end: from the start.
@@ -133,17 +158,23 @@ TEST(PlayerLoopback, PositionPauseSeekAndLoop)
   lb.player.Pause();
   EXPECT_EQ(lb.player.GetState(), AudioPlayer::Paused);
   out = lb.Render(1500);
-  EXPECT_TRUE(Silent(out, 0, 1500));
+  // Silence, or OpenAL's fade-out of the frames that would have followed.
+  EXPECT_TRUE(SameFramesAfterGainRamp(out, 0, std::vector<float>(left.begin() + 3000, left.end()),
+    std::vector<float>(right.begin() + 3000, right.end()), 0, OpenALGainRampFrames));
+  EXPECT_TRUE(Silent(out, OpenALGainRampFrames, 1500));
   EXPECT_NEAR(lb.player.Position(), 3000.0 / Rate, 1e-12);
   ASSERT_TRUE(lb.player.Play(lb.error));
   out = lb.Render(2000);
-  EXPECT_TRUE(SameFrames(out, 0, left, right, 3000, 2000)) << "resumes where it paused";
+  EXPECT_TRUE(SameFramesAfterGainRamp(out, 0, left, right, 3000, 2000)) << "resumes where it paused";
 
   lb.player.Seek(8000.0 / Rate);
   EXPECT_TRUE(lb.player.IsPlaying());
   EXPECT_NEAR(lb.player.Position(), 8000.0 / Rate, 1e-12);
   out = lb.Render(2000);
-  EXPECT_TRUE(SameFrames(out, 0, left, right, 8000, 2000)) << "plays from the seek position";
+  // A seek restarts the source: OpenAL may add the old position's fade-out to the first
+  // OpenALGainRampFrames frames; from there on the seek position's frames, bit for bit.
+  EXPECT_TRUE(SameFrames(out, OpenALGainRampFrames, left, right, 8000 + OpenALGainRampFrames,
+    2000 - OpenALGainRampFrames)) << "plays from the seek position";
 
   // Loop: the buffer repeats without a gap, across chunk boundaries and the wrap.
   lb.player.Stop();
@@ -151,10 +182,10 @@ TEST(PlayerLoopback, PositionPauseSeekAndLoop)
   lb.player.SetLoop(true);
   ASSERT_TRUE(lb.player.Play(lb.error));
   out = lb.Render(static_cast<int>(2.5 * frames), 999);
-  for (size_t rep = 0; rep < 2; ++rep)
-  {
-    EXPECT_TRUE(SameFrames(out, rep * frames, left, right, 0, frames)) << "repeat " << rep;
-  }
+  // Stop then Play: OpenAL may add the stopped sound's fade-out to the first frames.
+  EXPECT_TRUE(SameFrames(out, OpenALGainRampFrames, left, right, OpenALGainRampFrames,
+    frames - OpenALGainRampFrames)) << "repeat 0";
+  EXPECT_TRUE(SameFrames(out, frames, left, right, 0, frames)) << "repeat 1";
   EXPECT_TRUE(SameFrames(out, 2 * frames, left, right, 0, frames / 2));
   EXPECT_NEAR(lb.player.Position(), 0.5 * frames / Rate, 1e-12);
   EXPECT_TRUE(lb.player.IsPlaying());

@@ -3,7 +3,10 @@
 // both channels, and a missing table, a table without audio or a device that does not exist
 // give clear errors; PlayNotes sounds each previewed MIDI key at its frequency (the DFT peak of
 // each note's slot within 1 Hz) in turn; PlayAlarmCue sounds the core's earcon. The player core
-// itself is tested in Testing/Core/TestAudioPlayer.cxx.
+// itself is tested in Testing/Audio/TestAudioPlayer.cxx. Where OpenAL Soft (1.20 and later)
+// fades by itself around the end or a new start, the frames it fades are left out as
+// Testing/Audio/OpenALClickRemoval.h says; everything else is bit for bit on every version.
+#include "../Audio/OpenALClickRemoval.h"
 #include "vtkMIDIMapping.h"
 #include "vtkRaySonification.h"
 #include "vtkSonicAudioPlayer.h"
@@ -135,7 +138,8 @@ TEST(SonicAudioPlayer, PlaysRaySonificationLeftAndRightBitExactly)
   EXPECT_EQ(player->GetPlaying(), 1);
   const vtkIdType n = audio->GetNumberOfRows();
   EXPECT_NEAR(player->GetDuration(), n / 48000.0, 1e-12);
-  const std::vector<float> out = Render(player, static_cast<int>(n) + 100);
+  const std::vector<float> out = Render(
+    player, static_cast<int>(n + sonicvolume::testing::OpenALClickRemovalFrames) + 100);
   vtkDataArray* left = vtkDataArray::SafeDownCast(audio->GetColumnByName("Left"));
   vtkDataArray* right = vtkDataArray::SafeDownCast(audio->GetColumnByName("Right"));
   for (vtkIdType i = 0; i < n; ++i)
@@ -143,7 +147,10 @@ TEST(SonicAudioPlayer, PlaysRaySonificationLeftAndRightBitExactly)
     ASSERT_EQ(out[2 * i], static_cast<float>(left->GetTuple1(i))) << i;
     ASSERT_EQ(out[2 * i + 1], static_cast<float>(right->GetTuple1(i))) << i;
   }
-  EXPECT_EQ(out[2 * n], 0.0f);
+  size_t bad = 0;
+  EXPECT_TRUE(sonicvolume::testing::SilentAfterClickRemoval(out, n, out.size() / 2, &bad))
+    << "frame " << bad << ": (" << out[2 * bad] << ", " << out[2 * bad + 1] << "), the last ("
+    << out[2 * n - 2] << ", " << out[2 * n - 1] << ")";
   EXPECT_EQ(player->GetPlaying(), 0) << "stops at the end";
   EXPECT_NEAR(player->GetPosition(), player->GetDuration(), 1e-12);
 
@@ -266,7 +273,8 @@ TEST(SonicAudioPlayer, PlayNotesSoundsEachKeyAtItsFrequency)
   player->SetInputData(table);
   ASSERT_TRUE(player->Play()) << player->GetLastError();
   EXPECT_STREQ(player->GetChannels(), "Mono");
-  EXPECT_EQ(Render(player, 10)[0], 0.25f);
+  // After OpenAL's gain ramp on a new start (none before 1.20), exactly the table's 0.25.
+  EXPECT_EQ(Render(player, 100)[2 * 99], 0.25f);
   // And the same notes again replace it.
   ASSERT_TRUE(player->PlayNotes()) << player->GetLastError();
   EXPECT_NEAR(player->GetDuration(), 0.6, 1.0 / 48000);
@@ -317,7 +325,8 @@ TEST(SonicAudioPlayer, PlayAlarmCuePlaysTheCoreEarcon)
   player->SetInputData(table);
   ASSERT_TRUE(player->Play()) << player->GetLastError();
   EXPECT_STREQ(player->GetChannels(), "Mono");
-  EXPECT_EQ(Render(player, 10)[0], 0.25f);
+  // After OpenAL's gain ramp on a new start (none before 1.20), exactly the table's 0.25.
+  EXPECT_EQ(Render(player, 100)[2 * 99], 0.25f);
   player->SetNoteA4Frequency(0.0);
   EXPECT_FALSE(player->PlayAlarmCue());
   EXPECT_NE(std::string(player->GetLastError()).find("positive frequency"), std::string::npos);

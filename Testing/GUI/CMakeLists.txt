@@ -241,8 +241,11 @@ set(_sonicvolume_trace "${_sonicvolume_gui_test_dir}/DockActionsAreTraced.py")
 add_test(NAME GUI.DockActionsAreTraced.Clean COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_trace}")
 set_tests_properties(GUI.DockActionsAreTraced.Clean PROPERTIES FIXTURES_SETUP sonicvolume_trace_clean)
 sonicvolume_add_gui_check_test(DockActionsAreTraced)
+# NoPygments: ParaView 5.13.2's script editor crashes on Python 3.13 when pygments is installed
+# (NoPygments/pygments/__init__.py says why); the editor opens without highlighting instead.
 set_tests_properties(GUI.DockActionsAreTraced PROPERTIES
-  FIXTURES_REQUIRED sonicvolume_trace_clean FIXTURES_SETUP sonicvolume_traced)
+  FIXTURES_REQUIRED sonicvolume_trace_clean FIXTURES_SETUP sonicvolume_traced
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/NoPygments")
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME GUI.DockActionsAreTraced.Check
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_traced_actions.py" "${_sonicvolume_trace}")

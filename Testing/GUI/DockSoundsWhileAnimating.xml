@@ -4,7 +4,9 @@
      one alarm: t = 30). With "Sound while animating" on, Next Frame to t = 20 (no alarm) must
      play the ray's audio at t = 20; Next Frame to t = 30 must play the alarm cue, then the
      ray's audio at t = 30. OpenAL writes what is played to a wave file (ALSOFT_CONF set by
-     ctest), which check_sounded_alarm.py checks. -->
+     ctest), which check_sounded_alarm.py checks. The Current Time toolbar is checked by its
+     step index (2: t = 30), the one widget of it that ParaView 5.11 and 5.13 share (5.13
+     replaced the time line edit, timeValue, by a combo box). -->
 <pqevents>
   <pqevent object="pqClientMainWindow/MainControlsToolbar/actionOpenData" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/FileOpenDialog" command="filesSelected" arguments="$PARAVIEW_DATA_ROOT/alarm_series.pvd" />
@@ -22,7 +24,7 @@
   <pqevent object="pqClientMainWindow" command="pause" arguments="1500" />
   <pqevent object="pqClientMainWindow/VCRToolbar/actionVCRNextFrame" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow" command="pause" arguments="2500" />
-  <pqcheck object="pqClientMainWindow/currentTimeToolbar/AnimationTimeWidget/timeValue" property="text" arguments="30" />
+  <pqcheck object="pqClientMainWindow/currentTimeToolbar/AnimationTimeWidget/timestepValue" property="value" arguments="2" />
   <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/TimeSection/TimeStatus" property="text" arguments="Alarm at t = 30" />
   <pqevent object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/TimeSection/TimeAlarm/SoundWhileAnimating" command="set_boolean" arguments="false" />
 </pqevents>

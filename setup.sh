@@ -189,9 +189,14 @@ PLUGIN="$BUILD_DIR/SonicVolume/SonicVolume.so"
 
 case "$ACTION" in
   demo)
-    # Rendering needs an X server: Debian's VTK cannot render offscreen without one.
-    xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Data/demo.py "$OUT_DIR" --plugin "$PLUGIN"
-    xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Data/vortex_demo.py "$OUT_DIR" --plugin "$PLUGIN"
+    # Rendering needs an X server: Debian's VTK cannot render offscreen without one. The tests'
+    # own wrapper lets Xvfb pick a free display (xvfb-run -a guesses from lock files, which a
+    # chroot, or another user's server, does not share).
+    mkdir -p "$OUT_DIR"
+    OUT_DIR=$(cd "$OUT_DIR" && pwd)
+    with_xvfb() { bash Testing/run_with_xvfb.sh "$(command -v Xvfb)" "$@"; }
+    with_xvfb pvpython Data/demo.py "$OUT_DIR" --plugin "$PLUGIN"
+    with_xvfb pvpython Data/vortex_demo.py "$OUT_DIR" --plugin "$PLUGIN"
     # Issue 14: the vortex approaching a ray, one sequence over the time steps, alarm checked.
     pvpython --dr Data/temporal_demo.py "$OUT_DIR" --plugin "$PLUGIN"
     ;;

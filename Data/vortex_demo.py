@@ -210,8 +210,9 @@ def main():
         d = Show(OutputPort(probes[name], 3), view)
         solid(d, rgb)
         lift(d, 0.15)
+        # Wide lines, not tubes: VTK 9.3 (ParaView 5.13) draws line tubes behind the opaque
+        # slice whatever their translation; lines are drawn over it on both versions.
         d.LineWidth = 6.0
-        d.RenderLinesAsTubes = 1
     top_camera(view, bounds)
     Render(view)
     SaveScreenshot(os.path.join(args.outdir, "vortex_fig7.png"), view, ImageResolution=[900, 900])

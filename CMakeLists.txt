@@ -8,28 +8,50 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 
+# A ParaView whose CMake config cannot work as installed, said plainly before find_package.
+#
+# Debian sid's paraview-dev (6.1) installs ParaView's CMake config, built against an external
+# VTK, but no VTK CMake config (vtk-config.cmake) anywhere; ParaView's config then fails inside
+# with CMake's generic "Could not find a package configuration file provided by VTK", which
+# does not tell a user that the ParaView packaging itself is incomplete. ParaView 5.11 and 5.13
+# from Debian bundle their VTK (its config in <paraview config>/vtk/) and pass this check.
+function (sonicvolume_check_paraview_packaging)
+  if (ParaView_DIR AND NOT ParaView_DIR MATCHES "NOTFOUND$")
+    set(_candidates "${ParaView_DIR}/paraview-config.cmake")
+  else ()
+    set(_globs)
+    foreach (_prefix IN LISTS CMAKE_PREFIX_PATH ITEMS /usr /usr/local)
+      list(APPEND _globs "${_prefix}/lib/*/cmake/paraview-*/paraview-config.cmake"
+        "${_prefix}/lib/cmake/paraview-*/paraview-config.cmake")
+    endforeach ()
+    file(GLOB _candidates ${_globs})
+  endif ()
+  foreach (_config IN LISTS _candidates)
+    if (NOT EXISTS "${_config}")
+      continue ()
+    endif ()
+    file(READ "${_config}" _text)
+    get_filename_component(_dir "${_config}" DIRECTORY)
+    if (NOT _text MATCHES "set\\(_paraview_use_external_vtk \"ON\"\\)" OR
+        EXISTS "${_dir}/vtk/vtk-config.cmake")
+      continue ()
+    endif ()
+    find_package(VTK CONFIG QUIET)
+    if (NOT VTK_FOUND AND (NOT VTK_DIR OR VTK_DIR MATCHES "NOTFOUND$"))
+      message(FATAL_ERROR "ParaView's CMake config was found in ${_dir}, but VTK's "
+        "(vtk-config.cmake), which it needs, is nowhere: this ParaView's packaging is "
+        "incomplete (Debian sid's paraview-dev 6.1 is; see README, \"Supported ParaView\"). "
+        "Build against a ParaView that installs both, e.g. one you built yourself: "
+        "-DParaView_DIR=<its lib/cmake/paraview-X.Y>, or give -DVTK_DIR=<its VTK's config>.")
+    endif ()
+  endforeach ()
+endfunction ()
+
 # ParaView 5.11 (Qt 5) to 5.13 (Qt 6); the version-dependent calls are in
 # Plugin/pqSonicParaViewCompat.*. A ParaView of one's own or Kitware's SDK: -DParaView_DIR=...
-find_package(ParaView 5.11 CONFIG QUIET)
-if (NOT ParaView_FOUND)
-  # Debian sid's paraview-dev (6.1) ships ParaView's CMake config but no VTK config
-  # (vtk-config.cmake), which ParaView's config needs: say that, not CMake's generic message.
-  find_file(_sonic_paraview_config NAMES paraview-config.cmake
-    PATHS "${ParaView_DIR}" PATH_SUFFIXES "" NO_DEFAULT_PATH)
-  if (NOT _sonic_paraview_config)
-    file(GLOB _sonic_paraview_config "/usr/lib/*/cmake/paraview-*/paraview-config.cmake")
-  endif ()
-  file(GLOB _sonic_vtk_config "/usr/lib/*/cmake/paraview-*/vtk/vtk-config.cmake"
-    "/usr/lib/*/cmake/vtk-*/vtk-config.cmake")
-  if (_sonic_paraview_config AND NOT _sonic_vtk_config AND NOT VTK_DIR)
-    message(FATAL_ERROR "ParaView's CMake config was found (${_sonic_paraview_config}) but "
-      "not VTK's (no vtk-config.cmake): this ParaView's packaging is incomplete (Debian sid's "
-      "paraview-dev 6.1 is; see README, \"Supported ParaView\"). Build against a ParaView "
-      "that installs both, e.g. one you built yourself: -DParaView_DIR=<its lib/cmake/paraview-X.Y>.")
-  endif ()
-  # Any other cause: CMake's own report.
-  find_package(ParaView 5.11 CONFIG REQUIRED)
-endif ()
+sonicvolume_check_paraview_packaging()
+find_package(ParaView 5.11 CONFIG REQUIRED)
+
 # The Qt that ParaView's GUI uses: 5.13 and later export PARAVIEW_QT_MAJOR_VERSION; 5.11 is Qt 5.
 if (DEFINED PARAVIEW_QT_MAJOR_VERSION)
   set(SONICVOLUME_QT_MAJOR_VERSION "${PARAVIEW_QT_MAJOR_VERSION}")

@@ -32,3 +32,12 @@ add_test(NAME Install.ParaViewVersion
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_paraview_version.py"
           "${ParaView_VERSION}" "${_sonic_qt_major}" "${SONICVOLUME_PLUGIN_FILE}")
 set_tests_properties(Install.ParaViewVersion PROPERTIES LABELS "Install" TIMEOUT 120)
+
+# A ParaView whose CMake config is installed without VTK's (Debian sid's paraview-dev 6.1):
+# configuring against it must stop with the project's message naming the missing VTK config,
+# not CMake's generic one (ParaViewWithoutVTK/ stands in for sid's config).
+add_test(NAME Install.NoVTKConfigMessage
+  COMMAND "${CMAKE_COMMAND}" -S "${PROJECT_SOURCE_DIR}" -B "${CMAKE_CURRENT_BINARY_DIR}/no-vtk-config"
+          "-DParaView_DIR=${CMAKE_CURRENT_SOURCE_DIR}/ParaViewWithoutVTK")
+set_tests_properties(Install.NoVTKConfigMessage PROPERTIES LABELS "Install" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "which[ \n]+it[ \n]+needs,[ \n]+is[ \n]+nowhere")

@@ -139,3 +139,22 @@ add_test(NAME Python.Timbre
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_timbre.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/timbre_output")
 set_tests_properties(Python.Timbre PROPERTIES TIMEOUT 120)
+
+# Videos with sound (sonicvolume.save_animation): a ray as MP4 (H.264 + AAC) and as stereo WebM
+# (VP9 + Vorbis), and a Temporal Sonification of Data/vortex_series.pvd, each checked with
+# ffprobe and ffmpeg (Testing/Python/video_check.py: one video and one audio stream, durations
+# within a frame, the decoded audio equal to the filter's within the codec's stated tolerance
+# and unshifted; the series' picture changes exactly where its steps start to sound). It
+# renders: under its own X server, serial (--no-mpi).
+find_program(SONICVOLUME_FFMPEG ffmpeg)
+find_program(SONICVOLUME_FFPROBE ffprobe)
+if (SONICVOLUME_FFMPEG AND SONICVOLUME_FFPROBE)
+  add_test(NAME Python.SaveAnimation
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}"
+            "${PVPYTHON_EXECUTABLE}" --no-mpi --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_save_animation.py"
+            "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/save_animation"
+            "${PROJECT_SOURCE_DIR}/Data")
+  set_tests_properties(Python.SaveAnimation PROPERTIES TIMEOUT 300)
+else ()
+  message(WARNING "ffmpeg/ffprobe not found: Python.SaveAnimation is not added")
+endif ()

@@ -182,3 +182,7 @@ __all__ += ["play", "play_notes", "stop", "pause", "resume", "seek", "position",
 # The paper's choices in one step (sonicvolume/paper_preset.py).
 from .paper_preset import PAPER_SETTINGS, apply_paper_preset, is_paper_preset  # noqa: E402
 __all__ += ["PAPER_SETTINGS", "apply_paper_preset", "is_paper_preset"]
+
+# Videos with sound (sonicvolume/video.py).
+from .video import save_animation, video_encoders  # noqa: E402
+__all__ += ["save_animation", "video_encoders"]

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # SonicVolume set-up, the one script that installs anything. On a fresh Debian bookworm:
-#   bash setup.sh demo   install packages, build, run the demo (out/: .vti files, screenshot)
+#   bash setup.sh demo   install packages, build, run the demo (out/: .vti files, pictures,
+#                        sounds, and three videos with sound after the paper's Figs. 5-7)
 #   bash setup.sh test   install packages, build, run the whole test suite with ctest, then
 #                        the server-only build and its checks (as `server`)
 #   bash setup.sh build  install packages and build only
@@ -72,7 +73,8 @@ PACKAGES=(
   libsndfile1-dev
   # Headless rendering for screenshots and GUI tests
   xvfb xauth
-  # Independent readers of exported audio and MIDI files (used by tests)
+  # Independent readers of exported audio and MIDI files (used by tests); ffmpeg also encodes
+  # the videos with sound (sonicvolume.save_animation: H.264 + AAC or VP9 + Vorbis)
   sox ffmpeg python3-mido
   # The dock's hardware MIDI keyboard input (ALSA through RtMidi)
   librtmidi-dev

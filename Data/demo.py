@@ -10,6 +10,8 @@ with MIDI Field, and writes into OUTDIR (default ./out):
                        scan ray
   demo_ray.wav         the scan ray through the vortex row, sonified (16-bit PCM, 48 kHz)
   demo_ray.mid         the same scan's modes as a Standard MIDI File
+  fig5-query.mp4       a video with sound of the query and a ray through two cores
+                       (Data/demo_videos.py; --no-video skips it)
   demo_fig5.png        the paper's Fig. 5: a Note Pattern Query along y for the notes a scan
                        hears as it descends into a vortex core (E4 D4 C4), a) the pattern on a
                        piano strip, b) the matched voxels over the field's bottom slice
@@ -26,6 +28,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Plugin", "Python"))
+sys.path.insert(0, HERE)
 
 from paraview import simple  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
@@ -346,6 +349,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("outdir", nargs="?", default="out")
     parser.add_argument("--plugin", default=None, help="path of SonicVolume.so")
+    parser.add_argument("--no-video", action="store_true", help="skip fig5-query.mp4")
     args = parser.parse_args()
     os.makedirs(args.outdir, exist_ok=True)
     sonicvolume.load_plugin(args.plugin, ns=globals())
@@ -397,6 +401,9 @@ def main():
     SaveScreenshot(png, view, ImageResolution=[1024, 768])
     found = fig5(midi, args.outdir)
     print("SonicVolume demo wrote:")
+    if not args.no_video:
+        import demo_videos
+        demo_videos.fig5_video(globals(), midi, FindSource("Fig5Surface"), args.outdir)
     for name in ("demo_field.vti", "demo_midi.vti", "demo_volume.png", "demo_ray.wav",
                  "demo_ray.mid", "demo_fig5.png"):
         path = os.path.join(args.outdir, name)

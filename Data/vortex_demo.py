@@ -19,6 +19,8 @@ and writes into OUTDIR (default ./out):
   vortex_symmetric_mix.wav, vortex_displaced_mix.wav     mono mixes (the detuning beats)
   vortex_sound_matrix.wav the first parallel ray
   vortex_demo.pvsm        the ParaView state of the whole scene (with --state, default on)
+  fig6-colour-check.mp4, fig7-scan.mp4   videos with sound (Data/demo_videos.py; --no-video
+                          skips them)
 With --data-out DIR the pictures, the pair sounds and the state are also copied into DIR
 (Data/ for the README).
 
@@ -34,6 +36,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Plugin", "Python"))
+sys.path.insert(0, HERE)
 
 from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
@@ -97,6 +100,7 @@ def main():
     parser.add_argument("--regenerate", action="store_true", help="remake Data/vortex_field.vti")
     parser.add_argument("--data-out", default=None, help="also copy pictures, sounds, state here")
     parser.add_argument("--no-state", action="store_true", help="do not write the .pvsm state")
+    parser.add_argument("--no-video", action="store_true", help="skip the Fig. 6 and 7 videos")
     args = parser.parse_args()
     os.makedirs(args.outdir, exist_ok=True)
     sonicvolume.load_plugin(args.plugin, ns=globals())
@@ -269,6 +273,14 @@ def main():
         d.SeriesLineThickness = ["Cents", "3"]
     Render(chart)
     SaveScreenshot(os.path.join(args.outdir, "vortex_cents.png"), chart_layout, ImageResolution=[900, 400])
+
+    videos = []
+    if not args.no_video:
+        import demo_videos
+        print("videos:")
+        videos = [demo_videos.fig6_video(globals(), midi, slice_, defect[1], args.outdir),
+                  demo_videos.fig7_video(globals(), midi, slice_, roi_outline, probes["DisplacedPair"],
+                                         args.outdir)]
 
     SetActiveView(view)
     written = ["vortex_fig7.png", "vortex_fig6.png", "vortex_cents.png", "vortex_symmetric_pair.wav",

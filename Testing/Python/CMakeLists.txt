@@ -158,3 +158,19 @@ if (SONICVOLUME_FFMPEG AND SONICVOLUME_FFPROBE)
 else ()
   message(WARNING "ffmpeg/ffprobe not found: Python.SaveAnimation is not added")
 endif ()
+
+# The demos' three videos after the paper's Figs. 5-7 (Data/demo_videos.py, made by the demos
+# that `bash setup.sh demo` runs), each checked right after it is written as
+# Python.SaveAnimation checks its videos (SONICVOLUME_CHECK_VIDEOS).
+if (SONICVOLUME_FFMPEG AND SONICVOLUME_FFPROBE)
+  add_test(NAME Python.DemoVideos.Fig5
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}"
+            "${PVPYTHON_EXECUTABLE}" --no-mpi --dr "${PROJECT_SOURCE_DIR}/Data/demo.py"
+            "${CMAKE_CURRENT_BINARY_DIR}/demo_videos" --plugin "${SONICVOLUME_PLUGIN_FILE}")
+  add_test(NAME Python.DemoVideos.Fig6And7
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}"
+            "${PVPYTHON_EXECUTABLE}" --no-mpi --dr "${PROJECT_SOURCE_DIR}/Data/vortex_demo.py"
+            "${CMAKE_CURRENT_BINARY_DIR}/demo_videos" --plugin "${SONICVOLUME_PLUGIN_FILE}" --no-state)
+  set_tests_properties(Python.DemoVideos.Fig5 Python.DemoVideos.Fig6And7 PROPERTIES
+    TIMEOUT 600 ENVIRONMENT "SONICVOLUME_CHECK_VIDEOS=1")
+endif ()

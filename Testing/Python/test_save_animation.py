@@ -52,10 +52,10 @@ def main():
         except AssertionError as error:
             failures.append("%s: %s" % (name, error))
             return None
-        print("%-9s %s + %s, %d frames at %g/s: video %.4f s, audio %.4f s, lag %d, %.1f dB, "
-              "largest error %.4f" % (name, numbers["video_codec"], numbers["audio_codec"],
+        print("%-9s %s + %s, %d frames at %g/s: video %.4f s, audio %.4f s, lag %d, %.1f dB "
+              "(worst window %.1f dB), largest error %.4f" % (name, numbers["video_codec"], numbers["audio_codec"],
                                       numbers["frames"], numbers["fps"], numbers["video_s"],
-                                      numbers["audio_s"], numbers["lag"], numbers["snr_db"],
+                                      numbers["audio_s"], numbers["lag"], numbers["snr_db"], numbers["window_snr_db"],
                                       numbers["max_error"]))
         return numbers
 

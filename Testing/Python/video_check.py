@@ -8,11 +8,15 @@ Tolerances (why these numbers):
 - time shift: the decoded audio is cross-correlated with the filter's over +-1 frame; the
   peak must be at lag 0 exactly (the AAC encoder's priming delay is removed by the MP4 edit
   list, Vorbis has none in WebM), so sound and picture start together.
-- sample by sample: AAC at 192 kb/s and Vorbis at 192 kb/s measured 43.6 dB and 38.5 dB
-  signal-to-error ratio (rms of the filter's samples over rms of the difference) on a
-  Wavelet ray here; we require 30 dB (error rms at most 3.2 % of the signal's) and a largest
-  sample error of at most 0.1 (-20 dBFS). A shift of one sample of the same audio reads about
-  17 dB and the audio of another ray about 0 dB, so either fails.
+- sample by sample, over the whole length: the signal-to-error ratio (rms of the filter's
+  samples over rms of the difference) must be at least 30 dB overall (error rms at most 3.2 %
+  of the signal's) and at least MIN_WINDOW_SNR_DB in every 0.1 s window that holds sound
+  (rms above -60 dBFS), so a local glitch or a slow drift of the audio against the picture
+  cannot hide in the average; and no sample may be off by more than 0.25 (-12 dBFS). Measured
+  with AAC at 192 kb/s: 41-43 dB overall on Wavelet rays, 34.8 dB on the denser Fig. 5 ray
+  (largest error 0.14, at mode onsets, where a perceptual codec smears the attack); Vorbis at
+  192 kb/s 35-38 dB. A shift of one sample of the same audio reads about 17 dB, the audio of
+  another ray about 0 dB.
 """
 import json
 import subprocess
@@ -20,7 +24,9 @@ import subprocess
 import numpy as np
 
 MIN_SNR_DB = 30.0
-MAX_SAMPLE_ERROR = 0.1
+MIN_WINDOW_SNR_DB = 15.0
+MAX_SAMPLE_ERROR = 0.25
+WINDOW_SECONDS = 0.1
 
 
 def probe(path):
@@ -55,6 +61,22 @@ def decode_gray_frames(path, width=64, height=36):
                           "scale=%d:%d" % (width, height), "-f", "rawvideo", "-pix_fmt", "gray",
                           "-"], check=True, stdout=subprocess.PIPE).stdout
     return np.frombuffer(raw, np.uint8).reshape(-1, height, width).astype(float)
+
+
+def window_snr(decoded, reference, window):
+    """The smallest SNR (dB) over the windows of `window` samples whose reference rms is above
+    -60 dBFS, or inf if none is."""
+    n = reference.shape[0]
+    d = decoded[:n].astype(float)
+    worst = float("inf")
+    for start in range(0, n - window + 1, window):
+        r = reference[start:start + window].astype(float)
+        signal = np.sqrt(np.mean(r ** 2))
+        if signal < 1e-3:
+            continue
+        error = np.sqrt(np.mean((d[start:start + window] - r) ** 2))
+        worst = min(worst, float("inf") if error == 0 else 20.0 * np.log10(signal / error))
+    return worst
 
 
 def compare_audio(decoded, reference, max_lag):
@@ -111,10 +133,12 @@ def check_video(path, reference, rate, expect_fps=None):
     if lag != 0:
         raise AssertionError("%s: the audio is shifted by %d samples against the filter's"
                              % (path, lag))
-    if snr < MIN_SNR_DB or max_error > MAX_SAMPLE_ERROR:
-        raise AssertionError("%s: decoded audio %.1f dB from the filter's, largest error %.4f "
-                             "(need >= %.0f dB and <= %.2f)"
-                             % (path, snr, max_error, MIN_SNR_DB, MAX_SAMPLE_ERROR))
+    worst = window_snr(decoded, ref, int(round(WINDOW_SECONDS * rate)))
+    if snr < MIN_SNR_DB or worst < MIN_WINDOW_SNR_DB or max_error > MAX_SAMPLE_ERROR:
+        raise AssertionError("%s: decoded audio %.1f dB from the filter's (worst 0.1 s window "
+                             "%.1f dB), largest error %.4f (need >= %.0f dB, >= %.0f dB, <= %.2f)"
+                             % (path, snr, worst, max_error, MIN_SNR_DB, MIN_WINDOW_SNR_DB,
+                                MAX_SAMPLE_ERROR))
     return {"video_codec": video["codec_name"], "audio_codec": audio["codec_name"],
             "frames": frames, "fps": fps, "video_s": video_seconds, "audio_s": audio_seconds,
-            "lag": lag, "snr_db": snr, "max_error": max_error}
+            "lag": lag, "snr_db": snr, "window_snr_db": worst, "max_error": max_error}

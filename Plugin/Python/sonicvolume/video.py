@@ -145,7 +145,7 @@ def _even(n):
 
 
 def save_animation(filename, source=None, view=None, frame_rate=24, resolution=None,
-                   container=None, quality=23, audio_bitrate="192k", cursor_color=(1.0, 1.0, 1.0),
+                   container=None, quality=23, audio_bitrate=None, cursor_color=(1.0, 1.0, 1.0),
                    label=True, keep_frames=None):
     """Writes the animation of `view` (default: the active view) together with the audio of
     `source` (default: the active source) as one video file with an audio track, and returns
@@ -158,7 +158,10 @@ def save_animation(filename, source=None, view=None, frame_rate=24, resolution=N
     frames (default the view's size), rounded down to even numbers (H.264 needs them).
     container: "mp4" or "webm" (default from the file name). quality: the encoder's constant
     rate factor (lower is better and larger; 23 is x264's default). audio_bitrate: for AAC or
-    Vorbis. label: show the time (and, for a series, the step and alarm) in a corner.
+    Vorbis; default 192k for mono and 320k for two channels (a probe's pair differs between
+    left and right by a small detuning, which 192k for both channels codes 30 dB down at best,
+    320k 36 dB). label: show the time in a corner (for a series: the step's time, index and
+    alarm, so that the picture changes only when the step does).
     keep_frames: a folder to keep the frames in (PNG), for inspection."""
     import numpy as np
     from paraview import simple
@@ -192,6 +195,8 @@ def save_animation(filename, source=None, view=None, frame_rate=24, resolution=N
     if padded > samples.shape[0]:
         samples = np.vstack([samples, np.zeros((padded - samples.shape[0], samples.shape[1]),
                                                np.float32)])
+    if audio_bitrate is None:
+        audio_bitrate = "192k" if samples.shape[1] == 1 else "320k"
     size = list(resolution) if resolution else list(view.ViewSize)
     size = [_even(size[0]), _even(size[1])]
 

@@ -8,7 +8,7 @@ if (SONICVOLUME_BUILD_GUI)
   # The Qt that ParaView was built with: 5.13 and later export PARAVIEW_QT_MAJOR_VERSION (Qt 6
   # in Debian trixie); 5.11 predates it and is always Qt 5. (SONICVOLUME_QT_MAJOR_VERSION is
   # set at the top level.)
-  find_package(Qt${SONICVOLUME_QT_MAJOR_VERSION} REQUIRED COMPONENTS Widgets)
+  find_package(Qt${SONICVOLUME_QT_MAJOR_VERSION} REQUIRED COMPONENTS Widgets Help)
   set(CMAKE_AUTOMOC ON)
   set(CMAKE_AUTOUIC ON) # the dock's and the panels' layouts, pq*.ui
 
@@ -33,8 +33,35 @@ if (SONICVOLUME_BUILD_GUI)
     INTERFACES file_chooser_interfaces
     SOURCES file_chooser_sources)
 
-  set(_sonic_gui_interfaces ${dock_interfaces} ${legend_interfaces} ${file_chooser_interfaces})
+  # The plugin's help where ParaView does not register it itself (Qt 6, see Documentation.cmake).
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqSonicHelpRegistration
+    INTERFACES help_interfaces
+    SOURCES help_sources)
+
+  # Sonification > Save Animation With Sound...: runs sonicvolume.save_animation in ParaView's
+  # Python (pqPythonManager), so only where ParaView has Python.
+  set(video_interfaces)
+  set(video_sources)
+  set(_sonic_video_sources)
+  if (TARGET ParaView::pqPython)
+    paraview_plugin_add_auto_start(
+      CLASS_NAME pqSaveAnimationWithSound
+      STARTUP startup
+      SHUTDOWN shutdown
+      INTERFACES video_interfaces
+      SOURCES video_sources)
+    set(_sonic_video_sources pqSaveAnimationWithSound.cxx pqSaveAnimationWithSound.h)
+  endif ()
+
+  set(_sonic_gui_interfaces ${dock_interfaces} ${legend_interfaces} ${file_chooser_interfaces}
+    ${help_interfaces} ${video_interfaces})
   set(_sonic_gui_sources
+    ${help_sources}
+    pqSonicHelpRegistration.cxx
+    pqSonicHelpRegistration.h
+    ${video_sources}
+    ${_sonic_video_sources}
     ${dock_sources}
     ${legend_sources}
     ${file_chooser_sources}
@@ -136,6 +163,17 @@ endforeach ()
 configure_file("${_sonic_python_src}/_build.py.in"
   "${_sonic_python_stage}/sonicvolume/_build.py" @ONLY)
 
+set(_sonic_doc_xmls
+  "${CMAKE_CURRENT_SOURCE_DIR}/../XML/MIDIMapping.xml"
+  ${_sonic_mapped_xml}
+  "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicWriters.xml"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../XML/Spectrogram.xml"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SoundMatrixChords.xml"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VortexDetection.xml"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../XML/VortexLattice.xml"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SonicPlayback.xml")
+include("${CMAKE_CURRENT_SOURCE_DIR}/Documentation.cmake")
+
 set(_sonic_plugin_source_dir "${CMAKE_CURRENT_SOURCE_DIR}")
 set(CMAKE_CURRENT_SOURCE_DIR "${_sonic_python_stage}")
 # REQUIRED_ON_SERVER and REQUIRED_ON_CLIENT: the filters run on the server, the dock and the
@@ -149,17 +187,10 @@ paraview_add_plugin(SonicVolume
   UI_INTERFACES ${_sonic_gui_interfaces}
   SOURCES ${_sonic_gui_sources}
   MODULE_FILES "${_sonic_plugin_source_dir}/../Filters/vtk.module" ${_sonic_player_module_files}
-  XML_DOCUMENTATION ${SONICVOLUME_BUILD_GUI}
+  ${_sonic_doc_plugin_args}
+  UI_RESOURCES ${_sonic_doc_resources}
   PYTHON_MODULES ${_sonic_python_modules}
-  SERVER_MANAGER_XML
-    "${_sonic_plugin_source_dir}/../XML/MIDIMapping.xml"
-    ${_sonic_mapped_xml}
-    "${_sonic_plugin_source_dir}/../XML/SonicWriters.xml"
-    "${_sonic_plugin_source_dir}/../XML/Spectrogram.xml"
-    "${_sonic_plugin_source_dir}/../XML/SoundMatrixChords.xml"
-    "${_sonic_plugin_source_dir}/../XML/VortexDetection.xml"
-    "${_sonic_plugin_source_dir}/../XML/VortexLattice.xml"
-    "${_sonic_plugin_source_dir}/../XML/SonicPlayback.xml")
+  SERVER_MANAGER_XML ${_sonic_doc_xmls})
 set(CMAKE_CURRENT_SOURCE_DIR "${_sonic_plugin_source_dir}")
 
 if (SONICVOLUME_BUILD_GUI)
@@ -185,7 +216,11 @@ if (SONICVOLUME_BUILD_GUI)
       ParaView::pqCore
       ParaView::RemotingServerManager
       ParaView::RemotingViews
-      Qt${SONICVOLUME_QT_MAJOR_VERSION}::Widgets)
+      Qt${SONICVOLUME_QT_MAJOR_VERSION}::Widgets
+      Qt${SONICVOLUME_QT_MAJOR_VERSION}::Help)
+  if (TARGET ParaView::pqPython)
+    target_link_libraries(SonicVolume PRIVATE ParaView::pqPython)
+  endif ()
   # No SonicVolume core library: the dock plays, previews notes and names keys through the
   # proxies (the AudioPlayer of SonicVolume::Player, vtkMIDIMapping), as pvpython does.
 endif ()

@@ -30,6 +30,7 @@ add_subdirectory(MPI)
 add_subdirectory(Robustness)
 if (SONICVOLUME_BUILD_GUI)
   add_subdirectory(GUI)
+  add_subdirectory(Documentation)
 endif ()
 add_subdirectory(Benchmarks)
 # Deployment (issue 13): client-server sessions against a local pvserver (one rank and

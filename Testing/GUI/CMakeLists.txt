@@ -292,3 +292,22 @@ add_test(NAME GUI.DockSoundsWhileAnimating.Check
     "${CMAKE_CURRENT_BINARY_DIR}/animated_check")
 set_tests_properties(GUI.DockSoundsWhileAnimating.Check PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_animated)
+
+# The plugin's help is registered with ParaView's help: a ray's "?" opens the proxy's page (its
+# title and qthelp URL), the Help window's contents list SonicVolume, and opening it shows the
+# user's guide (pqchecks; Plugin/Documentation.cmake, Plugin/pqSonicHelpRegistration).
+sonicvolume_add_gui_check_test(HelpShowsPluginPages)
+
+# Sonification > Save Animation With Sound (Plugin/pqSaveAnimationWithSound): the menu action in
+# the client writes the ray's video with sound; check_saved_video.py checks it with ffprobe and
+# ffmpeg against the ray's audio recomputed in pvpython. Fixture steps as above.
+set(_sonicvolume_saved_video "${_sonicvolume_gui_test_dir}/SaveAnimationWithSound.mp4")
+add_test(NAME GUI.SaveAnimationWithSound.Clean COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_saved_video}")
+set_tests_properties(GUI.SaveAnimationWithSound.Clean PROPERTIES FIXTURES_SETUP sonicvolume_video_clean)
+sonicvolume_add_gui_check_test(SaveAnimationWithSound
+  FIXTURES_REQUIRED sonicvolume_video_clean FIXTURES_SETUP sonicvolume_video_saved)
+add_test(NAME GUI.SaveAnimationWithSound.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_saved_video.py"
+    "${SONICVOLUME_PLUGIN_FILE}" "${_sonicvolume_saved_video}")
+set_tests_properties(GUI.SaveAnimationWithSound.Check PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_video_saved)

@@ -1,0 +1,52 @@
+#include "pqSonicHelpRegistration.h"
+
+#include "pqApplicationCore.h"
+
+#include <QFile>
+#include <QHelpEngine>
+#include <QTemporaryFile>
+
+namespace
+{
+const char* const HelpResource = ":/SonicVolumeHelp/SonicVolume.qch";
+}
+
+pqSonicHelpRegistration::pqSonicHelpRegistration(QObject* parent)
+  : Superclass(parent)
+{
+}
+
+pqSonicHelpRegistration::~pqSonicHelpRegistration() = default;
+
+const char* pqSonicHelpRegistration::helpNamespace()
+{
+  return "SonicVolume.org";
+}
+
+void pqSonicHelpRegistration::startup()
+{
+  QFile resource(HelpResource);
+  if (!resource.exists() || !resource.open(QIODevice::ReadOnly))
+  {
+    return; // ParaView registers the help itself (Qt 5), see the class comment.
+  }
+  QHelpEngine* engine = pqApplicationCore::instance()->helpEngine();
+  if (!engine || engine->registeredDocumentations().contains(helpNamespace()))
+  {
+    return;
+  }
+  // The help engine reads a file (an SQLite database), not a resource: a temporary copy that
+  // lives as long as the plugin, as ParaView does for plugins' help.
+  this->File = new QTemporaryFile(this);
+  this->File->setFileTemplate(this->File->fileTemplate() + ".qch");
+  if (!this->File->open() || this->File->write(resource.readAll()) <= 0)
+  {
+    qWarning("SonicVolume: could not write its help file to a temporary folder");
+    return;
+  }
+  this->File->flush();
+  pqApplicationCore::instance()->registerDocumentation(this->File->fileName());
+  engine->setupData();
+}
+
+void pqSonicHelpRegistration::shutdown() {}

@@ -36,6 +36,12 @@ def _view(size):
     return view
 
 
+def _lift(display, dz):
+    """Draw an overlay just above the slice (ParaView 5.13 renamed Position to Translation)."""
+    name = "Translation" if display.GetProperty("Translation") is not None else "Position"
+    setattr(display, name, [0.0, 0.0, dz])
+
+
 def _title(view, text):
     title = simple.Text(Text=text)
     display = simple.Show(title, view)
@@ -115,7 +121,7 @@ def fig6_video(ns, midi, slice_, row_y, outdir):
     simple.ColorBy(segments, None)
     segments.AmbientColor = segments.DiffuseColor = [1.0, 1.0, 1.0]
     segments.LineWidth = 2.0
-    segments.Position = [0.0, 0.0, 0.1]
+    _lift(segments, 0.1)
     _title(view, "Fig. 6: each colour heard as the cursor passes")
     _top(view, bounds, bounds[4])
     return _save("fig6-colour-check.mp4", ray, view, outdir)
@@ -132,12 +138,12 @@ def fig7_video(ns, midi, slice_, roi_outline, probe, outdir):
     roi = simple.Show(roi_outline, view)
     roi.ColorArrayName = ["POINTS", ""]
     roi.AmbientColor = roi.DiffuseColor = [1.0, 1.0, 1.0]
-    roi.Position = [0.0, 0.0, 0.05]
+    _lift(roi, 0.05)
     pair = simple.Show(simple.OutputPort(probe, 3), view)
     pair.ColorArrayName = ["POINTS", ""]
     pair.AmbientColor = pair.DiffuseColor = [1.0, 0.25, 0.2]
     pair.LineWidth = 4.0
-    pair.Position = [0.0, 0.0, 0.1]
+    _lift(pair, 0.1)
     _title(view, "Fig. 7: the pair at the displaced vortex (left A, right B)")
     _top(view, bounds, bounds[4], margin=0.6)
     # Zoom on the pair: its rays' bounds.

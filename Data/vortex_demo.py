@@ -81,8 +81,10 @@ def solid(display, rgb):
 
 
 def lift(display, dz=0.05):
-    """Draw an overlay just above the slice (towards the camera), so it is not hidden in it."""
-    display.Position = [0.0, 0.0, dz]
+    """Draw an overlay just above the slice (towards the camera), so it is not hidden in it.
+    (ParaView 5.13 renamed the display's Position to Translation.)"""
+    name = "Translation" if display.GetProperty("Translation") is not None else "Position"
+    setattr(display, name, [0.0, 0.0, dz])
 
 
 def top_camera(view, bounds, zoom=1.0):

@@ -84,7 +84,7 @@ else ()
     DEPENDS SonicVolume_doc ${_sonic_doc_depends}
     PATTERNS "*.html" "*.css" "*.png" ${_sonic_doc_patterns}
     RESOURCE_FILE "${CMAKE_CURRENT_BINARY_DIR}/SonicVolumeHelp.qrc"
-    RESOURCE_PREFIX "/SonicVolumeHelp")
+    RESOURCE_PREFIX "SonicVolumeHelp")  # the function adds the leading "/"
   set(_sonic_doc_resources "${CMAKE_CURRENT_BINARY_DIR}/SonicVolumeHelp.qrc")
   set(SONICVOLUME_HELP_QCH "${_sonic_help_qch}")
 endif ()

@@ -1,10 +1,13 @@
 #include "pqSonicHelpRegistration.h"
 
+#include "pqSonicParaViewCompat.h"
+
 #include "pqApplicationCore.h"
 
 #include <QFile>
 #include <QHelpEngine>
 #include <QTemporaryFile>
+#include <cstdio> // the failure goes to stderr: the GUI's Output Messages may not exist yet
 
 namespace
 {
@@ -41,11 +44,19 @@ void pqSonicHelpRegistration::startup()
   this->File->setFileTemplate(this->File->fileTemplate() + ".qch");
   if (!this->File->open() || this->File->write(resource.readAll()) <= 0)
   {
-    qWarning("SonicVolume: could not write its help file to a temporary folder");
+    std::fprintf(stderr, "SonicVolume: could not write its help file to a temporary folder\n");
     return;
   }
   this->File->flush();
-  pqApplicationCore::instance()->registerDocumentation(this->File->fileName());
+  // Qt 6's help engine, as ParaView 5.13 leaves it, is read-only and registers nothing,
+  // silently: writable first (pqSonicParaViewCompat).
+  pqSonicParaViewCompat::PrepareHelpEngineForRegistration(engine);
+  if (!engine->registerDocumentation(this->File->fileName()))
+  {
+    std::fprintf(stderr, "SonicVolume: ParaView's help did not take its pages (%s): %s\n",
+      qPrintable(this->File->fileName()), qPrintable(engine->error()));
+    return;
+  }
   engine->setupData();
 }
 

@@ -1,5 +1,8 @@
 #include "pqSonicParaViewCompat.h"
 
+#include <QHelpEngine>
+#include <QtGlobal>
+
 // 5.13 moved the static colour helpers off vtkSMPVRepresentationProxy.
 #if SONICVOLUME_PARAVIEW_AT_LEAST(5, 13)
 #include "vtkSMColorMapEditorHelper.h"
@@ -26,5 +29,15 @@ bool SetScalarBarVisibility(vtkSMProxy* representation, vtkSMProxy* view, bool v
 {
   return representation && view &&
     SonicColorHelpers::SetScalarBarVisibility(representation, view, visible);
+}
+
+void PrepareHelpEngineForRegistration(QHelpEngine* engine)
+{
+#if QT_VERSION >= QT_VERSION_CHECK(6, 0, 0)
+  engine->setReadOnly(false);
+  engine->setupData();
+#else
+  (void)engine;
+#endif
 }
 }

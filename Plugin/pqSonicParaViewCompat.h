@@ -20,6 +20,7 @@
   (PARAVIEW_VERSION_MAJOR > (major) ||                                                           \
     (PARAVIEW_VERSION_MAJOR == (major) && PARAVIEW_VERSION_MINOR >= (minor)))
 
+class QHelpEngine;
 class vtkSMProxy;
 
 namespace pqSonicParaViewCompat
@@ -33,6 +34,12 @@ bool SetScalarColoring(vtkSMProxy* representation, const char* array, int associ
 
 /// Show or hide the representation's colour legend in `view`.
 bool SetScalarBarVisibility(vtkSMProxy* representation, vtkSMProxy* view, bool visible);
+
+/// Make ParaView's help engine accept a registerDocumentation(). ParaView 5.13 with Qt 6 leaves
+/// its engine read-only (Qt 6's default), and a read-only engine registers nothing, silently:
+/// there it is made writable and set up again. Qt 5's engine (ParaView 5.11) has no read-only
+/// mode: nothing to do.
+void PrepareHelpEngineForRegistration(QHelpEngine* engine);
 }
 
 #endif

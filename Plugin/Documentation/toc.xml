@@ -29,8 +29,6 @@
       <section title="Spectrogram" ref="filters.Spectrogram.html" />
       <section title="Vortex Detection" ref="filters.VortexDetection.html" />
       <section title="Vortex Lattice" ref="sources.VortexLattice.html" />
-      <section title="MIDI Mapping" ref="sonicvolume_umapping.MIDIMapping.html" />
-      <section title="Audio Player" ref="sonicvolume_uplayers.AudioPlayer.html" />
       <section title="WAV Audio" ref="writers.SonicWAVWriter.html" />
       <section title="FLAC Audio" ref="writers.SonicFLACWriter.html" />
       <section title="Ogg Vorbis Audio" ref="writers.SonicOggVorbisWriter.html" />

@@ -36,6 +36,7 @@ set_tests_properties(Guide.ShotData Guide.BatchExample PROPERTIES
   LABELS "Documentation" TIMEOUT 120 FIXTURES_SETUP sonicvolume_guide_data)
 add_test(NAME Guide.Screenshots
   COMMAND "${SONICVOLUME_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/guide_screenshots.py"
-    "${PROJECT_SOURCE_DIR}" "${_sonic_plugin_dir}" "${_sonic_shots}")
+    "${PROJECT_SOURCE_DIR}" "${_sonic_plugin_dir}" "${_sonic_shots}"
+    --help-row "${SONICVOLUME_HELP_ROW}")
 set_tests_properties(Guide.Screenshots PROPERTIES
   LABELS "GUI;Documentation" TIMEOUT 1200 FIXTURES_REQUIRED sonicvolume_guide_data)

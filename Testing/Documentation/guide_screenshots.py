@@ -20,6 +20,7 @@ Checks per shot, in this order:
    draws its widgets differently) this pixel comparison is skipped and said so, and 1.-2.
    are what holds: the content, asserted by the script, is the same on both versions.
 Usage: python3 guide_screenshots.py SOURCE_DIR PLUGIN_DIR OUTDIR [--update] [--only NAME...]
+       [--help-row N]   (the row of SonicVolume in the help's contents, from CMake)
 """
 import argparse
 import json
@@ -102,7 +103,12 @@ def fresh_home(tmp, version):
 
 
 def take(name, extra, args, version, tmp):
-    script = os.path.join(args.source, "Testing", "Documentation", "Shots", name + ".xml")
+    source_script = os.path.join(args.source, "Testing", "Documentation", "Shots", name + ".xml")
+    with open(source_script) as f:
+        text = f.read().replace("@SONICVOLUME_HELP_ROW@", str(args.help_row))
+    script = os.path.join(tmp, name + ".xml")
+    with open(script, "w") as f:
+        f.write(text)
     log_path = os.path.join(args.outdir, name + ".log")
     xvfb, display = start_xvfb(tmp)
     client = None
@@ -153,6 +159,8 @@ def main():
     parser.add_argument("--only", nargs="*", default=None)
     parser.add_argument("--timeout", type=float, default=240.0)
     parser.add_argument("--settle", type=float, default=3.0)
+    parser.add_argument("--help-row", type=int, default=1,
+                        help="SonicVolume's row in the help contents (@SONICVOLUME_HELP_ROW@)")
     args = parser.parse_args()
     args.source = os.path.abspath(args.source)
     args.data = os.path.abspath(args.data or args.outdir)

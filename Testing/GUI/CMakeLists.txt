@@ -295,8 +295,19 @@ set_tests_properties(GUI.DockSoundsWhileAnimating.Check PROPERTIES
 
 # The plugin's help is registered with ParaView's help: a ray's "?" opens the proxy's page (its
 # title and qthelp URL), the Help window's contents list SonicVolume, and opening it shows the
-# user's guide (pqchecks; Plugin/Documentation.cmake, Plugin/pqSonicHelpRegistration).
-sonicvolume_add_gui_check_test(HelpShowsPluginPages)
+# user's guide (pqchecks; Plugin/Documentation.cmake, Plugin/pqSonicHelpRegistration). The
+# contents list ParaView's own manual first where the ParaView package ships it (Debian
+# bookworm's 5.11 does, trixie's 5.13 does not), so SonicVolume's row is counted here
+# (SONICVOLUME_HELP_ROW, also used by the guide's screenshot of the help).
+configure_file("${CMAKE_CURRENT_SOURCE_DIR}/HelpShowsPluginPages.xml.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/HelpShowsPluginPages.xml" @ONLY)
+add_test(NAME GUI.HelpShowsPluginPages
+  COMMAND ${_sonicvolume_with_xvfb}
+    "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
+      "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
+      "--test-script=${CMAKE_CURRENT_BINARY_DIR}/HelpShowsPluginPages.xml" --exit)
+set_tests_properties(GUI.HelpShowsPluginPages PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object")
 
 # Sonification > Save Animation With Sound (Plugin/pqSaveAnimationWithSound): the menu action in
 # the client writes the ray's video with sound; check_saved_video.py checks it with ffprobe and

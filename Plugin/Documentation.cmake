@@ -46,6 +46,12 @@ foreach (page IN LISTS _sonic_doc_pages)
   get_filename_component(name "${page}" NAME)
   file(WRITE "${_sonic_doc_stage}/${name}" "${text}")
 endforeach ()
+# index.html: the home page ParaView's help opens when these are the first pages it has.
+file(GLOB _sonic_doc_html CONFIGURE_DEPENDS "${_sonic_doc_src}/*.html")
+foreach (html IN LISTS _sonic_doc_html)
+  get_filename_component(name "${html}" NAME)
+  configure_file("${html}" "${_sonic_doc_stage}/${name}" COPYONLY)
+endforeach ()
 foreach (image IN LISTS _sonic_doc_images)
   get_filename_component(name "${image}" NAME)
   configure_file("${image}" "${_sonic_doc_stage}/images/${name}" COPYONLY)
@@ -53,7 +59,7 @@ endforeach ()
 file(READ "${_sonic_doc_src}/toc.xml" _sonic_doc_toc)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_sonic_doc_src}/toc.xml")
 # Every staged file is a dependency of the help file, so an edited page or picture rebuilds it.
-set(_sonic_doc_depends ${_sonic_doc_pages} ${_sonic_doc_images} ${_sonic_doc_staged}
+set(_sonic_doc_depends ${_sonic_doc_pages} ${_sonic_doc_html} ${_sonic_doc_images} ${_sonic_doc_staged}
   "${_sonic_doc_src}/toc.xml")
 set(_sonic_doc_patterns "*.md" "images/*.png")
 

@@ -61,6 +61,12 @@ def main():
         elif page not in refs:
             failures.append("the proxy's page %s is not in the table of contents" % page)
 
+    if "index.html" not in files:
+        failures.append("no index.html: ParaView 5.13 opens it when SonicVolume's pages come first")
+    else:
+        for target in re.findall(r'href="([^"#:]+)"', files["index.html"].decode("utf-8")):
+            if target not in files:
+                failures.append("index.html links %s, which is not in the help" % target)
     link = re.compile(r"\]\(([^)\s]+)\)")
     for page in pages:
         text = files.get(page, b"").decode("utf-8")

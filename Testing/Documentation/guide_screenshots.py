@@ -125,10 +125,15 @@ def take(name, extra, args, version, tmp):
             client = subprocess.Popen(command, cwd=args.source, env=env, stdout=log,
                                       stderr=subprocess.STDOUT)
             deadline = time.time() + args.timeout
+            missing_since = None
             while time.time() < deadline and client.poll() is None:
                 with open(log_path, errors="replace") as f:
                     text = f.read()
                 if "is finished" in text:
+                    break
+                if "Couldn't find object" in text and not missing_since:
+                    missing_since = time.time()  # QtTesting may then wait forever
+                if missing_since and time.time() - missing_since > 5:
                     break
                 time.sleep(0.5)
         with open(log_path, errors="replace") as f:

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SonicVolume set-up, the one script that installs anything. On a fresh Debian bookworm (ParaView
 # 5.11, Qt 5) or trixie (ParaView 5.13, Qt 6); the release is read from /etc/os-release:
-#   bash setup.sh demo   install packages, build, run the demo (out/: .vti files, screenshot)
+#   bash setup.sh demo   install packages, build, run the demo (out/: .vti files, pictures,
+#                        sounds, and three videos with sound after the paper's Figs. 5-7)
 #   bash setup.sh test   install packages, build, run the whole test suite with ctest, then
 #                        the server-only build and its checks (as `server`)
 #   bash setup.sh build  install packages and build only
@@ -50,8 +51,10 @@ case "$RELEASE" in
     ) ;;
   trixie)
     RELEASE_PACKAGES=(
-      # ParaView 5.13 is built with Qt 6 (Widgets, Core5Compat, Help, Svg in its CMake config)
-      qt6-base-dev qt6-tools-dev qt6-svg-dev qt6-5compat-dev
+      # ParaView 5.13 is built with Qt 6 (Widgets, Core5Compat, Help, Svg in its CMake config);
+      # the plugin's help pages are made with ParaView's own documentation functions, which
+      # run Qt 5's xmlpatterns (Plugin/Documentation.cmake)
+      qt6-base-dev qt6-tools-dev qt6-svg-dev qt6-5compat-dev qtxmlpatterns5-dev-tools
     ) ;;
   sid)
     echo "setup.sh: Debian sid is not supported: its paraview-dev (6.1) ships no VTK CMake config" >&2
@@ -83,7 +86,8 @@ PACKAGES=(
   libsndfile1-dev
   # Headless rendering for screenshots and GUI tests
   xvfb xauth
-  # Independent readers of exported audio and MIDI files (used by tests)
+  # Independent readers of exported audio and MIDI files (used by tests); ffmpeg also encodes
+  # the videos with sound (sonicvolume.save_animation: H.264 + AAC or VP9 + Vorbis)
   sox ffmpeg python3-mido
   # The dock's hardware MIDI keyboard input (ALSA through RtMidi)
   librtmidi-dev

@@ -29,7 +29,16 @@ add_subdirectory(Python)
 add_subdirectory(MPI)
 add_subdirectory(Robustness)
 if (SONICVOLUME_BUILD_GUI)
+  # The row of SonicVolume in ParaView's help contents: after ParaView's own manual where the
+  # package ships it (<prefix>/share/doc/paraview/paraview.qch), else the first.
+  get_filename_component(_sonic_paraview_prefix "${ParaView_DIR}/../../../.." ABSOLUTE)
+  if (EXISTS "${_sonic_paraview_prefix}/share/doc/paraview/paraview.qch")
+    set(SONICVOLUME_HELP_ROW 1)
+  else ()
+    set(SONICVOLUME_HELP_ROW 0)
+  endif ()
   add_subdirectory(GUI)
+  add_subdirectory(Documentation)
 endif ()
 add_subdirectory(Benchmarks)
 # Deployment (issue 13): client-server sessions against a local pvserver (one rank and

@@ -309,3 +309,33 @@ add_test(NAME GUI.DockSoundsWhileAnimating.Check
     "${CMAKE_CURRENT_BINARY_DIR}/animated_check")
 set_tests_properties(GUI.DockSoundsWhileAnimating.Check PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_animated)
+
+# The plugin's help is registered with ParaView's help: a ray's "?" opens the proxy's page (its
+# title and qthelp URL), the Help window's contents list SonicVolume, and opening it shows the
+# user's guide (pqchecks; Plugin/Documentation.cmake, Plugin/pqSonicHelpRegistration). The
+# contents list ParaView's own manual first where the ParaView package ships it (Debian
+# bookworm's 5.11 does, trixie's 5.13 does not), so SonicVolume's row is counted here
+# (SONICVOLUME_HELP_ROW, also used by the guide's screenshot of the help).
+configure_file("${CMAKE_CURRENT_SOURCE_DIR}/HelpShowsPluginPages.xml.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/HelpShowsPluginPages.xml" @ONLY)
+add_test(NAME GUI.HelpShowsPluginPages
+  COMMAND ${_sonicvolume_with_xvfb}
+    "$<TARGET_FILE:ParaView::paraview>" --dr --enable-bt
+      "--plugin-search-paths=${_sonicvolume_plugin_dir}" --plugins=SonicVolume
+      "--test-script=${CMAKE_CURRENT_BINARY_DIR}/HelpShowsPluginPages.xml" --exit)
+set_tests_properties(GUI.HelpShowsPluginPages PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} TIMEOUT_AFTER_MATCH "5;Couldn't find object")
+
+# Sonification > Save Animation With Sound (Plugin/pqSaveAnimationWithSound): the menu action in
+# the client writes the ray's video with sound; check_saved_video.py checks it with ffprobe and
+# ffmpeg against the ray's audio recomputed in pvpython. Fixture steps as above.
+set(_sonicvolume_saved_video "${_sonicvolume_gui_test_dir}/SaveAnimationWithSound.mp4")
+add_test(NAME GUI.SaveAnimationWithSound.Clean COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_saved_video}")
+set_tests_properties(GUI.SaveAnimationWithSound.Clean PROPERTIES FIXTURES_SETUP sonicvolume_video_clean)
+sonicvolume_add_gui_check_test(SaveAnimationWithSound
+  FIXTURES_REQUIRED sonicvolume_video_clean FIXTURES_SETUP sonicvolume_video_saved)
+add_test(NAME GUI.SaveAnimationWithSound.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_saved_video.py"
+    "${SONICVOLUME_PLUGIN_FILE}" "${_sonicvolume_saved_video}")
+set_tests_properties(GUI.SaveAnimationWithSound.Check PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_video_saved)

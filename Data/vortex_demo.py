@@ -189,6 +189,8 @@ def main():
 
     # --- Fig. 7: the slice with the ROI, the vortices and the suggested directions ----------
     view = dark_view([900, 900])
+    # In a layout of its own, so that the saved state shows it in the GUI as a tab beside Fig6.
+    AssignViewToLayout(view=view, layout=CreateLayout("Fig7"), hint=0)
     midi_display = Show(midi, view)
     midi_display.SetRepresentationType("Slice")
     sonicvolume.apply_piano_legend(midi, view)
@@ -277,14 +279,6 @@ def main():
     Render(chart)
     SaveScreenshot(os.path.join(args.outdir, "vortex_cents.png"), chart_layout, ImageResolution=[900, 400])
 
-    videos = []
-    if not args.no_video:
-        import demo_videos
-        print("videos:")
-        videos = [demo_videos.fig6_video(globals(), midi, slice_, defect[1], args.outdir),
-                  demo_videos.fig7_video(globals(), midi, slice_, roi_outline, probes["DisplacedPair"],
-                                         args.outdir)]
-
     SetActiveView(view)
     written = ["vortex_fig7.png", "vortex_fig6.png", "vortex_cents.png", "vortex_symmetric_pair.wav",
                "vortex_displaced_pair.wav", "vortex_symmetric_mix.wav", "vortex_displaced_mix.wav",
@@ -300,6 +294,15 @@ def main():
         with open(state, "w") as f:
             f.write(text)
         written.append("vortex_demo.pvsm")
+    # The videos last: their scenes are not part of the saved state.
+    videos = []
+    if not args.no_video:
+        import demo_videos
+        print("videos:")
+        videos = [demo_videos.fig6_video(globals(), midi, slice_, defect[1], args.outdir),
+                  demo_videos.fig7_video(globals(), midi, slice_, roi_outline, probes["DisplacedPair"],
+                                         args.outdir)]
+
     print("SonicVolume vortex demo wrote:")
     for name in written:
         path = os.path.join(args.outdir, name)

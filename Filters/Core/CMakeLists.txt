@@ -27,6 +27,7 @@ add_library(SonicVolumeCore STATIC
   PatternScan.h
   RayMarch.cxx
   RayMarch.h
+  RayMarchAreas.cxx
   RayMarchClip.cxx
   RayMarchCubic.cxx
   RayMarchDetail.h
@@ -44,6 +45,9 @@ add_library(SonicVolumeCore STATIC
   Timbre.h)
 # The sound matrix as chords (issue 16).
 target_sources(SonicVolumeCore PRIVATE SoundMatrixChords.cxx SoundMatrixChords.h)
+# Exact crossings through the cells of any linear type (issue 25).
+target_sources(SonicVolumeCore PRIVATE CellTrace.cxx CellTrace.h CellTraceDetail.h
+  CellTraceIso.cxx MultilinearRoots.cxx MultilinearRoots.h TraceMarch.cxx TraceMarch.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)
 target_include_directories(SonicVolumeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(SonicVolumeCore PUBLIC cxx_std_17)

@@ -32,70 +32,10 @@ namespace
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 constexpr std::int64_t ProgressInterval = 4096;
 
+using raymarch_detail::AreaBuilder;
+using raymarch_detail::AssignContinuousFrequencies;
 using raymarch_detail::Evaluate;
-
-inline bool SameNote(const ModalArea& area, const Note& note)
-{
-  return area.key == note.key && area.degree == note.degree;
-}
-
-// Collects runs into modal areas: merges a run into the previous area when the note is the
-// same, and drops areas that would have zero length, so that starts strictly increase and
-// each area's end is the next one's start.
-class AreaBuilder
-{
-public:
-  explicit AreaBuilder(std::vector<ModalArea>& areas)
-    : Areas(areas)
-  {
-  }
-
-  void Begin(double distance, const Note& note)
-  {
-    if (!this->Areas.empty())
-    {
-      ModalArea& last = this->Areas.back();
-      if (SameNote(last, note))
-      {
-        return;
-      }
-      if (!(distance > last.start))
-      {
-        // The last area would be empty: replace it.
-        this->Areas.pop_back();
-        if (!this->Areas.empty())
-        {
-          ModalArea& previous = this->Areas.back();
-          if (SameNote(previous, note))
-          {
-            return; // the previous area simply goes on
-          }
-          previous.end = distance;
-        }
-      }
-      else
-      {
-        last.end = distance;
-      }
-    }
-    this->Areas.push_back(ModalArea{ distance, distance, note.degree, note.key, note.frequency });
-  }
-
-  void Finish(double distance)
-  {
-    while (this->Areas.size() > 1 && !(distance > this->Areas.back().start))
-    {
-      this->Areas.pop_back();
-    }
-    if (!this->Areas.empty())
-    {
-      this->Areas.back().end = distance;
-    }
-  }
-
-private:
-  std::vector<ModalArea>& Areas;
-};
+using raymarch_detail::ValuePiece;
 
 std::string FormatNumber(double x)
 {
@@ -115,49 +55,6 @@ std::string FormatCount(double n)
   out.precision(3);
   out << n;
   return out.str();
-}
-
-// Continuous pitch (mapping.IsContinuous()): the pieces of the ray with the integral of the
-// policy's effective value over each, then each area's frequency from its mean value.
-struct ValuePiece
-{
-  double start;
-  double end;
-  double integral; // of the effective value over [start, end] (world units)
-};
-
-void AssignContinuousFrequencies(std::vector<ModalArea>& areas, const std::vector<ValuePiece>& pieces,
-  const ScaleMapping& mapping)
-{
-  std::size_t p = 0;
-  for (ModalArea& area : areas)
-  {
-    if (area.key == SilentKey)
-    {
-      continue;
-    }
-    double sum = 0.0;
-    double covered = 0.0;
-    while (p < pieces.size() && 0.5 * (pieces[p].start + pieces[p].end) < area.start)
-    {
-      ++p;
-    }
-    std::size_t q = p;
-    while (q < pieces.size() && 0.5 * (pieces[q].start + pieces[q].end) <= area.end)
-    {
-      if (std::isfinite(pieces[q].integral))
-      {
-        sum += pieces[q].integral;
-        covered += pieces[q].end - pieces[q].start;
-      }
-      ++q;
-    }
-    p = q;
-    if (covered > 0.0)
-    {
-      area.frequency = mapping.ContinuousFrequency(sum / covered);
-    }
-  }
 }
 
 } // namespace
@@ -333,34 +230,8 @@ std::vector<ModalArea> MarchExact(const RegularGrid& grid, const ScaleMapping& m
             du[axis] = b[axis] * dt;
           }
         }
-        // Along x: e_jk(s) = A + B s.
-        double ea[2][2];
-        double eb[2][2];
-        for (int dj = 0; dj < 2; ++dj)
-        {
-          for (int dk = 0; dk < 2; ++dk)
-          {
-            const double diff = c[1][dj][dk] - c[0][dj][dk];
-            ea[dj][dk] = c[0][dj][dk] + u0[0] * diff;
-            eb[dj][dk] = du[0] * diff;
-          }
-        }
-        // Along y: q_k(s) = e_0k + v(s) (e_1k - e_0k), a quadratic.
-        double q[2][3];
-        for (int dk = 0; dk < 2; ++dk)
-        {
-          const double da = ea[1][dk] - ea[0][dk];
-          const double db = eb[1][dk] - eb[0][dk];
-          q[dk][0] = ea[0][dk] + u0[1] * da;
-          q[dk][1] = eb[0][dk] + u0[1] * db + du[1] * da;
-          q[dk][2] = du[1] * db;
-        }
-        // Along z: p(s) = q_0 + w(s) (q_1 - q_0), the cubic.
-        const double r0 = q[1][0] - q[0][0];
-        const double r1 = q[1][1] - q[0][1];
-        const double r2 = q[1][2] - q[0][2];
-        const double p[4] = { q[0][0] + u0[2] * r0, q[0][1] + u0[2] * r1 + du[2] * r0,
-          q[0][2] + u0[2] * r2 + du[2] * r1, du[2] * r2 };
+        double p[4];
+        raymarch_detail::TrilinearAlongSegment(c, u0, du, p);
 
         crossings.clear();
         auto first = std::lower_bound(thresholds.begin(), thresholds.end(), cmin);
@@ -389,10 +260,7 @@ std::vector<ModalArea> MarchExact(const RegularGrid& grid, const ScaleMapping& m
               double integral;
               if (middle >= mapping.Parameters().rangeMin && middle <= mapping.Parameters().rangeMax)
               {
-                auto primitive = [&p](double x) {
-                  return (((0.25 * p[3] * x + p[2] / 3.0) * x + 0.5 * p[1]) * x + p[0]) * x;
-                };
-                integral = (primitive(sB) - primitive(sA)) * scale;
+                integral = raymarch_detail::IntegrateCubic(p, sA, sB) * scale;
               }
               else
               {

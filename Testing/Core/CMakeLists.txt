@@ -1,7 +1,8 @@
 # Core tests: GoogleTest against the plain C++ core (Filters/Core), no VTK. One executable per
 # test file, so each part of the core is tested (and can be built) alone.
 foreach (name IN ITEMS ScaleMapping BulkMapping RayMarch ModalSynth NotePattern PatternScan
-    RayScan ContinuousPitch Spectrogram PieceRuns TemporalChange RayVoices RunLengthQuery Timbre)
+    RayScan ContinuousPitch Spectrogram PieceRuns TemporalChange RayVoices RunLengthQuery Timbre
+    MultilinearRoots CellTrace TraceMarch)
   add_executable(SonicVolumeCoreTest${name} Test${name}.cxx)
   target_link_libraries(SonicVolumeCoreTest${name} PRIVATE SonicVolume::Core GTest::gtest_main)
   gtest_discover_tests(SonicVolumeCoreTest${name} TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

@@ -28,12 +28,14 @@ vtk_module_add_module(SonicVolume::Filters
     SonicTimbreFields.cxx
     SonicScanParallel.cxx SonicQueryParallel.cxx SonicQueryExchange.cxx
     SonicVoices.cxx SonicRaySettings.cxx
+    SonicFieldMarch.cxx SonicFieldMarchStep.cxx SonicRayCells.cxx
   PRIVATE_HEADERS SonicAllCoresScope.h SonicLargeArrays.h SonicFieldAccess.h SonicFieldSampler.h
     SonicMappingHolder.h SonicQueryOutputs.h SonicQueryScan.h SonicScanOutputs.h
     SonicVortexOutputs.h SonicTemporalOutputs.h SonicTemporalScan.h SonicTimeRangeSweep.h
     SonicTimbreFields.h
     SonicScanParallel.h SonicQueryParallel.h SonicQueryExchange.h
-    SonicVoices.h SonicRaySettings.h)
+    SonicVoices.h SonicRaySettings.h
+    SonicFieldMarch.h SonicFieldMarchBlock.h SonicRayCells.h)
 
 # The plain libraries are linked privately: no VTK consumer sees their headers through this
 # module.

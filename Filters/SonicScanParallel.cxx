@@ -1,8 +1,7 @@
 #include "SonicScanParallel.h"
 
-#include "SonicFieldSampler.h"
-
 #include "vtkCommunicator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -49,7 +48,7 @@ void ReduceIntervals(vtkMultiProcessController* controller, double* intervals, i
   }
 }
 
-bool WholeBounds(vtkDataSet* input, vtkInformation* inInfo, double bounds[6])
+bool WholeBounds(vtkDataObject* input, vtkInformation* inInfo, double bounds[6])
 {
   // The whole data's bounds: from the whole extent for image data (the request may have
   // cropped the input to the rays' sub-extent), else the input's, reduced over the ranks.
@@ -79,7 +78,18 @@ bool WholeBounds(vtkDataSet* input, vtkInformation* inInfo, double bounds[6])
   }
   else
   {
-    input->GetBounds(bounds);
+    if (auto* data = vtkDataSet::SafeDownCast(input))
+    {
+      data->GetBounds(bounds);
+    }
+    else if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+    {
+      composite->GetBounds(bounds);
+    }
+    else
+    {
+      vtkMath::UninitializeBounds(bounds);
+    }
     if (!vtkMath::AreBoundsInitialized(bounds))
     {
       for (int a = 0; a < 3; ++a)
@@ -91,99 +101,6 @@ bool WholeBounds(vtkDataSet* input, vtkInformation* inInfo, double bounds[6])
   }
   ReduceIntervals(ParallelController(), bounds, 3);
   return vtkMath::AreBoundsInitialized(bounds) && std::isfinite(bounds[0]);
-}
-
-bool MarchFixedStepRay(RayScan& scan, std::size_t j, FieldSampler* sampler,
-  const double bounds[6], bool localEmpty, double step, vtkMultiProcessController* controller,
-  std::string& error, const ProgressCallback& progress)
-{
-  const double inf = std::numeric_limits<double>::infinity();
-  double t0 = 0.0, t1 = 0.0;
-  const bool localHit = !localEmpty && scan.SpanInBounds(j, bounds, t0, t1);
-  double span[2] = { localHit ? t0 : inf, localHit ? t1 : -inf };
-  ReduceIntervals(controller, span, 1);
-  const double entry = span[0], exit = span[1];
-  if (!(entry < exit))
-  {
-    return true; // a miss: the ray stays silent
-  }
-  const std::int64_t maxSamples = static_cast<std::int64_t>(1) << 31;
-  std::vector<double> values;
-  std::vector<char> valid;
-  auto record = [&](const double x[3], double& v) {
-    const bool ok = sampler && sampler->Sample(x, v);
-    values.push_back(ok ? v : std::numeric_limits<double>::quiet_NaN());
-    valid.push_back(ok ? 1 : 0);
-    return ok;
-  };
-  const sonicvolume::ScanRay& ray = scan.Rays()[j];
-  if (!scan.MarchFixedStep(j, sonicvolume::RayScan::AlongRay(ray, record), entry, exit, step,
-        maxSamples, error, progress))
-  {
-    return false;
-  }
-  if (controller)
-  {
-    vtkNew<vtkDoubleArray> send, recv;
-    send->SetNumberOfComponents(2);
-    for (size_t k = 0; k < values.size(); ++k)
-    {
-      send->InsertNextTuple2(valid[k] ? values[k] : 0.0, valid[k]);
-    }
-    controller->Gather(send, recv, 0);
-    if (controller->GetLocalProcessId() == 0)
-    {
-      const vtkIdType n = static_cast<vtkIdType>(values.size());
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        for (int r = 0; r < controller->GetNumberOfProcesses(); ++r)
-        {
-          if (recv->GetComponent(r * n + k, 1) > 0.5)
-          {
-            values[k] = recv->GetComponent(r * n + k, 0);
-            break;
-          }
-        }
-      }
-      size_t next = 0;
-      auto replay = [&](double) { return values[next++]; };
-      scan.MarchFixedStep(j, replay, entry, exit, step, maxSamples, error, nullptr);
-    }
-  }
-  return true;
-}
-
-void GatherExactAreas(vtkMultiProcessController* controller, ScanRay& ray)
-{
-  vtkNew<vtkDoubleArray> send, recv;
-  send->SetNumberOfComponents(5);
-  for (const ModalArea& a : ray.areas)
-  {
-    const double t[5] = { a.start, a.end, double(a.degree), double(a.key), a.frequency };
-    send->InsertNextTuple(t);
-  }
-  controller->GatherV(send, recv, 0);
-  const double inf = std::numeric_limits<double>::infinity();
-  double span[2] = { ray.hit ? ray.entry : inf, ray.hit ? ray.exit : -inf };
-  ReduceIntervals(controller, span, 1);
-  ray.hit = span[0] < span[1];
-  ray.entry = span[0];
-  ray.exit = span[1];
-  ray.areas.clear();
-  if (controller->GetLocalProcessId() == 0)
-  {
-    for (vtkIdType t = 0; t < recv->GetNumberOfTuples(); ++t)
-    {
-      ModalArea a;
-      a.start = recv->GetComponent(t, 0);
-      a.end = recv->GetComponent(t, 1);
-      a.degree = static_cast<int>(recv->GetComponent(t, 2));
-      a.key = static_cast<int>(recv->GetComponent(t, 3));
-      a.frequency = recv->GetComponent(t, 4);
-      ray.areas.push_back(a);
-    }
-    sonicvolume::MergeAreas(ray.areas, 1e-9 * ray.length);
-  }
 }
 
 } // namespace adapter

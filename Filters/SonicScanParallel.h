@@ -1,6 +1,6 @@
 // Private to the SonicVolume::Filters module: the distributed (MPI) side of a scan (RayScan.h)
-// under pvbatch: the whole data's bounds over every rank, and the gathers of each piece's
-// samples or modal areas on rank 0 between the march and the sound.
+// under pvbatch: the whole data's bounds over every rank and the reduction of intervals (the
+// gathers of each piece's samples or modal areas are FieldMarch's, SonicFieldMarch.h).
 #ifndef SonicScanParallel_h
 #define SonicScanParallel_h
 
@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <string>
 
+class vtkDataObject;
 class vtkDataSet;
 class vtkInformation;
 class vtkMultiProcessController;
@@ -17,7 +18,6 @@ namespace sonicvolume
 {
 namespace adapter
 {
-class FieldSampler;
 
 /// The global controller when more than one process runs, else null.
 vtkMultiProcessController* ParallelController();
@@ -29,21 +29,10 @@ vtkMultiProcessController* ParallelController();
 void ReduceIntervals(vtkMultiProcessController* controller, double* intervals, int count);
 
 /// The whole data's bounds: from the whole extent in `inInfo` for image data (the request may
-/// have cropped the input to the rays' sub-extent), else the input's, reduced over the ranks
-/// (a collective call in parallel). False when there are none.
-bool WholeBounds(vtkDataSet* input, vtkInformation* inInfo, double bounds[6]);
-
-/// Fixed-step march of ray j of `scan` through `sampler` (null: this piece has no values).
-/// Entry and exit over every piece, so that all ranks sample the same distances; in parallel,
-/// each piece records the samples it can give and rank 0 combines them and marches the
-/// combined samples again. False with a message.
-bool MarchFixedStepRay(RayScan& scan, std::size_t j, FieldSampler* sampler,
-  const double bounds[6], bool localEmpty, double step, vtkMultiProcessController* controller,
-  std::string& error, const ProgressCallback& progress);
-
-/// Gathers every piece's exact areas of a ray on rank 0 and joins them across piece boundaries
-/// (MergeAreas); entry and exit over every piece on all ranks.
-void GatherExactAreas(vtkMultiProcessController* controller, ScanRay& ray);
+/// have cropped the input to the rays' sub-extent), else the input's (every leaf of a
+/// composite), reduced over the ranks (a collective call in parallel). False when there are
+/// none.
+bool WholeBounds(vtkDataObject* input, vtkInformation* inInfo, double bounds[6]);
 
 } // namespace adapter
 } // namespace sonicvolume

@@ -2,13 +2,12 @@
 
 #include "RayMarch.h"
 #include "ScaleMapping.h"
-#include "SonicFieldSampler.h"
-#include "SonicScanParallel.h"
+#include "SonicFieldMarch.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
-#include "vtkImageData.h"
+#include "vtkSmartPointer.h"
 #include "vtkMultiProcessController.h"
 
 #include <algorithm>
@@ -19,65 +18,6 @@ namespace sonicvolume
 {
 namespace adapter
 {
-namespace
-{
-// Grid points with a NaN or infinite value at the corners of the cells the ray crosses, sampled
-// every half of the smallest spacing: the policy maps them (OutsideRange), which the user should
-// know about. Cheap (a few corners per cell of one ray), unlike a pass over the whole array.
-bool RayCrossesNonFinite(const GridField& field, const ScanRay& ray)
-{
-  const RegularGrid& g = field.grid;
-  if (!ray.hit || !g.value)
-  {
-    return false;
-  }
-  double smallest = 0.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    if (g.dims[a] > 1 && g.spacing[a] != 0.0)
-    {
-      const double s = std::abs(g.spacing[a]);
-      smallest = smallest > 0.0 ? std::min(smallest, s) : s;
-    }
-  }
-  if (!(smallest > 0.0))
-  {
-    return false;
-  }
-  const double h = 0.5 * smallest;
-  const auto samples = static_cast<long long>(std::ceil((ray.exit - ray.entry) / h)) + 1;
-  for (long long k = 0; k < samples; ++k)
-  {
-    double world[3], x[3];
-    ray.PointAt(std::min(ray.exit, ray.entry + k * h), world);
-    if (field.toGrid)
-    {
-      field.toGrid(world, x);
-    }
-    else
-    {
-      std::copy(world, world + 3, x);
-    }
-    int lo[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      const double u = g.dims[a] > 1 ? (x[a] - g.origin[a]) / g.spacing[a] : 0.0;
-      lo[a] = std::clamp(static_cast<int>(std::floor(u)), 0, std::max(0, g.dims[a] - 2));
-    }
-    for (int c = 0; c < 8; ++c)
-    {
-      const int i = std::min(lo[0] + (c & 1), g.dims[0] - 1);
-      const int j = std::min(lo[1] + ((c >> 1) & 1), g.dims[1] - 1);
-      const int l = std::min(lo[2] + ((c >> 2) & 1), g.dims[2] - 1);
-      if (!std::isfinite(g.value(i, j, l)))
-      {
-        return true;
-      }
-    }
-  }
-  return false;
-}
-} // namespace
 
 bool ResolveStepRange(const MappingHolder& mapping, vtkDataArray* array, int component,
   vtkMultiProcessController* controller, double range[2], MappingHolder::RangeSource& source,
@@ -98,25 +38,28 @@ StepScanSettings DefaultStepSettings(double seconds, double sampleRate)
   return settings;
 }
 
-bool MarchStep(vtkDataSet* input, vtkDataArray* array, int association, const MappingHolder& mapping,
-  const StepScanSettings& settings, vtkMultiProcessController* controller, StepMarch& march,
-  bool& aborted, std::string& error, const ProgressCallback& progress)
+bool MarchStep(vtkDataObject* input, vtkDataArray* array, const std::string& name, bool onPoints,
+  const MappingHolder& mapping, const StepScanSettings& settings,
+  vtkMultiProcessController* controller, StepMarch& march, bool& aborted, std::string& error,
+  const ProgressCallback& progress)
 {
   aborted = false;
   march = StepMarch();
-  const bool localEmpty = input->GetNumberOfPoints() == 0;
   int component = 0;
   if (array && !SelectComponent(mapping.Get(), array, component, error))
   {
     return false;
   }
+  // The march Ray Sonification makes (SonicFieldMarch.h), on this step's data.
+  FieldMarch field;
+  field.Setup(input, name, onPoints, component, array);
   double range[2];
   MappingHolder::RangeSource source = MappingHolder::RangeSource::Data;
-  if (!ResolveStepRange(mapping, array, component, controller, range, source, error))
+  vtkSmartPointer<vtkDataArray> rangeArray = LocalRangeArray(field);
+  if (!ResolveStepRange(mapping, array ? rangeArray.Get() : nullptr, 0, controller, range, source, error))
   {
     return false;
   }
-  const std::string name = array && array->GetName() ? array->GetName() : "";
   if (source == MappingHolder::RangeSource::NoFiniteValue)
   {
     march.warnings.push_back("'" + name + "' has no finite value; the whole ray follows the "
@@ -140,53 +83,24 @@ bool MarchStep(vtkDataSet* input, vtkDataArray* array, int association, const Ma
     error = "Point1 and Point2 must be distinct finite points";
     return false;
   }
-  vtkImageData* image = vtkImageData::SafeDownCast(input);
-  const bool exact = settings.exactRequested && image &&
-    association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  if (settings.exactRequested && !exact && array)
+  MarchSettings how;
+  how.exact = settings.exactRequested;
+  how.stepSize = settings.stepSize;
+  MarchNotes notes;
+  if (!field.March(scan.Rays()[0], scale, how, controller, notes, error, progress))
   {
-    march.warnings.push_back("exact crossings need image point data; marching at the fixed "
-                             "StepSize of " + std::to_string(settings.stepSize) + " instead");
+    return false;
   }
-  GridField field;
-  if (exact)
+  if (scan.Rays()[0].aborted)
   {
-    if (!localEmpty)
-    {
-      field = ImageField(image, array, component);
-      if (!scan.MarchExact(0, field, progress))
-      {
-        aborted = true;
-        return false;
-      }
-    }
-    if (controller)
-    {
-      GatherExactAreas(controller, scan.Rays()[0]);
-    }
+    aborted = true;
+    return false;
   }
-  else
+  for (const std::string& warning : notes.Warnings())
   {
-    std::unique_ptr<FieldSampler> sampler;
-    if (array && !localEmpty)
-    {
-      sampler.reset(new FieldSampler(
-        input, array, association == vtkDataObject::FIELD_ASSOCIATION_POINTS, component));
-    }
-    double bounds[6];
-    input->GetBounds(bounds);
-    if (!MarchFixedStepRay(scan, 0, sampler.get(), bounds, localEmpty, settings.stepSize,
-          controller, error, progress))
-    {
-      return false;
-    }
-    if (scan.Rays()[0].aborted)
-    {
-      aborted = true;
-      return false;
-    }
+    march.warnings.push_back(warning);
   }
-  if (exact && !localEmpty && RayCrossesNonFinite(field, scan.Rays()[0]))
+  if (notes.nonFinite > 0)
   {
     march.warnings.push_back("the ray crosses NaN or infinite values of '" + name +
       "'; they follow the OutsideRange policy");

@@ -14,6 +14,7 @@
 #include <vector>
 
 class vtkDataArray;
+class vtkDataObject;
 class vtkDataSet;
 class vtkMultiProcessController;
 
@@ -34,8 +35,8 @@ struct StepScanSettings
 {
   double point1[3] = { 0.0, 0.0, 0.0 };
   double point2[3] = { 1.0, 0.0, 0.0 };
-  bool exactRequested = true; // MarchMethod EXACT (image point data; else the fixed step)
-  double stepSize = 0.1;
+  bool exactRequested = true; // MarchMethod EXACT (every input), else the fixed step
+  double stepSize = 0.0;       // the fixed step; 0: a quarter of the cells' size along the ray
   TimeMapping time;
   AmplitudeModel amplitude;
   SynthParameters synth;
@@ -66,13 +67,15 @@ struct StepSound
   std::vector<std::string> warnings;
 };
 
-/// Marches `input` (this rank's piece; `array` the chosen array of `association`, null on a
-/// rank without it) along the ray: range, mapping, exact or fixed-step march, gathers in
+/// Marches `input` (this rank's piece: a dataset or a composite; `array` the chosen array
+/// `name` on points or cells, null on a rank without it) along the ray as Ray Sonification
+/// marches (SonicFieldMarch.h): range, mapping, exact or fixed-step march, gathers in
 /// parallel. False with `error`; `aborted` when the progress callback stopped it. A collective
 /// call under MPI.
-bool MarchStep(vtkDataSet* input, vtkDataArray* array, int association, const MappingHolder& mapping,
-  const StepScanSettings& settings, vtkMultiProcessController* controller, StepMarch& march,
-  bool& aborted, std::string& error, const ProgressCallback& progress);
+bool MarchStep(vtkDataObject* input, vtkDataArray* array, const std::string& name, bool onPoints,
+  const MappingHolder& mapping, const StepScanSettings& settings,
+  vtkMultiProcessController* controller, StepMarch& march, bool& aborted, std::string& error,
+  const ProgressCallback& progress);
 
 /// The modes and audio of a marched step with `settings`' time, amplitude and synthesis (on the
 /// gathering rank only: the other ranks hold no gathered areas). False with `error`.

@@ -1,6 +1,7 @@
 #include "SonicVoices.h"
 
 #include "RayVoices.h"
+#include "SonicFieldMarch.h"
 #include "SonicFieldSampler.h"
 #include "SonicMappingHolder.h"
 #include "vtkRaySonification.h"
@@ -27,8 +28,6 @@ namespace adapter
 {
 namespace
 {
-// MarchFixedStepRay's bound on the samples of one ray (SonicScanParallel.cxx).
-constexpr std::int64_t MaximumSamples = static_cast<std::int64_t>(1) << 31;
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
 // A voice's range from values that differ by rounding only (a constant curvature computed in
@@ -42,12 +41,13 @@ void CollapseRoundingRange(double range[2])
   }
 }
 
-// A field a voice is marched through: a grid for the exact march or a sampler.
+// A field a voice is marched through: a derived grid (image point data, exact), or the
+// input's array by the field's own march (SonicFieldMarch.h).
 struct VoiceField
 {
-  bool exact = false;
+  bool derived = false;
   GridField grid;
-  std::unique_ptr<FieldSampler> sampler;
+  FieldMarch march;
 };
 
 // The ray's end points in the grid's frame.
@@ -63,8 +63,9 @@ void GridEnds(const GridField& field, const ScanRay& ray, double q1[3], double q
   std::copy(ray.p2, ray.p2 + 3, q2);
 }
 
-// The finite range of the voice's values along every ray that hits the data.
-bool RangeAlongRays(const VoiceField& field, const RayScan& scan, double stepSize, double range[2])
+// The finite range of the voice's values along every ray that hits the data: the node values
+// of the cells it crosses.
+bool RangeAlongRays(VoiceField& field, const RayScan& scan, double range[2])
 {
   range[0] = Infinity;
   range[1] = -Infinity;
@@ -75,42 +76,16 @@ bool RangeAlongRays(const VoiceField& field, const RayScan& scan, double stepSiz
     {
       continue;
     }
-    if (field.exact)
+    if (field.derived)
     {
       double q1[3], q2[3];
       GridEnds(field.grid, ray, q1, q2);
       any = NodeRangeAlongSegment(field.grid.grid, q1, q2, range) || any;
       continue;
     }
-    FieldSampler* sampler = field.sampler.get();
-    const auto sampleAt = RayScan::AlongRay(
-      ray, [sampler](const double x[3], double& v) { return sampler->Sample(x, v); });
-    any = SampleRangeAlongRay(sampleAt, ray.entry, ray.exit, stepSize, MaximumSamples, range) || any;
+    any = field.march.RangeAlong(ray, range) || any;
   }
   return any;
-}
-
-// The array a PointArray voice names: point data first, then cell data. Null with a message.
-vtkDataArray* VoiceArray(vtkDataSet* input, const std::string& name, bool& onPoints,
-  std::string& error)
-{
-  if (name.empty())
-  {
-    error = "names no array (set its Voice Array)";
-    return nullptr;
-  }
-  onPoints = true;
-  vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
-  if (!array)
-  {
-    onPoints = false;
-    array = input->GetCellData()->GetArray(name.c_str());
-  }
-  if (!array)
-  {
-    error = "names the array '" + name + "', which the input has neither as point nor as cell data";
-  }
-  return array;
 }
 
 std::string VoiceLabel(VoiceQuantity quantity, const std::string& source, int component)
@@ -187,12 +162,12 @@ bool ApplyVoiceGains(vtkRaySonification* filter, RayScan& scan)
   return true;
 }
 
-bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedField& scanned,
-  vtkMultiProcessController* controller, RayScan& scan, VoiceSettings& used)
+bool MarchVoices(vtkRaySonification* filter, vtkDataObject* input, const ScannedField& scanned,
+  const MarchSettings& march, vtkMultiProcessController* controller, RayScan& scan,
+  VoiceSettings& used)
 {
   used = ReadVoiceSettings(filter);
   const VoiceSettings& settings = used;
-  const double stepSize = filter->GetStepSize();
   scan.ExtraVoices().clear();
   if (settings.count == 0)
   {
@@ -222,17 +197,36 @@ bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedFie
       return false;
     }
     const auto quantity = static_cast<VoiceQuantity>(q);
+    const bool derived =
+      quantity == VoiceQuantity::GradientMagnitude || quantity == VoiceQuantity::Curvature;
+    VoiceField field;
     vtkDataArray* array = scanned.array;
     bool onPoints = scanned.onPoints;
     int component = scanned.component;
     std::string source = scanned.name, error;
     if (quantity == VoiceQuantity::PointArray)
     {
-      array = VoiceArray(input, settings.array[v], onPoints, error);
+      // The array by name, on points first, then on cells, in every leaf.
+      source = settings.array[v];
+      array = nullptr;
+      if (source.empty())
+      {
+        error = "names no array (set its Voice Array)";
+      }
+      for (int pass = 0; pass < 2 && !array && error.empty(); ++pass)
+      {
+        onPoints = pass == 0;
+        field.march.Setup(input, source, onPoints, settings.component[v]);
+        array = field.march.FirstArray();
+      }
+      if (!array && error.empty())
+      {
+        error = "names the array '" + source + "', which the input has neither as point nor as cell data";
+      }
       component = array && array->GetNumberOfComponents() == 1 ? 0 : settings.component[v];
       if (array && (component < -1 || component >= array->GetNumberOfComponents()))
       {
-        error = "asks for component " + std::to_string(component) + " of '" + settings.array[v] +
+        error = "asks for component " + std::to_string(component) + " of '" + source +
           "', which has " + std::to_string(array->GetNumberOfComponents()) +
           " (-1 is the magnitude)";
       }
@@ -241,15 +235,16 @@ bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedFie
         vtkErrorWithObjectMacro(filter, "Ray Sonification: voice " << number << " " << error << ".");
         return false;
       }
-      source = settings.array[v];
     }
-    const bool derived =
-      quantity == VoiceQuantity::GradientMagnitude || quantity == VoiceQuantity::Curvature;
-    VoiceField field;
-    field.exact = image && onPoints && array;
+    else if (!derived && array)
+    {
+      field.march.Setup(input, source, onPoints, component, array);
+    }
+    vtkImageData* image = vtkImageData::SafeDownCast(input);
+    field.derived = derived && image && onPoints && array;
     ScanVoice voice;
     voice.label = VoiceLabel(quantity, source, component);
-    if (derived && !field.exact)
+    if (derived && !field.derived)
     {
       vtkWarningWithObjectMacro(filter, "Ray Sonification: voice "
           << number << " (" << VoiceQuantityName(quantity)
@@ -258,23 +253,16 @@ bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedFie
              "and voice its output with Quantity PointArray. Voice "
           << number << " is silent.");
     }
-    else if (field.exact)
+    else if (field.derived)
     {
       field.grid = ImageField(image, array, component);
-      if (derived)
-      {
-        const ScanRay& ray = scan.Rays()[0];
-        double q1[3], q2[3];
-        GridEnds(field.grid, ray, q1, q2);
-        const double direction[3] = { q2[0] - q1[0], q2[1] - q1[1], q2[2] - q1[2] };
-        field.grid.grid = DerivedGrid(field.grid.grid, quantity, direction);
-      }
+      const ScanRay& ray = scan.Rays()[0];
+      double q1[3], q2[3];
+      GridEnds(field.grid, ray, q1, q2);
+      const double direction[3] = { q2[0] - q1[0], q2[1] - q1[1], q2[2] - q1[2] };
+      field.grid.grid = DerivedGrid(field.grid.grid, quantity, direction);
     }
-    else if (array)
-    {
-      field.sampler.reset(new FieldSampler(input, array, onPoints, component));
-    }
-    const bool marched = field.exact || field.sampler;
+    const bool marched = field.derived || (!derived && !field.march.Empty());
 
     // The voice's mapping: the field voice's settings (A4, outside policy, continuous pitch,
     // top note) with this voice's scale, tonic, octaves and range.
@@ -296,7 +284,7 @@ bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedFie
         return false;
       }
     }
-    else if (marched && !RangeAlongRays(field, scan, stepSize, range))
+    else if (marched && !RangeAlongRays(field, scan, range))
     {
       vtkWarningWithObjectMacro(filter, "Ray Sonification: voice "
           << number << " (" << voice.label
@@ -317,14 +305,11 @@ bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedFie
       return false;
     }
     scan.ExtraVoices().push_back(std::move(voice));
-    for (std::size_t j = 0; j < scan.Rays().size(); ++j)
+    ScanVoice& added = scan.ExtraVoices().back();
+    added.areas.resize(scan.Rays().size());
+    for (std::size_t j = 0; j < scan.Rays().size() && marched; ++j)
     {
-      if (!marched)
-      {
-        scan.ExtraVoices().back().areas.resize(scan.Rays().size());
-        continue;
-      }
-      if (field.exact)
+      if (field.derived)
       {
         if (!scan.MarchVoiceExact(v, j, field.grid))
         {
@@ -332,14 +317,22 @@ bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedFie
         }
         continue;
       }
-      FieldSampler* sampler = field.sampler.get();
-      const auto sampleAt = RayScan::AlongRay(
-        scan.Rays()[j], [sampler](const double x[3], double& value) { return sampler->Sample(x, value); });
-      if (!scan.MarchVoiceFixedStep(v, j, sampleAt, stepSize, MaximumSamples, error))
+      if (!scan.Rays()[j].hit)
+      {
+        continue;
+      }
+      ScanRay ray = scan.Rays()[j];
+      MarchNotes notes;
+      if (!field.march.March(ray, added.mapping, march, nullptr, notes, error))
       {
         vtkErrorWithObjectMacro(filter, "Ray Sonification: voice " << number << ": " << error << ".");
         return false;
       }
+      if (ray.aborted)
+      {
+        return false;
+      }
+      added.areas[j] = std::move(ray.areas);
     }
   }
   return true;

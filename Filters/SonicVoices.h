@@ -13,6 +13,7 @@
 #include <string>
 
 class vtkDataArray;
+class vtkDataObject;
 class vtkDataSet;
 class vtkFieldData;
 class vtkMultiProcessController;
@@ -22,6 +23,7 @@ namespace sonicvolume
 {
 namespace adapter
 {
+struct MarchSettings;
 
 /// The march inputs of voices 2-4 as the filter's properties give them (the gains are not
 /// here: they only change the modes, not the march). Index v is voice v + 2.
@@ -59,16 +61,18 @@ struct ScannedField
 
 /// Sets up voices 2.. of `scan` from the filter's properties (their settings go to `used`, so
 /// the filter can tell when they change) after the filter marched the rays with the field
-/// voice's mapping, and marches them along every ray: exactly on image point data (the
-/// quantity's node values are a trilinear field), else at StepSize through a sampler. Each
+/// voice's mapping, and marches them along every ray by the field's march (`march`: exact on
+/// every input, or the fixed step; SonicFieldMarch.h); the derived quantities on image point
+/// data exactly (their node values are a trilinear field). Each
 /// voice's range is its custom range or, by default, the finite range of its values along the
 /// rays (see NodeRangeAlongSegment; a range narrower than rounding counts as constant).
 /// Gradient magnitude and curvature need image point data: on other inputs a warning names
 /// ParaView's Gradient filter and the voice stays silent. Under MPI (`controller` set) more
 /// than one voice is an error message, and the scan goes on with the field voice alone (true).
 /// False after a vtkErrorMacro.
-bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedField& field,
-  vtkMultiProcessController* controller, RayScan& scan, VoiceSettings& used);
+bool MarchVoices(vtkRaySonification* filter, vtkDataObject* input, const ScannedField& field,
+  const MarchSettings& march, vtkMultiProcessController* controller, RayScan& scan,
+  VoiceSettings& used);
 
 /// Each extra voice's mapping and gain in `fieldData` as Voice<n>_MIDI_* arrays (RecordMapping's
 /// names with the prefix), Voice<n>_Quantity (its label) and Voice<n>_Gain; nothing for one

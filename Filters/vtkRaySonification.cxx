@@ -8,6 +8,7 @@
 #include "SonicFieldSampler.h"
 #include "SonicLargeArrays.h"
 #include "SonicFieldAccess.h"
+#include "SonicFieldMarch.h"
 #include "SonicMappingHolder.h"
 #include "SonicRaySettings.h"
 #include "SonicScanOutputs.h"
@@ -46,9 +47,6 @@ vtkStandardNewMacro(vtkRaySonification);
 namespace
 {
 using sonicvolume::ModalArea;
-using sonicvolume::adapter::FieldSampler;
-using sonicvolume::adapter::GatherExactAreas;
-using sonicvolume::adapter::MarchFixedStepRay;
 using sonicvolume::adapter::ParallelController;
 
 // The limits the proxy's XML states (RaySonification.xml), enforced here too for scripts.
@@ -59,6 +57,9 @@ constexpr int MaximumMatrixColumns = 65536;
 struct vtkRaySonification::Internals
 {
   sonicvolume::RayScan Scan;
+  sonicvolume::adapter::FieldMarch Field; // kept: its cell locators outlive a ray move
+  sonicvolume::adapter::MarchSettings March;
+  sonicvolume::adapter::MarchNotes Step; // ray 0's march, recorded in the audio
   std::string ArrayName;
   sonicvolume::adapter::VoiceSettings Voices; // of the last march
   bool Valid = false;
@@ -85,7 +86,7 @@ vtkRaySonification::~vtkRaySonification()
 }
 
 bool vtkRaySonification::DataBounds(
-  vtkDataSet* input, vtkInformationVector** inputVector, double bounds[6])
+  vtkDataObject* input, vtkInformationVector** inputVector, double bounds[6])
 {
   return sonicvolume::adapter::WholeBounds(input, inputVector[0]->GetInformationObject(0), bounds);
 }
@@ -172,7 +173,10 @@ SONIC_MARCH_SET(MatrixColumns, int)
 
 int vtkRaySonification::FillInputPortInformation(int, vtkInformation* info)
 {
+  // Composite inputs whole (not block by block through the executive): the march combines
+  // their leaves along each ray (SonicFieldMarch.h).
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   return 1;
 }
 
@@ -303,41 +307,48 @@ int vtkRaySonification::RequestUpdateExtent(
   return 1;
 }
 
-bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVector)
+bool vtkRaySonification::March(vtkDataObject* input, vtkInformationVector** inputVector)
 {
   Internals& internal = *this->Internal;
   internal.Valid = false;
   vtkMultiProcessController* controller = ParallelController();
 
+  // The array: the filter's choice on a dataset, looked up by name in every leaf of a
+  // composite (SonicFieldMarch.h).
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-  const bool localEmpty = input->GetNumberOfPoints() == 0;
+  vtkDataArray* chosen = vtkDataSet::SafeDownCast(input)
+    ? this->GetInputArrayToProcess(0, inputVector, association)
+    : nullptr;
+  std::string error, name;
+  bool onPoints = true;
+  vtkDataArray* array = nullptr;
+  if (!sonicvolume::adapter::ChosenArray(this, input, chosen, association, name, onPoints, array, error))
+  {
+    vtkErrorMacro("Ray Sonification samples point or cell arrays only.");
+    return false;
+  }
+  const bool localEmpty = sonicvolume::adapter::NumberOfPointsOf(input) == 0;
   if (!array && !(localEmpty && controller))
   {
     vtkErrorMacro("Ray Sonification: no scalar array to sonify. Choose a point or cell array "
                   "in 'Scalars'.");
     return false;
   }
-  if (array && association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
-    association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
-  {
-    vtkErrorMacro("Ray Sonification samples point or cell arrays only.");
-    return false;
-  }
-  std::string error;
   int component = 0;
   if (array && !sonicvolume::adapter::SelectComponent(this->GetMapping(), array, component, error))
   {
     vtkErrorMacro("Ray Sonification: " << error << ".");
     return false;
   }
-  internal.ArrayName = array && array->GetName() ? array->GetName() : "";
-  // The value range: custom, or the data's finite range over every piece (a collective call
-  // in parallel).
+  internal.ArrayName = name;
+  internal.Field.Setup(input, name, onPoints, component, array);
+  // The value range: custom, or the data's finite range over every leaf and piece (a
+  // collective call in parallel).
   double range[2];
   using RangeSource = sonicvolume::adapter::MappingHolder::RangeSource;
   RangeSource source = RangeSource::Data;
-  if (!this->Mapping->ResolveRange(array, component, controller, range, source, error))
+  vtkSmartPointer<vtkDataArray> rangeArray = sonicvolume::adapter::LocalRangeArray(internal.Field);
+  if (!this->Mapping->ResolveRange(array ? rangeArray.Get() : nullptr, 0, controller, range, source, error))
   {
     vtkErrorMacro("Ray Sonification: " << error << ".");
     return false;
@@ -368,42 +379,22 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
                                                                   << ".");
     return false;
   }
-  if (this->MarchMethod == FIXED_STEP && !(this->StepSize > 0.0 && std::isfinite(this->StepSize)))
+  if (!(this->StepSize >= 0.0 && std::isfinite(this->StepSize)))
   {
-    vtkErrorMacro("Ray Sonification: StepSize must be a positive length, got " << this->StepSize);
+    vtkErrorMacro("Ray Sonification: StepSize must be a positive length, or 0 for a quarter of "
+                  "the cells' size along the ray; got " << this->StepSize << ".");
     return false;
   }
-
-  vtkImageData* image = vtkImageData::SafeDownCast(input);
-  const bool exact = this->MarchMethod == EXACT && image &&
-    association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  if (this->MarchMethod == EXACT && !exact && array)
-  {
-    vtkWarningMacro("Ray Sonification: exact crossings need image point data; marching "
-                    "this input at the fixed StepSize of "
-      << this->StepSize << " instead (boundaries within half a step).");
-  }
-  // The field as the core scan sees it: a grid (exact) or a sampler (fixed step).
-  std::unique_ptr<FieldSampler> sampler;
-  sonicvolume::GridField field;
-  if (exact && !localEmpty)
-  {
-    field = sonicvolume::adapter::ImageField(image, array, component);
-  }
-  else if (!exact && array && !localEmpty)
-  {
-    sampler.reset(new FieldSampler(
-      input, array, association == vtkDataObject::FIELD_ASSOCIATION_POINTS, component));
-  }
-  double bounds[6];
-  input->GetBounds(bounds);
-
   sonicvolume::RayScan& scan = internal.Scan;
   if (!scan.SetParallelRays(this->Point1, this->Point2, this->SweepVector, this->NumberOfRays, error))
   {
     vtkErrorMacro("Ray Sonification: Point1 and Point2 must be distinct finite points.");
     return false;
   }
+  // Every ray by the same march (SonicFieldMarch.h); its notes give the warnings once.
+  internal.March.exact = this->MarchMethod == EXACT;
+  internal.March.stepSize = this->StepSize;
+  sonicvolume::adapter::MarchNotes notes, first;
   const int rays = this->NumberOfRays;
   for (int j = 0; j < rays; ++j)
   {
@@ -411,33 +402,28 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
       this->UpdateProgress(0.8 * (j + done) / rays);
       return !this->GetAbortExecute();
     };
-    if (exact)
-    {
-      if (!localEmpty && !scan.MarchExact(j, field, progress))
-      {
-        return false; // aborted
-      }
-      if (controller)
-      {
-        GatherExactAreas(controller, scan.Rays()[j]);
-      }
-      continue;
-    }
-    if (!MarchFixedStepRay(
-          scan, j, sampler.get(), bounds, localEmpty, this->StepSize, controller, error, progress))
+    if (!internal.Field.March(scan.Rays()[j], mapping, internal.March, controller, notes, error, progress))
     {
       vtkErrorMacro("Ray Sonification: " << error << ".");
       return false;
+    }
+    if (j == 0)
+    {
+      first = notes; // the step of ray 0 is the one recorded
     }
     if (scan.Rays()[j].aborted)
     {
       return false;
     }
   }
-  // Voices 2-4 along the same rays (SonicVoices.h).
-  const bool onPoints = association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  if (!sonicvolume::adapter::MarchVoices(this, input,
-        { array, onPoints, component, internal.ArrayName }, controller, scan, internal.Voices))
+  internal.Step = first;
+  for (const std::string& warning : notes.Warnings())
+  {
+    vtkWarningMacro("Ray Sonification: " << warning << ".");
+  }
+  // Voices 2-4 along the same rays, by the same march (SonicVoices.h).
+  if (!sonicvolume::adapter::MarchVoices(this, input, { array, onPoints, component, name },
+        internal.March, controller, scan, internal.Voices))
   {
     return false;
   }
@@ -446,25 +432,30 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
   return true;
 }
 
+int vtkRaySonification::GetNumberOfLocatorBuilds()
+{
+  return this->Internal->Field.NumberOfLocatorBuilds();
+}
+
 int vtkRaySonification::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const sonicvolume::adapter::AllCoresScope allCores;
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
   vtkTable* audio = vtkTable::GetData(outputVector, 0);
   vtkPolyData* segments = vtkPolyData::GetData(outputVector, 1);
   vtkTable* modeTable = vtkTable::GetData(outputVector, 2);
   vtkImageData* matrix = vtkImageData::GetData(outputVector, 3);
   if (!input || !audio || !segments || !modeTable || !matrix)
   {
-    vtkErrorMacro("Ray Sonification needs a vtkDataSet input.");
+    vtkErrorMacro("Ray Sonification needs a vtkDataSet or composite dataset input.");
     return 0;
   }
   vtkMultiProcessController* controller = ParallelController();
   if (this->Mapping->WantsAllTimeSteps())
   {
     // A visit of the sweep over the time steps (true: more to come, return at once).
-    vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
+    vtkDataArray* array = vtkDataSet::SafeDownCast(input) ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
     int component = 0;
     std::string ignored; // reported by March on the requested step
     if (array && !sonicvolume::adapter::SelectComponent(this->GetMapping(), array, component, ignored))
@@ -476,7 +467,7 @@ int vtkRaySonification::RequestData(
       return 1;
     }
   }
-  if (input->GetNumberOfPoints() == 0 && !controller)
+  if (sonicvolume::adapter::NumberOfPointsOf(input) == 0 && !controller)
   {
     vtkErrorMacro("Ray Sonification: the input is empty; there is nothing to sonify.");
     return 0;
@@ -573,6 +564,7 @@ int vtkRaySonification::RequestData(
   sonicvolume::adapter::RecordMapping(
     scan.Mapping(), internal.ArrayName.c_str(), 0, audio->GetFieldData());
   this->Mapping->RecordRangeSource(audio->GetFieldData());
+  sonicvolume::adapter::RecordMarch(internal.March, internal.Step, audio->GetFieldData());
   sonicvolume::adapter::WriteModalSegments(segments, modeTable, scan, internal.ArrayName.c_str());
   sonicvolume::adapter::RecordTimbre(synth.timbre, audio->GetFieldData());
   sonicvolume::adapter::RecordProgramColumn(synth.timbre, modeTable);

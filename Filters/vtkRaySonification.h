@@ -8,10 +8,17 @@
  *
  *   I(t) = sum_i A_i sin(w_i (t - t_i)) env_i(t)
  *
- * Modal areas: on vtkImageData point data, exactly (MarchMethod EXACT: the crossings of the
- * degree thresholds by the trilinear interpolant, a cubic along the ray, cell by cell); or at
- * a fixed step (FIXED_STEP, boundaries within StepSize/2), which is also how other dataset
- * types and cell data are sampled (a cell locator; the dataset's own interpolation).
+ * Modal areas (MarchMethod EXACT, the default): the crossings of the degree thresholds by
+ * each cell's own interpolation, on every input (SonicFieldMarch.h): image point data (the
+ * trilinear interpolant, a cubic along the ray), rectilinear grids, and any other dataset
+ * through a cached cell locator (tetrahedra and triangles in closed form, parallelepipeds and
+ * prisms as a cubic, other hexahedra, wedges, pyramids and quads iso-parametrically with a
+ * certified root finder); cell data is constant per cell, so its boundaries are the faces the
+ * ray crosses; composite inputs (multiblock, partitioned, AMR) leaf by leaf, the finest AMR
+ * level where levels overlap. Cells the core cannot solve (higher-order) are sampled every
+ * quarter of their size, with a warning naming their type. FIXED_STEP samples every StepSize
+ * through the same cells (boundaries within StepSize/2); StepSize 0 (the default) is a
+ * quarter of the mean size of the cells along the ray.
  *
  * Rays: Point1 -> Point2 (ParaView's line widget), clipped to the data bounds; time 0 of the
  * audio is where the ray enters the data. With NumberOfRays > 1, ray j is offset by
@@ -146,7 +153,8 @@ public:
   ///@}
 
   ///@{
-  /// EXACT (default; image point data) or FIXED_STEP with StepSize in world units.
+  /// EXACT (default; every input) or FIXED_STEP with StepSize in world units (0, the default:
+  /// a quarter of the cells' mean size along the ray; negative is an error).
   void SetMarchMethod(int method);
   vtkGetMacro(MarchMethod, int);
   void SetStepSize(double step);
@@ -311,8 +319,9 @@ public:
   /// range of its values along the rays. A4, OutsideRange, continuous pitch and top note
   /// follow the Mapping. VoiceGain multiplies each voice's amplitudes (voices 1-4). Derived
   /// quantities come from the trilinear interpolant's node closed forms (RayVoices.h) on
-  /// image point data, computed only in the crossed cells; other inputs voice point arrays
-  /// at StepSize and warn for derived ones (use ParaView's Gradient filter upstream). One voice
+  /// image point data, computed only in the crossed cells; on other inputs the field and
+  /// arrays are voiced by the field's march (exact, or the fixed step) and derived ones warn
+  /// (use ParaView's Gradient filter upstream). One voice
   /// (the default) gives the audio of the field alone; NumberOfVoices > 1 under MPI is an error
   /// message, and the audio is the field voice alone.
   enum VoiceQuantities
@@ -350,6 +359,9 @@ public:
 
   /// How many times the rays were marched (a test hook: audio-only changes must not march).
   vtkGetMacro(NumberOfMarches, int);
+  /// How many times a cell locator was built for the input (a test hook: moving the ray over
+  /// unchanged data builds none).
+  int GetNumberOfLocatorBuilds();
 
   vtkMTimeType GetMTime() override;
 
@@ -370,15 +382,15 @@ private:
   void operator=(const vtkRaySonification&) = delete;
 
   void MarchModified();
-  bool March(vtkDataSet* input, vtkInformationVector** inputVector);
-  bool DataBounds(vtkDataSet* input, vtkInformationVector** inputVector, double bounds[6]);
+  bool March(vtkDataObject* input, vtkInformationVector** inputVector);
+  bool DataBounds(vtkDataObject* input, vtkInformationVector** inputVector, double bounds[6]);
 
   // The mapping, held as in every mapped filter (SonicMappingHolder.h).
   std::unique_ptr<sonicvolume::adapter::MappingHolder> Mapping;
   double Point1[3] = { 0.0, 0.0, 0.0 };
   double Point2[3] = { 1.0, 0.0, 0.0 };
   int MarchMethod = EXACT;
-  double StepSize = 0.1;
+  double StepSize = 0.0;
   int NumberOfRays = 1;
   double SweepVector[3] = { 0.0, 1.0, 0.0 };
   int MatrixColumns = 256;

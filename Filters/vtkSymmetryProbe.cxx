@@ -5,7 +5,7 @@
 #include "RayScan.h"
 #include "ScaleMapping.h"
 #include "SonicAllCoresScope.h"
-#include "SonicFieldSampler.h"
+#include "SonicFieldMarch.h"
 #include "SonicLargeArrays.h"
 #include "SonicFieldAccess.h"
 #include "SonicMappingHolder.h"
@@ -484,14 +484,20 @@ int vtkSymmetryProbe::RequestData(
     vtkErrorMacro("Symmetry Probe: each ray needs two distinct finite end points.");
     return 0;
   }
-  const sonicvolume::GridField field = sonicvolume::adapter::ImageField(image, array, component);
+  // Ray Sonification's exact march (SonicFieldMarch.h), on the image's point data.
+  sonicvolume::adapter::FieldMarch march;
+  march.Setup(image, array->GetName() ? array->GetName() : "", true, component, array);
+  const sonicvolume::GridField& field = *march.ImageGrid();
   for (std::size_t j = 0; j < 2; ++j)
   {
     auto progress = [this, j](double done) {
       this->UpdateProgress(0.3 * (j + done));
       return !this->GetAbortExecute();
     };
-    if (!scan.MarchExact(j, field, progress))
+    sonicvolume::adapter::MarchNotes notes;
+    if (!march.March(scan.Rays()[j], mapping, sonicvolume::adapter::MarchSettings{}, nullptr,
+          notes, error, progress) ||
+      scan.Rays()[j].aborted)
     {
       return 0; // aborted
     }

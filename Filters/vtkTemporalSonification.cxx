@@ -5,6 +5,7 @@
 #include "SonicMappingHolder.h"
 #include "SonicScanParallel.h"
 #include "SonicTemporalOutputs.h"
+#include "SonicFieldMarch.h"
 #include "SonicTemporalScan.h"
 #include "SonicTimbreFields.h"
 #include "TemporalChange.h"
@@ -164,7 +165,9 @@ vtkMTimeType vtkTemporalSonification::GetMTime()
 
 int vtkTemporalSonification::FillInputPortInformation(int, vtkInformation* info)
 {
+  // Composite inputs whole, as Ray Sonification takes them (SonicFieldMarch.h).
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   return 1;
 }
 
@@ -274,7 +277,7 @@ void vtkTemporalSonification::StopSweep(vtkInformation* request)
 bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector)
 {
   Internals& internal = *this->Internal;
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
   vtkMultiProcessController* controller = ParallelController();
   const int step = internal.CurrentStep;
   const int steps = internal.NumberOfSteps();
@@ -285,24 +288,28 @@ bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector
     return false;
   }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-  const bool localEmpty = input->GetNumberOfPoints() == 0;
+  vtkDataArray* chosen = vtkDataSet::SafeDownCast(input)
+    ? this->GetInputArrayToProcess(0, inputVector, association)
+    : nullptr;
+  std::string name, error;
+  bool onPoints = true;
+  vtkDataArray* array = nullptr;
+  if (!sonicvolume::adapter::ChosenArray(this, input, chosen, association, name, onPoints, array, error))
+  {
+    vtkErrorMacro("Temporal Sonification samples point or cell arrays only.");
+    return false;
+  }
+  const bool localEmpty = sonicvolume::adapter::NumberOfPointsOf(input) == 0;
   if (!array && !(localEmpty && controller))
   {
     vtkErrorMacro("Temporal Sonification: no scalar array to sonify at step "
       << step << ". Choose a point or cell array in 'Scalars'.");
     return false;
   }
-  if (array && association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
-    association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
+  if (!(this->StepSize >= 0.0 && std::isfinite(this->StepSize)))
   {
-    vtkErrorMacro("Temporal Sonification samples point or cell arrays only.");
-    return false;
-  }
-  if (this->MarchMethod == FIXED_STEP && !(this->StepSize > 0.0 && std::isfinite(this->StepSize)))
-  {
-    vtkErrorMacro("Temporal Sonification: StepSize must be a positive length, got "
-      << this->StepSize << ".");
+    vtkErrorMacro("Temporal Sonification: StepSize must be a positive length, or 0 for a "
+                  "quarter of the cells' size along the ray; got " << this->StepSize << ".");
     return false;
   }
   sonicvolume::adapter::StepScanSettings settings =
@@ -318,8 +325,7 @@ bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector
   };
   StepMarch march;
   bool aborted = false;
-  std::string error;
-  if (!sonicvolume::adapter::MarchStep(input, array, association, *this->Mapping, settings,
+  if (!sonicvolume::adapter::MarchStep(input, array, name, onPoints, *this->Mapping, settings,
         controller, march, aborted, error, progress))
   {
     if (!aborted)
@@ -489,17 +495,17 @@ int vtkTemporalSonification::RequestData(
 {
   const sonicvolume::adapter::AllCoresScope allCores;
   Internals& internal = *this->Internal;
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
   vtkTable* audio = vtkTable::GetData(outputVector, 0);
   vtkTable* steps = vtkTable::GetData(outputVector, 1);
   if (!input || !audio || !steps)
   {
-    vtkErrorMacro("Temporal Sonification needs a vtkDataSet input.");
+    vtkErrorMacro("Temporal Sonification needs a vtkDataSet or composite dataset input.");
     this->StopSweep(request);
     return 0;
   }
   vtkMultiProcessController* controller = ParallelController();
-  if (input->GetNumberOfPoints() == 0 && !controller)
+  if (sonicvolume::adapter::NumberOfPointsOf(input) == 0 && !controller)
   {
     vtkErrorMacro("Temporal Sonification: the input is empty at step "
       << internal.CurrentStep << "; there is nothing to sonify.");
@@ -517,7 +523,8 @@ int vtkTemporalSonification::RequestData(
   {
     // A visit of the range sweep over all time steps; the scan of every step follows it, the
     // range then known for step 0 already (ResolveStepRange).
-    vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
+    vtkDataArray* array =
+      vtkDataSet::SafeDownCast(input) ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
     int component = 0;
     std::string ignored; // reported by the scan of the step
     if (array && !sonicvolume::adapter::SelectComponent(this->GetMapping(), array, component, ignored))

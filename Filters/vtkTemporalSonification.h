@@ -4,7 +4,7 @@
  *          table of how much each step changed and an alarm on that change (issue 14).
  *
  * Each time step of the input is scanned along Point1 -> Point2 exactly as vtkRaySonification
- * scans it (the core RayScan: the exact march on image point data, else the fixed StepSize;
+ * scans it (the same march, SonicFieldMarch.h: exact on every input, or the fixed StepSize;
  * the value range resolved per step, custom or the step's own), with Ray Sonification's default
  * sound (absorption 0.05 per world unit, non-overlapping envelope, -1 dBFS limit) for a scan
  * lasting TotalDuration / steps - MarkerDuration seconds. So each step's modes and audio are
@@ -95,7 +95,8 @@ public:
   ///@}
 
   ///@{
-  /// EXACT (default; image point data) or FIXED_STEP with StepSize in world units.
+  /// EXACT (default; every input) or FIXED_STEP with StepSize in world units (0, the default:
+  /// a quarter of the cells' mean size along the ray).
   vtkSetClampMacro(MarchMethod, int, EXACT, FIXED_STEP);
   vtkGetMacro(MarchMethod, int);
   vtkSetMacro(StepSize, double);
@@ -187,7 +188,7 @@ private:
   double Point1[3] = { 0.0, 0.0, 0.0 };
   double Point2[3] = { 1.0, 0.0, 0.0 };
   int MarchMethod = EXACT;
-  double StepSize = 0.1;
+  double StepSize = 0.0;
   double TotalDuration = 10.0;
   double MarkerDuration = 0.2;
   int ReferenceStep = 0;

@@ -285,6 +285,12 @@ void ApplyGain(std::vector<Mode>& modes, double gain)
 }
 } // namespace
 
+std::vector<ModalArea> MarchGridField(const ScanRay& ray, const GridField& field,
+  const ScaleMapping& mapping, MarchReport& report, const ProgressCallback& progress)
+{
+  return ExactAreas(ray, field, mapping, report, progress);
+}
+
 bool RayScan::MarchExact(std::size_t j, const GridField& field, const ProgressCallback& progress)
 {
   ScanRay& ray = this->RayList.at(j);

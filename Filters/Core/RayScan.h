@@ -60,6 +60,12 @@ struct GridField
   std::function<void(const double world[3], double gridFrame[3])> toGrid;
 };
 
+/// The exact modal areas of `ray` through a grid field (MarchExact, with the field's frame
+/// transform), in world distances from the ray's p1: what RayScan::MarchExact stores, for a
+/// caller that combines several fields along one ray.
+std::vector<ModalArea> MarchGridField(const ScanRay& ray, const GridField& field,
+  const ScaleMapping& mapping, MarchReport& report, const ProgressCallback& progress = nullptr);
+
 /// A field sampled at world points: false when the point is outside the field.
 using PointSampler = std::function<bool(const double x[3], double& value)>;
 

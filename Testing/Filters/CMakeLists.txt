@@ -53,3 +53,7 @@ target_sources(SonicVolumeFilterTests PRIVATE TestRaySonificationVoices.cxx)
 target_link_libraries(SonicVolumeFilterTests PRIVATE SonicVolume::Core)
 # Timbres (issue 16): the Timbre property of Ray Sonification and Symmetry Probe, the MIDI program.
 target_sources(SonicVolumeFilterTests PRIVATE TestTimbreFilters.cxx)
+# Exact crossings on every grid type (issue 25): the issue's scenario and closed forms on image,
+# rectilinear, curvilinear, tetrahedral and hexahedral data, cell data, blocks, AMR, locators.
+target_sources(SonicVolumeFilterTests PRIVATE TestExactMarch.cxx TestExactMarchBlocks.cxx)
+target_link_libraries(SonicVolumeFilterTests PRIVATE VTK::FiltersCore)

@@ -211,9 +211,11 @@ TEST(RaySonification, FixedStepErrorIsAtMostHalfAStep)
   }
 }
 
-TEST(RaySonification, UnstructuredGridIsSampledThroughItsCells)
+TEST(RaySonification, UnstructuredGridIsMarchedExactlyThroughItsCells)
 {
-  // The ramp as tetrahedra: linear interpolation is exact, so only the step error remains.
+  // The ramp as tetrahedra: linear interpolation reproduces f = x, so the exact march through
+  // the cells puts every boundary at x = n (up to rounding), with the default settings and no
+  // warning (StepSize only matters to the Fixed Step march).
   const double origin[3] = { 0, 0, 0 };
   auto image = Field(15, 2, 2, 1.0, origin, [](double x, double, double) { return x; });
   vtkNew<vtkDataSetTriangleFilter> tets;
@@ -224,12 +226,12 @@ TEST(RaySonification, UnstructuredGridIsSampledThroughItsCells)
   s.Filter->SetPoint2(16.0, 0.4, 0.6);
   s.Filter->SetStepSize(0.05);
   s.Filter->Update();
-  EXPECT_TRUE(s.Log->HasWarning("exact crossings need image point data"));
+  EXPECT_TRUE(s.Log->Warnings.empty()) << s.Log->All();
   const std::vector<double> distance = s.Column(s.Modes(), "Distance");
   ASSERT_EQ(distance.size(), 14u);
   for (int n = 0; n < 14; ++n)
   {
-    EXPECT_LE(std::abs(distance[n] - (n + 2.0)), 0.5 * 0.05 + 1e-9) << n;
+    EXPECT_LE(std::abs(distance[n] - (n + 2.0)), 1e-12 * 18.0) << n;
   }
 }
 

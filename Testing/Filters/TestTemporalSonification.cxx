@@ -357,8 +357,8 @@ TEST(TemporalSonification, BadInputsGiveClearMessages)
     EXPECT_EQ(t.Log->Warnings.size(), 1u) << t.Log->All();
   }
   {
-    // Unstructured input with the Exact method: one warning for the whole sweep, naming the
-    // steps; a reference step beyond the last one is the last one, with a warning.
+    // Unstructured input with the Exact method: marched exactly through its cells, no
+    // warning; a reference step beyond the last one is the last one, with a warning.
     Temporal t;
     t.Source->Value = [](double x, int) { return x; };
     vtkNew<vtkDataSetTriangleFilter> tetrahedra;
@@ -366,11 +366,9 @@ TEST(TemporalSonification, BadInputsGiveClearMessages)
     t.Filter->SetInputConnection(tetrahedra->GetOutputPort());
     t.Filter->SetReferenceStep(20);
     t.Filter->Update();
-    EXPECT_TRUE(t.Log->HasWarning("step(s) 0 1 2 3 4 5 6 7: exact crossings need image point "
-                                  "data")) << t.Log->All();
     EXPECT_TRUE(t.Log->HasWarning("ReferenceStep 20 is not a step of the input (0..7); using 7"))
       << t.Log->All();
-    EXPECT_EQ(t.Log->Warnings.size(), 2u) << t.Log->All();
+    EXPECT_EQ(t.Log->Warnings.size(), 1u) << t.Log->All();
     EXPECT_EQ(t.Steps()->GetNumberOfRows(), 8);
   }
   {

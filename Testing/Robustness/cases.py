@@ -269,7 +269,7 @@ src = image(np.fromfunction(lambda k, j, i: i * 1.0, (4, 4, 10)), cells=True)
 ray = RaySonification(Input=src, Scalars=["CELLS", "f"], Point1=[0, 2, 2], Point2=[10, 2, 2], TotalDuration=0.5, StepSize=0.05)
 a = audio(ray)
 assert len(modes(ray)["MIDIKey"]) >= 9
-''', warnings=["exact crossings need image point data"])
+''')
 case("Ray.Unstructured", RAMP + '''
 u = Tetrahedralize(Input=c)
 ray = RaySonification(Input=u, Scalars=["POINTS", "f"], Point1=[-10, 0.1, 0.2], Point2=[10, 0.1, 0.2], TotalDuration=0.5, StepSize=0.02, MarchMethod="Fixed Step")

@@ -372,6 +372,25 @@ double WholePointCount(vtkMultiProcessController* controller, vtkDataSet* input)
   return total;
 }
 
+// The whole data's cells, ghost cells marked as duplicates of another piece's counted once.
+double WholeCellCount(vtkMultiProcessController* controller, vtkDataSet* input)
+{
+  double count = static_cast<double>(input->GetNumberOfCells());
+  if (vtkUnsignedCharArray* ghosts = input->GetCellGhostArray())
+  {
+    for (vtkIdType i = 0; i < ghosts->GetNumberOfTuples(); ++i)
+    {
+      if (ghosts->GetValue(i) & vtkDataSetAttributes::DUPLICATECELL)
+      {
+        count -= 1.0;
+      }
+    }
+  }
+  double total = 0.0;
+  controller->AllReduce(&count, &total, 1, vtkCommunicator::SUM_OP);
+  return total;
+}
+
 // The whole extent: from the pipeline, else the union of the pieces'.
 void WholeExtentOf(vtkImageData* image, vtkInformation* inInfo, int whole[6])
 {
@@ -424,7 +443,7 @@ bool ScanForPatternDistributed(vtkMultiProcessController* controller, vtkDataSet
   }
   else
   {
-    double automatic = 0.0;
+    double automatic = 0.0, automaticSpacing = 0.0;
     if (scan.image)
     {
       // The serial scan's bounds and step: those of the whole image.
@@ -436,7 +455,7 @@ bool ScanForPatternDistributed(vtkMultiProcessController* controller, vtkDataSet
       whole->GetBounds(scan.bounds);
       const int dims[3] = { static_cast<int>(piece->wholePoints[0]),
         static_cast<int>(piece->wholePoints[1]), static_cast<int>(piece->wholePoints[2]) };
-      automatic = SmallestGridSpacing(scan.image->GetSpacing(), dims);
+      automatic = automaticSpacing = SmallestGridSpacing(scan.image->GetSpacing(), dims);
     }
     else
     {
@@ -445,15 +464,19 @@ bool ScanForPatternDistributed(vtkMultiProcessController* controller, vtkDataSet
         error = "no piece has points to scan.";
         return false;
       }
-      automatic = MeanPointSpacing(scan.bounds, WholePointCount(controller, input));
+      // As the serial scan: a quarter of the mean cell size along, the point spacing across.
+      automatic = 0.25 * MeanCellSize(scan.bounds, WholeCellCount(controller, input));
+      automaticSpacing = MeanPointSpacing(scan.bounds, WholePointCount(controller, input));
       const double* b = scan.bounds;
       scan.slack = 1e-9 *
         std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
     }
-    if (!PlanScanLines(settings.lines, scan.bounds, automatic, scan.lines, error))
+    if (!PlanScanLines(settings.lines, scan.bounds, automatic, automaticSpacing, scan.lines, error))
     {
       return false; // the same whole data on every rank: the same answer
     }
+    results.lineStep = scan.lines.step;
+    results.lineSpacing = scan.lines.spacing;
   }
   // A piece with points but no cells cannot be probed: every rank stops, or none.
   int failed = !scan.image && hasValues && input->GetNumberOfCells() == 0 ? 1 : 0;

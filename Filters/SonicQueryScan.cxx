@@ -422,25 +422,30 @@ bool ScanForPattern(vtkDataSet* input, vtkDataArray* array, const QueryScanSetti
   }
   double bounds[6];
   input->GetBounds(bounds);
-  double automatic = 0.0;
+  double automaticStep = 0.0, automaticSpacing = 0.0;
   if (image)
   {
     double spacing[3];
     image->GetSpacing(spacing);
     int dims[3];
     image->GetDimensions(dims);
-    automatic = SmallestGridSpacing(spacing, dims);
+    automaticStep = automaticSpacing = SmallestGridSpacing(spacing, dims);
   }
   else
   {
-    automatic = MeanPointSpacing(bounds, double(input->GetNumberOfPoints()));
+    // Other datasets: samples every quarter of the mean cell size, the rule of Ray
+    // Sonification's fixed step; lines the mean point spacing apart.
+    automaticStep = 0.25 * MeanCellSize(bounds, double(input->GetNumberOfCells()));
+    automaticSpacing = MeanPointSpacing(bounds, double(input->GetNumberOfPoints()));
   }
   ScanLineSet lines;
-  if (!PlanScanLines(settings.lines, bounds, automatic, lines, error))
+  if (!PlanScanLines(settings.lines, bounds, automaticStep, automaticSpacing, lines, error))
   {
     return false;
   }
   results.numberOfRays = lines.NumberOfLines();
+  results.lineStep = lines.step;
+  results.lineSpacing = lines.spacing;
   if (image)
   {
     ImageLineWorker worker;

@@ -17,6 +17,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIDIMapping.h"
@@ -25,6 +26,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 
 #include <algorithm>
@@ -235,6 +237,42 @@ sonicvolume::adapter::QueryScanSettings ScanSettingsOf(vtkNotePatternQuery* self
   return scan;
 }
 
+// What a scan sampled: grid lines, or its line step, spacing and values (SamplingInfo).
+std::string SamplingOf(vtkNotePatternQuery* self, vtkDataSet* input, bool cells,
+  const sonicvolume::PatternScanResults& results)
+{
+  std::ostringstream out;
+  out.precision(4);
+  const bool image = vtkImageData::SafeDownCast(input) != nullptr;
+  const int direction = self->GetScanDirection();
+  if (image && direction != vtkNotePatternQuery::ARBITRARY)
+  {
+    out << "every grid " << (cells ? "cell" : "point") << " along " << "XYZ"[direction]
+        << " (grid lines)";
+    return out.str();
+  }
+  out << "every " << results.lineStep << " along parallel lines " << results.lineSpacing
+      << " apart";
+  if (!(self->GetStepSize() > 0.0))
+  {
+    out << " (the step: "
+        << (image ? "the smallest grid spacing" : "a quarter of the mean cell size") << ")";
+  }
+  if (image)
+  {
+    out << "; " << (cells ? "the containing cell's value"
+                          : (self->GetInterpolation() == vtkNotePatternQuery::TRILINEAR
+                                ? "trilinear interpolation"
+                                : "the nearest grid point's value"));
+  }
+  else
+  {
+    out << "; " << (cells ? "the containing cell's value" : "each cell's own interpolation")
+        << ", found with a cell locator";
+  }
+  return out.str();
+}
+
 } // namespace
 
 vtkNotePatternQuery::vtkNotePatternQuery()
@@ -440,6 +478,7 @@ int vtkNotePatternQuery::RequestData(
     return 0;
   }
   this->MaximumRunsPerRay = results.maxRuns;
+  this->SamplingInfo = SamplingOf(this, input, cells, results);
   if (results.stopped)
   {
     vtkWarningMacro("Note Pattern Query: aborted; the results are incomplete.");
@@ -468,6 +507,10 @@ int vtkNotePatternQuery::RequestData(
   attributes->AddArray(marks);
   attributes->SetActiveScalars("PatternMatch"); // highlight by default; keeps the other arrays
   sonicvolume::adapter::WritePatternRecord(pattern.keys, this->NumberOfMatches, fieldData);
+  vtkNew<vtkStringArray> sampling;
+  sampling->SetName("NotePattern_Sampling");
+  sampling->InsertNextValue(this->SamplingInfo);
+  fieldData->AddArray(sampling);
   if (!keys.Rule.existing)
   {
     sonicvolume::adapter::RecordMapping(

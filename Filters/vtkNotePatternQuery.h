@@ -53,7 +53,10 @@
  *    cell for cell data; a sample outside every cell is "no note"). Accuracy: an area
  *    shorter than StepSize may be missed and a boundary is known to within StepSize.
  * With StepSize or RaySpacing 0 (default) they are chosen automatically: the smallest grid
- * spacing for image data, else the mean point spacing (bounds volume / points)^(1/dim).
+ * spacing for image data; on other datasets the step is a quarter of the mean cell size
+ * (bounds volume / cells)^(1/dim), the rule of Ray Sonification's fixed step, and the spacing
+ * the mean point spacing (bounds volume / points)^(1/dim). SamplingInfo (and field data
+ * NotePattern_Sampling) says what the last scan sampled.
  *
  * Outputs:
  *  0  the input plus an int array PatternMatch on the points (cells, for cell data): 0, or
@@ -231,6 +234,9 @@ public:
   /// demand from the properties (cheap: the pattern only), so a GUI can show the error next
   /// to the pattern field in client-server too, through an information property.
   const char* GetPatternError();
+  /// What the last scan sampled along its lines ("grid points along Y", or the step, the line
+  /// spacing and how values are taken); field data NotePattern_Sampling holds it too.
+  const char* GetSamplingInfo() { return this->SamplingInfo.c_str(); }
 
   /// Includes the mapping's modification time.
   vtkMTimeType GetMTime() override;
@@ -273,6 +279,7 @@ private:
   std::string PatternKeys;
   std::string PatternNotes;
   std::string PatternError; // holds GetPatternError()'s text
+  std::string SamplingInfo; // holds GetSamplingInfo()'s text
 
   // The last PatternMatch array, reused while no one else holds it (a new pattern on a large
   // field then pays no fresh memory), and the samples it marked, as runs (first id, stride,

@@ -121,8 +121,14 @@ bool MakeScanLines(const double direction[3], const double bounds[6], double spa
 bool PlanScanLines(const ScanLineSettings& settings, const double bounds[6], double automatic,
   ScanLineSet& lines, std::string& error)
 {
-  const double step = settings.stepSize > 0.0 ? settings.stepSize : automatic;
-  const double spacing = settings.raySpacing > 0.0 ? settings.raySpacing : automatic;
+  return PlanScanLines(settings, bounds, automatic, automatic, lines, error);
+}
+
+bool PlanScanLines(const ScanLineSettings& settings, const double bounds[6],
+  double automaticStep, double automaticSpacing, ScanLineSet& lines, std::string& error)
+{
+  const double step = settings.stepSize > 0.0 ? settings.stepSize : automaticStep;
+  const double spacing = settings.raySpacing > 0.0 ? settings.raySpacing : automaticSpacing;
   const double* d = settings.direction;
   std::ostringstream os;
   if (!MakeScanLines(d, bounds, spacing, step, lines))
@@ -180,6 +186,11 @@ double MeanPointSpacing(const double b[6], double numberOfPoints)
   const double n = std::max<double>(2.0, numberOfPoints);
   const double h = std::pow(measure / n, 1.0 / dim);
   return (h > 0.0 && std::isfinite(h)) ? h : largest;
+}
+
+double MeanCellSize(const double bounds[6], double numberOfCells)
+{
+  return MeanPointSpacing(bounds, numberOfCells);
 }
 
 std::size_t ClipScanLine(const double p[3], const double d[3], const double bounds[6],

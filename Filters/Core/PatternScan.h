@@ -191,6 +191,10 @@ struct ScanLineSettings
 /// MaximumScanLines / MaximumScanSamples.
 bool PlanScanLines(const ScanLineSettings& settings, const double bounds[6], double automatic,
   ScanLineSet& lines, std::string& error);
+/// The same with separate automatic values for the step along a line and the spacing between
+/// lines (other datasets: a quarter of the mean cell size along, the mean point spacing across).
+bool PlanScanLines(const ScanLineSettings& settings, const double bounds[6],
+  double automaticStep, double automaticSpacing, ScanLineSet& lines, std::string& error);
 
 /// The automatic step of a regular grid: its smallest spacing along an axis with more than one
 /// point (1 for a single point).
@@ -199,6 +203,11 @@ double SmallestGridSpacing(const double spacing[3], const int dims[3]);
 /// The automatic step of any dataset: (volume of the non-flat bounds / points)^(1 / their
 /// dimension); 1 for a point, the largest extent when that is no positive number.
 double MeanPointSpacing(const double bounds[6], double numberOfPoints);
+
+/// The mean size of a dataset's cells, (volume of the non-flat bounds / cells)^(1 / their
+/// dimension) (MeanPointSpacing's estimate with cells): the automatic step of line scans of
+/// other datasets is a quarter of it, the rule of Ray Sonification's fixed step.
+double MeanCellSize(const double bounds[6], double numberOfCells);
 
 /// Where the line p + t d, |t| <= halfLength, crosses the box: exactly (ClipLineToBox), or,
 /// for a line that only grazes a face, with `slack` added on each side. Returns the number of
@@ -328,6 +337,8 @@ private:
 struct PatternScanResults
 {
   std::int64_t numberOfRays = 0;
+  double lineStep = 0.0;    // line scans: the step along each line (0 for grid-line scans)
+  double lineSpacing = 0.0; // and the spacing between lines
   std::int64_t maxRuns = 0;
   bool stopped = false;
   std::deque<FoundMatch> found; // in ray order after SortInOrder

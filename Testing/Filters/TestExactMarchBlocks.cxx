@@ -10,8 +10,10 @@
 //  - a ray move over unchanged unstructured data builds no locator; a modified input does;
 //  - a higher-order cell is sampled with a warning naming its type;
 //  - the fixed step: by default a quarter of a cell, recorded in the audio; an explicit step
-//    longer than a cell warns in cell units.
+//    longer than a cell warns in cell units;
+//  - Note Pattern Query on other datasets samples by the same rule and says so.
 #include "vtkMIDIMapping.h"
+#include "vtkNotePatternQuery.h"
 #include "vtkRaySonification.h"
 
 #include "CellTrace.h"
@@ -32,6 +34,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUniformGrid.h"
 #include "vtkUnstructuredGrid.h"
@@ -392,4 +395,31 @@ TEST(ExactMarchBlocks, FixedStepDefaultsToAQuarterCellAndWarnsInCellUnits)
       EXPECT_TRUE(ray.Log->HasWarning("the fixed step 0.1 is 2.2 cells along the ray")) << ray.Log->All();
     }
   }
+}
+
+TEST(ExactMarchBlocks, NotePatternQuerySamplesOtherDatasetsByTheSameRuleAndSaysSo)
+{
+  // Tetrahedra of the unit cube (22 x 4 x 4 cubes, 5 or 6 tetrahedra each): the automatic
+  // step is a quarter of the mean cell size (1 / cells)^(1/3).
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  const int dims[3] = { 23, 5, 5 };
+  auto tets = TetrahedraOf(Box<vtkImageData>(origin, dims, 1.0 / 22, X));
+  vtkNew<vtkNotePatternQuery> query;
+  query->SetInputData(tets);
+  query->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+  query->SetPattern("C4 D4 E4");
+  query->SetScanDirection(vtkNotePatternQuery::X);
+  query->Update();
+  const double step = 0.25 * std::cbrt(1.0 / tets->GetNumberOfCells());
+  const std::string info = query->GetSamplingInfo();
+  char expected[64];
+  std::snprintf(expected, sizeof(expected), "every %.4g along parallel lines", step);
+  EXPECT_NE(info.find(expected), std::string::npos) << info << " (want " << expected << ")";
+  EXPECT_NE(info.find("a quarter of the mean cell size"), std::string::npos) << info;
+  EXPECT_NE(info.find("each cell's own interpolation"), std::string::npos) << info;
+  auto* recorded = vtkStringArray::SafeDownCast(
+    query->GetOutputDataObject(0)->GetFieldData()->GetAbstractArray("NotePattern_Sampling"));
+  ASSERT_NE(recorded, nullptr);
+  EXPECT_EQ(recorded->GetValue(0), info);
+  EXPECT_GE(query->GetNumberOfMatches(), 1); // f = x climbs C4 D4 E4 along every line
 }

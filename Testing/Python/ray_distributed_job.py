@@ -1,7 +1,9 @@
 """One run of the distributed check: sonify a ray through ParaView's Wavelet and save the audio
 and modes as .npy. Run serially with pvbatch, or under mpiexec -np 2 pvbatch --mpi, where the
 Wavelet is split into pieces across the ranks. Usage: pvbatch [--mpi] ray_distributed_job.py
-PLUGIN.so OUT_PREFIX METHOD   (METHOD: Exact or FixedStep)"""
+PLUGIN.so OUT_PREFIX METHOD   (METHOD: Exact, FixedStep, or, marched exactly through the
+cells of each piece: Tetrahedra (the Wavelet tetrahedralized piece by piece), TetraCells (their
+cell data) or ImageCells (the Wavelet's cell data))"""
 import sys
 
 import numpy as np
@@ -13,12 +15,17 @@ LoadPlugin(sys.argv[1], remote=False, ns=globals())
 prefix, method = sys.argv[2], sys.argv[3]
 
 wavelet = Wavelet(WholeExtent=[-20, 20, -20, 20, -20, 20])
-ray = RaySonification(Input=wavelet)
-ray.Scalars = ["POINTS", "RTData"]
+field, association = wavelet, "POINTS"
+if method in ("Tetrahedra", "TetraCells"):
+    field = Tetrahedralize(Input=wavelet)  # each rank's piece: its own tetrahedra
+if method in ("TetraCells", "ImageCells"):
+    field, association = PointDatatoCellData(Input=field), "CELLS"
+ray = RaySonification(Input=field)
+ray.Scalars = [association, "RTData"]
 # Oblique, so it crosses every piece boundary whichever axis the pieces are split along.
 ray.Point1 = [-20.0, -17.3, -19.1]
 ray.Point2 = [20.0, 18.2, 19.7]
-ray.MarchMethod = "Exact" if method == "Exact" else "Fixed Step"
+ray.MarchMethod = "Fixed Step" if method == "FixedStep" else "Exact"
 ray.StepSize = 0.05
 ray.TotalDuration = 2.0
 ray.Octaves = 3

@@ -1,5 +1,7 @@
 """Distributed Ray Sonification: under mpiexec -np 2 pvbatch, with the Wavelet split across the
-ranks, the audio must equal the serial result within 1e-6 (and the modes must agree).
+ranks, the audio must equal the serial result within 1e-6 (and the modes must agree to 1e-9:
+exact crossings straddling pieces equal the serial ones), on image point data, at a fixed step,
+and through the cells of unstructured pieces (tetrahedra, their cell data, image cell data).
 Usage: python3 test_ray_distributed.py PVBATCH MPIEXEC PLUGIN.so WORKDIR"""
 import os
 import subprocess
@@ -11,7 +13,7 @@ pvbatch, mpiexec, plugin, work = sys.argv[1:5]
 os.makedirs(work, exist_ok=True)
 job = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ray_distributed_job.py")
 failures = 0
-for method in ("Exact", "FixedStep"):
+for method in ("Exact", "FixedStep", "Tetrahedra", "TetraCells", "ImageCells"):
     serial = os.path.join(work, "serial_" + method)
     parallel = os.path.join(work, "mpi_" + method)
     subprocess.run([pvbatch, "--dr", job, plugin, serial, method], check=True, timeout=300)

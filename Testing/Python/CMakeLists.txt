@@ -139,3 +139,10 @@ add_test(NAME Python.Timbre
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_timbre.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/timbre_output")
 set_tests_properties(Python.Timbre PROPERTIES TIMEOUT 120)
+
+# Issue 25: the exact march on every grid through the proxies (ParaView's own filters make the
+# grids), the AMR source, the relative default step and old state files.
+add_test(NAME Python.ExactMarch
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_exact_march.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/exact_march_output")
+set_tests_properties(Python.ExactMarch PROPERTIES TIMEOUT 180)

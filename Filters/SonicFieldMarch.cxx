@@ -205,8 +205,9 @@ std::vector<std::string> MarchNotes::Warnings() const
     }
     out << total << " cell" << (total == 1 ? "" : "s") << " of a type the exact march cannot "
         << "solve (" << names << ") " << (total == 1 ? "is" : "are") << " sampled every quarter "
-        << "of their size along the ray (0.25 cell), with their own interpolation: there, "
-        << "boundaries are within an eighth of a cell and shorter notes may be lost";
+        << "of " << (total == 1 ? "its" : "their") << " size along the ray (0.25 cell), with "
+        << (total == 1 ? "its" : "their") << " own interpolation: there, boundaries are within "
+        << "an eighth of a cell and shorter notes may be lost";
     warnings.push_back(out.str());
   }
   if (this->undecided > 0)

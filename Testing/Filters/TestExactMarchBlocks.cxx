@@ -360,7 +360,7 @@ TEST(ExactMarchBlocks, HigherOrderCellsAreSampledWithAWarningNamingTheirType)
   ray.Filter->SetPoint2(1.5, 0.1, 0.1);
   const std::vector<double> starts = ray.Starts();
   EXPECT_TRUE(ray.Log->HasWarning("vtkQuadraticTetra (1)")) << ray.Log->All();
-  EXPECT_TRUE(ray.Log->HasWarning("sampled every quarter of their size along the ray (0.25 cell)"))
+  EXPECT_TRUE(ray.Log->HasWarning("sampled every quarter of its size along the ray (0.25 cell)"))
     << ray.Log->All();
   ASSERT_FALSE(starts.empty());
   EXPECT_NEAR(starts.front(), 0.5, 1e-9); // the entry found by bisection

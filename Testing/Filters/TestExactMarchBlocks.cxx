@@ -11,10 +11,12 @@
 //  - a higher-order cell is sampled with a warning naming its type;
 //  - the fixed step: by default a quarter of a cell, recorded in the audio; an explicit step
 //    longer than a cell warns in cell units;
-//  - Note Pattern Query on other datasets samples by the same rule and says so.
+//  - Note Pattern Query on other datasets samples by the same rule and says so;
+//  - Temporal Sonification marches a composite input as Ray Sonification does.
 #include "vtkMIDIMapping.h"
 #include "vtkNotePatternQuery.h"
 #include "vtkRaySonification.h"
+#include "vtkTemporalSonification.h"
 
 #include "CellTrace.h"
 
@@ -422,4 +424,32 @@ TEST(ExactMarchBlocks, NotePatternQuerySamplesOtherDatasetsByTheSameRuleAndSaysS
   ASSERT_NE(recorded, nullptr);
   EXPECT_EQ(recorded->GetValue(0), info);
   EXPECT_GE(query->GetNumberOfMatches(), 1); // f = x climbs C4 D4 E4 along every line
+}
+
+TEST(ExactMarchBlocks, TemporalSonificationMarchesACompositeInputAsRaySonificationDoes)
+{
+  // The multiblock of image and tetrahedra above, without time steps: scanned once (with the
+  // warning that says so); its one step has the 14 notes of f = x, as Ray Sonification hears.
+  const double left[3] = { 0.0, 0.0, 0.0 }, right[3] = { 0.5, 0.0, 0.0 };
+  const int dims[3] = { 12, 5, 5 };
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  blocks->SetBlock(0, Box<vtkImageData>(left, dims, 0.5 / 11, X));
+  blocks->SetBlock(1, TetrahedraOf(Box<vtkImageData>(right, dims, 0.5 / 11, X)));
+  vtkNew<vtkTemporalSonification> temporal;
+  vtkNew<SonicMessageLog> log;
+  temporal->AddObserver(vtkCommand::WarningEvent, log);
+  temporal->AddObserver(vtkCommand::ErrorEvent, log);
+  temporal->SetInputDataObject(blocks);
+  temporal->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+  temporal->GetMapping()->SetOctaves(2);
+  temporal->GetMapping()->SetUseCustomRange(true);
+  temporal->GetMapping()->SetCustomRange(0.0, 1.0);
+  temporal->SetPoint1(-0.5, 0.37, 0.61);
+  temporal->SetPoint2(1.5, 0.37, 0.61);
+  temporal->Update();
+  EXPECT_TRUE(log->Errors.empty()) << log->All();
+  EXPECT_TRUE(log->HasWarning("no time steps")) << log->All();
+  vtkTable* steps = vtkTable::SafeDownCast(temporal->GetOutputDataObject(1));
+  ASSERT_EQ(steps->GetNumberOfRows(), 1);
+  EXPECT_EQ(vtkDataArray::SafeDownCast(steps->GetColumnByName("NumberOfModes"))->GetTuple1(0), 14.0);
 }

@@ -174,3 +174,10 @@ if (SONICVOLUME_FFMPEG AND SONICVOLUME_FFPROBE)
   set_tests_properties(Python.DemoVideos.Fig5 Python.DemoVideos.Fig6And7 PROPERTIES
     TIMEOUT 600 ENVIRONMENT "SONICVOLUME_CHECK_VIDEOS=1")
 endif ()
+
+# Issue 25: the exact march on every grid through the proxies (ParaView's own filters make the
+# grids), the AMR source, the relative default step and old state files.
+add_test(NAME Python.ExactMarch
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_exact_march.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/exact_march_output")
+set_tests_properties(Python.ExactMarch PROPERTIES TIMEOUT 180)

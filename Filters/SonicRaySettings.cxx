@@ -1,6 +1,7 @@
 #include "SonicRaySettings.h"
 
 #include "SofaHrtf.h"
+#include "SonicTimbreFields.h"
 #include "Timbre.h"
 #include "vtkRaySonification.h"
 
@@ -14,6 +15,24 @@ namespace sonicvolume
 {
 namespace adapter
 {
+
+bool CheckSettings(vtkRaySonification* self)
+{
+  const std::string timbre = TimbreError(self->GetTimbre());
+  if (!timbre.empty())
+  {
+    vtkErrorWithObjectMacro(self, "Ray Sonification: " << timbre << ".");
+    return false;
+  }
+  const int voices = self->GetNumberOfVoices();
+  if (voices < 1 || voices > 4)
+  {
+    vtkErrorWithObjectMacro(self, "Ray Sonification: NumberOfVoices must be in 1..4 (the field "
+                                  "and up to three more voices), got " << voices << ".");
+    return false;
+  }
+  return true;
+}
 
 // The audio settings of the filter as the core's parameters. False with a message.
 bool ReadSoundSettings(vtkRaySonification* self, sonicvolume::TimeMapping& time,

@@ -18,6 +18,12 @@ struct Timbre;
 namespace adapter
 {
 
+/// The enumerated and counted properties a state file or a script can set past the XML's
+/// domains (the setters do not clamp): Timbre (a preset) and NumberOfVoices (1..4). False, with
+/// a vtkErrorMacro message naming the property, the value and the allowed range, for any other
+/// value. Checked before the march, so a bad value costs nothing.
+bool CheckSettings(vtkRaySonification* self);
+
 /// The audio settings of the filter as the core's parameters (time mapping, amplitude model
 /// incl. the compositing opacity, synthesis incl. the Timbre and the sample budget). False,
 /// with a vtkErrorMacro message on the filter, when Compositing has no opacity points or

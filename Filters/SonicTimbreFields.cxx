@@ -13,6 +13,24 @@ namespace sonicvolume
 namespace adapter
 {
 
+std::string TimbreError(int timbre)
+{
+  if (timbre >= 0 && timbre < NumberOfTimbrePresets)
+  {
+    return std::string();
+  }
+  // The names the properties panel shows (the XML's enumeration).
+  static const char* const labels[NumberOfTimbrePresets] = { "Sine", "Harmonic (organ)",
+    "Bar (glockenspiel)", "Bell" };
+  std::string presets;
+  for (int t = 0; t < NumberOfTimbrePresets; ++t)
+  {
+    presets += (t == 0 ? "" : ", ") + std::to_string(t) + " " + labels[t];
+  }
+  return "Timbre must be in 0.." + std::to_string(NumberOfTimbrePresets - 1) + " (" + presets +
+    "), got " + std::to_string(timbre);
+}
+
 void RecordTimbre(const Timbre& timbre, vtkFieldData* fieldData)
 {
   vtkNew<vtkStringArray> name;

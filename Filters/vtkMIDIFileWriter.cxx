@@ -27,6 +27,13 @@ void vtkMIDIFileWriter::WriteData()
     vtkErrorMacro("MIDI writer: needs a mode table input and a FileName.");
     return;
   }
+  if (this->Program < -1 || this->Program > 127)
+  {
+    // A state file or script can set any integer; clamping would write another instrument.
+    vtkErrorMacro("MIDI writer: Program must be in -1..127 (-1: the input's GMProgram; 0-127: a "
+                  "General MIDI program, 0-based), got " << this->Program << ". Nothing written.");
+    return;
+  }
   auto column = [table](const char* name) {
     return vtkDataArray::SafeDownCast(table->GetColumnByName(name));
   };

@@ -49,7 +49,7 @@ public:
   /// Acoustic Grand Piano), or -1 (default): the input's, from its GMProgram column (the first
   /// written row's; a warning if the written rows disagree) or else its field data GMProgram,
   /// 0 when it has neither. Tempo: default 120 BPM.
-  vtkSetClampMacro(Program, int, -1, 127);
+  vtkSetMacro(Program, int); // -1..127, checked by WriteData: other values are an error
   vtkGetMacro(Program, int);
   vtkSetMacro(TempoBPM, double);
   vtkGetMacro(TempoBPM, double);

@@ -476,6 +476,10 @@ int vtkRaySonification::RequestData(
       return 1;
     }
   }
+  if (!sonicvolume::adapter::CheckSettings(this))
+  {
+    return 0;
+  }
   if (input->GetNumberOfPoints() == 0 && !controller)
   {
     vtkErrorMacro("Ray Sonification: the input is empty; there is nothing to sonify.");

@@ -194,7 +194,7 @@ public:
     BAR = 2,
     BELL = 3
   };
-  vtkSetClampMacro(Timbre, int, SINE, BELL);
+  vtkSetMacro(Timbre, int); // checked by RequestData: other values are an error
   vtkGetMacro(Timbre, int);
   ///@}
 
@@ -314,7 +314,7 @@ public:
   /// image point data, computed only in the crossed cells; other inputs voice point arrays
   /// at StepSize and warn for derived ones (use ParaView's Gradient filter upstream). One voice
   /// (the default) gives the audio of the field alone; NumberOfVoices > 1 under MPI is an error
-  /// message, and the audio is the field voice alone.
+  /// message, and the audio is the field voice alone. NumberOfVoices outside 1..4 is an error.
   enum VoiceQuantities
   {
     FIELD = 0,
@@ -322,7 +322,7 @@ public:
     CURVATURE = 2,
     POINT_ARRAY = 3
   };
-  vtkSetClampMacro(NumberOfVoices, int, 1, 4);
+  vtkSetMacro(NumberOfVoices, int); // 1..4, checked by RequestData
   vtkGetMacro(NumberOfVoices, int);
   vtkSetVector4Macro(VoiceGain, double);
   vtkGetVector4Macro(VoiceGain, double);

@@ -277,7 +277,12 @@ int vtkSoundMatrixChords::RequestData(
   {
     return 1;
   }
-  std::string error;
+  std::string error = sonicvolume::adapter::TimbreError(this->Timbre);
+  if (!error.empty())
+  {
+    vtkErrorMacro("Sound Matrix Chords: " << error << ".");
+    return 0;
+  }
   KeyMatrix matrix;
   if (!ReadMatrix(input, matrix, error))
   {

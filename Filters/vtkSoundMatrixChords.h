@@ -158,7 +158,7 @@ public:
     BAR = 2,
     BELL = 3
   };
-  vtkSetClampMacro(Timbre, int, SINE, BELL);
+  vtkSetMacro(Timbre, int); // checked by RequestData: other values are an error
   vtkGetMacro(Timbre, int);
   ///@}
 

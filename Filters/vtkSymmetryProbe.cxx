@@ -94,6 +94,12 @@ void ReadModeSettings(
 // Both channels are synthesised to peak 1 at most; the pair is limited together afterwards.
 bool ReadSynthSettings(vtkSymmetryProbe* self, sonicvolume::SynthParameters& synth)
 {
+  const std::string timbre = sonicvolume::adapter::TimbreError(self->GetTimbre());
+  if (!timbre.empty())
+  {
+    vtkErrorWithObjectMacro(self, "Symmetry Probe: " << timbre << ".");
+    return false;
+  }
   const int envelope = self->GetEnvelope();
   synth.sampleRate = self->GetSampleRate();
   synth.timbre = sonicvolume::MakeTimbre(self->GetTimbre());

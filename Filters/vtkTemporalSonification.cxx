@@ -339,8 +339,20 @@ bool vtkTemporalSonification::ScanCurrentStep(vtkInformationVector** inputVector
 
 bool vtkTemporalSonification::PlanLayout()
 {
-  std::string error;
-  if (!(this->SampleRate > 0.0) || !std::isfinite(this->SampleRate))
+  // The settings a state file or script can set past the XML's domains (the setters do not
+  // clamp): refused with the property, the value and what is allowed, before any march.
+  std::string error = sonicvolume::adapter::TimbreError(this->Timbre);
+  if (error.empty() && !std::isfinite(this->AlarmThresholdCents))
+  {
+    error = "AlarmThresholdCents must be a finite number of cents (negative turns the rule "
+            "off), got " + std::to_string(this->AlarmThresholdCents);
+  }
+  if (error.empty() && this->AlarmChangedModes < 0)
+  {
+    error = "AlarmChangedModes must be 0 (off) or a positive number of modes, got " +
+      std::to_string(this->AlarmChangedModes);
+  }
+  if (error.empty() && !(this->SampleRate > 0.0 && std::isfinite(this->SampleRate)))
   {
     error = "SampleRate must be positive";
   }

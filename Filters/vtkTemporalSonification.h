@@ -120,10 +120,11 @@ public:
 
   ///@{
   /// The alarm: AlarmThresholdCents (default 50; negative: off), AlarmChangedModes (default 1;
-  /// 0: off), against the previous step (PREVIOUS_STEP, default) or the reference step.
+  /// 0: off), against the previous step (PREVIOUS_STEP, default) or the reference step. A
+  /// non-finite threshold or a negative count is an error of RequestData, not a silent "off".
   vtkSetMacro(AlarmThresholdCents, double);
   vtkGetMacro(AlarmThresholdCents, double);
-  vtkSetClampMacro(AlarmChangedModes, int, 0, VTK_INT_MAX);
+  vtkSetMacro(AlarmChangedModes, int);
   vtkGetMacro(AlarmChangedModes, int);
   vtkSetClampMacro(AlarmAgainst, int, PREVIOUS_STEP, REFERENCE_STEP);
   vtkGetMacro(AlarmAgainst, int);
@@ -147,7 +148,7 @@ public:
     BAR = 2,
     BELL = 3
   };
-  vtkSetClampMacro(Timbre, int, SINE, BELL);
+  vtkSetMacro(Timbre, int); // checked by RequestData: other values are an error
   vtkGetMacro(Timbre, int);
   ///@}
 

@@ -392,6 +392,34 @@ TEST(SoundMatrixChordsFilter, BadInputGetsAClearMessage)
   EXPECT_EQ(vtkTable::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfRows(), 5 * 48000);
 }
 
+// Issue 27: a Timbre past the presets is an error naming it (it played Bell), and a preset
+// works again on the same filter.
+TEST(SoundMatrixChordsFilter, OutOfRangeTimbreIsAnError)
+{
+  vtkNew<vtkSoundMatrixChords> filter;
+  vtkNew<SonicMessageLog> log;
+  log->Watch(filter);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(8, 2, 1);
+  vtkNew<vtkIntArray> keys;
+  keys->SetName("MIDIKey");
+  keys->SetNumberOfTuples(16);
+  keys->FillValue(64);
+  image->GetPointData()->AddArray(keys);
+  filter->SetInputData(image);
+  filter->SetTimbre(50);
+  filter->Update();
+  EXPECT_TRUE(log->HasError("Sound Matrix Chords: Timbre must be in 0..3 (0 Sine, 1 Harmonic "
+                            "(organ), 2 Bar (glockenspiel), 3 Bell), got 50."))
+    << log->All();
+  EXPECT_EQ(vtkTable::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfRows(), 0);
+  log->Errors.clear();
+  filter->SetTimbre(vtkSoundMatrixChords::BELL);
+  filter->Update();
+  EXPECT_TRUE(log->Errors.empty()) << log->All();
+  EXPECT_EQ(vtkTable::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfRows(), 5 * 48000);
+}
+
 // Issue 16: the Timbre on the chords. Ray 0 alone holds F4 over columns 6 and 7 (3 s to 4 s);
 // with Bell the FFT of the window of OneFramesSpectrumHasExactlyItsChordsFrequencies shows
 // every Bell partial (hum 0.5, prime 1, tierce 1.2, quint 1.5, nominal 2, deciem 2.5,

@@ -402,6 +402,50 @@ TEST(TemporalSonification, BadInputsGiveClearMessages)
   }
 }
 
+// Issue 27: values past the XML's domains (a state file, a script) are errors naming the
+// property, the value and what is allowed, not clamped into a "valid" but unasked-for meaning:
+// Timbre 50 played Bell, AlarmThresholdCents NaN (with AlarmChangedModes 0) meant "no alarm",
+// AlarmChangedModes -5 meant "off". Each is checked alone on a good field, before the sweep
+// goes past the first step; the documented "off" values (negative cents, 0 modes) still work.
+TEST(TemporalSonification, OutOfDomainSettingsAreErrors)
+{
+  const auto expectRefused = [](const std::function<void(vtkTemporalSonification*)>& set,
+                               const std::string& message) {
+    Temporal t;
+    t.Source->Value = [](double x, int) { return x; };
+    set(t.Filter);
+    t.Filter->Update();
+    EXPECT_TRUE(t.Log->HasError(message)) << t.Log->All();
+    // The executive reads step 0 before RequestData runs; the sweep stops there.
+    EXPECT_EQ(t.Source->Executions, 1) << "refused before the sweep: " << message;
+    EXPECT_EQ(t.Steps()->GetNumberOfRows(), 0) << message;
+  };
+  expectRefused([](vtkTemporalSonification* f) { f->SetTimbre(50); },
+    "Timbre must be in 0..3 (0 Sine, 1 Harmonic (organ), 2 Bar (glockenspiel), 3 Bell), got 50");
+  expectRefused(
+    [](vtkTemporalSonification* f) {
+      f->SetAlarmChangedModes(0);
+      f->SetAlarmThresholdCents(std::nan(""));
+    },
+    "AlarmThresholdCents must be a finite number of cents (negative turns the rule off), got nan");
+  expectRefused([](vtkTemporalSonification* f) { f->SetAlarmChangedModes(-5); },
+    "AlarmChangedModes must be 0 (off) or a positive number of modes, got -5");
+
+  // The documented off values still work, silently.
+  Temporal t;
+  t.Source->Value = [](double x, int step) { return x + 3.0 * step; };
+  t.Filter->SetAlarmThresholdCents(-1.0);
+  t.Filter->SetAlarmChangedModes(0);
+  t.Filter->SetTimbre(vtkTemporalSonification::BELL);
+  t.Filter->Update();
+  EXPECT_TRUE(t.Log->Errors.empty()) << t.Log->All();
+  ASSERT_EQ(t.Steps()->GetNumberOfRows(), 8);
+  for (vtkIdType r = 0; r < 8; ++r)
+  {
+    EXPECT_EQ(t.Number("Alarm", r), 0.0) << "both rules off: no alarm at step " << r;
+  }
+}
+
 namespace
 {
 // The drifting field of ExpectAgreementWithRaySonification: several notes per step and alarms,

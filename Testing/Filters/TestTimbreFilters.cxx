@@ -157,8 +157,80 @@ TEST(Timbre, RaySonificationReSynthesisesWithoutReMarchingAndRecordsIt)
   EXPECT_EQ(Samples(audio, "Mono"), sine) << "back to Sine: the same samples, bit for bit";
   EXPECT_TRUE(log->Errors.empty()) << log->All();
 
-  ray->SetTimbre(7); // clamped by the setter to the last preset
-  EXPECT_EQ(ray->GetTimbre(), vtkRaySonification::BELL);
+}
+
+// Issue 27: a Timbre past the presets (a state file or a script can set any integer) is an
+// error naming the property, the value and the presets, not Bell (the setter used to clamp
+// 99 to the last preset). Refused before the march; a preset works again afterwards.
+TEST(Timbre, OutOfRangeTimbreIsAnError)
+{
+  const std::string presets = "Timbre must be in 0..3 (0 Sine, 1 Harmonic (organ), 2 Bar "
+                              "(glockenspiel), 3 Bell), got ";
+  vtkNew<vtkRaySonification> ray;
+  vtkNew<SonicMessageLog> log;
+  log->Watch(ray);
+  ray->SetInputData(Ramp());
+  ray->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+  ray->SetPoint1(0.0, 3.0, 0.5);
+  ray->SetPoint2(14.0, 3.0, 0.5);
+  ray->SetTotalDuration(1.0);
+  for (const int timbre : { 99, 4, -1 })
+  {
+    log->Errors.clear();
+    ray->SetTimbre(timbre);
+    EXPECT_EQ(ray->GetTimbre(), timbre) << "the setter keeps the value, RequestData refuses it";
+    ray->Update();
+    EXPECT_TRUE(log->HasError("Ray Sonification: " + presets + std::to_string(timbre) + "."))
+      << log->All();
+    EXPECT_EQ(ray->GetNumberOfMarches(), 0) << "refused before the march";
+    EXPECT_EQ(vtkTable::SafeDownCast(ray->GetOutputDataObject(0))->GetNumberOfRows(), 0);
+  }
+  log->Errors.clear();
+  ray->SetTimbre(vtkRaySonification::BELL);
+  ray->Update();
+  EXPECT_TRUE(log->Errors.empty()) << log->All();
+  EXPECT_EQ(Recorded(vtkTable::SafeDownCast(ray->GetOutputDataObject(0))),
+    std::make_pair(std::string("Bell"), 14));
+
+  vtkNew<vtkSymmetryProbe> probe;
+  vtkNew<SonicMessageLog> probeLog;
+  probeLog->Watch(probe);
+  probe->SetInputData(Ramp());
+  probe->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+  probe->SetPoint1(0.0, 2.0, 0.5);
+  probe->SetPoint2(14.0, 2.0, 0.5);
+  probe->SetTimbre(17);
+  probe->Update();
+  EXPECT_TRUE(probeLog->HasError("Symmetry Probe: " + presets + "17.")) << probeLog->All();
+}
+
+// Issue 27: NumberOfVoices outside 1..4 is an error (0 gave one voice, 5 four), before the
+// march.
+TEST(Timbre, NumberOfVoicesOutsideOneToFourIsAnError)
+{
+  vtkNew<vtkRaySonification> ray;
+  vtkNew<SonicMessageLog> log;
+  log->Watch(ray);
+  ray->SetInputData(Ramp());
+  ray->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+  ray->SetPoint1(0.0, 3.0, 0.5);
+  ray->SetPoint2(14.0, 3.0, 0.5);
+  ray->SetTotalDuration(1.0);
+  for (const int voices : { 0, 5, -3 })
+  {
+    log->Errors.clear();
+    ray->SetNumberOfVoices(voices);
+    ray->Update();
+    EXPECT_TRUE(log->HasError("Ray Sonification: NumberOfVoices must be in 1..4 (the field and "
+                              "up to three more voices), got " + std::to_string(voices) + "."))
+      << log->All();
+    EXPECT_EQ(ray->GetNumberOfMarches(), 0);
+  }
+  log->Errors.clear();
+  ray->SetNumberOfVoices(4);
+  ray->Update();
+  EXPECT_TRUE(log->Errors.empty()) << log->All();
+  EXPECT_EQ(ray->GetNumberOfMarches(), 1);
 }
 
 TEST(Timbre, HighPartialsAboveNyquistAreNamedInTheWarning)
@@ -267,4 +339,40 @@ TEST(Timbre, MidiWriterWritesTheRecordedProgramOrTheOverride)
   writer->Write();
   EXPECT_EQ(ProgramChanges(ReadBytes(path)), std::vector<int>{ 9 });
   EXPECT_TRUE(log->HasWarning("different GMProgram values")) << log->All();
+}
+
+// Issue 27: a Program outside -1..127 is an error and nothing is written (the setter clamped
+// 200 to 127, Gunshot, and -5 to -1, "the input's").
+TEST(Timbre, MidiWriterRefusesAProgramOutsideTheRange)
+{
+  vtkNew<vtkRaySonification> ray;
+  ray->SetInputData(Ramp());
+  ray->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+  ray->SetPoint1(0.0, 3.0, 0.5);
+  ray->SetPoint2(14.0, 3.0, 0.5);
+  ray->Update();
+  const std::string path = std::string(SONIC_FILTERS_TMP) + "/program-out-of-range.mid";
+  vtkNew<vtkMIDIFileWriter> writer;
+  vtkNew<SonicMessageLog> log;
+  log->Watch(writer);
+  writer->SetInputConnection(ray->GetOutputPort(2));
+  writer->SetFileName(path.c_str());
+  for (const int program : { 200, 128, -5, -2 })
+  {
+    std::remove(path.c_str());
+    log->Errors.clear();
+    writer->SetProgram(program);
+    EXPECT_EQ(writer->GetProgram(), program);
+    writer->Write();
+    EXPECT_TRUE(log->HasError("MIDI writer: Program must be in -1..127 (-1: the input's "
+                              "GMProgram; 0-127: a General MIDI program, 0-based), got " +
+      std::to_string(program) + ". Nothing written."))
+      << log->All();
+    EXPECT_TRUE(ReadBytes(path).empty()) << "nothing written for Program " << program;
+  }
+  log->Errors.clear();
+  writer->SetProgram(127);
+  writer->Write();
+  EXPECT_TRUE(log->Errors.empty()) << log->All();
+  EXPECT_EQ(ProgramChanges(ReadBytes(path)), std::vector<int>{ 127 });
 }

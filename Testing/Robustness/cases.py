@@ -553,6 +553,51 @@ p.UpdatePipeline()
 a = audio(p)
 ''', warnings=["modes are at or above the Nyquist frequency (3.5 Hz"])
 
+# ---- values past the XML's domains (issue 27): errors naming the property, never clamps -------
+TIMBRES = "Timbre must be in 0..3 (0 Sine, 1 Harmonic (organ), 2 Bar (glockenspiel), 3 Bell), got "
+case("Ray.Timbre99", RAMP + RAY + '''
+ray.Timbre = 99
+ray.UpdatePipeline()
+assert fetch(ray, 0).GetNumberOfRows() == 0, "no audio for a refused Timbre"
+''', errors=["Ray Sonification: " + TIMBRES + "99."])
+case("Chords.Timbre50", RAMP + RAY + '''
+ray.NumberOfRays = 4
+ray.SweepVector = [0, 2, 0]
+ray.UpdatePipeline()
+chords = SoundMatrixChords(Input=OutputPort(ray, 3))
+chords.Timbre = 50
+chords.UpdatePipeline()
+''', errors=["Sound Matrix Chords: " + TIMBRES + "50."])
+case("Temporal.Timbre17", '''
+ts = TemporalSonification(Input=Wavelet(), Scalars=["POINTS", "RTData"], Point1=[-10, 0, 0], Point2=[10, 0, 0])
+ts.Timbre = 17
+ts.UpdatePipeline()
+''', errors=["Temporal Sonification: " + TIMBRES + "17."])
+case("Temporal.AlarmThresholdNaN", '''
+ts = TemporalSonification(Input=Wavelet(), Scalars=["POINTS", "RTData"], Point1=[-10, 0, 0], Point2=[10, 0, 0])
+ts.AlarmChangedModes = 0
+ts.AlarmThresholdCents = float("nan")
+ts.UpdatePipeline()
+''', errors=["Temporal Sonification: AlarmThresholdCents must be a finite number of cents (negative turns the rule off), got nan."])
+case("Temporal.AlarmChangedModesMinus5", '''
+ts = TemporalSonification(Input=Wavelet(), Scalars=["POINTS", "RTData"], Point1=[-10, 0, 0], Point2=[10, 0, 0])
+ts.AlarmChangedModes = -5
+ts.UpdatePipeline()
+''', errors=["Temporal Sonification: AlarmChangedModes must be 0 (off) or a positive number of modes, got -5."])
+for voices in (0, 5):
+    case("Ray.NumberOfVoices%d" % voices, RAMP + RAY + '''
+ray.NumberOfVoices = %d
+ray.UpdatePipeline()
+''' % voices, errors=["Ray Sonification: NumberOfVoices must be in 1..4 (the field and up to three more voices), got %d." % voices])
+for program, name in ((200, "200"), (-5, "Minus5")):
+    case("MIDI.Program" + name, ray_ok() + '''
+path = os.path.join(W, "program.mid")
+if os.path.exists(path):
+    os.remove(path)
+SaveData(path, proxy=OutputPort(ray, 2), Program=%d)
+assert not os.path.exists(path), "a file was written with a refused Program"
+''' % program, errors=["MIDI writer: Program must be in -1..127 (-1: the input's GMProgram; 0-127: a General MIDI program, 0-based), got %d. Nothing written." % program])
+
 # ---- playback ----------------------------------------------------------------------------------
 case("Playback.NoAudioDevice", ray_ok() + '''
 import io

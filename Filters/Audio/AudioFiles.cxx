@@ -318,6 +318,16 @@ bool WriteAudioFile(const std::string& path, const std::vector<std::vector<float
   }
   // No PEAK chunk: it holds a time stamp, which would make equal audio give unequal files.
   sf_command(file, SFC_SET_ADD_PEAK_CHUNK, nullptr, SF_FALSE);
+  if (frames == 0 && settings.container == AudioContainer::Flac)
+  {
+    // libsndfile's FLAC encoder starts with the first samples written: without any, sf_close
+    // leaves 0 bytes, which no reader (libsndfile, sox, ffprobe) takes. Asking for the header
+    // now makes it write the "fLaC" marker and a STREAMINFO block (0 samples, the MD5 of
+    // nothing): a valid empty stream, as WAV and Ogg Vorbis write theirs anyway. (FLAC's
+    // STREAMINFO has no way to say "0 samples" apart from "unknown": readers report the length
+    // as 0 or as unknown, and decode no sample.)
+    sf_command(file, SFC_UPDATE_HEADER_NOW, nullptr, 0);
+  }
   if (settings.container == AudioContainer::OggVorbis)
   {
     double quality = std::min(1.0, std::max(0.0, settings.vorbisQuality));
@@ -359,6 +369,14 @@ bool WriteAudioFile(const std::string& path, const std::vector<std::vector<float
   {
     error = who + "libsndfile could not encode the samples" +
       (writeError.empty() ? std::string() : ": " + writeError);
+    return false;
+  }
+  if (memory.bytes.empty())
+  {
+    // Another libsndfile might not write an empty stream's header on request: refuse rather
+    // than leave a 0-byte file no reader takes.
+    error = who + "libsndfile wrote no bytes for " + std::to_string(frames) + " frames" +
+      (frames == 0 ? " (an empty audio table); nothing written" : "; nothing written");
     return false;
   }
   if ((format & SF_FORMAT_TYPEMASK) == SF_FORMAT_WAVEX &&

@@ -401,6 +401,53 @@ TEST_F(AudioFormatsTest, WavZeroFramesIsValid)
   EXPECT_TRUE(back[1].empty());
 }
 
+// Issue 27: an empty audio table saved as FLAC gave a 0-byte file that libsndfile, sox and
+// ffprobe reject (libsndfile's FLAC encoder starts with the first samples). Every container
+// now writes a valid empty stream: FLAC's "fLaC" marker and STREAMINFO block, read back here
+// as no samples at the rate and channel count written (sox and ffprobe read them too:
+// Audio.FormatsReadBack). Negative control: without SFC_UPDATE_HEADER_NOW the FLAC files are
+// 0 bytes and the read fails.
+TEST_F(AudioFormatsTest, EmptyFlacAndOggFilesAreValid)
+{
+  struct Empty
+  {
+    const char* name;
+    AudioContainer container;
+    WavEncoding encoding;
+    std::size_t channels;
+    int rate;
+  };
+  for (const Empty& e : { Empty{ "e1.flac", AudioContainer::Flac, WavEncoding::PCM16, 1, 48000 },
+         Empty{ "e2.flac", AudioContainer::Flac, WavEncoding::PCM16, 2, 44100 },
+         Empty{ "e1.ogg", AudioContainer::OggVorbis, WavEncoding::Float32, 1, 48000 },
+         Empty{ "e3.wav", AudioContainer::Wav, WavEncoding::PCM16, 3, 48000 } })
+  {
+    AudioFileSettings settings;
+    settings.container = e.container;
+    settings.encoding = e.encoding;
+    std::string error;
+    ASSERT_TRUE(WriteAudioFile(Path(e.name), std::vector<std::vector<float>>(e.channels), e.rate,
+      settings, error)) << e.name << ": " << error;
+    const Bytes bytes = ReadBytes(Path(e.name));
+    ASSERT_GE(bytes.size(), 4u) << e.name << " is empty";
+    if (e.container == AudioContainer::Flac)
+    {
+      EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 4), "fLaC") << e.name;
+    }
+    std::vector<std::vector<float>> back;
+    int rate = 0;
+    AudioFileInfo info;
+    ASSERT_TRUE(ReadAudioFile(Path(e.name), back, rate, info, error)) << e.name << ": " << error;
+    EXPECT_EQ(rate, e.rate) << e.name;
+    EXPECT_EQ(info.container, e.container) << e.name;
+    ASSERT_EQ(back.size(), e.channels) << e.name;
+    for (const auto& channel : back)
+    {
+      EXPECT_TRUE(channel.empty()) << e.name;
+    }
+  }
+}
+
 TEST_F(AudioFormatsTest, WavWriteRejectsInvalidInput)
 {
   std::string error;

@@ -138,6 +138,25 @@ int main(int argc, char* argv[])
     }
     std::printf("wrote %s\n", path.c_str());
   }
+  // Issue 27: empty audio (0 frames), mono, in every container: valid files, not 0 bytes.
+  const std::vector<FormatSpec> empty = {
+    { "empty.wav", AudioContainer::Wav, WavEncoding::PCM16, 48000, 0, { 0.0 } },
+    { "empty.flac", AudioContainer::Flac, WavEncoding::PCM16, 48000, 0, { 0.0 } },
+    { "empty.ogg", AudioContainer::OggVorbis, WavEncoding::Float32, 48000, 0, { 0.0 } },
+  };
+  for (const FormatSpec& spec : empty)
+  {
+    AudioFileSettings settings;
+    settings.container = spec.container;
+    settings.encoding = spec.encoding;
+    const std::string path = dir + "/" + spec.name;
+    if (!WriteAudioFile(path, { {} }, spec.rate, settings, error))
+    {
+      std::fprintf(stderr, "%s\n", error.c_str());
+      return 1;
+    }
+    std::printf("wrote %s\n", path.c_str());
+  }
 
   MidiFileParameters params;
   params.ticksPerQuarter = 480;

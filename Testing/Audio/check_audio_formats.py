@@ -9,6 +9,8 @@ The helper writes (same table as WriteSampleFiles.cxx) a 440 Hz sine per channel
     alone would have written quad and 5.1, routing rays to surround speakers);
   - a stereo FLAC: lossless, every sample decoded by sox equal to round(x * 32767);
   - a stereo Ogg Vorbis at quality 0.9: frames exact, samples within a stated tolerance;
+  - empty.wav, empty.flac, empty.ogg: 0 frames, mono, 48 kHz: soxi and ffprobe open each and
+    report its rate and channel, and sox decodes no sample (a 0-byte FLAC was rejected by all);
   - rays.mid, three rays as a format-1 file: mido reads a tempo track and one named track per
     ray, with notes, channels and times.
 A missing tool is a failure, not a skip (setup.sh installs sox, ffmpeg, python3-mido).
@@ -140,6 +142,23 @@ def check_ogg(directory):
         check(abs(level - 1) < 0.01, "Ogg channel %d: RMS level ratio %.4f" % (c, level))
 
 
+def check_empty(directory):
+    for name, codec in (("empty.wav", "pcm_s16le"), ("empty.flac", "flac"), ("empty.ogg", "vorbis")):
+        path = os.path.join(directory, name)
+        check(os.path.getsize(path) > 0, "%s: 0 bytes" % name)
+        check(soxi(path, "-r") == "48000", "%s: soxi rate %s" % (name, soxi(path, "-r")))
+        check(soxi(path, "-c") == "1", "%s: soxi channels %s" % (name, soxi(path, "-c")))
+        # soxi -s: 0 for WAV and Ogg; FLAC's STREAMINFO cannot tell 0 samples from "unknown",
+        # which soxi also prints as 0.
+        check(soxi(path, "-s") == "0", "%s: soxi frames %s, expected 0" % (name, soxi(path, "-s")))
+        s = probe(path)
+        check(s.get("codec_name") == codec, "%s: ffprobe codec %r, expected %r" % (name, s.get("codec_name"), codec))
+        check(s.get("sample_rate") == "48000", "%s: ffprobe rate %r" % (name, s.get("sample_rate")))
+        check(s.get("channels") == 1, "%s: ffprobe channels %r" % (name, s.get("channels")))
+        samples = sox_raw(path, "s16", 1)
+        check(samples.shape[0] == 0, "%s: sox decoded %d samples, expected none" % (name, samples.shape[0]))
+
+
 def check_rays_midi(directory):
     import mido
     mid = mido.MidiFile(os.path.join(directory, "rays.mid"))
@@ -190,6 +209,7 @@ def main():
         check_wavex(directory, "sine_float_6ch.wav", "f32", 44100, 4410, [0.6, 0.5, 0.4, 0.3, 0.2, 0.1])
         check_flac(directory)
         check_ogg(directory)
+        check_empty(directory)
         check_rays_midi(directory)
     except Exception as e:  # a tool failing or a file unreadable is a failure too
         check(False, "%s: %s" % (type(e).__name__, e))
@@ -197,7 +217,7 @@ def main():
         print("FAIL: %d mismatch(es)" % len(FAILURES), file=sys.stderr)
         return 1
     print("OK: WAVEX (4 and 6 channels, mask 0), FLAC sample-exact, Ogg within tolerance, "
-          "format-1 MIDI read back by soxi, ffprobe, sox and mido")
+          "empty WAV/FLAC/Ogg, format-1 MIDI read back by soxi, ffprobe, sox and mido")
     return 0
 
 

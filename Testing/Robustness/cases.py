@@ -418,6 +418,43 @@ SaveData(link, proxy=OutputPort(ray, 2))
 assert os.path.islink(link) and open(target, "rb").read(4) == b"MThd"
 ''')
 
+# A 0-row audio table (issue 27): every format writes a valid empty file, FLAC included (it
+# wrote 0 bytes, which libsndfile, sox and ffprobe reject); sox and ffprobe read each back.
+EMPTY_AUDIO = '''
+import subprocess
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkTable
+table = vtkTable()
+for column, name in ((vtkDoubleArray(), "Time"), (vtkFloatArray(), "Mono")):
+    column.SetName(name)
+    table.AddColumn(column)
+rate = vtkDoubleArray()
+rate.SetName("SampleRate")
+rate.InsertNextValue(48000)
+table.GetFieldData().AddArray(rate)
+producer = TrivialProducer()
+producer.GetClientSideObject().SetOutput(table)
+producer.UpdatePipeline()
+def read_back(path, codec):
+    assert os.path.getsize(path) > 0, "%s: 0 bytes" % path
+    soxi = subprocess.run(["soxi", "-r", path], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    assert soxi.returncode == 0 and soxi.stdout.strip() == b"48000", soxi.stdout
+    probe = subprocess.run(["ffprobe", "-v", "error", "-show_entries", "stream=codec_name,channels",
+                            "-of", "csv=p=0", path], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    assert probe.returncode == 0 and probe.stdout.strip() == (codec + ",1").encode(), probe.stdout
+    raw = subprocess.run(["sox", path, "-t", "raw", "-e", "signed-integer", "-b", "16", "-"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert raw.returncode == 0 and raw.stdout == b"", (raw.returncode, len(raw.stdout), raw.stderr)
+'''
+for extension, codec in (("flac", "flac"), ("wav", "pcm_s16le"), ("ogg", "vorbis")):
+    case("WAV.EmptyTableAs" + extension.upper(), EMPTY_AUDIO + '''
+path = os.path.join(W, "empty.%s")
+if os.path.exists(path):
+    os.remove(path)
+SaveData(path, proxy=producer)
+read_back(path, "%s")
+''' % (extension, codec))
+
 # ---- Note Pattern Query ------------------------------------------------------------------------
 case("Query.OverflowingRange", OVERFLOW + '''
 q = NotePatternQuery(Input=c, Scalars=["POINTS", "f"], Pattern="C4 D4")

@@ -16,6 +16,7 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -31,15 +32,47 @@ namespace
 constexpr std::int64_t MaximumSamples = static_cast<std::int64_t>(1) << 31;
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
-// A voice's range from values that differ by rounding only (a constant curvature computed in
-// float) would spread rounding noise over every degree: such a range counts as constant.
-void CollapseRoundingRange(double range[2])
+// A voice's range from values that differ by rounding only would spread rounding noise over
+// every degree: such a range counts as constant (the tonic). Rounding is judged twice: against
+// the values' own size (1e-9 of it: a constant voice computed in float, e.g. an array from
+// ParaView's Gradient filter) and, for a derived voice, against `roundingBound`, the bound on
+// the finite differences' rounding error at its nodes (DerivedRoundingBound: relative to the
+// field's size and the grid, not to the voice's values, which for a linear field's curvature
+// are themselves nothing but rounding, +-1e-13 on f = 1000 + 0.001 x).
+void CollapseRoundingRange(double range[2], double roundingBound)
 {
   const double scale = std::max(std::abs(range[0]), std::abs(range[1]));
-  if (range[1] - range[0] <= 1e-9 * scale)
+  if (range[1] - range[0] <= std::max(1e-9 * scale, 2.0 * roundingBound))
   {
     range[1] = range[0];
   }
+}
+
+// The relative error each value of `array` may carry as the march reads it (component -1: the
+// magnitude, computed in double): its type's machine epsilon; 0 for integers a double holds
+// exactly.
+double ValueEpsilon(vtkDataArray* array, int component)
+{
+  double epsilon = DBL_EPSILON;
+  switch (array->GetDataType())
+  {
+    case VTK_FLOAT:
+      epsilon = FLT_EPSILON;
+      break;
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+    case VTK_UNSIGNED_CHAR:
+    case VTK_SHORT:
+    case VTK_UNSIGNED_SHORT:
+    case VTK_INT:
+    case VTK_UNSIGNED_INT:
+      epsilon = 0.0;
+      break;
+    default:
+      break;
+  }
+  const bool magnitude = component < 0 && array->GetNumberOfComponents() > 1;
+  return epsilon + (magnitude ? 3.0 * DBL_EPSILON : 0.0);
 }
 
 // A field a voice is marched through: a grid for the exact march or a sampler.
@@ -61,6 +94,24 @@ void GridEnds(const GridField& field, const ScanRay& ray, double q1[3], double q
   }
   std::copy(ray.p1, ray.p1 + 3, q1);
   std::copy(ray.p2, ray.p2 + 3, q2);
+}
+
+// The bound on the rounding error of a derived voice's node values along every ray that hits
+// (DerivedRoundingBound over the largest field value the crossed cells' stencils read).
+double RoundingBoundAlongRays(const GridField& field, VoiceQuantity quantity,
+  const double direction[3], const RayScan& scan, double valueEpsilon)
+{
+  double largest = 0.0;
+  for (const ScanRay& ray : scan.Rays())
+  {
+    if (ray.hit)
+    {
+      double q1[3], q2[3];
+      GridEnds(field, ray, q1, q2);
+      largest = std::max(largest, MaxMagnitudeNearSegment(field.grid, q1, q2));
+    }
+  }
+  return DerivedRoundingBound(field.grid, quantity, direction, largest, valueEpsilon);
 }
 
 // The finite range of the voice's values along every ray that hits the data.
@@ -249,6 +300,7 @@ bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedFie
     field.exact = image && onPoints && array;
     ScanVoice voice;
     voice.label = VoiceLabel(quantity, source, component);
+    double roundingBound = 0.0; // of a derived voice's node values (exact on images)
     if (derived && !field.exact)
     {
       vtkWarningWithObjectMacro(filter, "Ray Sonification: voice "
@@ -267,6 +319,8 @@ bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedFie
         double q1[3], q2[3];
         GridEnds(field.grid, ray, q1, q2);
         const double direction[3] = { q2[0] - q1[0], q2[1] - q1[1], q2[2] - q1[2] };
+        roundingBound = RoundingBoundAlongRays(
+          field.grid, quantity, direction, scan, ValueEpsilon(array, component));
         field.grid.grid = DerivedGrid(field.grid.grid, quantity, direction);
       }
     }
@@ -303,7 +357,8 @@ bool MarchVoices(vtkRaySonification* filter, vtkDataSet* input, const ScannedFie
           << ") has no finite value along the rays; it follows the OutsideRange policy.");
       range[0] = range[1] = 0.0;
     }
-    CollapseRoundingRange(range);
+    // A custom range is the user's: only the values' own rounding collapses it, as before.
+    CollapseRoundingRange(range, settings.useCustomRange[v] ? 0.0 : roundingBound);
     params.rangeMin = range[0];
     params.rangeMax = range[1];
     if (params.scale == Scale::Custom || settings.scale[v] < 0 ||

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -351,6 +352,95 @@ bool ForEachCrossedCell(const RegularGrid& grid, const double q1[3], const doubl
     }
   }
   return true;
+}
+
+double MaxMagnitudeNearSegment(const RegularGrid& field, const double q1[3], const double q2[3])
+{
+  constexpr int Reach = 2; // how far the stencils read beyond a node
+  double largest = 0.0;
+  bool first = true;
+  int previous[3] = { 0, 0, 0 };
+  // Node n is in the box of cell c when c - Reach <= n <= c + 1 + Reach along every axis.
+  const auto inBox = [](const int cell[3], int i, int j, int k) {
+    const int n[3] = { i, j, k };
+    for (int a = 0; a < 3; ++a)
+    {
+      if (n[a] < cell[a] - Reach || n[a] > cell[a] + 1 + Reach)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  ForEachCrossedCell(field, q1, q2, [&](int ci, int cj, int ck) {
+    const int cell[3] = { ci, cj, ck };
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::max(0, cell[a] - Reach);
+      hi[a] = std::min(field.dims[a] - 1, cell[a] + 1 + Reach);
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k)
+    {
+      for (int j = lo[1]; j <= hi[1]; ++j)
+      {
+        for (int i = lo[0]; i <= hi[0]; ++i)
+        {
+          if (!first && inBox(previous, i, j, k))
+          {
+            continue; // read for the previous cell: neighbouring boxes overlap
+          }
+          const double v = std::abs(field.value(i, j, k));
+          if (std::isfinite(v))
+          {
+            largest = std::max(largest, v);
+          }
+        }
+      }
+    }
+    std::copy(cell, cell + 3, previous);
+    first = false;
+  });
+  return largest;
+}
+
+double DerivedRoundingBound(const RegularGrid& field, VoiceQuantity quantity,
+  const double direction[3], double maxMagnitude, double valueEpsilon)
+{
+  const double eps = DBL_EPSILON;
+  double inverse[3] = { 0.0, 0.0, 0.0 }; // 1 / h of the axes that have differences
+  for (int a = 0; a < 3; ++a)
+  {
+    if (field.dims[a] >= 2 && field.spacing[a] != 0.0)
+    {
+      inverse[a] = 1.0 / std::abs(field.spacing[a]);
+    }
+  }
+  if (quantity == VoiceQuantity::GradientMagnitude)
+  {
+    return (valueEpsilon + 6.0 * eps) * maxMagnitude * 4.0 * (inverse[0] + inverse[1] + inverse[2]);
+  }
+  if (quantity != VoiceQuantity::Curvature)
+  {
+    return 0.0;
+  }
+  const double norm = std::sqrt(direction[0] * direction[0] + direction[1] * direction[1] +
+    direction[2] * direction[2]);
+  if (!(norm > 0.0))
+  {
+    return 0.0;
+  }
+  double weights = 0.0; // sum over the Hessian entries d.H.d uses of |d_a d_b| sum |w|
+  for (int a = 0; a < 3; ++a)
+  {
+    const double da = std::abs(direction[a]) / norm * inverse[a];
+    for (int b = 0; b < 3; ++b)
+    {
+      const double db = std::abs(direction[b]) / norm * inverse[b];
+      weights += (a == b ? 4.0 : 16.0) * da * db;
+    }
+  }
+  return (valueEpsilon + 18.0 * eps) * maxMagnitude * weights;
 }
 
 bool NodeRangeAlongSegment(

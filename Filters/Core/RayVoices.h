@@ -58,6 +58,33 @@ void NodeHessian(const RegularGrid& field, int i, int j, int k, double hessian[3
 /// cache; not for concurrent use.
 RegularGrid DerivedGrid(const RegularGrid& field, VoiceQuantity quantity, const double direction[3]);
 
+/// The largest finite |value| of `field` at the nodes the derived quantities of the crossed
+/// cells' corners read: the corners of the cells the segment q1 -> q2 (grid frame) crosses,
+/// widened by two nodes along each axis (the reach of the stencils above: the one-sided ones
+/// at the faces read two nodes inwards). 0 when the segment misses or no value is finite.
+double MaxMagnitudeNearSegment(const RegularGrid& field, const double q1[3], const double q2[3]);
+
+/// A bound on the rounding error of `quantity` (GradientMagnitude or Curvature; 0 for the
+/// others) at any node whose stencil reads values of size at most `maxMagnitude`, each value
+/// carrying a relative error of at most `valueEpsilon` (the machine epsilon of the array's
+/// type: FLT_EPSILON for float, DBL_EPSILON for double, 0 for small integers) and the
+/// differences computed in double. A stencil sum_p w_p f_p of k values is off by at most
+/// (valueEpsilon + k DBL_EPSILON) maxMagnitude sum_p |w_p| (the stored values' error, then
+/// the recursive summation's gamma_k <= k eps), so:
+///   GradientMagnitude  (valueEpsilon + 6 eps) M sum_a 4 / h_a
+///     (each component a sum of at most 3 values with sum |w| <= 4 / h_a, the one-sided form
+///     at the faces; |g~| - |g| <= sum_a |e_a|; squares and root add 3 eps |g|);
+///   Curvature  (valueEpsilon + 18 eps) M (sum_a 4 d_a^2 / h_a^2 + sum_{a != b} 16 |d_a d_b| /
+///     (h_a h_b))
+///     (second differences sum |w| = 4 / h^2; mixed ones at most (4 / h_a)(4 / h_b) over 9
+///     values; the d.H.d sum of up to 6 terms adds 6 eps of its size),
+/// with M = maxMagnitude, h the spacings of the axes with 2 or more points and d the unit
+/// direction (Curvature only counts the axes d uses, as DerivedAt). Values of a field that is
+/// exactly linear (curvature 0) or has a constant gradient stay within this of the true
+/// constant, so node values spread by no more than twice the bound are rounding noise.
+double DerivedRoundingBound(const RegularGrid& field, VoiceQuantity quantity,
+  const double direction[3], double maxMagnitude, double valueEpsilon);
+
 /// Calls visit(i, j, k) once for each cell of `grid` that the segment q1 -> q2 (in the grid's
 /// frame) crosses with a part of positive length, in order along the segment. A flat axis (1
 /// point) has cell index 0. False when the segment misses the grid.

@@ -9,7 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cfloat>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -177,6 +181,106 @@ TEST(RayVoices, LinearFieldHasZeroCurvatureAndConstantGradient)
         EXPECT_NEAR(0.0, curvature.value(i, j, k), 1e-9);
         ExpectNear(std::sqrt(14.0), gradient.value(i, j, k), "|(3, 2, -1)|");
       }
+}
+
+// Issue 27: the rounding of the differences, bounded relative to the field's size and the grid
+// (DerivedRoundingBound), not to the derived values. On linear fields of every size the
+// curvature (0 exactly) and the gradient (constant exactly) are off by rounding only, and that
+// must stay within the bound at every node, ends included (the one-sided stencils), along the
+// axis and off it, with the values stored as doubles or rounded to floats. The fields include
+// the report's f = 1000 + 0.001 x. Negative control: the curvature bound without its M factor
+// (the field's size) fails here at once, on that field.
+TEST(RayVoices, RoundingBoundCoversTheNoiseOfLinearFieldsOfEverySize)
+{
+  struct Linear
+  {
+    double c0, gx, gy, gz;
+  };
+  const std::vector<Linear> fields = { { 1000.0, 0.001, 0.0, 0.0 }, { 1e6, 1e-6, 0.0, 0.0 },
+    { -5e4, 3.0, -2.0, 0.7 }, { 1.0, 1e-3, 1e-3, 1e-3 }, { 1e12, 12.5, 0.0, -4.0 } };
+  const double directions[3][3] = { { 1.0, 0.0, 0.0 }, { 0.3, -0.5, 0.8 }, { 1.0, 1.0, 1.0 } };
+  double worstRatio = 0.0; // the largest noise / bound seen
+  for (const bool asFloat : { false, true })
+  {
+    for (const Linear& l : fields)
+    {
+      RegularGrid g = QuadraticGrid([l, asFloat](double x, double y, double z) {
+        const double v = l.c0 + l.gx * x + l.gy * y + l.gz * z;
+        return asFloat ? static_cast<double>(static_cast<float>(v)) : v;
+      });
+      double largest = 0.0;
+      for (int k = 0; k < g.dims[2]; ++k)
+        for (int j = 0; j < g.dims[1]; ++j)
+          for (int i = 0; i < g.dims[0]; ++i)
+            largest = std::max(largest, std::abs(g.value(i, j, k)));
+      const double epsilon = asFloat ? FLT_EPSILON : DBL_EPSILON;
+      const double slope = std::sqrt(l.gx * l.gx + l.gy * l.gy + l.gz * l.gz);
+      for (const auto& d : directions)
+      {
+        const RegularGrid curvature = DerivedGrid(g, VoiceQuantity::Curvature, d);
+        const RegularGrid gradient = DerivedGrid(g, VoiceQuantity::GradientMagnitude, d);
+        const double cb = DerivedRoundingBound(g, VoiceQuantity::Curvature, d, largest, epsilon);
+        const double gb =
+          DerivedRoundingBound(g, VoiceQuantity::GradientMagnitude, d, largest, epsilon);
+        ASSERT_GT(cb, 0.0);
+        ASSERT_GT(gb, 0.0);
+        for (int k = 0; k < g.dims[2]; ++k)
+          for (int j = 0; j < g.dims[1]; ++j)
+            for (int i = 0; i < g.dims[0]; ++i)
+            {
+              // Stored as float, the field is no longer linear: its rounding is the noise the
+              // bound's valueEpsilon covers.
+              const double c = std::abs(curvature.value(i, j, k));
+              const double e = std::abs(gradient.value(i, j, k) - slope);
+              ASSERT_LE(c, cb) << "f = " << l.c0 << " + ..., float " << asFloat << ", node "
+                               << i << " " << j << " " << k;
+              ASSERT_LE(e, gb) << "f = " << l.c0 << " + ..., float " << asFloat << ", node "
+                               << i << " " << j << " " << k;
+              worstRatio = std::max({ worstRatio, c / cb, e / gb });
+            }
+      }
+    }
+  }
+  // The bound is a bound, not a wild guess: the worst noise comes within 1/100 of it (0.25
+  // measured here), so a real curvature a few hundred times the stencils' rounding is never
+  // mistaken for it.
+  EXPECT_GT(worstRatio, 1.0 / 100.0);
+}
+
+// The size the bound is taken over: the corners of the crossed cells and two nodes beyond
+// along each axis (the stencils' reach), not further, non-finite values left out.
+TEST(RayVoices, MaxMagnitudeNearSegmentReachesTwoNodesBeyondTheCrossedCells)
+{
+  RegularGrid g;
+  g.dims[0] = 20;
+  g.dims[1] = g.dims[2] = 7;
+  int hot[3] = { 0, 0, 0 };
+  double hotValue = 0.0;
+  g.value = [&hot, &hotValue](int i, int j, int k) {
+    if (i == hot[0] && j == hot[1] && k == hot[2])
+      return hotValue;
+    return i == 5 && j == 3 && k == 3 ? std::nan("") : 1.0; // inside the reach: left out
+  };
+  // Along x at y = z = 3.5: the crossed cells' corners have j, k in 3..4, so nodes with j, k in
+  // 1..6 count and j = 0 does not.
+  const double q1[3] = { 2.5, 3.5, 3.5 }, q2[3] = { 12.5, 3.5, 3.5 };
+  hotValue = -50.0;
+  for (const auto& node : { std::array<int, 3>{ 7, 1, 3 }, std::array<int, 3>{ 0, 4, 6 },
+         std::array<int, 3>{ 15, 3, 4 } })
+  {
+    std::copy(node.begin(), node.end(), hot);
+    EXPECT_EQ(50.0, MaxMagnitudeNearSegment(g, q1, q2))
+      << "node " << node[0] << " " << node[1] << " " << node[2];
+  }
+  for (const auto& node : { std::array<int, 3>{ 7, 0, 3 }, std::array<int, 3>{ 16, 3, 3 },
+         std::array<int, 3>{ 7, 3, 0 } })
+  {
+    std::copy(node.begin(), node.end(), hot);
+    EXPECT_EQ(1.0, MaxMagnitudeNearSegment(g, q1, q2))
+      << "node " << node[0] << " " << node[1] << " " << node[2] << " is beyond the reach";
+  }
+  const double far1[3] = { 40.0, 40.0, 40.0 }, far2[3] = { 41.0, 40.0, 40.0 };
+  EXPECT_EQ(0.0, MaxMagnitudeNearSegment(g, far1, far2)) << "a miss";
 }
 
 TEST(RayVoices, CurvatureAlongARotatedDirectionIsTheHessianQuadraticForm)

@@ -24,7 +24,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -318,4 +320,97 @@ TEST(RaySonificationVoices, BadVoiceSettingsGiveClearErrors)
     v.Filter->Update();
     EXPECT_TRUE(v.Log->HasError("voice 3")) << v.Log->All();
   }
+}
+
+namespace
+{
+// f(x) on 41 x 3 x 3 points, x in [-10, 10] at spacing 0.5 (y, z spacing 1), as doubles.
+vtkSmartPointer<vtkImageData> FieldAlongX(const std::function<double(double)>& f)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(41, 3, 3);
+  image->SetSpacing(0.5, 1.0, 1.0);
+  image->SetOrigin(-10.0, 0.0, 0.0);
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("f");
+  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    image->GetPoint(p, x);
+    values->InsertNextValue(f(x[0]));
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+// The keys voice `voice` plays along the ray, in order, with the README's voice layout:
+// voice 2 the gradient magnitude, voice 3 the curvature, each over one chromatic octave of its
+// own range along the ray (tonics 36 and 84).
+std::vector<int> VoiceKeys(vtkImageData* image, int voice, std::string& messages)
+{
+  vtkNew<vtkRaySonification> ray;
+  vtkNew<SonicMessageLog> log;
+  log->Watch(ray);
+  ray->SetInputData(image);
+  ray->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+  ray->SetPoint1(-9.9, 1.0, 1.0);
+  ray->SetPoint2(9.9, 1.0, 1.0);
+  ray->SetNumberOfVoices(3);
+  ray->SetVoiceQuantity(vtkRaySonification::GRADIENT_MAGNITUDE, vtkRaySonification::CURVATURE,
+    vtkRaySonification::FIELD);
+  ray->SetVoiceScale(5, 5, 0); // Chromatic
+  ray->SetVoiceTonic(36, 84, 48);
+  ray->SetVoiceOctaves(1, 1, 1);
+  ray->Update();
+  messages = log->All();
+  std::vector<int> keys;
+  vtkTable* modes = vtkTable::SafeDownCast(ray->GetOutputDataObject(2));
+  vtkDataArray* voices = vtkDataArray::SafeDownCast(modes->GetColumnByName("Voice"));
+  vtkDataArray* key = vtkDataArray::SafeDownCast(modes->GetColumnByName("MIDIKey"));
+  for (vtkIdType r = 0; voices && key && r < modes->GetNumberOfRows(); ++r)
+  {
+    if (static_cast<int>(voices->GetTuple1(r)) == voice)
+    {
+      keys.push_back(static_cast<int>(key->GetTuple1(r)));
+    }
+  }
+  return keys;
+}
+
+std::size_t Distinct(std::vector<int> keys)
+{
+  std::sort(keys.begin(), keys.end());
+  return static_cast<std::size_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
+}
+} // namespace
+
+// Issue 27: a derived voice's constant test judges its values against the rounding of the
+// finite differences (relative to the field's size and the grid), not against the values
+// themselves. On f = 1000 + 0.001 x the curvature is 0 up to +-1e-13 of rounding, which the old
+// test (1e-9 of the values' own size) spread over the octave 84..95 as a melody; it must be
+// one note, the tonic. On f = 1e6 + 1e-6 x the gradient's rounding (~1e-10) is 1e-4 of its
+// value, again a melody before. A real small change is still heard: the curvature of
+// 1000 + 0.001 x + 1e-9 x^3 (6e-9 x, about 1e-7: ~1e-11 of the field, 2000 times the bound)
+// and the gradient of 1e6 + 1e-6 x + 1e-7 x^2 play many keys. Negative control: with the
+// rounding bound at 0 (the old test) both linear fields play melodies and this test fails.
+TEST(RaySonificationVoices, LinearFieldsRoundingIsTheTonicWhileSmallRealChangesAreHeard)
+{
+  std::string messages;
+  const auto linear = FieldAlongX([](double x) { return 1000.0 + 0.001 * x; });
+  EXPECT_EQ(VoiceKeys(linear, 3, messages), std::vector<int>{ 84 }) << "curvature 0: the tonic\n"
+                                                                    << messages;
+  EXPECT_EQ(VoiceKeys(linear, 2, messages), std::vector<int>{ 36 }) << "constant gradient\n"
+                                                                    << messages;
+  const auto large = FieldAlongX([](double x) { return 1e6 + 1e-6 * x; });
+  EXPECT_EQ(VoiceKeys(large, 2, messages), std::vector<int>{ 36 }) << messages;
+  EXPECT_EQ(VoiceKeys(large, 3, messages), std::vector<int>{ 84 }) << messages;
+
+  const auto cubic = FieldAlongX([](double x) { return 1000.0 + 0.001 * x + 1e-9 * x * x * x; });
+  const std::vector<int> curvature = VoiceKeys(cubic, 3, messages);
+  EXPECT_GE(Distinct(curvature), 10u) << "6e-9 x over [-9.9, 9.9]: an octave\n" << messages;
+  EXPECT_TRUE(std::is_sorted(curvature.begin(), curvature.end())) << "rising with x";
+  const auto quadratic = FieldAlongX([](double x) { return 1e6 + 1e-6 * x + 1e-7 * x * x; });
+  EXPECT_GE(Distinct(VoiceKeys(quadratic, 2, messages)), 6u) << "|1e-6 + 2e-7 x|\n" << messages;
+  EXPECT_EQ(VoiceKeys(quadratic, 3, messages), std::vector<int>{ 84 })
+    << "a quadratic's curvature (2e-7) is constant: its rounding stays the tonic\n" << messages;
 }

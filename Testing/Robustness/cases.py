@@ -349,6 +349,31 @@ a = audio(ray)
 assert len(a) == 17 and len(modes(ray)["MIDIKey"]) > 16
 ''')
 
+# Voices of a linear field (issue 27): the curvature of f = 1000 + 0.001 x is 0 up to +-1e-13
+# of rounding, which played a melody across keys 84..95; judged against the rounding bound of
+# the differences it is constant, the tonic, with no message. A real small curvature (the
+# cubic's 6e-9 x) still plays the octave.
+VOICES = '''
+def voice_keys(function):
+    c = Calculator(Input=Wavelet(), ResultArrayName="f", Function=function)
+    c.UpdatePipeline()
+    ray = RaySonification(Input=c, Scalars=["POINTS", "f"], Point1=[-10, 0.3, 0.2], Point2=[10, 0.3, 0.2])
+    ray.NumberOfVoices = 3
+    ray.VoiceQuantity = [1, 2, 0]
+    ray.VoiceTonic = [36, 84, 48]
+    ray.VoiceOctaves = [2, 1, 1]
+    ray.VoiceScale = [0, 5, 0]
+    m = modes(ray)
+    return list(m["MIDIKey"][m["Voice"] == 2]), list(m["MIDIKey"][m["Voice"] == 3])
+'''
+case("Ray.LinearFieldVoices", VOICES + '''
+gradient, curvature = voice_keys("1000 + 0.001*coordsX")
+assert curvature == [84], "the curvature of a linear field is the tonic, got %s" % curvature
+assert gradient == [36], "its gradient is constant, got %s" % gradient
+gradient, curvature = voice_keys("1000 + 0.001*coordsX + 1e-9*coordsX^3")
+assert len(set(curvature)) >= 10, "a real small curvature is heard, got %s" % curvature
+''')
+
 # ---- writers ---------------------------------------------------------------------------------
 case("WAV.ThroughSymlink", ray_ok() + '''
 target = os.path.join(W, "target.wav")

@@ -120,10 +120,48 @@ bool ReadSpatialSettings(vtkRaySonification* self, const double bounds[6],
   return true;
 }
 
+namespace
+{
+// Below this level (dB of InitialAmplitude) a mode is under a 16-bit sample's resolution
+// (-90.3 dBFS): inaudible, and 0 in a PCM export.
+constexpr double InaudibleDecibels = -90.0;
+
+// A ray start far from the data with AbsorptionOrigin Ray Start (m = 0.05 and Point1 a
+// million units away) gives exp(-m D) = 0 for every mode: silence without a word, unlike a
+// ray that misses. Say what did it and what to change.
+void WarnAboutAbsorption(vtkRaySonification* self, const sonicvolume::RayScan& scan,
+  const sonicvolume::AmplitudeModel& amplitude)
+{
+  sonicvolume::AbsorptionLoss loss;
+  if (scan.Rays().empty() || !scan.Rays()[0].hit || scan.Modes().empty() ||
+    !(amplitude.absorption > 0.0) ||
+    !sonicvolume::LeastAbsorption(scan.Modes()[0], scan.Rays()[0].entry, amplitude, loss))
+  {
+    return;
+  }
+  const bool peak = self->GetNormalization() == vtkRaySonification::PEAK;
+  if (peak ? !loss.flushed : !(loss.decibels < InaudibleDecibels))
+  {
+    return; // audible (Peak scales a quiet buffer up to PeakLevel)
+  }
+  const bool fromStart = amplitude.origin == sonicvolume::AmplitudeModel::RayStart;
+  vtkWarningWithObjectMacro(self, "Ray Sonification: absorption over D = "
+      << loss.distance << " at m = " << amplitude.absorption
+      << (fromStart ? " (AbsorptionOrigin Ray Start: D from Point1 to the first note)"
+                    : " (AbsorptionOrigin Data Entry: D from where the ray enters the data)")
+      << " leaves every amplitude "
+      << (loss.flushed ? "below 1e-30, flushed to 0" : "below -90 dB of InitialAmplitude")
+      << " (exp(-m D) is " << loss.decibels << " dB); the audio is silent. Lower Absorption "
+      << "(m D = 10 is -87 dB)"
+      << (fromStart ? ", move Point1 next to the data, or set AbsorptionOrigin to Data Entry."
+                    : "."));
+}
+} // namespace
+
 // Modes at or above the Nyquist frequency would alias to a wrong pitch: the synthesiser leaves
 // them out. Say so, instead of silent audio without a word; and say when ray 0 is silent.
 void WarnAboutSound(vtkRaySonification* self, const sonicvolume::RayScan& scan,
-  const sonicvolume::Timbre& timbre)
+  const sonicvolume::Timbre& timbre, const sonicvolume::AmplitudeModel& amplitude)
 {
   const std::string nyquist = scan.NyquistWarning(self->GetSampleRate(), timbre);
   if (!nyquist.empty())
@@ -139,6 +177,7 @@ void WarnAboutSound(vtkRaySonification* self, const sonicvolume::RayScan& scan,
         << p1[0] << ", " << p1[1] << ", " << p1[2] << ") to (" << p2[0] << ", " << p2[1] << ", "
         << p2[2] << ") misses the data; the audio is silent.");
   }
+  WarnAboutAbsorption(self, scan, amplitude);
 }
 
 } // namespace adapter

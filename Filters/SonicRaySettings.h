@@ -37,9 +37,14 @@ bool ReadSpatialSettings(vtkRaySonification* self, const double bounds[6],
   ScanSpatialSettings& settings, std::string& error);
 
 /// Warnings (not errors: the audio is still made) when modes reach the Nyquist frequency of
-/// the filter's SampleRate with this timbre (the synthesiser leaves them out), and when ray 0
-/// misses the data (silent audio).
-void WarnAboutSound(vtkRaySonification* self, const RayScan& scan, const Timbre& timbre);
+/// the filter's SampleRate with this timbre (the synthesiser leaves them out), when ray 0
+/// misses the data (silent audio), and when Absorption (`amplitude`, as the modes were built)
+/// leaves every sounding mode of ray 0 inaudible: below -90 dB of InitialAmplitude (under a
+/// 16-bit sample's resolution) with Normalization Limit, or flushed to exactly 0 with Peak
+/// (which would otherwise scale a quiet buffer up). The warning says D, m, the level and what
+/// to change.
+void WarnAboutSound(vtkRaySonification* self, const RayScan& scan, const Timbre& timbre,
+  const AmplitudeModel& amplitude);
 
 } // namespace adapter
 } // namespace sonicvolume

@@ -534,7 +534,7 @@ int vtkRaySonification::RequestData(
     vtkErrorMacro("Ray Sonification: " << error << ".");
     return 0;
   }
-  sonicvolume::adapter::WarnAboutSound(this, scan, synth.timbre);
+  sonicvolume::adapter::WarnAboutSound(this, scan, synth.timbre, amplitude);
   const bool spatial = this->Spatialization != MONO;
   const double share = spatial ? 0.1 : 0.2; // the rest: spatialisation
   auto synthProgress = [this, share](double done) {

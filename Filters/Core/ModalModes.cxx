@@ -297,6 +297,40 @@ bool BuildModes(const std::vector<ModalArea>& areas, const ScaleMapping& mapping
   return true;
 }
 
+bool LeastAbsorption(const std::vector<Mode>& modes, double entry, const AmplitudeModel& amplitude,
+  AbsorptionLoss& loss)
+{
+  if (amplitude.mode != AmplitudeModel::Absorption)
+  {
+    return false;
+  }
+  bool sounding = false;
+  double least = 0.0;
+  for (const Mode& m : modes)
+  {
+    if (m.key == SilentKey)
+    {
+      continue;
+    }
+    // BuildModes' absorbed distance: the area's start, clamped into the data.
+    const double start = std::max(m.distance, entry);
+    const double d = amplitude.origin == AmplitudeModel::RayStart ? start : start - entry;
+    least = sounding ? std::min(least, d) : d;
+    sounding = true;
+  }
+  if (!sounding)
+  {
+    return false;
+  }
+  const double mD = amplitude.absorption * least;
+  loss.distance = least;
+  loss.decibels = -20.0 / std::log(10.0) * mD; // 20 log10(exp(-m D))
+  // Absorption's doing only: an A_ini that is itself below the floor is not.
+  loss.flushed = amplitude.initialAmplitude >= TinyAmplitude &&
+    !(amplitude.initialAmplitude * std::exp(-mD) >= TinyAmplitude);
+  return true;
+}
+
 double DistancePerSecond(const TimeMapping& time, double entry, double exit)
 {
   return time.mode == TimeMapping::ScanSpeed ? time.speed : (exit - entry) / time.totalDuration;

@@ -88,6 +88,22 @@ bool BuildModes(const std::vector<ModalArea>& areas, const ScaleMapping& mapping
   double exit, const TimeMapping& time, const AmplitudeModel& amplitude, std::vector<Mode>& modes,
   std::string& error);
 
+/// How much Absorption takes from the least absorbed sounding mode of `modes` (those
+/// BuildModes made with `amplitude` and this `entry`; Silent modes do not count): its absorbed
+/// distance D (from the data entry or Point1, as `amplitude.origin` says), the factor
+/// exp(-m D) in dB (-20 log10(e) m D, finite however large m D is) and whether A_ini exp(-m D)
+/// falls below the 1e-30 BuildModes flushes to exactly 0 (A_ini itself above it), so that
+/// every mode is silent.
+/// False when no mode sounds or the model is not Absorption.
+struct AbsorptionLoss
+{
+  double distance = 0.0;
+  double decibels = 0.0;
+  bool flushed = false;
+};
+bool LeastAbsorption(const std::vector<Mode>& modes, double entry, const AmplitudeModel& amplitude,
+  AbsorptionLoss& loss);
+
 struct SynthParameters
 {
   double sampleRate = 48000.0; // 44100 or 48000 (any positive rate is accepted)

@@ -370,6 +370,57 @@ TEST(BuildModes, AbsorptionFromTheRayStart)
   EXPECT_NE(error.find("absorption origin"), std::string::npos) << error;
 }
 
+// Issue 27: what absorption takes from the least absorbed sounding mode, for the filter's
+// warning. Against the closed form: D is that mode's start from Point1 (Ray Start) or from the
+// entry (Data Entry), the level -20 log10(e) m D dB, and "flushed" when A_ini exp(-m D) is
+// below BuildModes' 1e-30 floor, i.e. every amplitude BuildModes made is exactly 0.
+TEST(BuildModes, LeastAbsorptionIsTheFirstSoundingModesClosedForm)
+{
+  const ScaleMapping mapping = DefaultMapping();
+  const double entry = 1e6, exit = 1e6 + 20.0;
+  // A Silent area first: the least absorbed sounding mode is the second, at 1e6 + 4.
+  const auto areas = Chain({ entry, entry + 4.0, entry + 9.0 }, { SilentKey, 62, 64 }, exit);
+  AmplitudeModel amp;
+  amp.absorption = 0.05;
+  amp.origin = AmplitudeModel::RayStart;
+  std::vector<Mode> modes;
+  std::string error;
+  ASSERT_TRUE(BuildModes(areas, mapping, entry, exit, TimeMapping{}, amp, modes, error)) << error;
+  AbsorptionLoss loss;
+  ASSERT_TRUE(LeastAbsorption(modes, entry, amp, loss));
+  EXPECT_EQ(loss.distance, entry + 4.0);
+  const double decibels = -20.0 * std::log10(std::exp(1.0)) * 0.05 * (entry + 4.0);
+  EXPECT_NEAR(loss.decibels, decibels, 1e-12 * std::abs(decibels)); // -434296 dB
+  EXPECT_TRUE(loss.flushed);
+  for (const Mode& m : modes)
+    EXPECT_EQ(m.amplitude, 0.0) << "flushed: BuildModes made every amplitude 0";
+
+  amp.origin = AmplitudeModel::DataEntry;
+  ASSERT_TRUE(BuildModes(areas, mapping, entry, exit, TimeMapping{}, amp, modes, error)) << error;
+  ASSERT_TRUE(LeastAbsorption(modes, entry, amp, loss));
+  EXPECT_EQ(loss.distance, 4.0);
+  EXPECT_NEAR(loss.decibels, 20.0 * std::log10(std::exp(-0.2)), 1e-12); // -1.74 dB
+  EXPECT_FALSE(loss.flushed);
+  EXPECT_NEAR(modes[1].amplitude, std::exp(-0.2), 1e-15);
+
+  // m D just past ln(1e30) = 69.08: flushed; just before: not (A_ini 1).
+  amp.origin = AmplitudeModel::RayStart;
+  amp.absorption = 69.1 / (entry + 4.0);
+  ASSERT_TRUE(LeastAbsorption(modes, entry, amp, loss));
+  EXPECT_TRUE(loss.flushed);
+  amp.absorption = 69.0 / (entry + 4.0);
+  ASSERT_TRUE(LeastAbsorption(modes, entry, amp, loss));
+  EXPECT_FALSE(loss.flushed);
+  // An A_ini below the floor is not absorption's doing; no sounding mode, or Compositing:
+  // nothing to say.
+  amp.initialAmplitude = 1e-31;
+  ASSERT_TRUE(LeastAbsorption(modes, entry, amp, loss));
+  EXPECT_FALSE(loss.flushed);
+  EXPECT_FALSE(LeastAbsorption({ modes[0] }, entry, amp, loss)) << "a Silent mode alone";
+  amp.mode = AmplitudeModel::Compositing;
+  EXPECT_FALSE(LeastAbsorption(modes, entry, amp, loss));
+}
+
 TEST(BuildModes, CompositingThreeAreasByHand)
 {
   // 7 degrees (C major, one octave) over [0, 7]: degree n covers [n, n + 1), centre n + 0.5.

@@ -29,8 +29,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <limits>
 #include <string>
 #include <vector>
@@ -377,6 +379,87 @@ TEST(RaySonification, MissingRayWarnsAndIsSilent)
   for (double v : audio)
     ASSERT_EQ(v, 0.0);
   EXPECT_EQ(s.Modes()->GetNumberOfRows(), 0);
+}
+
+// Issue 27: absorption from a far ray start silenced everything without a word. With
+// AbsorptionOrigin Ray Start, m = 0.05 and Point1 a million units before the data, every
+// amplitude is exp(-50000) = 0; the warning names D (Point1 to the data at x = 0: 1e6), m,
+// the level and what to change, as the miss warning says the audio is silent. Limit (the
+// default) hears nothing below -90 dB of InitialAmplitude (the first note at D = 390:
+// -169 dB); Peak scales a quiet buffer up, so there only amplitudes flushed to 0 are silent.
+// No warning when the notes are audible, nor for Data Entry (the first note gets A_ini) or
+// m = 0. Negative control: without WarnAboutAbsorption the three silent cases get no warning.
+TEST(RaySonification, AbsorptionThatSilencesTheRaySaysWhy)
+{
+  const double origin[3] = { 0, 0, 0 };
+  auto image = Field(15, 2, 2, 1.0, origin, [](double x, double, double) { return x; });
+  const auto run = [&image](double start, int normalization, int origin, double m) {
+    auto s = std::make_unique<Sonifier>();
+    s->Filter->SetInputData(image);
+    s->Filter->SetPoint1(start, 0.5, 0.5);
+    s->Filter->SetPoint2(14.0, 0.5, 0.5);
+    s->Filter->SetTotalDuration(0.5);
+    s->Filter->SetAbsorptionOrigin(origin);
+    s->Filter->SetAbsorption(m);
+    s->Filter->SetNormalization(normalization);
+    s->Filter->Update();
+    EXPECT_TRUE(s->Log->Errors.empty()) << s->Log->All();
+    return s;
+  };
+  const auto peak = [](Sonifier& s) {
+    double largest = 0.0;
+    for (double v : s.Column(s.Audio(), "Mono"))
+      largest = std::max(largest, std::abs(v));
+    return largest;
+  };
+  const int rayStart = vtkRaySonification::RAY_START, dataEntry = vtkRaySonification::DATA_ENTRY;
+  const int limit = vtkRaySonification::LIMIT, peakNorm = vtkRaySonification::PEAK;
+  {
+    auto s = run(-1e6, limit, rayStart, 0.05);
+    EXPECT_TRUE(s->Log->HasWarning("Ray Sonification: absorption over D = 1e+06 at m = 0.05 "
+                                   "(AbsorptionOrigin Ray Start: D from Point1 to the first "
+                                   "note) leaves every amplitude below 1e-30, flushed to 0 "
+                                   "(exp(-m D) is -434294 dB); the audio is silent. Lower "
+                                   "Absorption (m D = 10 is -87 dB), move Point1 next to the "
+                                   "data, or set AbsorptionOrigin to Data Entry."))
+      << s->Log->All();
+    EXPECT_EQ(peak(*s), 0.0);
+  }
+  {
+    auto s = run(-1e6, peakNorm, rayStart, 0.05);
+    EXPECT_TRUE(s->Log->HasWarning("leaves every amplitude below 1e-30, flushed to 0"))
+      << s->Log->All();
+    EXPECT_EQ(peak(*s), 0.0) << "Peak cannot raise zeros";
+  }
+  {
+    auto s = run(-390.0, limit, rayStart, 0.05);
+    EXPECT_TRUE(s->Log->HasWarning("absorption over D = 390 at m = 0.05 (AbsorptionOrigin Ray "
+                                   "Start: D from Point1 to the first note) leaves every "
+                                   "amplitude below -90 dB of InitialAmplitude (exp(-m D) is "
+                                   "-169.375 dB)"))
+      << s->Log->All();
+    EXPECT_GT(peak(*s), 0.0);
+    EXPECT_LT(peak(*s), 1e-8) << "-169 dB";
+  }
+  {
+    // Audible: Peak raises the same -169 dB notes to PeakLevel; m D = 9 under Limit is
+    // -78 dB; Data Entry's first note has A_ini; m = 0 absorbs nothing.
+    struct Audible
+    {
+      double start;
+      int normalization, origin;
+      double m;
+    };
+    for (const Audible& a : { Audible{ -390.0, peakNorm, rayStart, 0.05 },
+           Audible{ -180.0, limit, rayStart, 0.05 }, Audible{ -1e6, limit, dataEntry, 0.05 },
+           Audible{ -1e6, limit, rayStart, 0.0 } })
+    {
+      auto s = run(a.start, a.normalization, a.origin, a.m);
+      EXPECT_FALSE(s->Log->HasWarning("absorption over")) << a.start << "\n" << s->Log->All();
+      EXPECT_GT(peak(*s), 1.0 / 32767.0) << "above a 16-bit step; " << a.start << "\n"
+                                         << s->Log->All();
+    }
+  }
 }
 
 TEST(RaySonification, NonFiniteValuesNeverReachTheAudio)

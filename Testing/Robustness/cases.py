@@ -152,6 +152,14 @@ ray = RaySonification(Input=c, Scalars=["POINTS", "f"], Point1=[100, 100, 100], 
 a = audio(ray)
 assert np.all(a["Mono"] == 0)
 ''', warnings=["misses the data"])
+# Absorption from a far ray start (issue 27): every amplitude exp(-m D) = 0, which must be
+# said, as a miss is.
+case("Ray.AbsorptionFromFarRayStart", RAMP + RAY + '''
+ray.Point1 = [-1e6, 0.1, 0.2]
+ray.AbsorptionOrigin = "Ray Start"
+a = audio(ray)
+assert np.all(a["Mono"] == 0)
+''', warnings=["Ray Sonification: absorption over D = 999990 at m = 0.05 (AbsorptionOrigin Ray Start: D from Point1 to the first note) leaves every amplitude below 1e-30, flushed to 0 (exp(-m D) is -434290 dB); the audio is silent. Lower Absorption (m D = 10 is -87 dB), move Point1 next to the data, or set AbsorptionOrigin to Data Entry."])
 case("Ray.EqualPoints", RAMP + '''
 ray = RaySonification(Input=c, Scalars=["POINTS", "f"], Point1=[1, 1, 1], Point2=[1, 1, 1])
 ray.UpdatePipeline()

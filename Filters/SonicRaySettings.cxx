@@ -1,15 +1,23 @@
 #include "SonicRaySettings.h"
 
 #include "SofaHrtf.h"
+#include "SonicFieldAccess.h"
+#include "SonicScanParallel.h"
 #include "SonicTimbreFields.h"
 #include "Timbre.h"
 #include "vtkRaySonification.h"
 
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkInformation.h"
+#include "vtkMIDIMapping.h"
 #include "vtkPiecewiseFunction.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <sstream>
 
 namespace sonicvolume
 {
@@ -32,6 +40,39 @@ bool CheckSettings(vtkRaySonification* self)
     return false;
   }
   return true;
+}
+
+void WarnAboutStepWithoutFiniteValue(vtkRaySonification* self, vtkDataSet* input,
+  vtkDataArray* array, int component, vtkMultiProcessController* controller,
+  const double range[2])
+{
+  double own[2] = { std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity() };
+  if (array)
+  {
+    FiniteRange(array, component, own); // VTK caches it: one pass per new array
+  }
+  ReduceIntervals(controller, own, 1);
+  if (own[0] <= own[1])
+  {
+    return;
+  }
+  vtkInformation* info = input->GetInformation();
+  const bool timed = info && info->Has(vtkDataObject::DATA_TIME_STEP());
+  const int policy = self->GetMapping()->GetOutsideRange();
+  const char* sound = policy == vtkMIDIMapping::SILENT
+    ? "silence (OutsideRange Silent)"
+    : "the tonic held for the whole scan (OutsideRange Tonic or Clamp: NaN is the tonic); set "
+      "OutsideRange to Silent to hear nothing at such steps";
+  const char* name = array && array->GetName() ? array->GetName() : "";
+  std::ostringstream when;
+  if (timed)
+  {
+    when << " at time " << info->Get(vtkDataObject::DATA_TIME_STEP());
+  }
+  vtkWarningWithObjectMacro(self, "Ray Sonification: '" << name << "' has no finite value"
+      << when.str() << " (Range Over All Time Steps maps it over the other steps' range ["
+      << range[0] << ", " << range[1] << "]); the ray sounds " << sound << ".");
 }
 
 // The audio settings of the filter as the core's parameters. False with a message.

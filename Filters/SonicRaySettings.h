@@ -9,6 +9,9 @@
 
 #include <string>
 
+class vtkDataArray;
+class vtkDataSet;
+class vtkMultiProcessController;
 class vtkRaySonification;
 
 namespace sonicvolume
@@ -23,6 +26,15 @@ namespace adapter
 /// a vtkErrorMacro message naming the property, the value and the allowed range, for any other
 /// value. Checked before the march, so a bad value costs nothing.
 bool CheckSettings(vtkRaySonification* self);
+
+/// With Range Over All Time Steps the mapping's range comes from every step, so a step whose
+/// own array has no finite value gets no "no finite value" warning from the range; this one
+/// says so (the step's time, the range used, what the whole ray then sounds by the
+/// OutsideRange policy), as MIDI Field warns about that step's NaN values. A collective call in
+/// parallel (the array's finite range is reduced over the pieces; null on a piece without it).
+void WarnAboutStepWithoutFiniteValue(vtkRaySonification* self, vtkDataSet* input,
+  vtkDataArray* array, int component, vtkMultiProcessController* controller,
+  const double range[2]);
 
 /// The audio settings of the filter as the core's parameters (time mapping, amplitude model
 /// incl. the compositing opacity, synthesis incl. the Timbre and the sample budget). False,

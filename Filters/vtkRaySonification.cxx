@@ -348,6 +348,11 @@ bool vtkRaySonification::March(vtkDataSet* input, vtkInformationVector** inputVe
                                           << "' has no finite value; the whole ray follows "
                                              "the OutsideRange policy.");
   }
+  else if (source == RangeSource::AllTimeSteps)
+  {
+    sonicvolume::adapter::WarnAboutStepWithoutFiniteValue(
+      this, input, array, component, controller, range);
+  }
   sonicvolume::ScaleMapping mapping;
   if (!this->Mapping->Configure(range[0], range[1], mapping, error))
   {

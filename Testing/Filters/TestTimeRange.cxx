@@ -57,6 +57,7 @@ public:
   int Executions = 0;
   bool HasTimeSteps = true;
   bool NonFinite = false; // step 3 then holds NaN, +Inf and -Inf at points 0, 1, 2
+  int AllNaNStep = -1;     // a step whose every value is NaN (none by default)
 
 protected:
   DriftSource() { this->SetNumberOfInputPorts(0); }
@@ -104,6 +105,10 @@ protected:
       f->SetValue(0, std::numeric_limits<double>::quiet_NaN());
       f->SetValue(1, std::numeric_limits<double>::infinity());
       f->SetValue(2, -std::numeric_limits<double>::infinity());
+    }
+    if (t == this->AllNaNStep)
+    {
+      f->Fill(std::numeric_limits<double>::quiet_NaN());
     }
     image->GetPointData()->SetScalars(f);
     if (this->HasTimeSteps)
@@ -295,6 +300,55 @@ TEST(TimeRange, RaySonificationUsesTheAllStepsRange)
   EXPECT_GT(audio->GetNumberOfRows(), 0);
   ray->UpdateTimeStep(6);
   EXPECT_EQ(source->Executions, DriftSource::Steps + 1); // no new sweep
+  EXPECT_TRUE(log->Errors.empty()) << log->All();
+}
+
+// Issue 27: with Range Over All Time Steps a step without one finite value got no warning from
+// Ray Sonification (the range, from the other steps, is finite) and sounded a full-length tonic,
+// where MIDI Field warns about that step's NaN values. It now says so, naming the time, the range
+// and what the ray sounds by the OutsideRange policy: Tonic (the default, NaN is the tonic, as
+// MIDI Field maps it) holds the tonic over the whole scan, Silent is silence. Other steps stay
+// quiet. Negative control: without WarnAboutStepWithoutFiniteValue the warnings are missing.
+TEST(TimeRange, RaySonificationWarnsAtAStepWithoutFiniteValue)
+{
+  vtkNew<DriftSource> source;
+  source->AllNaNStep = 3;
+  vtkNew<vtkRaySonification> ray;
+  vtkNew<SonicMessageLog> log;
+  log->Watch(ray);
+  ray->SetInputConnection(source->GetOutputPort());
+  ray->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f");
+  ray->SetPoint1(0, 0, 0);
+  ray->SetPoint2(1, 0, 0);
+  ray->GetMapping()->SetRangeOverTime(true);
+  ray->UpdateTimeStep(4);
+  EXPECT_TRUE(log->Warnings.empty()) << log->All();
+  ray->UpdateTimeStep(3);
+  const std::string warning = "Ray Sonification: 'f' has no finite value at time 3 (Range Over All "
+                              "Time Steps maps it over the other steps' range [0, 1.09]); the ray "
+                              "sounds the tonic held for the whole scan";
+  EXPECT_TRUE(log->HasWarning(warning)) << log->All();
+  EXPECT_EQ(log->Warnings.size(), 1u) << log->All();
+  auto* modes = vtkTable::SafeDownCast(ray->GetOutputDataObject(2));
+  ASSERT_EQ(modes->GetNumberOfRows(), 1) << "one mode over the whole scan";
+  EXPECT_EQ(modes->GetColumnByName("MIDIKey")->GetVariantValue(0).ToInt(), 60);
+  EXPECT_EQ(RangeSource(vtkTable::SafeDownCast(ray->GetOutputDataObject(0))->GetFieldData()),
+    "AllTimeSteps");
+
+  log->Warnings.clear();
+  ray->GetMapping()->SetOutsideRange(vtkMIDIMapping::SILENT);
+  ray->UpdateTimeStep(3);
+  EXPECT_TRUE(log->HasWarning("has no finite value at time 3 (Range Over All Time Steps maps it "
+                              "over the other steps' range [0, 1.09]); the ray sounds silence "
+                              "(OutsideRange Silent)."))
+    << log->All();
+  auto* audio = vtkTable::SafeDownCast(ray->GetOutputDataObject(0));
+  vtkDataArray* mono = vtkDataArray::SafeDownCast(audio->GetColumnByName("Mono"));
+  ASSERT_NE(mono, nullptr);
+  double range[2];
+  mono->GetRange(range);
+  EXPECT_EQ(range[0], 0.0);
+  EXPECT_EQ(range[1], 0.0);
   EXPECT_TRUE(log->Errors.empty()) << log->All();
 }
 

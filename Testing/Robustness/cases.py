@@ -160,6 +160,26 @@ ray.AbsorptionOrigin = "Ray Start"
 a = audio(ray)
 assert np.all(a["Mono"] == 0)
 ''', warnings=["Ray Sonification: absorption over D = 999990 at m = 0.05 (AbsorptionOrigin Ray Start: D from Point1 to the first note) leaves every amplitude below 1e-30, flushed to 0 (exp(-m D) is -434290 dB); the audio is silent. Lower Absorption (m D = 10 is -87 dB), move Point1 next to the data, or set AbsorptionOrigin to Data Entry."])
+# Range Over All Time Steps with a step of NaN only (issue 27): the range (of the other steps) is
+# finite, so nothing said the step was empty while the ray sounded a full-length tonic; MIDI
+# Field warns. The warning names the time, the range and what the ray sounds.
+case("Ray.AllNaNStepOverAllTimeSteps", '''
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+files = []
+for step, values in enumerate((np.arange(9.0), np.full(9, np.nan), np.arange(9.0) - 1.0)):
+    source = image(np.tile(values, (3, 3, 1)))
+    writer = vtkXMLImageDataWriter()
+    writer.SetInputData(source.GetClientSideObject().GetOutputDataObject(0))
+    files.append(os.path.join(W, "step_%d.vti" % step))
+    writer.SetFileName(files[-1])
+    writer.Write()
+reader = XMLImageDataReader(FileName=files)
+reader.UpdatePipelineInformation()
+ray = RaySonification(Input=reader, Scalars=["POINTS", "f"], Point1=[0, 1, 1], Point2=[8, 1, 1], TotalDuration=0.5, RangeOverTime=1)
+ray.UpdatePipeline(1.0)
+m = modes(ray)
+assert list(m["MIDIKey"]) == [60], m["MIDIKey"]
+''', warnings=["Ray Sonification: 'f' has no finite value at time 1 (Range Over All Time Steps maps it over the other steps' range [-1, 8]); the ray sounds the tonic held for the whole scan (OutsideRange Tonic or Clamp: NaN is the tonic); set OutsideRange to Silent to hear nothing at such steps."])
 case("Ray.EqualPoints", RAMP + '''
 ray = RaySonification(Input=c, Scalars=["POINTS", "f"], Point1=[1, 1, 1], Point2=[1, 1, 1])
 ray.UpdatePipeline()

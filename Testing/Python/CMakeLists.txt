@@ -139,3 +139,10 @@ add_test(NAME Python.Timbre
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_timbre.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/timbre_output")
 set_tests_properties(Python.Timbre PROPERTIES TIMEOUT 120)
+# Issue 27: sonicvolume.apply_piano_legend on a reader of a saved MIDI Field output (the notes
+# from its MIDI_Keys field data), on Slices, and a clear message for a source without notes.
+add_test(NAME Python.PianoLegend
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_piano_legend.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/Plugin/Python"
+          "${CMAKE_CURRENT_BINARY_DIR}/piano_legend_output")
+set_tests_properties(Python.PianoLegend PROPERTIES TIMEOUT 120)

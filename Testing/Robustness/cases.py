@@ -688,6 +688,32 @@ SaveData(path, proxy=OutputPort(ray, 2), Program=%d)
 assert not os.path.exists(path), "a file was written with a refused Program"
 ''' % program, errors=["MIDI writer: Program must be in -1..127 (-1: the input's GMProgram; 0-127: a General MIDI program, 0-based), got %d. Nothing written." % program])
 
+# sonicvolume.apply_piano_legend (issue 27) on a reader of a saved MIDI Field output: the notes
+# from its MIDI_Keys field data (it said "MIDI Field settings are invalid"); on a source with
+# no notes at all, a message saying what it needs.
+case("Legend.OnAReader", '''
+import sonicvolume
+midi = MIDIField(Input=Wavelet(), Scalars=["POINTS", "RTData"], Scale="Major", Octaves=2, TonicKey=60)
+path = os.path.join(W, "midi.vti")
+SaveData(path, proxy=midi)
+reader = XMLImageDataReader(FileName=[path])
+reader.UpdatePipeline()
+lut = sonicvolume.apply_piano_legend(reader)
+assert list(lut.Annotations)[:4] == ["60", "C4", "62", "D4"], list(lut.Annotations)[:4]
+''')
+case("Legend.WithoutNotes", '''
+import sonicvolume
+try:
+    sonicvolume.apply_piano_legend(Wavelet())
+    raise AssertionError("no error for a source without notes")
+except ValueError as error:
+    print("apply_piano_legend said:", error)
+    assert str(error) == ("Wavelet has no notes for a legend: apply_piano_legend needs a SonicVolume "
+                          "filter upstream (MIDI Field, Ray Sonification, ...) or the mapping's field "
+                          "data MIDI_Keys in the output (MIDI Field writes it; a saved .vti keeps "
+                          "it). Map the data with MIDI Field first."), str(error)
+''')
+
 # ---- playback ----------------------------------------------------------------------------------
 case("Playback.NoAudioDevice", ray_ok() + '''
 import io

@@ -107,17 +107,85 @@ def load_plugin(path=None, ns=None, server_path=None):
     return path
 
 
-def piano_annotations(midi_source):
-    """[(key, name), ...] of every note of a MIDI Field's current mapping, low to high.
+def _input_of(proxy):
+    """The proxy feeding `proxy`'s first input, or None (a source, a reader)."""
+    if "Input" not in proxy.ListProperties():
+        return None
+    upstream = proxy.Input
+    if isinstance(upstream, (list, tuple)):
+        upstream = upstream[0] if upstream else None
+    # An OutputPort (OutputPort(ray, 3)) stands for its proxy.
+    return getattr(upstream, "Proxy", upstream) if upstream is not None else None
 
-    Read from the filter's LegendAnnotations information property, so it needs no data
-    transfer and is valid before the filter has run."""
-    midi_source.UpdatePropertyInformation()
-    text = midi_source.GetPropertyValue("LegendAnnotations")
-    if not text:
-        raise ValueError("the MIDI Field settings are invalid: no notes to show in a legend")
-    items = text.split(";")
-    return [(int(items[i]), items[i + 1]) for i in range(0, len(items), 2)]
+
+def _note_source(source):
+    """The SonicVolume filter that made `source`'s notes: the first proxy with a
+    LegendAnnotations property going up the first inputs (a Slice of a MIDI Field has the MIDI
+    Field's notes), as the GUI's note legend finds it; None when there is none (a reader)."""
+    proxy = getattr(source, "Proxy", source)  # an OutputPort
+    for _ in range(64):  # a bound, in case of a cycle in a broken pipeline
+        if proxy is None:
+            return None
+        if "LegendAnnotations" in proxy.ListProperties():
+            return proxy
+        proxy = _input_of(proxy)
+    return None
+
+
+def _recorded_notes(source):
+    """[(key, name), ...] from the MIDI_Keys (and MIDI_NoteNames) field data the mapping
+    records in its output, kept by a saved .vti; [] without them. Only those two arrays are
+    fetched (PassArrays), not the data."""
+    from paraview import servermanager, simple
+    if "MIDI_Keys" not in source.FieldData.keys():
+        return []
+    arrays = [a for a in ("MIDI_Keys", "MIDI_NoteNames") if a in source.FieldData.keys()]
+    only = simple.PassArrays(Input=source, PointDataArrays=[], CellDataArrays=[],
+                             FieldDataArrays=arrays)
+    try:
+        data = servermanager.Fetch(only)
+    finally:
+        simple.Delete(only)
+    field = data.GetFieldData() if data is not None else None
+    keys = field.GetAbstractArray("MIDI_Keys") if field is not None else None
+    if keys is None:
+        return []
+    names = field.GetAbstractArray("MIDI_NoteNames")
+    notes = []
+    for i in range(keys.GetNumberOfValues()):
+        key = int(keys.GetVariantValue(i).ToInt())
+        name = names.GetVariantValue(i).ToString() if names is not None and \
+            i < names.GetNumberOfValues() else key_name(key)
+        notes.append((key, name))
+    return sorted(notes)
+
+
+def piano_annotations(midi_source):
+    """[(key, name), ...] of every note of the mapping that made `midi_source`'s MIDIKey, low
+    to high.
+
+    From the LegendAnnotations information property of the SonicVolume filter that made it
+    (`midi_source` itself or the first one up its first inputs), so it needs no data transfer
+    and is valid before the filter has run; for any other source whose output carries the
+    mapping's field data (a reader of a saved MIDI Field output), from MIDI_Keys and
+    MIDI_NoteNames. Raises ValueError saying what is needed otherwise."""
+    source = _note_source(midi_source)
+    if source is not None:
+        source.UpdatePropertyInformation()
+        text = source.GetPropertyValue("LegendAnnotations")
+        if not text:
+            raise ValueError("the settings of %s are invalid: its mapping has no notes to show "
+                             "in a legend" % source.GetXMLLabel())
+        items = text.split(";")
+        return [(int(items[i]), items[i + 1]) for i in range(0, len(items), 2)]
+    notes = _recorded_notes(midi_source)
+    if not notes:
+        raise ValueError(
+            "%s has no notes for a legend: apply_piano_legend needs a SonicVolume filter "
+            "upstream (MIDI Field, Ray Sonification, ...) or the mapping's field data MIDI_Keys "
+            "in the output (MIDI Field writes it; a saved .vti keeps it). Map the data with "
+            "MIDI Field first." % midi_source.GetXMLLabel())
+    return notes
 
 
 def piano_colors(keys):
@@ -136,14 +204,22 @@ def piano_colors(keys):
 def apply_piano_legend(midi_source, view=None, array="MIDIKey", show_bar=True):
     """Colours `array` of a MIDI Field output with one colour per note and shows a legend
     labelled with note names (paper Fig. 6a). Works for surface and volume representations:
-    the lookup table is discretised so that each key is one flat band, and annotated."""
+    the lookup table is discretised so that each key is one flat band, and annotated.
+    `midi_source` is any source whose output holds MIDIKey and whose notes piano_annotations
+    finds: a SonicVolume filter, what is downstream of one, or a reader of a saved output."""
     from paraview import simple
     notes = piano_annotations(midi_source)
     keys = [k for k, _ in notes]
     if view is None:
         view = simple.GetActiveViewOrCreate("RenderView")
+    if midi_source.PointData.GetArray(array) is not None:
+        association = "POINTS"
+    elif midi_source.CellData.GetArray(array) is not None:
+        association = "CELLS"
+    else:
+        raise ValueError("%s has no point or cell array %s to colour by note" %
+                         (midi_source.GetXMLLabel(), array))
     display = simple.GetDisplayProperties(midi_source, view)
-    association = "POINTS" if midi_source.PointData.GetArray(array) is not None else "CELLS"
     simple.ColorBy(display, (association, array))
     lut = simple.GetColorTransferFunction(array)
     lut.InterpretValuesAsCategories = 0

@@ -121,7 +121,7 @@ paraview_plugin_build(
 # ParaView 5.11's vtk_module_wrap_client_server installs each module's ClientServer wrapper
 # (lib/libSonicVolume<Module>CS.a, a static library already linked into the plugin) with no
 # option to leave it out; nothing links it once installed, so the install removes it again.
-set(_sonic_cs_wrappers SonicVolumeFiltersCS)
+set(_sonic_cs_wrappers SonicVolumeFiltersCS SonicVolumeDomainsCS)
 if (SONICVOLUME_BUILD_PLAYBACK)
   list(APPEND _sonic_cs_wrappers SonicVolumePlayerCS)
 endif ()

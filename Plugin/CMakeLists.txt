@@ -145,10 +145,11 @@ paraview_add_plugin(SonicVolume
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
-  MODULES SonicVolume::Filters ${_sonic_player_modules}
+  MODULES SonicVolume::Filters SonicVolume::Domains ${_sonic_player_modules}
   UI_INTERFACES ${_sonic_gui_interfaces}
   SOURCES ${_sonic_gui_sources}
-  MODULE_FILES "${_sonic_plugin_source_dir}/../Filters/vtk.module" ${_sonic_player_module_files}
+  MODULE_FILES "${_sonic_plugin_source_dir}/../Filters/vtk.module"
+    "${_sonic_plugin_source_dir}/../XML/Domains/vtk.module" ${_sonic_player_module_files}
   XML_DOCUMENTATION ${SONICVOLUME_BUILD_GUI}
   PYTHON_MODULES ${_sonic_python_modules}
   SERVER_MANAGER_XML

@@ -30,10 +30,15 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <!-- What the filter consumes, so the Filters menu offers it only there (an
+             InputArrayDomain cannot name MIDIKey: it offered the filter on a plain Wavelet);
+             vtkSMSonicSoundMatrixDomain, XML/Domains. -->
+        <SonicSoundMatrixDomain name="sound_matrix"/>
         <Documentation>
-          A sound matrix: image data with the one-component point array MIDIKey (Ray
-          Sonification's output 3). An image without MIDIKey is refused with an error.
+          A sound matrix: a 2-D image (columns along x, one row per ray along y) with the
+          one-component point array MIDIKey, Ray Sonification's output 3; the Filters menu
+          offers the filter only for such an input. Another input (a script or a state file
+          can connect one) is refused with an error naming what is missing.
         </Documentation>
       </InputProperty>
 

@@ -146,3 +146,9 @@ add_test(NAME Python.PianoLegend
           "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/Plugin/Python"
           "${CMAKE_CURRENT_BINARY_DIR}/piano_legend_output")
 set_tests_properties(Python.PianoLegend PROPERTIES TIMEOUT 120)
+# Issue 27: the Filters menu offers Sound Matrix Chords only on a sound matrix (its Input's
+# SonicSoundMatrixDomain, XML/Domains), as pqFiltersMenuReaction asks the domains.
+add_test(NAME Python.SoundMatrixChordsInputDomain
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_chords_input_domain.py"
+          "${SONICVOLUME_PLUGIN_FILE}")
+set_tests_properties(Python.SoundMatrixChordsInputDomain PROPERTIES TIMEOUT 120)

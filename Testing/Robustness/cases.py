@@ -714,6 +714,33 @@ except ValueError as error:
                           "it). Map the data with MIDI Field first."), str(error)
 ''')
 
+# Sound Matrix Chords on what it cannot use (issue 27): the Filters menu no longer offers it on
+# a plain Wavelet (its Input domain asks for a 2-D image with MIDIKey, checked as the menu asks
+# it); scripted onto one anyway, a clear error.
+case("Chords.NotOfferedOnAWavelet", '''
+w = Wavelet()
+w.UpdatePipeline()
+ray = RaySonification(Input=w, Scalars=["POINTS", "RTData"], Point1=[-10, -10, 0], Point2=[10, -10, 0], NumberOfRays=4, SweepVector=[0, 20, 0])
+ray.UpdatePipeline()
+prop = servermanager.ProxyManager().SMProxyManager.GetPrototypeProxy("filters", "SoundMatrixChords").GetProperty("Input")
+def offered(source, port):
+    prop.RemoveAllUncheckedProxies()
+    prop.AddUncheckedInputConnection(source.SMProxy, port)
+    accepted = bool(prop.IsInDomains())
+    prop.RemoveAllUncheckedProxies()
+    return accepted
+assert not offered(w, 0), "offered on a Wavelet"
+assert offered(ray, 3), "not offered on the sound matrix"
+''')
+case("Chords.ScriptedOntoAWavelet", '''
+chords = SoundMatrixChords(Input=Wavelet())
+chords.UpdatePipeline()
+''', errors=["Sound Matrix Chords: the input has no point array MIDIKey (one component). Connect the Sound Matrix output (port 3) of Ray Sonification."])
+case("Chords.ScriptedOntoAVolume", '''
+chords = SoundMatrixChords(Input=MIDIField(Input=Wavelet(), Scalars=["POINTS", "RTData"]))
+chords.UpdatePipeline()
+''', errors=["Sound Matrix Chords: the input is 21 x 21 x 21 points; a sound matrix is a 2-D image, columns along x and one row per ray along y."])
+
 # ---- playback ----------------------------------------------------------------------------------
 case("Playback.NoAudioDevice", ray_ok() + '''
 import io

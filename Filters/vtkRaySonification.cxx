@@ -359,6 +359,11 @@ bool vtkRaySonification::March(vtkDataObject* input, vtkInformationVector** inpu
                                           << "' has no finite value; the whole ray follows "
                                              "the OutsideRange policy.");
   }
+  else if (source == RangeSource::AllTimeSteps)
+  {
+    sonicvolume::adapter::WarnAboutStepWithoutFiniteValue(
+      this, input, array, component, controller, range);
+  }
   sonicvolume::ScaleMapping mapping;
   if (!this->Mapping->Configure(range[0], range[1], mapping, error))
   {
@@ -467,6 +472,10 @@ int vtkRaySonification::RequestData(
       return 1;
     }
   }
+  if (!sonicvolume::adapter::CheckSettings(this))
+  {
+    return 0;
+  }
   if (sonicvolume::adapter::NumberOfPointsOf(input) == 0 && !controller)
   {
     vtkErrorMacro("Ray Sonification: the input is empty; there is nothing to sonify.");
@@ -521,7 +530,7 @@ int vtkRaySonification::RequestData(
     vtkErrorMacro("Ray Sonification: " << error << ".");
     return 0;
   }
-  sonicvolume::adapter::WarnAboutSound(this, scan, synth.timbre);
+  sonicvolume::adapter::WarnAboutSound(this, scan, synth.timbre, amplitude);
   const bool spatial = this->Spatialization != MONO;
   const double share = spatial ? 0.1 : 0.2; // the rest: spatialisation
   auto synthProgress = [this, share](double done) {

@@ -181,3 +181,17 @@ add_test(NAME Python.ExactMarch
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_exact_march.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/exact_march_output")
 set_tests_properties(Python.ExactMarch PROPERTIES TIMEOUT 180)
+
+# Issue 27: sonicvolume.apply_piano_legend on a reader of a saved MIDI Field output (the notes
+# from its MIDI_Keys field data), on Slices, and a clear message for a source without notes.
+add_test(NAME Python.PianoLegend
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_piano_legend.py"
+          "${SONICVOLUME_PLUGIN_FILE}" "${PROJECT_SOURCE_DIR}/Plugin/Python"
+          "${CMAKE_CURRENT_BINARY_DIR}/piano_legend_output")
+set_tests_properties(Python.PianoLegend PROPERTIES TIMEOUT 120)
+# Issue 27: the Filters menu offers Sound Matrix Chords only on a sound matrix (its Input's
+# SonicSoundMatrixDomain, XML/Domains), as pqFiltersMenuReaction asks the domains.
+add_test(NAME Python.SoundMatrixChordsInputDomain
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_chords_input_domain.py"
+          "${SONICVOLUME_PLUGIN_FILE}")
+set_tests_properties(Python.SoundMatrixChordsInputDomain PROPERTIES TIMEOUT 120)

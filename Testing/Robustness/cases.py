@@ -152,6 +152,34 @@ ray = RaySonification(Input=c, Scalars=["POINTS", "f"], Point1=[100, 100, 100], 
 a = audio(ray)
 assert np.all(a["Mono"] == 0)
 ''', warnings=["misses the data"])
+# Absorption from a far ray start (issue 27): every amplitude exp(-m D) = 0, which must be
+# said, as a miss is.
+case("Ray.AbsorptionFromFarRayStart", RAMP + RAY + '''
+ray.Point1 = [-1e6, 0.1, 0.2]
+ray.AbsorptionOrigin = "Ray Start"
+a = audio(ray)
+assert np.all(a["Mono"] == 0)
+''', warnings=["Ray Sonification: absorption over D = 999990 at m = 0.05 (AbsorptionOrigin Ray Start: D from Point1 to the first note) leaves every amplitude below 1e-30, flushed to 0 (exp(-m D) is -434290 dB); the audio is silent. Lower Absorption (m D = 10 is -87 dB), move Point1 next to the data, or set AbsorptionOrigin to Data Entry."])
+# Range Over All Time Steps with a step of NaN only (issue 27): the range (of the other steps) is
+# finite, so nothing said the step was empty while the ray sounded a full-length tonic; MIDI
+# Field warns. The warning names the time, the range and what the ray sounds.
+case("Ray.AllNaNStepOverAllTimeSteps", '''
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+files = []
+for step, values in enumerate((np.arange(9.0), np.full(9, np.nan), np.arange(9.0) - 1.0)):
+    source = image(np.tile(values, (3, 3, 1)))
+    writer = vtkXMLImageDataWriter()
+    writer.SetInputData(source.GetClientSideObject().GetOutputDataObject(0))
+    files.append(os.path.join(W, "step_%d.vti" % step))
+    writer.SetFileName(files[-1])
+    writer.Write()
+reader = XMLImageDataReader(FileName=files)
+reader.UpdatePipelineInformation()
+ray = RaySonification(Input=reader, Scalars=["POINTS", "f"], Point1=[0, 1, 1], Point2=[8, 1, 1], TotalDuration=0.5, RangeOverTime=1)
+ray.UpdatePipeline(1.0)
+m = modes(ray)
+assert list(m["MIDIKey"]) == [60], m["MIDIKey"]
+''', warnings=["Ray Sonification: 'f' has no finite value at time 1 (Range Over All Time Steps maps it over the other steps' range [-1, 8]); the ray sounds the tonic held for the whole scan (OutsideRange Tonic or Clamp: NaN is the tonic); set OutsideRange to Silent to hear nothing at such steps."])
 case("Ray.EqualPoints", RAMP + '''
 ray = RaySonification(Input=c, Scalars=["POINTS", "f"], Point1=[1, 1, 1], Point2=[1, 1, 1])
 ray.UpdatePipeline()
@@ -349,6 +377,31 @@ a = audio(ray)
 assert len(a) == 17 and len(modes(ray)["MIDIKey"]) > 16
 ''')
 
+# Voices of a linear field (issue 27): the curvature of f = 1000 + 0.001 x is 0 up to +-1e-13
+# of rounding, which played a melody across keys 84..95; judged against the rounding bound of
+# the differences it is constant, the tonic, with no message. A real small curvature (the
+# cubic's 6e-9 x) still plays the octave.
+VOICES = '''
+def voice_keys(function):
+    c = Calculator(Input=Wavelet(), ResultArrayName="f", Function=function)
+    c.UpdatePipeline()
+    ray = RaySonification(Input=c, Scalars=["POINTS", "f"], Point1=[-10, 0.3, 0.2], Point2=[10, 0.3, 0.2])
+    ray.NumberOfVoices = 3
+    ray.VoiceQuantity = [1, 2, 0]
+    ray.VoiceTonic = [36, 84, 48]
+    ray.VoiceOctaves = [2, 1, 1]
+    ray.VoiceScale = [0, 5, 0]
+    m = modes(ray)
+    return list(m["MIDIKey"][m["Voice"] == 2]), list(m["MIDIKey"][m["Voice"] == 3])
+'''
+case("Ray.LinearFieldVoices", VOICES + '''
+gradient, curvature = voice_keys("1000 + 0.001*coordsX")
+assert curvature == [84], "the curvature of a linear field is the tonic, got %s" % curvature
+assert gradient == [36], "its gradient is constant, got %s" % gradient
+gradient, curvature = voice_keys("1000 + 0.001*coordsX + 1e-9*coordsX^3")
+assert len(set(curvature)) >= 10, "a real small curvature is heard, got %s" % curvature
+''')
+
 # ---- writers ---------------------------------------------------------------------------------
 case("WAV.ThroughSymlink", ray_ok() + '''
 target = os.path.join(W, "target.wav")
@@ -417,6 +470,43 @@ os.symlink(target, link)
 SaveData(link, proxy=OutputPort(ray, 2))
 assert os.path.islink(link) and open(target, "rb").read(4) == b"MThd"
 ''')
+
+# A 0-row audio table (issue 27): every format writes a valid empty file, FLAC included (it
+# wrote 0 bytes, which libsndfile, sox and ffprobe reject); sox and ffprobe read each back.
+EMPTY_AUDIO = '''
+import subprocess
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkTable
+table = vtkTable()
+for column, name in ((vtkDoubleArray(), "Time"), (vtkFloatArray(), "Mono")):
+    column.SetName(name)
+    table.AddColumn(column)
+rate = vtkDoubleArray()
+rate.SetName("SampleRate")
+rate.InsertNextValue(48000)
+table.GetFieldData().AddArray(rate)
+producer = TrivialProducer()
+producer.GetClientSideObject().SetOutput(table)
+producer.UpdatePipeline()
+def read_back(path, codec):
+    assert os.path.getsize(path) > 0, "%s: 0 bytes" % path
+    soxi = subprocess.run(["soxi", "-r", path], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    assert soxi.returncode == 0 and soxi.stdout.strip() == b"48000", soxi.stdout
+    probe = subprocess.run(["ffprobe", "-v", "error", "-show_entries", "stream=codec_name,channels",
+                            "-of", "csv=p=0", path], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    assert probe.returncode == 0 and probe.stdout.strip() == (codec + ",1").encode(), probe.stdout
+    raw = subprocess.run(["sox", path, "-t", "raw", "-e", "signed-integer", "-b", "16", "-"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert raw.returncode == 0 and raw.stdout == b"", (raw.returncode, len(raw.stdout), raw.stderr)
+'''
+for extension, codec in (("flac", "flac"), ("wav", "pcm_s16le"), ("ogg", "vorbis")):
+    case("WAV.EmptyTableAs" + extension.upper(), EMPTY_AUDIO + '''
+path = os.path.join(W, "empty.%s")
+if os.path.exists(path):
+    os.remove(path)
+SaveData(path, proxy=producer)
+read_back(path, "%s")
+''' % (extension, codec))
 
 # ---- Note Pattern Query ------------------------------------------------------------------------
 case("Query.OverflowingRange", OVERFLOW + '''
@@ -552,6 +642,104 @@ p = SymmetryProbe(Input=v, Scalars=["POINTS", "psi2"], Point1=[1, 5, 0], Point2=
 p.UpdatePipeline()
 a = audio(p)
 ''', warnings=["modes are at or above the Nyquist frequency (3.5 Hz"])
+
+# ---- values past the XML's domains (issue 27): errors naming the property, never clamps -------
+TIMBRES = "Timbre must be in 0..3 (0 Sine, 1 Harmonic (organ), 2 Bar (glockenspiel), 3 Bell), got "
+case("Ray.Timbre99", RAMP + RAY + '''
+ray.Timbre = 99
+ray.UpdatePipeline()
+assert fetch(ray, 0).GetNumberOfRows() == 0, "no audio for a refused Timbre"
+''', errors=["Ray Sonification: " + TIMBRES + "99."])
+case("Chords.Timbre50", RAMP + RAY + '''
+ray.NumberOfRays = 4
+ray.SweepVector = [0, 2, 0]
+ray.UpdatePipeline()
+chords = SoundMatrixChords(Input=OutputPort(ray, 3))
+chords.Timbre = 50
+chords.UpdatePipeline()
+''', errors=["Sound Matrix Chords: " + TIMBRES + "50."])
+case("Temporal.Timbre17", '''
+ts = TemporalSonification(Input=Wavelet(), Scalars=["POINTS", "RTData"], Point1=[-10, 0, 0], Point2=[10, 0, 0])
+ts.Timbre = 17
+ts.UpdatePipeline()
+''', errors=["Temporal Sonification: " + TIMBRES + "17."])
+case("Temporal.AlarmThresholdNaN", '''
+ts = TemporalSonification(Input=Wavelet(), Scalars=["POINTS", "RTData"], Point1=[-10, 0, 0], Point2=[10, 0, 0])
+ts.AlarmChangedModes = 0
+ts.AlarmThresholdCents = float("nan")
+ts.UpdatePipeline()
+''', errors=["Temporal Sonification: AlarmThresholdCents must be a finite number of cents (negative turns the rule off), got nan."])
+case("Temporal.AlarmChangedModesMinus5", '''
+ts = TemporalSonification(Input=Wavelet(), Scalars=["POINTS", "RTData"], Point1=[-10, 0, 0], Point2=[10, 0, 0])
+ts.AlarmChangedModes = -5
+ts.UpdatePipeline()
+''', errors=["Temporal Sonification: AlarmChangedModes must be 0 (off) or a positive number of modes, got -5."])
+for voices in (0, 5):
+    case("Ray.NumberOfVoices%d" % voices, RAMP + RAY + '''
+ray.NumberOfVoices = %d
+ray.UpdatePipeline()
+''' % voices, errors=["Ray Sonification: NumberOfVoices must be in 1..4 (the field and up to three more voices), got %d." % voices])
+for program, name in ((200, "200"), (-5, "Minus5")):
+    case("MIDI.Program" + name, ray_ok() + '''
+path = os.path.join(W, "program.mid")
+if os.path.exists(path):
+    os.remove(path)
+SaveData(path, proxy=OutputPort(ray, 2), Program=%d)
+assert not os.path.exists(path), "a file was written with a refused Program"
+''' % program, errors=["MIDI writer: Program must be in -1..127 (-1: the input's GMProgram; 0-127: a General MIDI program, 0-based), got %d. Nothing written." % program])
+
+# sonicvolume.apply_piano_legend (issue 27) on a reader of a saved MIDI Field output: the notes
+# from its MIDI_Keys field data (it said "MIDI Field settings are invalid"); on a source with
+# no notes at all, a message saying what it needs.
+case("Legend.OnAReader", '''
+import sonicvolume
+midi = MIDIField(Input=Wavelet(), Scalars=["POINTS", "RTData"], Scale="Major", Octaves=2, TonicKey=60)
+path = os.path.join(W, "midi.vti")
+SaveData(path, proxy=midi)
+reader = XMLImageDataReader(FileName=[path])
+reader.UpdatePipeline()
+lut = sonicvolume.apply_piano_legend(reader)
+assert list(lut.Annotations)[:4] == ["60", "C4", "62", "D4"], list(lut.Annotations)[:4]
+''')
+case("Legend.WithoutNotes", '''
+import sonicvolume
+try:
+    sonicvolume.apply_piano_legend(Wavelet())
+    raise AssertionError("no error for a source without notes")
+except ValueError as error:
+    print("apply_piano_legend said:", error)
+    assert str(error) == ("Wavelet has no notes for a legend: apply_piano_legend needs a SonicVolume "
+                          "filter upstream (MIDI Field, Ray Sonification, ...) or the mapping's field "
+                          "data MIDI_Keys in the output (MIDI Field writes it; a saved .vti keeps "
+                          "it). Map the data with MIDI Field first."), str(error)
+''')
+
+# Sound Matrix Chords on what it cannot use (issue 27): the Filters menu no longer offers it on
+# a plain Wavelet (its Input domain asks for a 2-D image with MIDIKey, checked as the menu asks
+# it); scripted onto one anyway, a clear error.
+case("Chords.NotOfferedOnAWavelet", '''
+w = Wavelet()
+w.UpdatePipeline()
+ray = RaySonification(Input=w, Scalars=["POINTS", "RTData"], Point1=[-10, -10, 0], Point2=[10, -10, 0], NumberOfRays=4, SweepVector=[0, 20, 0])
+ray.UpdatePipeline()
+prop = servermanager.ProxyManager().SMProxyManager.GetPrototypeProxy("filters", "SoundMatrixChords").GetProperty("Input")
+def offered(source, port):
+    prop.RemoveAllUncheckedProxies()
+    prop.AddUncheckedInputConnection(source.SMProxy, port)
+    accepted = bool(prop.IsInDomains())
+    prop.RemoveAllUncheckedProxies()
+    return accepted
+assert not offered(w, 0), "offered on a Wavelet"
+assert offered(ray, 3), "not offered on the sound matrix"
+''')
+case("Chords.ScriptedOntoAWavelet", '''
+chords = SoundMatrixChords(Input=Wavelet())
+chords.UpdatePipeline()
+''', errors=["Sound Matrix Chords: the input has no point array MIDIKey (one component). Connect the Sound Matrix output (port 3) of Ray Sonification."])
+case("Chords.ScriptedOntoAVolume", '''
+chords = SoundMatrixChords(Input=MIDIField(Input=Wavelet(), Scalars=["POINTS", "RTData"]))
+chords.UpdatePipeline()
+''', errors=["Sound Matrix Chords: the input is 21 x 21 x 21 points; a sound matrix is a 2-D image, columns along x and one row per ray along y."])
 
 # ---- playback ----------------------------------------------------------------------------------
 case("Playback.NoAudioDevice", ray_ok() + '''

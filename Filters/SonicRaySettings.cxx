@@ -42,15 +42,15 @@ bool CheckSettings(vtkRaySonification* self)
   return true;
 }
 
-void WarnAboutStepWithoutFiniteValue(vtkRaySonification* self, vtkDataSet* input,
-  vtkDataArray* array, int component, vtkMultiProcessController* controller,
-  const double range[2])
+void WarnAboutStepWithoutFiniteValue(vtkRaySonification* self, vtkDataObject* input,
+  const std::string& name, vtkDataArray* values, int component,
+  vtkMultiProcessController* controller, const double range[2])
 {
   double own[2] = { std::numeric_limits<double>::infinity(),
     -std::numeric_limits<double>::infinity() };
-  if (array)
+  if (values)
   {
-    FiniteRange(array, component, own); // VTK caches it: one pass per new array
+    FiniteRange(values, component, own); // VTK caches it: one pass per new array
   }
   ReduceIntervals(controller, own, 1);
   if (own[0] <= own[1])
@@ -64,7 +64,6 @@ void WarnAboutStepWithoutFiniteValue(vtkRaySonification* self, vtkDataSet* input
     ? "silence (OutsideRange Silent)"
     : "the tonic held for the whole scan (OutsideRange Tonic or Clamp: NaN is the tonic); set "
       "OutsideRange to Silent to hear nothing at such steps";
-  const char* name = array && array->GetName() ? array->GetName() : "";
   std::ostringstream when;
   if (timed)
   {

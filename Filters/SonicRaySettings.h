@@ -10,7 +10,7 @@
 #include <string>
 
 class vtkDataArray;
-class vtkDataSet;
+class vtkDataObject;
 class vtkMultiProcessController;
 class vtkRaySonification;
 
@@ -30,11 +30,13 @@ bool CheckSettings(vtkRaySonification* self);
 /// With Range Over All Time Steps the mapping's range comes from every step, so a step whose
 /// own array has no finite value gets no "no finite value" warning from the range; this one
 /// says so (the step's time, the range used, what the whole ray then sounds by the
-/// OutsideRange policy), as MIDI Field warns about that step's NaN values. A collective call in
-/// parallel (the array's finite range is reduced over the pieces; null on a piece without it).
-void WarnAboutStepWithoutFiniteValue(vtkRaySonification* self, vtkDataSet* input,
-  vtkDataArray* array, int component, vtkMultiProcessController* controller,
-  const double range[2]);
+/// OutsideRange policy), as MIDI Field warns about that step's NaN values. `values` holds the
+/// step's finite values on this piece (e.g. LocalRangeArray over every block: empty when there
+/// are none), `name` the array's. A collective call in parallel (the finite range is reduced
+/// over the pieces; null on a piece without it).
+void WarnAboutStepWithoutFiniteValue(vtkRaySonification* self, vtkDataObject* input,
+  const std::string& name, vtkDataArray* values, int component,
+  vtkMultiProcessController* controller, const double range[2]);
 
 /// The audio settings of the filter as the core's parameters (time mapping, amplitude model
 /// incl. the compositing opacity, synthesis incl. the Timbre and the sample budget). False,

@@ -362,7 +362,7 @@ bool vtkRaySonification::March(vtkDataObject* input, vtkInformationVector** inpu
   else if (source == RangeSource::AllTimeSteps)
   {
     sonicvolume::adapter::WarnAboutStepWithoutFiniteValue(
-      this, input, array, component, controller, range);
+      this, input, internal.ArrayName, rangeArray, 0, controller, range);
   }
   sonicvolume::ScaleMapping mapping;
   if (!this->Mapping->Configure(range[0], range[1], mapping, error))

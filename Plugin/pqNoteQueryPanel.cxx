@@ -11,9 +11,11 @@
 #include "pqApplicationCore.h"
 #include "pqObjectBuilder.h"
 #include "pqPipelineFilter.h"
+#include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqRenderView.h"
 #include "pqServer.h"
+#include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
 #include "pqView.h"
 
@@ -26,6 +28,7 @@
 #include "vtkSMParaViewPipelineControllerWithRendering.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMRenderViewProxy.h"
+#include "vtkSMRepresentationProxy.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMViewProxy.h"
 #include "vtkSmartPointer.h"
@@ -39,6 +42,7 @@
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QSpinBox>
 
 #include <algorithm>
 
@@ -139,6 +143,7 @@ pqNoteQueryPanel::pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* 
   QObject::connect(this->Ui->ClearPattern, &QPushButton::clicked, this, [this]() {
     this->Ui->PatternText->clear();
     this->PatternFile.clear();
+    this->onFieldsEdited();
   });
   QObject::connect(this->Ui->PatternText, &QLineEdit::returnPressed, this, &pqNoteQueryPanel::run);
   // Typing checks the pattern with the filter's parser after a short pause.
@@ -146,8 +151,39 @@ pqNoteQueryPanel::pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* 
   this->ValidateTimer.setInterval(400);
   QObject::connect(&this->ValidateTimer, &QTimer::timeout, this, &pqNoteQueryPanel::validatePattern);
   QObject::connect(this->Ui->PatternText, &QLineEdit::textChanged, this, [this]() {
-    this->Ui->MatchCount->clear(); // the count was for another pattern
+    this->onFieldsEdited();
     this->ValidateTimer.start();
+  });
+  // Any other search setting changed: the listed matches are of other settings.
+  QObject::connect(this->Ui->MatchMode, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    &pqNoteQueryPanel::onFieldsEdited);
+  QObject::connect(this->Ui->ScanDirection, QOverload<int>::of(&QComboBox::currentIndexChanged),
+    this, &pqNoteQueryPanel::onFieldsEdited);
+  QObject::connect(this->Ui->Tolerance, QOverload<int>::of(&QSpinBox::valueChanged), this,
+    &pqNoteQueryPanel::onFieldsEdited);
+  QObject::connect(this->Ui->MinimumRunLength, QOverload<int>::of(&QSpinBox::valueChanged), this,
+    &pqNoteQueryPanel::onFieldsEdited);
+  // The list is the query's output: re-read after each of its updates (an upstream change,
+  // undo, the Properties panel), and forgotten with the query.
+  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
+  QObject::connect(model, &pqServerManagerModel::dataUpdated, this, [this](pqPipelineSource* s) {
+    if (s && s == this->Query && this->Listed && !this->Running && !this->RelistQueued)
+    {
+      this->RelistQueued = true; // queued: fetching updates the pipeline, which announces this
+      QMetaObject::invokeMethod(this, [this]() {
+        this->RelistQueued = false;
+        if (this->Query && this->Listed)
+        {
+          this->listMatches();
+        }
+      }, Qt::QueuedConnection);
+    }
+  });
+  QObject::connect(model, &pqServerManagerModel::sourceRemoved, this, [this](pqPipelineSource* s) {
+    if (s && (s == this->Query || s == this->Highlight))
+    {
+      this->forgetMatches();
+    }
   });
   QObject::connect(this->Ui->Matches, &QListWidget::itemSelectionChanged, this,
     &pqNoteQueryPanel::onMatchSelected);
@@ -318,9 +354,12 @@ void pqNoteQueryPanel::run()
   }
   if (!this->validatePattern())
   {
-    // Shown under the pattern; the pipeline is left as it was.
-    this->Ui->MatchCount->setText(tr("no search"));
+    // Shown under the pattern. The matches of the last run are of another pattern: they go
+    // from the list and from the view (the query keeps its last good settings).
+    this->hideMatches();
+    this->Listed = false;
     this->Ui->Matches->clear();
+    this->Ui->MatchCount->setText(tr("no search"));
     Q_EMIT this->status(QString());
     return;
   }
@@ -346,9 +385,11 @@ void pqNoteQueryPanel::run()
       vtkSMPropertyHelper(proxy, "ScanDirection").Set(this->Ui->ScanDirection->currentIndex());
       proxy->UpdateVTKObjects();
     }
+    this->Running = true;
     this->Query->updatePipeline();
     this->Query->setModifiedState(pqProxy::UNMODIFIED);
     this->showMatches(field);
+    this->Running = false;
   }
   this->listMatches();
   pqActiveObjects::instance().setActiveSource(this->Query);
@@ -414,6 +455,108 @@ void pqNoteQueryPanel::showMatches(pqPipelineSource* field)
   view->render();
 }
 
+void pqNoteQueryPanel::hideMatches()
+{
+  if (!this->Highlight)
+  {
+    return;
+  }
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  auto* highlight = vtkSMSourceProxy::SafeDownCast(this->Highlight->getProxy());
+  for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
+  {
+    if (view->getViewProxy()->FindRepresentation(highlight, 0))
+    {
+      const pqScopedUndoExclude noUndo; // the result of a failed run, not a user's edit
+      controller->Hide(highlight, 0, view->getViewProxy());
+      view->render();
+    }
+  }
+}
+
+bool pqNoteQueryPanel::matchesInView() const
+{
+  pqView* view = pqActiveObjects::instance().activeView();
+  vtkSMProxy* repr = view && this->Highlight
+    ? view->getViewProxy()->FindRepresentation(vtkSMSourceProxy::SafeDownCast(this->Highlight->getProxy()), 0)
+    : nullptr;
+  return repr && vtkSMPropertyHelper(repr, "Visibility").GetAsInt() != 0;
+}
+
+bool pqNoteQueryPanel::fieldsMatchQuery() const
+{
+  if (!this->Query)
+  {
+    return false;
+  }
+  vtkSMProxy* query = this->Query->getProxy();
+  const bool fromFile = !this->PatternFile.isEmpty();
+  if (vtkSMPropertyHelper(query, "PatternSource").GetAsInt() != (fromFile ? 1 : 0))
+  {
+    return false;
+  }
+  const QString pattern = QString::fromUtf8(vtkSMPropertyHelper(query, fromFile ? "PatternFile" : "Pattern").GetAsString());
+  return pattern == (fromFile ? this->PatternFile : this->Ui->PatternText->text()) &&
+    vtkSMPropertyHelper(query, "MatchMode").GetAsInt() == this->Ui->MatchMode->currentData().toInt() &&
+    vtkSMPropertyHelper(query, "Tolerance").GetAsInt() == this->Ui->Tolerance->value() &&
+    vtkSMPropertyHelper(query, "MinimumRunLength").GetAsInt() == this->Ui->MinimumRunLength->value() &&
+    vtkSMPropertyHelper(query, "ScanDirection").GetAsInt() == this->Ui->ScanDirection->currentIndex();
+}
+
+void pqNoteQueryPanel::showResultState()
+{
+  if (!this->Listed)
+  {
+    return;
+  }
+  const int count = this->Ui->Matches->count();
+  const bool current = this->fieldsMatchQuery();
+  // Stale: the list and the view still show what the query in the pipeline found, for the
+  // settings it ran with, not the ones now in the fields.
+  this->Ui->MatchCount->setText(current
+      ? tr("%n match(es)", "", count)
+      : tr("stale: %n match(es) of the last run; Run query for this pattern", "", count));
+  this->Ui->Matches->setEnabled(current);
+  this->Ui->Matches->setToolTip(current
+      ? tr("Select a match to frame it in the view and hear its notes")
+      : tr("These matches are of the pattern last run (%1); Run query to search the pattern above.")
+          .arg(QString::fromUtf8(vtkSMPropertyHelper(this->Query->getProxy(), "Pattern").GetAsString())));
+}
+
+void pqNoteQueryPanel::onFieldsEdited()
+{
+  if (this->Listed)
+  {
+    this->showResultState();
+  }
+  else
+  {
+    this->Ui->MatchCount->clear(); // "no search" was for another pattern
+  }
+}
+
+void pqNoteQueryPanel::forgetMatches()
+{
+  this->Listed = false;
+  this->Ui->Matches->clear();
+  this->Ui->Matches->setEnabled(true);
+  this->Ui->MatchCount->clear();
+}
+
+void pqNoteQueryPanel::clear()
+{
+  this->forgetMatches();
+  this->Query = nullptr;
+  this->Highlight = nullptr;
+  this->PatternFile.clear();
+  this->Ui->PatternText->clear();
+  this->ValidateTimer.stop();
+  this->Ui->PatternError->clear();
+  this->Ui->PatternError->hide();
+  this->Ui->MatchCount->clear();
+  Q_EMIT this->status(QString());
+}
+
 void pqNoteQueryPanel::listMatches()
 {
   this->Ui->Matches->clear();
@@ -441,7 +584,8 @@ void pqNoteQueryPanel::listMatches()
     item->setData(Qt::UserRole, QVariantList{ a[0], a[1], a[2], b[0], b[1], b[2] });
     item->setData(Qt::UserRole + 1, keys ? QString::fromStdString(keys->GetValue(r)) : QString());
   }
-  this->Ui->MatchCount->setText(tr("%n match(es)", "", static_cast<int>(rows)));
+  this->Listed = true;
+  this->showResultState();
 }
 
 void pqNoteQueryPanel::onMatchSelected()

@@ -25,6 +25,9 @@ class pqNoteQueryPanel;
 class pqNoteQueryPanel : public QGroupBox
 {
   Q_OBJECT
+  /// Whether the query's matched voxels (Pattern Matches) are visible in the active view, read
+  /// from the view's representation. For the GUI tests (QtTesting checks).
+  Q_PROPERTY(bool matchesInView READ matchesInView)
 public:
   pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* parent = nullptr);
   ~pqNoteQueryPanel() override;
@@ -33,8 +36,11 @@ public:
   bool pianoInputEnabled() const;
   /// The "Run Note-Pattern Query" action (Sonification menu, section "Query").
   QAction* runAction() const { return this->RunAction; }
+  bool matchesInView() const;
 
 public Q_SLOTS:
+  /// Forgets the pattern, its error and the matches: the session was reset.
+  void clear();
   /// Appends a key (from the on-screen piano or the MIDI keyboard) to the pattern text.
   void appendKey(int midi);
   /// Creates or updates the query on the active field and lists the matches.
@@ -52,6 +58,13 @@ private Q_SLOTS:
   /// Parses the pattern with the filter and shows its error (or hides the error line).
   bool validatePattern();
   void fillMatchModes();
+  /// The count and the list say what the query in the pipeline found, and whether the
+  /// pattern fields still describe it (else the list is greyed and the count says "stale").
+  void showResultState();
+  /// A search field changed: the listed matches are marked stale (or a "no search" cleared).
+  void onFieldsEdited();
+  /// The query or its highlight was deleted: its matches go from the dock.
+  void forgetMatches();
 
 protected:
   void showEvent(QShowEvent* event) override;
@@ -65,7 +78,11 @@ private:
   /// Shows the matched voxels (a threshold of PatternMatch) over the field as a translucent
   /// slice, in place of the field.
   void showMatches(pqPipelineSource* field);
+  /// Hides the matched voxels in the views (a failed run: they are of another pattern).
+  void hideMatches();
   void listMatches();
+  /// True when the dock's pattern fields are what the query in the pipeline searched.
+  bool fieldsMatchQuery() const;
 
   pqSonificationTransport* Transport;
   std::unique_ptr<Ui::pqNoteQueryPanel> Ui;
@@ -74,6 +91,10 @@ private:
   QString PatternFile;
   QPointer<pqPipelineSource> Query;
   QPointer<pqPipelineSource> Highlight;
+  /// True while the list holds the matches of Query's output (false after a failed run).
+  bool Listed = false;
+  bool Running = false;
+  bool RelistQueued = false;
   struct MidiIn;
   std::unique_ptr<MidiIn> Midi;
 };

@@ -213,6 +213,8 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
       this->showRayStatus(this->RayActionText);
     }
   });
+  // Edit > Reset Session (or a disconnect): nothing the dock showed holds any more.
+  QObject::connect(model, &pqServerManagerModel::serverRemoved, this, &pqSonificationDock::resetForNewSession);
   QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::sourceChanged, this,
     &pqSonificationDock::onActiveSourceChanged);
   QObject::connect(liveLine, &pqSonificationLiveLine::rayMoved, this, [this]() {
@@ -224,6 +226,20 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
 }
 
 pqSonificationDock::~pqSonificationDock() = default;
+
+void pqSonificationDock::resetForNewSession()
+{
+  this->Query->clear();
+  this->Symmetry->clear();
+  this->RayActionText.clear();
+  for (auto* label : { this->Ui->RayStatus, this->Ui->LegendStatus, this->Ui->TransportStatus,
+         this->Ui->TimeStatus, this->Ui->QueryStatus, this->Ui->SymmetryStatus })
+  {
+    SetStatus(label, QString());
+  }
+  this->Ui->PianoKeyboard->setHighlightedKey(-1);
+  this->refreshRayList();
+}
 
 void pqSonificationDock::yieldToDocks()
 {

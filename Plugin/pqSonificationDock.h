@@ -67,6 +67,8 @@ protected Q_SLOTS:
   /// A property of the selected ray changed (undo, redo, the Properties panel, Python):
   /// refreshes the list and fields once the change is done.
   void onRayPropertyModified();
+  /// The session was reset (or disconnected): clears every result and message of the dock.
+  void resetForNewSession();
 
 private:
   /// When a dock of the same side of the main window opens next to this one (e.g. the Color

@@ -29,6 +29,8 @@
 #include <QDoubleValidator>
 #include <QPushButton>
 
+#include <algorithm>
+
 pqSymmetryPanel::pqSymmetryPanel(pqSonificationTransport* transport,
   std::function<QList<pqPipelineSource*>()> rays, std::function<pqPipelineSource*()> selected,
   QWidget* parent)
@@ -61,7 +63,67 @@ pqSymmetryPanel::pqSymmetryPanel(pqSonificationTransport* transport,
     Qt::QueuedConnection);
   QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::sourceChanged, this,
     &pqSymmetryPanel::updateEnabledState);
+  // The summary is the probe's: re-read after it updates (undo, the Properties panel), marked
+  // stale when a ray of the pair moves, gone with the probe.
+  QObject::connect(model, &pqServerManagerModel::dataUpdated, this, [this](pqPipelineSource* s) {
+    if (s && (s == this->Probe || s == this->PairRays[0] || s == this->PairRays[1]))
+    {
+      this->showSummary();
+    }
+  });
+  QObject::connect(model, &pqServerManagerModel::sourceRemoved, this, [this](pqPipelineSource* s) {
+    if (s && s == this->Probe)
+    {
+      this->Probe = nullptr;
+      this->showSummary();
+    }
+  });
   this->refreshRays();
+}
+
+void pqSymmetryPanel::clear()
+{
+  this->Probe = nullptr;
+  this->showSummary();
+  Q_EMIT this->status(QString());
+}
+
+void pqSymmetryPanel::RayPoints(pqPipelineSource* ray, double points[6])
+{
+  vtkSMPropertyHelper(ray->getProxy(), "Point1").Get(points, 3);
+  vtkSMPropertyHelper(ray->getProxy(), "Point2").Get(points + 3, 3);
+}
+
+void pqSymmetryPanel::showSummary()
+{
+  if (!this->Probe)
+  {
+    this->Ui->SymmetryResult->setText(tr("—"));
+    return;
+  }
+  vtkSMProxy* probe = this->Probe->getProxy();
+  probe->UpdatePropertyInformation(probe->GetProperty("Summary"));
+  QString summary = vtkSMPropertyHelper(probe, "Summary").GetAsString();
+  if (summary.isEmpty())
+  {
+    summary = tr("no comparison (do both rays cross the data?)");
+  }
+  QStringList moved;
+  for (int r = 0; r < 2; ++r)
+  {
+    if (pqPipelineSource* ray = this->PairRays[r])
+    {
+      double now[6];
+      RayPoints(ray, now);
+      if (!std::equal(now, now + 6, this->PairPoints[r]))
+      {
+        moved.push_back(ray->getSMName());
+      }
+    }
+  }
+  this->Ui->SymmetryResult->setText(moved.isEmpty()
+      ? summary
+      : tr("stale: %1 moved since; Play pair to compare again. Then: %2").arg(moved.join(tr(" and ")), summary));
 }
 
 pqSymmetryPanel::~pqSymmetryPanel() = default;
@@ -221,10 +283,16 @@ void pqSymmetryPanel::playPair()
     this->Probe->setModifiedState(pqProxy::UNMODIFIED);
     this->showProbeRays(this->Ui->ShowProbeRays->isChecked());
   }
-  vtkSMProxy* probe = this->Probe->getProxy();
-  probe->UpdatePropertyInformation();
-  const QString summary = vtkSMPropertyHelper(probe, "Summary").GetAsString();
-  this->Ui->SymmetryResult->setText(summary.isEmpty() ? tr("no comparison (do both rays cross the data?)") : summary);
+  this->PairRays[0] = ray;
+  this->PairRays[1] = other;
+  for (int r = 0; r < 2; ++r)
+  {
+    if (this->PairRays[r])
+    {
+      RayPoints(this->PairRays[r], this->PairPoints[r]);
+    }
+  }
+  this->showSummary();
   if (!this->Transport->play({ this->Probe }, false, 0.8))
   {
     Q_EMIT this->status(this->Transport->errorString());

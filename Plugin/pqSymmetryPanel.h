@@ -33,6 +33,8 @@ public Q_SLOTS:
   void playPair();
   /// Refreshes the lists of rays for "Two rays" (also done whenever rays come and go).
   void refreshRays();
+  /// Forgets the probe and its summary: the session was reset.
+  void clear();
 
 Q_SIGNALS:
   void status(const QString& text);
@@ -41,13 +43,22 @@ private Q_SLOTS:
   /// Enables only the controls that apply to the chosen pair, and Play pair when it can act.
   void updateEnabledState();
   void showProbeRays(bool show);
+  /// The probe's summary, marked stale when a ray of the pair moved since it was compared,
+  /// "—" when there is no probe.
+  void showSummary();
 
 private:
+  /// The end points of `ray` (Point1, Point2).
+  static void RayPoints(pqPipelineSource* ray, double points[6]);
+
   pqSonificationTransport* Transport;
   std::function<QList<pqPipelineSource*>()> Rays;
   std::function<pqPipelineSource*()> Selected;
   std::unique_ptr<Ui::pqSymmetryPanel> Ui;
   QPointer<pqPipelineSource> Probe;
+  // The rays the probe compared, and where they were then.
+  QPointer<pqPipelineSource> PairRays[2];
+  double PairPoints[2][6] = { { 0, 0, 0, 0, 0, 0 }, { 0, 0, 0, 0, 0, 0 } };
 };
 
 #endif

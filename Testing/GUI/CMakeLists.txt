@@ -292,3 +292,12 @@ add_test(NAME GUI.DockSoundsWhileAnimating.Check
     "${CMAKE_CURRENT_BINARY_DIR}/animated_check")
 set_tests_properties(GUI.DockSoundsWhileAnimating.Check PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_animated)
+
+# Stale results (issue 27): a query's matches are marked stale as soon as the pattern fields
+# change, and leave the list and the view when a bad pattern is run (matchesInView reads the
+# view's Pattern Matches representation); a good pattern shows them again.
+sonicvolume_add_gui_check_test(DockQueryStaleMatches)
+
+# Edit > Reset Session clears what the dock showed of the old session: the symmetry summary,
+# the pattern and its error, the match count, the rays.
+sonicvolume_add_gui_check_test(DockResetSessionClears)

@@ -54,6 +54,8 @@ if (SONICVOLUME_BUILD_GUI)
     pqSonificationDock.ui
     pqSonificationLiveLine.cxx
     pqSonificationLiveLine.h
+    pqSonificationMatchMarker.cxx
+    pqSonificationMatchMarker.h
     pqSonificationMenu.cxx
     pqSonificationMenu.h
     pqSonificationPanelWidgets.cxx

@@ -2,6 +2,7 @@
 #include "ui_pqNoteQueryPanel.h"
 
 #include "pqSonicParaViewCompat.h"
+#include "pqSonificationMatchMarker.h"
 #include "pqSonificationMenu.h"
 #include "pqSonificationPanelWidgets.h"
 
@@ -20,6 +21,7 @@
 #include "pqView.h"
 
 #include "vtkDataArray.h"
+#include "vtkPVDataInformation.h"
 #include "vtkNew.h"
 #include "vtkSMEnumerationDomain.h"
 #include "vtkSMProperty.h"
@@ -110,6 +112,7 @@ pqNoteQueryPanel::pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* 
   , Midi(new MidiIn)
 {
   this->Ui->setupUi(this);
+  this->Marker = new pqSonificationMatchMarker(this);
   pqSonificationPanelWidgets::compactButtons(this);
   this->Ui->PatternError->hide();
   for (QWidget* w : { static_cast<QWidget*>(this->Ui->Matches), static_cast<QWidget*>(this->Ui->MatchMode),
@@ -358,6 +361,7 @@ void pqNoteQueryPanel::run()
     // from the list and from the view (the query keeps its last good settings).
     this->hideMatches();
     this->Listed = false;
+    this->unmarkMatch();
     this->Ui->Matches->clear();
     this->Ui->MatchCount->setText(tr("no search"));
     Q_EMIT this->status(QString());
@@ -474,6 +478,36 @@ void pqNoteQueryPanel::hideMatches()
   }
 }
 
+void pqNoteQueryPanel::setMatchesOpacity(double opacity)
+{
+  pqView* view = pqActiveObjects::instance().activeView();
+  vtkSMProxy* repr = view && this->Highlight
+    ? view->getViewProxy()->FindRepresentation(vtkSMSourceProxy::SafeDownCast(this->Highlight->getProxy()), 0)
+    : nullptr;
+  if (repr && vtkSMPropertyHelper(repr, "Opacity").GetAsDouble() != opacity)
+  {
+    const pqScopedUndoExclude noUndo; // the dock's own highlight, following the selection
+    vtkSMPropertyHelper(repr, "Opacity").Set(opacity);
+    repr->UpdateVTKObjects();
+    view->render();
+  }
+}
+
+void pqNoteQueryPanel::unmarkMatch()
+{
+  if (this->Marker->isShown())
+  {
+    this->Marker->hide();
+    this->setMatchesOpacity(1.0);
+  }
+}
+
+int pqNoteQueryPanel::markedMatch() const
+{
+  const QList<QListWidgetItem*> items = this->Ui->Matches->selectedItems();
+  return this->Marker->isShown() && !items.isEmpty() ? this->Ui->Matches->row(items[0]) : -1;
+}
+
 bool pqNoteQueryPanel::matchesInView() const
 {
   pqView* view = pqActiveObjects::instance().activeView();
@@ -538,6 +572,7 @@ void pqNoteQueryPanel::onFieldsEdited()
 void pqNoteQueryPanel::forgetMatches()
 {
   this->Listed = false;
+  this->unmarkMatch();
   this->Ui->Matches->clear();
   this->Ui->Matches->setEnabled(true);
   this->Ui->MatchCount->clear();
@@ -559,6 +594,7 @@ void pqNoteQueryPanel::clear()
 
 void pqNoteQueryPanel::listMatches()
 {
+  this->unmarkMatch();
   this->Ui->Matches->clear();
   vtkSmartPointer<vtkTable> table;
   table.TakeReference(pqSonificationTransport::fetchTable(this->Query, 1));
@@ -591,30 +627,48 @@ void pqNoteQueryPanel::listMatches()
 void pqNoteQueryPanel::onMatchSelected()
 {
   const QList<QListWidgetItem*> items = this->Ui->Matches->selectedItems();
-  if (items.isEmpty())
+  if (items.isEmpty() || !this->Ui->Matches->isEnabled())
   {
+    this->unmarkMatch();
     return;
   }
   const QVariantList p = items[0]->data(Qt::UserRole).toList();
+  double a[3], b[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    a[c] = p[c].toDouble();
+    b[c] = p[c + 3].toDouble();
+  }
   if (auto* view = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView()))
   {
-    // Frame the match: its segment's box, padded so that a segment along an axis has volume
-    // and the highlighted voxels around it are in view.
-    double bounds[6];
+    auto* filter = qobject_cast<pqPipelineFilter*>(this->Query.data());
+    pqPipelineSource* field = filter ? filter->getInput(0) : nullptr;
+    double data[6] = { 0, 0, 0, 0, 0, 0 };
     double pad = 0.0;
-    for (int a = 0; a < 3; ++a)
+    if (vtkPVDataInformation* info = field ? field->getOutputPort(0)->getDataInformation() : nullptr)
     {
-      bounds[2 * a] = std::min(p[a].toDouble(), p[a + 3].toDouble());
-      bounds[2 * a + 1] = std::max(p[a].toDouble(), p[a + 3].toDouble());
-      pad = std::max(pad, bounds[2 * a + 1] - bounds[2 * a]);
+      info->GetBounds(data);
+      // About one voxel: the data's side over its points along that side, for image data.
+      const int* extent = info->GetExtent();
+      for (int c = 0; c < 3; ++c)
+      {
+        const int cells = extent[2 * c + 1] - extent[2 * c];
+        pad = std::max(pad, cells > 0 ? (data[2 * c + 1] - data[2 * c]) / cells : 0.0);
+      }
+      if (pad <= 0.0) // no grid: a hundredth of the data's largest side
+      {
+        pad = 0.01 * std::max({ data[1] - data[0], data[3] - data[2], data[5] - data[4] });
+      }
     }
-    for (int a = 0; a < 3; ++a)
-    {
-      bounds[2 * a] -= 0.5 * pad;
-      bounds[2 * a + 1] += 0.5 * pad;
-    }
+    // Outlined (a box one voxel around the matched segment, unlike the other matches) and
+    // framed with its surroundings: the view spans at least half of the field, so the
+    // neighbouring matches and the field slice stay in sight.
+    this->Marker->show(view, a, b, pad);
+    this->setMatchesOpacity(0.15); // the other matches translucent: the box shows inside them
+    double frame[6];
+    pqSonificationMatchMarker::contextBounds(a, b, data, frame);
     const pqScopedUndoExclude noUndo; // a camera move: Camera Undo's, not an undo step
-    view->getRenderViewProxy()->ResetCamera(bounds);
+    view->getRenderViewProxy()->ResetCamera(frame);
     view->render();
   }
   // Hear it: its notes, one after the other.

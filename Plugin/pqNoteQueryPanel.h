@@ -28,6 +28,8 @@ class pqNoteQueryPanel : public QGroupBox
   /// Whether the query's matched voxels (Pattern Matches) are visible in the active view, read
   /// from the view's representation. For the GUI tests (QtTesting checks).
   Q_PROPERTY(bool matchesInView READ matchesInView)
+  /// The row of the match outlined in the view (-1: none), read from the view's renderer.
+  Q_PROPERTY(int markedMatch READ markedMatch)
 public:
   pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* parent = nullptr);
   ~pqNoteQueryPanel() override;
@@ -37,6 +39,7 @@ public:
   /// The "Run Note-Pattern Query" action (Sonification menu, section "Query").
   QAction* runAction() const { return this->RunAction; }
   bool matchesInView() const;
+  int markedMatch() const;
 
 public Q_SLOTS:
   /// Forgets the pattern, its error and the matches: the session was reset.
@@ -80,6 +83,10 @@ private:
   void showMatches(pqPipelineSource* field);
   /// Hides the matched voxels in the views (a failed run: they are of another pattern).
   void hideMatches();
+  /// The matched voxels' opacity in the active view (translucent while one match is marked).
+  void setMatchesOpacity(double opacity);
+  /// Removes the chosen match's mark and makes the matches opaque again.
+  void unmarkMatch();
   void listMatches();
   /// True when the dock's pattern fields are what the query in the pipeline searched.
   bool fieldsMatchQuery() const;
@@ -95,6 +102,8 @@ private:
   bool Listed = false;
   bool Running = false;
   bool RelistQueued = false;
+  /// The chosen match, outlined in the view (pqSonificationMatchMarker).
+  class pqSonificationMatchMarker* Marker = nullptr;
   struct MidiIn;
   std::unique_ptr<MidiIn> Midi;
 };

@@ -113,6 +113,10 @@ pqNoteQueryPanel::pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* 
 {
   this->Ui->setupUi(this);
   this->Marker = new pqSonificationMatchMarker(this);
+  // A match's text wraps to the dock's width instead of running off its right edge.
+  this->Ui->Matches->setWordWrap(true);
+  this->Ui->Matches->setResizeMode(QListView::Adjust);
+  this->Ui->Matches->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   pqSonificationPanelWidgets::compactButtons(this);
   this->Ui->PatternError->hide();
   for (QWidget* w : { static_cast<QWidget*>(this->Ui->Matches), static_cast<QWidget*>(this->Ui->MatchMode),
@@ -611,12 +615,14 @@ void pqNoteQueryPanel::listMatches()
       start->GetTuple(r, a);
       end->GetTuple(r, b);
     }
-    auto* item = new QListWidgetItem(tr("%1: %2  (%3, %4, %5) → (%6, %7, %8)")
-                                       .arg(r + 1)
-                                       .arg(notes ? QString::fromStdString(notes->GetValue(r)) : QString())
-                                       .arg(a[0], 0, 'g', 4).arg(a[1], 0, 'g', 4).arg(a[2], 0, 'g', 4)
-                                       .arg(b[0], 0, 'g', 4).arg(b[1], 0, 'g', 4).arg(b[2], 0, 'g', 4),
-      this->Ui->Matches);
+    // Wrapped at the spaces to the list's width (see the constructor): no horizontal scrolling.
+    const QString text = tr("%1: %2 from (%3, %4, %5) to (%6, %7, %8)")
+                           .arg(r + 1)
+                           .arg(notes ? QString::fromStdString(notes->GetValue(r)) : QString())
+                           .arg(a[0], 0, 'g', 4).arg(a[1], 0, 'g', 4).arg(a[2], 0, 'g', 4)
+                           .arg(b[0], 0, 'g', 4).arg(b[1], 0, 'g', 4).arg(b[2], 0, 'g', 4);
+    auto* item = new QListWidgetItem(text, this->Ui->Matches);
+    item->setToolTip(text);
     item->setData(Qt::UserRole, QVariantList{ a[0], a[1], a[2], b[0], b[1], b[2] });
     item->setData(Qt::UserRole + 1, keys ? QString::fromStdString(keys->GetValue(r)) : QString());
   }

@@ -591,7 +591,10 @@ QString pqSonificationDock::unreachableControls() const
     }
     // Reachable without horizontal scrolling: within the visible width of the dock.
     inside = inside && rect.right() < this->Ui->Scroll->viewport()->width();
-    if (!inside || w->width() <= 0 || w->height() <= 0 || TextIsCut(w))
+    // A list whose rows run past its right edge (a horizontal scroll bar, shown or not).
+    auto* view = qobject_cast<QAbstractItemView*>(w);
+    const bool rowsCut = view && view->horizontalScrollBar()->maximum() > 0;
+    if (!inside || w->width() <= 0 || w->height() <= 0 || TextIsCut(w) || rowsCut)
     {
       clipped.push_back(NameOf(w));
     }

@@ -38,8 +38,8 @@ class pqSonificationDock : public QDockWidget
   Q_OBJECT
   typedef QDockWidget Superclass;
   /// "all reachable", or the names of the visible controls the dock clips or cuts (outside
-  /// an enclosing widget, needing horizontal scrolling, or a label or button narrower than
-  /// its text). Read by the GUI test GUI.DockSectionsReachable through a QtTesting check.
+  /// an enclosing widget, needing horizontal scrolling, a label or button narrower than its
+  /// text, or a list whose rows run past its right edge). Read by the GUI test GUI.DockSectionsReachable through a QtTesting check.
   Q_PROPERTY(QString unreachableControls READ unreachableControls)
 
 public:

@@ -4,7 +4,8 @@
      the view (matchesInView reads the view's representation). Typing "H9 x" marks them stale
      (the count says so, the list is greyed) before any run. Running the bad pattern removes
      them from the list and from the view ("no search"). Then a good pattern again lists and
-     shows them. -->
+     shows them, every row of the list within the dock's width (no row cut off on the
+     right: unreachableControls). -->
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuSources" />
   <pqevent object="pqClientMainWindow/menubar/menuSources/Alphabetical" command="activate" arguments="RTAnalyticSource" />
@@ -30,4 +31,5 @@
   <pqevent object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/QuerySection/NoteQuery/RunQuery" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/QuerySection/NoteQuery/MatchCount" property="text" arguments="107 match(es)" />
   <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/QuerySection/NoteQuery" property="matchesInView" arguments="true" />
+  <pqcheck object="pqClientMainWindow/pqSonificationDock" property="unreachableControls" arguments="all reachable" />
 </pqevents>

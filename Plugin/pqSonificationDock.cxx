@@ -223,6 +223,7 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   });
   this->refreshRayList();
   this->yieldToDocks();
+  this->keepWidthBesideBottomDocks();
 }
 
 pqSonificationDock::~pqSonificationDock() = default;
@@ -239,6 +240,36 @@ void pqSonificationDock::resetForNewSession()
   }
   this->Ui->PianoKeyboard->setHighlightedKey(-1);
   this->refreshRayList();
+}
+
+void pqSonificationDock::keepWidthBesideBottomDocks()
+{
+  auto* window = qobject_cast<QMainWindow*>(this->parentWidget());
+  if (!window)
+  {
+    return;
+  }
+  // ParaView gives the bottom corners to the side docks, so a bottom dock (Output Messages,
+  // the Python Shell, the Time Manager) sits between the left docks and this one and must fit
+  // there: Output Messages needs about 680 px, which at the default 1152 px widened the window
+  // and squeezed this dock to 150 px. While this dock is docked on a side, the bottom corner
+  // of that side belongs to the bottom area instead: bottom docks run under this dock (it gets
+  // shorter and scrolls) and never compete with its width. ParaView's corner comes back when
+  // the dock floats or is closed.
+  const Qt::DockWidgetArea paraviewLeft = window->corner(Qt::BottomLeftCorner);
+  const Qt::DockWidgetArea paraviewRight = window->corner(Qt::BottomRightCorner);
+  auto update = [this, window, paraviewLeft, paraviewRight]() {
+    const Qt::DockWidgetArea area = window->dockWidgetArea(this);
+    const bool docked = !this->isFloating() && !this->isHidden();
+    window->setCorner(Qt::BottomLeftCorner,
+      docked && area == Qt::LeftDockWidgetArea ? Qt::BottomDockWidgetArea : paraviewLeft);
+    window->setCorner(Qt::BottomRightCorner,
+      docked && area == Qt::RightDockWidgetArea ? Qt::BottomDockWidgetArea : paraviewRight);
+  };
+  QObject::connect(this, &QDockWidget::dockLocationChanged, this, update);
+  QObject::connect(this, &QDockWidget::topLevelChanged, this, update);
+  QObject::connect(this, &QDockWidget::visibilityChanged, this, update);
+  update();
 }
 
 void pqSonificationDock::yieldToDocks()

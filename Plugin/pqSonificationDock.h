@@ -74,6 +74,9 @@ private:
   /// When a dock of the same side of the main window opens next to this one (e.g. the Color
   /// Map Editor), gives it at least half the height instead of the sliver Qt leaves it.
   void yieldToDocks();
+  /// Bottom docks (Output Messages, ...) run under this dock instead of beside it, so they
+  /// never squeeze it below its usable width or widen the window.
+  void keepWidthBesideBottomDocks();
   void hostPanels();
   void connectActions();
   void selectInList(pqPipelineSource* ray);

@@ -306,3 +306,8 @@ sonicvolume_add_gui_check_test(DockResetSessionClears)
 # other matches translucent, framed with half of the field around it (baseline). Same
 # threshold reasoning as above; the old dock's close-up of solid magenta differs by far more.
 sonicvolume_add_gui_test(DockQuerySelectsMatch 10)
+
+# Other docks never squeeze the dock (issue 27): View > Output Messages at the default window
+# size keeps the window at 1152 px and the dock at 320 px with every control reachable, and
+# closing it leaves them so (pqcheck of the widths and unreachableControls).
+sonicvolume_add_gui_check_test(DockKeepsWidthBesideOutputMessages)

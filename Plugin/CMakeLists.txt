@@ -52,6 +52,8 @@ if (SONICVOLUME_BUILD_GUI)
     pqSonificationDock.cxx
     pqSonificationDock.h
     pqSonificationDock.ui
+    pqSonificationDockChecks.cxx
+    pqSonificationDockLayout.cxx
     pqSonificationLiveLine.cxx
     pqSonificationLiveLine.h
     pqSonificationMatchMarker.cxx

@@ -68,14 +68,15 @@ std::vector<int> NoteKeys(vtkSMProxy* source)
   return keys;
 }
 
-/// sonicvolume.piano_colors: a hue ramp from blue (lowest note) to red (highest), sharps darker
-/// so that the legend reads like a coloured keyboard.
-QColor NoteColor(size_t index, size_t count, const std::string& name)
+std::vector<std::string> Annotations(const std::vector<int>& keys)
 {
-  const double t = static_cast<double>(index) / static_cast<double>(count > 1 ? count - 1 : 1);
-  const double hue = (2.0 / 3.0) * (1.0 - t);
-  const double value = name.find('#') != std::string::npos ? 0.65 : 0.95;
-  return QColor::fromHsvF(hue, 0.85, value);
+  std::vector<std::string> annotations;
+  for (int key : keys)
+  {
+    annotations.push_back(std::to_string(key));
+    annotations.push_back(vtkMIDIMapping::KeyName(key));
+  }
+  return annotations;
 }
 
 /// The scalar bar as apply_piano_legend sets it: titled Note, the note names as labels, no
@@ -90,6 +91,31 @@ void ConfigureBar(vtkSMProxy* bar)
   vtkSMPropertyHelper(bar, "DrawAnnotations").Set(1);
   bar->UpdateVTKObjects();
 }
+}
+
+QColor pqSonicKeyLegendBehavior::noteColor(size_t index, size_t count, const std::string& name)
+{
+  // sonicvolume.piano_colors: blue (lowest note) to red (highest), sharps darker so that the
+  // legend reads like a coloured keyboard.
+  const double t = static_cast<double>(index) / static_cast<double>(count > 1 ? count - 1 : 1);
+  const double hue = (2.0 / 3.0) * (1.0 - t);
+  const double value = name.find('#') != std::string::npos ? 0.65 : 0.95;
+  return QColor::fromHsvF(hue, 0.85, value);
+}
+
+bool pqSonicKeyLegendBehavior::namesNotes(vtkSMProxy* lut, const std::vector<int>& keys)
+{
+  if (!lut || !lut->GetProperty("Annotations"))
+  {
+    return false;
+  }
+  vtkSMPropertyHelper helper(lut, "Annotations");
+  std::vector<std::string> current;
+  for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
+  {
+    current.emplace_back(helper.GetAsString(i));
+  }
+  return current == Annotations(keys);
 }
 
 pqSonicKeyLegendBehavior::pqSonicKeyLegendBehavior(QObject* parent)
@@ -172,21 +198,11 @@ void pqSonicKeyLegendBehavior::apply(pqDataRepresentation* representation)
     return; // invalid mapping settings: the filter reports them; keep the colours as they are
   }
 
-  std::vector<std::string> annotations;
-  for (int key : keys)
-  {
-    annotations.push_back(std::to_string(key));
-    annotations.push_back(vtkMIDIMapping::KeyName(key));
-  }
+  const std::vector<std::string> annotations = Annotations(keys);
   vtkSMPropertyHelper annotationHelper(lut, "Annotations");
-  std::vector<std::string> current;
-  for (unsigned int i = 0; i < annotationHelper.GetNumberOfElements(); ++i)
-  {
-    current.emplace_back(annotationHelper.GetAsString(i));
-  }
   // The lookup table already names these notes (set here before, by apply_piano_legend, or
   // restored from a state file): leave its colours, which the user may have edited, alone.
-  const bool notesChanged = current != annotations;
+  const bool notesChanged = !namesNotes(lut, keys);
   vtkSMProxy* view = representation->getView() ? representation->getView()->getProxy() : nullptr;
   if (!notesChanged)
   {
@@ -211,7 +227,7 @@ void pqSonicKeyLegendBehavior::apply(pqDataRepresentation* representation)
   std::vector<double> points;
   for (size_t i = 0; i < keys.size(); ++i)
   {
-    const QColor color = NoteColor(i, keys.size(), vtkMIDIMapping::KeyName(keys[i]));
+    const QColor color = noteColor(i, keys.size(), vtkMIDIMapping::KeyName(keys[i]));
     for (double x : { keys[i] - 0.25, keys[i] + 0.25 })
     {
       const double clamped = std::min(std::max(x, lo), hi);

@@ -1,10 +1,15 @@
 #ifndef pqSonicKeyLegendBehavior_h
 #define pqSonicKeyLegendBehavior_h
 
+#include <QColor>
 #include <QObject>
+
+#include <string>
+#include <vector>
 
 class pqDataRepresentation;
 class pqRepresentation;
+class vtkSMProxy;
 
 /**
  * The piano legend of MIDIKey in the GUI, without Python: whenever a representation is
@@ -32,6 +37,13 @@ public:
   // Called by the auto-start interface when the plugin loads and when ParaView exits.
   void startup();
   void shutdown();
+
+  /// The legend's colour of note `index` of `count` (low to high) named `name`: a hue ramp from
+  /// blue to red, sharps darker (sonicvolume.piano_colors). The dock's piano uses it too.
+  static QColor noteColor(size_t index, size_t count, const std::string& name);
+  /// True when `lut` (a lookup-table proxy) already names exactly the notes `keys` (set by
+  /// this behaviour, apply_piano_legend or a state file): its colours are then the legend's.
+  static bool namesNotes(vtkSMProxy* lut, const std::vector<int>& keys);
 
 private Q_SLOTS:
   void onRepresentationAdded(pqRepresentation* representation);

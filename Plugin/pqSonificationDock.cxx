@@ -3,6 +3,7 @@
 
 #include "pqNoteQueryPanel.h"
 #include "pqPianoKeyboardWidget.h"
+#include "pqSonicKeyLegendBehavior.h"
 #include "pqSonificationLiveLine.h"
 #include "pqSonificationRayActions.h"
 #include "pqSonificationRayMessages.h"
@@ -39,6 +40,10 @@
 #include <QSlider>
 #include <QToolButton>
 #include <QWheelEvent>
+
+#include <algorithm>
+#include <cstdlib>
+#include <vector>
 
 namespace
 {
@@ -83,51 +88,6 @@ private:
   QAbstractScrollArea* Area;
 };
 
-bool IsControl(QWidget* w)
-{
-  return qobject_cast<QAbstractButton*>(w) || qobject_cast<QLineEdit*>(w) ||
-    qobject_cast<QComboBox*>(w) || qobject_cast<QAbstractSpinBox*>(w) ||
-    qobject_cast<QSlider*>(w) || qobject_cast<QAbstractItemView*>(w) ||
-    qobject_cast<QLabel*>(w) || qobject_cast<pqPianoKeyboardWidget*>(w) ||
-    w->inherits("pqExpanderButton");
-}
-
-// True when `w` shows less than its text: a button or check box narrower than its label, or
-// a one-line label narrower than its text.
-bool TextIsCut(QWidget* w)
-{
-  const QFontMetrics metrics(w->font());
-  if (auto* box = qobject_cast<QCheckBox*>(w))
-  {
-    return box->width() < box->sizeHint().width();
-  }
-  if (auto* radio = qobject_cast<QRadioButton*>(w))
-  {
-    return radio->width() < radio->sizeHint().width();
-  }
-  if (auto* button = qobject_cast<QAbstractButton*>(w))
-  {
-    // 4 px of frame each side: the least the styles here draw around a button's text.
-    const QString text = button->text().remove('&');
-    return !text.isEmpty() && metrics.horizontalAdvance(text) + 8 > button->width();
-  }
-  if (auto* label = qobject_cast<QLabel*>(w))
-  {
-    return !label->wordWrap() && !label->text().isEmpty() &&
-      label->width() < label->minimumSizeHint().width();
-  }
-  return false;
-}
-
-QString NameOf(QWidget* w)
-{
-  if (!w->objectName().isEmpty())
-  {
-    return w->objectName();
-  }
-  auto* button = qobject_cast<QAbstractButton*>(w);
-  return QString("%1 \"%2\"").arg(w->metaObject()->className(), button ? button->text() : QString());
-}
 } // namespace
 
 pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt::WindowFlags flags)
@@ -240,77 +200,6 @@ void pqSonificationDock::resetForNewSession()
   }
   this->Ui->PianoKeyboard->setHighlightedKey(-1);
   this->refreshRayList();
-}
-
-void pqSonificationDock::keepWidthBesideBottomDocks()
-{
-  auto* window = qobject_cast<QMainWindow*>(this->parentWidget());
-  if (!window)
-  {
-    return;
-  }
-  // ParaView gives the bottom corners to the side docks, so a bottom dock (Output Messages,
-  // the Python Shell, the Time Manager) sits between the left docks and this one and must fit
-  // there: Output Messages needs about 680 px, which at the default 1152 px widened the window
-  // and squeezed this dock to 150 px. While this dock is docked on a side, the bottom corner
-  // of that side belongs to the bottom area instead: bottom docks run under this dock (it gets
-  // shorter and scrolls) and never compete with its width. ParaView's corner comes back when
-  // the dock floats or is closed.
-  const Qt::DockWidgetArea paraviewLeft = window->corner(Qt::BottomLeftCorner);
-  const Qt::DockWidgetArea paraviewRight = window->corner(Qt::BottomRightCorner);
-  auto update = [this, window, paraviewLeft, paraviewRight]() {
-    const Qt::DockWidgetArea area = window->dockWidgetArea(this);
-    const bool docked = !this->isFloating() && !this->isHidden();
-    window->setCorner(Qt::BottomLeftCorner,
-      docked && area == Qt::LeftDockWidgetArea ? Qt::BottomDockWidgetArea : paraviewLeft);
-    window->setCorner(Qt::BottomRightCorner,
-      docked && area == Qt::RightDockWidgetArea ? Qt::BottomDockWidgetArea : paraviewRight);
-  };
-  QObject::connect(this, &QDockWidget::dockLocationChanged, this, update);
-  QObject::connect(this, &QDockWidget::topLevelChanged, this, update);
-  QObject::connect(this, &QDockWidget::visibilityChanged, this, update);
-  update();
-}
-
-void pqSonificationDock::yieldToDocks()
-{
-  auto* window = qobject_cast<QMainWindow*>(this->parentWidget());
-  if (!window)
-  {
-    return;
-  }
-  for (QDockWidget* other : window->findChildren<QDockWidget*>())
-  {
-    if (other == this)
-    {
-      continue;
-    }
-    QObject::connect(other, &QDockWidget::visibilityChanged, this, [this, window, other](bool visible) {
-      // Only a dock stacked with this one on the same side (not tabbed with it, not floating).
-      if (!visible || other->isFloating() || this->isFloating() || !this->isVisible() ||
-        window->dockWidgetArea(other) != window->dockWidgetArea(this) ||
-        window->tabifiedDockWidgets(this).contains(other))
-      {
-        return;
-      }
-      // Queued: Qt places the newly shown dock first.
-      QMetaObject::invokeMethod(this, [this, window, other]() {
-        const bool vertical = qAbs(other->y() - this->y()) > qAbs(other->x() - this->x());
-        if (!vertical)
-        {
-          return;
-        }
-        const int total = other->height() + this->height();
-        // At least half; up to two thirds when it asks for more (the Sonification dock
-        // scrolls, most other docks do not).
-        const int wanted = qMax(total / 2, qMin(other->sizeHint().height(), 2 * total / 3));
-        if (other->height() < wanted)
-        {
-          window->resizeDocks({ other, this }, { wanted, total - wanted }, Qt::Vertical);
-        }
-      }, Qt::QueuedConnection);
-    });
-  }
 }
 
 void pqSonificationDock::hostPanels()
@@ -553,36 +442,74 @@ void pqSonificationDock::onParallelSettingsChanged()
   RayActions::applyRay(ray);
 }
 
+vtkSMProxy* pqSonificationDock::keyLookupTable(pqPipelineSource* ray)
+{
+  vtkNew<vtkSMTransferFunctionManager> manager;
+  return ray ? manager->GetColorTransferFunction("MIDIKey", ray->getProxy()->GetSessionProxyManager())
+             : nullptr;
+}
+
 void pqSonificationDock::refreshLegend()
 {
   QVector<pqPianoKeyboardWidget::Key> keys;
   pqPipelineSource* ray = this->selectedRay();
+  vtkSMProxy* lut = keyLookupTable(ray);
   if (ray)
   {
     vtkSMProxy* proxy = ray->getProxy();
     proxy->UpdatePropertyInformation();
     const QStringList items =
       QString(vtkSMPropertyHelper(proxy, "LegendAnnotations").GetAsString()).split(';');
-    vtkNew<vtkSMTransferFunctionManager> manager;
-    vtkSMProxy* lut = manager->GetColorTransferFunction("MIDIKey", proxy->GetSessionProxyManager());
-    auto* colors = lut ? vtkScalarsToColors::SafeDownCast(lut->GetClientSideObject()) : nullptr;
+    std::vector<int> midi;
+    for (int i = 0; i + 1 < items.size(); i += 2)
+    {
+      midi.push_back(items[i].toInt());
+    }
+    // The view's note legend: the lookup table's colours once it names these notes (the user
+    // may have edited them), else the colours the legend is about to get, so the piano never
+    // shows another colour map (ParaView's default blue-white-red) in between.
+    const bool legend = pqSonicKeyLegendBehavior::namesNotes(lut, midi);
+    auto* colors = legend ? vtkScalarsToColors::SafeDownCast(lut->GetClientSideObject()) : nullptr;
     for (int i = 0; i + 1 < items.size(); i += 2)
     {
       pqPianoKeyboardWidget::Key key;
       key.midi = items[i].toInt();
       key.name = items[i + 1];
-      double rgb[3] = { 0.8, 0.8, 0.8 };
       if (colors)
       {
+        double rgb[3];
         colors->GetColor(key.midi, rgb);
+        key.color = QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
       }
-      key.color = QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
+      else
+      {
+        key.color = pqSonicKeyLegendBehavior::noteColor(i / 2, midi.size(), key.name.toStdString());
+      }
       keys.push_back(key);
     }
+  }
+  // Follow the lookup table: the legend set after this, or a user's colour edits.
+  this->LookupTableObserver->Disconnect();
+  if (lut)
+  {
+    this->LookupTableObserver->Connect(lut, vtkCommand::PropertyModifiedEvent, this,
+      SLOT(onLookupTableModified()));
   }
   this->Ui->PianoKeyboard->setKeys(keys);
   this->Ui->PianoKeyboard->setValueRanges(
     ray ? pqSonificationTransport::fetchThresholds(ray) : QVector<double>());
+}
+
+void pqSonificationDock::onLookupTableModified()
+{
+  if (!this->LegendQueued)
+  {
+    this->LegendQueued = true; // coalesced: a new legend sets several properties
+    QMetaObject::invokeMethod(this, [this]() {
+      this->LegendQueued = false;
+      this->refreshLegend();
+    }, Qt::QueuedConnection);
+  }
 }
 
 void pqSonificationDock::onPianoKey(int midi)
@@ -594,41 +521,4 @@ void pqSonificationDock::onPianoKey(int midi)
   }
   SetStatus(this->Ui->LegendStatus,
     this->Transport->playNote(midi) ? QString() : this->Transport->errorString());
-}
-
-QString pqSonificationDock::unreachableControls() const
-{
-  QWidget* body = this->Ui->Body;
-  QStringList clipped;
-  if (this->Ui->Scroll->horizontalScrollBar()->maximum() > 0)
-  {
-    clipped.push_back(tr("the sections (wider than the dock)"));
-  }
-  for (QWidget* w : body->findChildren<QWidget*>())
-  {
-    QWidget* parent = w->parentWidget();
-    // Controls the user sees; the editors inside spin boxes, combo boxes and lists are theirs.
-    if (!IsControl(w) || !w->isVisibleTo(body) || qobject_cast<QAbstractSpinBox*>(parent) ||
-      qobject_cast<QComboBox*>(parent) || (parent && qobject_cast<QAbstractItemView*>(parent->parentWidget())))
-    {
-      continue;
-    }
-    bool inside = true;
-    QRect rect(QPoint(0, 0), w->size());
-    for (QWidget* p = w; p != body && inside; p = p->parentWidget())
-    {
-      rect.translate(p->pos());
-      inside = QRect(QPoint(0, 0), p->parentWidget()->size()).contains(rect);
-    }
-    // Reachable without horizontal scrolling: within the visible width of the dock.
-    inside = inside && rect.right() < this->Ui->Scroll->viewport()->width();
-    // A list whose rows run past its right edge (a horizontal scroll bar, shown or not).
-    auto* view = qobject_cast<QAbstractItemView*>(w);
-    const bool rowsCut = view && view->horizontalScrollBar()->maximum() > 0;
-    if (!inside || w->width() <= 0 || w->height() <= 0 || TextIsCut(w) || rowsCut)
-    {
-      clipped.push_back(NameOf(w));
-    }
-  }
-  return clipped.isEmpty() ? QString("all reachable") : clipped.join(", ");
 }

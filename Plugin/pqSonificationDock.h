@@ -27,6 +27,7 @@ class pqTimeAlarmPanel;
 class pqTransportPanel;
 class QLabel;
 class vtkEventQtSlotConnect;
+class vtkSMProxy;
 class QListWidgetItem;
 namespace Ui
 {
@@ -41,6 +42,9 @@ class pqSonificationDock : public QDockWidget
   /// an enclosing widget, needing horizontal scrolling, a label or button narrower than its
   /// text, or a list whose rows run past its right edge). Read by the GUI test GUI.DockSectionsReachable through a QtTesting check.
   Q_PROPERTY(QString unreachableControls READ unreachableControls)
+  /// "agree" when every key of the piano legend has the colour the view's MIDIKey lookup
+  /// table gives that key, else the keys that differ. For the GUI tests.
+  Q_PROPERTY(QString pianoMatchesLegend READ pianoMatchesLegend)
 
 public:
   explicit pqSonificationDock(QWidget* parent = nullptr)
@@ -55,6 +59,7 @@ public:
   pqPipelineSource* selectedRay() const;
 
   QString unreachableControls() const;
+  QString pianoMatchesLegend() const;
 
 protected Q_SLOTS:
   void refreshRayList();
@@ -64,6 +69,8 @@ protected Q_SLOTS:
   void onParallelSettingsChanged();
   void refreshLegend();
   void onPianoKey(int midi);
+  /// The MIDIKey lookup table changed (the legend set, a user's edit): recolour the piano.
+  void onLookupTableModified();
   /// A property of the selected ray changed (undo, redo, the Properties panel, Python):
   /// refreshes the list and fields once the change is done.
   void onRayPropertyModified();
@@ -82,6 +89,8 @@ private:
   void selectInList(pqPipelineSource* ray);
   /// The Rays section's status: `text` (an action's result) and the selected ray's errors.
   void showRayStatus(const QString& text);
+  /// The session's MIDIKey lookup table (nullptr without a ray).
+  static vtkSMProxy* keyLookupTable(pqPipelineSource* ray);
 
   std::unique_ptr<Ui::pqSonificationDock> Ui;
   pqSonificationRayActions* Actions = nullptr;
@@ -92,7 +101,9 @@ private:
   pqNoteQueryPanel* Query = nullptr;
   pqSymmetryPanel* Symmetry = nullptr;
   vtkNew<vtkEventQtSlotConnect> RayObserver;
+  vtkNew<vtkEventQtSlotConnect> LookupTableObserver;
   bool RefreshQueued = false;
+  bool LegendQueued = false;
   QString RayActionText;
   bool Updating = false;
 };

@@ -14,6 +14,8 @@
 class pqPianoKeyboardWidget : public QWidget
 {
   Q_OBJECT
+  /// The key lit as sounding (-1: none), for the GUI tests.
+  Q_PROPERTY(int soundingKey READ soundingKey)
 public:
   explicit pqPianoKeyboardWidget(QWidget* parent = nullptr);
 
@@ -35,6 +37,7 @@ public:
 
   /// Highlights one key (e.g. the one clicked last); -1 for none.
   void setHighlightedKey(int midi);
+  int soundingKey() const { return this->Sounding; }
 
   QSize sizeHint() const override { return QSize(280, 64); }
   QSize minimumSizeHint() const override { return QSize(112, 48); }

@@ -447,6 +447,7 @@ void pqSonificationTransport::setSoundingKey(int midi)
 {
   if (midi != this->SoundingKey)
   {
+    this->SoundingKey = midi; // else the last key stayed lit: -1 never differed
     Q_EMIT this->soundingKeyChanged(midi);
   }
 }

@@ -311,3 +311,15 @@ sonicvolume_add_gui_test(DockQuerySelectsMatch 10)
 # size keeps the window at 1152 px and the dock at 320 px with every control reachable, and
 # closing it leaves them so (pqcheck of the widths and unreachableControls).
 sonicvolume_add_gui_check_test(DockKeepsWidthBesideOutputMessages)
+
+# The piano legend shows the view's note colours from the start (issue 27): right after New Ray,
+# before any Play, pianoMatchesLegend compares every key's colour with the view's MIDIKey
+# lookup table.
+sonicvolume_add_gui_check_test(DockPianoMatchesLegend)
+
+# No key stays lit once nothing sounds (issue 27): a stepped mode heard to its end, and Play
+# then Stop, leave the piano's soundingKey at -1. Needs a device: OpenAL's wave-file backend.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/alsoft-unlit.conf"
+  "[general]\ndrivers=wave\n[wave]\nfile=${_sonicvolume_gui_test_dir}/DockPianoUnlitAfterPlay.wav\n")
+sonicvolume_add_gui_check_test(DockPianoUnlitAfterPlay
+  ENVIRONMENT "ALSOFT_CONF=${CMAKE_CURRENT_BINARY_DIR}/alsoft-unlit.conf")

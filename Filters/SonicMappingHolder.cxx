@@ -7,6 +7,8 @@
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkIntArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
@@ -48,13 +50,23 @@ bool SelectComponent(vtkMIDIMapping* settings, vtkDataArray* array, int& compone
 
 namespace
 {
+// The MIDI_* arrays record the mapping for scripts and downstream filters; they are no field
+// to colour by. ParaView's array lists (the colour menu, array choices) leave out arrays whose
+// information has vtkAbstractArray::GUI_HIDE (vtkSMArrayListDomain's default key), and data
+// information and Python still see them.
+void AddHidden(vtkFieldData* fd, vtkAbstractArray* a)
+{
+  a->GetInformation()->Set(vtkAbstractArray::GUI_HIDE(), 1);
+  fd->AddArray(a);
+}
+
 template <typename T, typename ArrayT>
 void AddValue(vtkFieldData* fd, const char* name, const T& value)
 {
   vtkNew<ArrayT> a;
   a->SetName(name);
   a->InsertNextValue(value);
-  fd->AddArray(a);
+  AddHidden(fd, a);
 }
 } // namespace
 
@@ -81,14 +93,14 @@ void RecordMapping(const ScaleMapping& mapping, const char* sourceArray, int com
   range->SetName("MIDI_Range");
   range->InsertNextValue(p.rangeMin);
   range->InsertNextValue(p.rangeMax);
-  fd->AddArray(range);
+  AddHidden(fd, range);
   vtkNew<vtkIntArray> steps;
   steps->SetName("MIDI_ScaleSteps");
   for (int s : mapping.Steps())
   {
     steps->InsertNextValue(s);
   }
-  fd->AddArray(steps);
+  AddHidden(fd, steps);
   vtkNew<vtkIntArray> keys;
   keys->SetName("MIDI_Keys");
   vtkNew<vtkStringArray> names;
@@ -102,9 +114,9 @@ void RecordMapping(const ScaleMapping& mapping, const char* sourceArray, int com
     thresholds->InsertNextValue(mapping.Threshold(n));
   }
   thresholds->InsertNextValue(mapping.Threshold(mapping.NumberOfDegrees()));
-  fd->AddArray(keys);
-  fd->AddArray(names);
-  fd->AddArray(thresholds);
+  AddHidden(fd, keys);
+  AddHidden(fd, names);
+  AddHidden(fd, thresholds);
 }
 
 MappingHolder::MappingHolder()

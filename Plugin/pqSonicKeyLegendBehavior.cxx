@@ -9,7 +9,11 @@
 #include <pqPipelineFilter.h>
 #include <pqPipelineSource.h>
 #include <pqServerManagerModel.h>
+#include <pqUndoStack.h>
 #include <pqView.h>
+#include <vtkDataObject.h>
+#include <vtkPVDataInformation.h>
+#include <vtkSMRenderViewProxy.h>
 #include <vtkSMPropertyHelper.h>
 #include <vtkSMProxy.h>
 #include <vtkSMTransferFunctionManager.h>
@@ -19,6 +23,7 @@
 #include <QPointer>
 #include <QStringList>
 #include <QTimer>
+#include <QVariant>
 
 #include <algorithm>
 
@@ -28,6 +33,8 @@
 namespace
 {
 const char* const KeyArray = "MIDIKey";
+// Set on a MIDI Field representation just shown, until it is coloured by its keys.
+const char* const ColorByKeyProperty = "sonicvolumeColorByKey";
 
 /// The SonicVolume filter that made the representation's data: the first proxy with a
 /// LegendAnnotations property found going up the first inputs (a Slice of a MIDI Field shows
@@ -147,6 +154,17 @@ void pqSonicKeyLegendBehavior::onRepresentationAdded(pqRepresentation* added)
   {
     return;
   }
+  // A MIDI Field just shown (Apply, the Python shell's Show) opens coloured by its notes; one
+  // restored by a state file or by undo/redo keeps the colouring it had.
+  pqApplicationCore* core = pqApplicationCore::instance();
+  pqUndoStack* undo = core->getUndoStack();
+  pqOutputPort* port = representation->getOutputPortFromInput();
+  if (port && port->getPortNumber() == 0 && port->getSource() &&
+    std::string(port->getSource()->getProxy()->GetXMLName()) == "MIDIField" &&
+    !core->isLoadingState() && !(undo && (undo->getInUndo() || undo->getInRedo())))
+  {
+    representation->setProperty(ColorByKeyProperty, true);
+  }
   this->connect(representation, &pqDataRepresentation::colorArrayNameModified, this,
     &pqSonicKeyLegendBehavior::onColoringChanged, Qt::UniqueConnection);
   this->connect(representation, &pqDataRepresentation::colorTransferFunctionModified, this,
@@ -172,9 +190,41 @@ void pqSonicKeyLegendBehavior::schedule(pqDataRepresentation* representation)
   QTimer::singleShot(0, this, [guarded]() {
     if (guarded)
     {
+      if (guarded->property(ColorByKeyProperty).toBool())
+      {
+        guarded->setProperty(ColorByKeyProperty, false);
+        pqSonicKeyLegendBehavior::colorByKey(guarded);
+      }
       pqSonicKeyLegendBehavior::apply(guarded);
     }
   });
+}
+
+void pqSonicKeyLegendBehavior::colorByKey(pqDataRepresentation* representation)
+{
+  vtkSMProxy* proxy = representation->getProxy();
+  pqOutputPort* port = representation->getOutputPortFromInput();
+  vtkPVDataInformation* info = port ? port->getDataInformation() : nullptr;
+  if (!info || !representation->getView() ||
+    !vtkSMRenderViewProxy::SafeDownCast(representation->getView()->getProxy()))
+  {
+    return;
+  }
+  const char* current = vtkSMPropertyHelper(proxy, "ColorArrayName").GetInputArrayNameToProcess();
+  if (current && std::string(current) == KeyArray && pqSonicParaViewCompat::UsingScalarColoring(proxy))
+  {
+    return;
+  }
+  for (int association : { vtkDataObject::POINT, vtkDataObject::CELL })
+  {
+    if (info->GetArrayInformation(KeyArray, association))
+    {
+      pqSonicParaViewCompat::SetScalarColoring(proxy, KeyArray, association);
+      proxy->UpdateVTKObjects();
+      representation->renderViewEventually();
+      return;
+    }
+  }
 }
 
 void pqSonicKeyLegendBehavior::apply(pqDataRepresentation* representation)

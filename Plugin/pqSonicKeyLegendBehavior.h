@@ -23,6 +23,10 @@ class vtkSMProxy;
  * yet (a new MIDIKey colouring, or other notes after Apply: another scale or octave count), so
  * a user's own colour edits, and the colours of a loaded state file, stay.
  *
+ * A MIDI Field's output shown in a render view for the first time (Apply, Show in the Python
+ * shell; not a state file or undo) is coloured by MIDIKey, so it opens with the legend (the
+ * XML makes it a Slice of a 3-D image).
+ *
  * Started by the plugin (paraview_plugin_add_auto_start in Plugin/CMakeLists.txt).
  */
 class pqSonicKeyLegendBehavior : public QObject
@@ -55,6 +59,9 @@ private:
   // lookup table (and its range) afterwards, within one call.
   void schedule(pqDataRepresentation* representation);
   static void apply(pqDataRepresentation* representation);
+  /// Colours a MIDI Field's representation in a render view by MIDIKey (once, when it is
+  /// first shown).
+  static void colorByKey(pqDataRepresentation* representation);
 };
 
 #endif

@@ -323,3 +323,8 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/alsoft-unlit.conf"
   "[general]\ndrivers=wave\n[wave]\nfile=${_sonicvolume_gui_test_dir}/DockPianoUnlitAfterPlay.wav\n")
 sonicvolume_add_gui_check_test(DockPianoUnlitAfterPlay
   ENVIRONMENT "ALSOFT_CONF=${CMAKE_CURRENT_BINARY_DIR}/alsoft-unlit.conf")
+
+# MIDI Field opens showing its notes (issue 27): a Slice of the 3-D Wavelet coloured by
+# MIDIKey, the colour menu without the MIDI_* record arrays (pqchecks), the note legend in the
+# baseline. Same threshold reasoning as above.
+sonicvolume_add_gui_test(MIDIFieldOpensColoured 10)

@@ -139,3 +139,11 @@ add_test(NAME Python.Timbre
   COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_timbre.py"
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/timbre_output")
 set_tests_properties(Python.Timbre PROPERTIES TIMEOUT 120)
+
+# Issue 27: how outputs are shown by default, through the proxies the GUI's Apply uses (MIDI
+# Field as a Slice, its MIDI_* arrays out of the colour menu). Under Xvfb: it makes views.
+add_test(NAME Python.DisplayDefaults
+  COMMAND "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}"
+          "${PVPYTHON_EXECUTABLE}" --no-mpi --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_display_defaults.py"
+          "${SONICVOLUME_PLUGIN_FILE}")
+set_tests_properties(Python.DisplayDefaults PROPERTIES TIMEOUT 120)

@@ -72,6 +72,10 @@
       <OutputPort name="Note Lines" index="1"/>
       <Hints>
         <ShowInMenu category="Sonification"/>
+        <!-- An image and its note lines: a render view, even when the audio's line chart is
+             the active view (which would take the image and show nothing useful). -->
+        <View type="RenderView" port="0"/>
+        <View type="RenderView" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

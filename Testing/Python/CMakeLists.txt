@@ -141,7 +141,8 @@ add_test(NAME Python.Timbre
 set_tests_properties(Python.Timbre PROPERTIES TIMEOUT 120)
 
 # Issue 27: how outputs are shown by default, through the proxies the GUI's Apply uses (MIDI
-# Field as a Slice, its MIDI_* arrays out of the colour menu). Under Xvfb: it makes views.
+# Field as a Slice, its MIDI_* arrays out of the colour menu, a Spectrogram from a line chart in
+# a render view). Under Xvfb: it makes views.
 add_test(NAME Python.DisplayDefaults
   COMMAND "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}"
           "${PVPYTHON_EXECUTABLE}" --no-mpi --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_display_defaults.py"

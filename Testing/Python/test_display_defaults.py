@@ -1,7 +1,8 @@
 """How SonicVolume outputs are shown by default, through the proxies the GUI's Apply uses
 (issue 27): a MIDI Field of a 3-D image opens as a Slice (the XML's RepresentationType hint),
 its MIDI_* record arrays are hidden from the colour menu (the representation's ColorArrayName
-domain) but still in the data.
+domain) but still in the data, and a Spectrogram applied while a line chart is the active view
+goes to a render view (the controller's ShowInPreferredView, what pqApplyBehavior calls).
 
     pvpython --dr test_display_defaults.py PLUGIN.so   (under an X server: it makes views)
 """
@@ -44,6 +45,18 @@ points.UpdatePipeline()
 surface = Show(points, view)
 check(surface.Representation == "Surface", "unstructured MIDI Field opens as %r" % surface.Representation)
 check(surface.ColorArrayName[1] == "MIDIKey", "unstructured MIDI Field coloured by %r" % (surface.ColorArrayName,))
+
+# The Spectrogram: preferred view RenderView even from a line chart.
+ray = RaySonification(Input=wavelet, Scalars=["POINTS", "RTData"])
+ray.UpdatePipeline()
+chart = CreateView("XYChartView")
+Show(OutputPort(ray, 0), chart)
+spectrogram = Spectrogram(Input=OutputPort(ray, 0))
+spectrogram.UpdatePipeline()
+controller = servermanager.ParaViewPipelineController()
+shown_in = controller.ShowInPreferredView(spectrogram.SMProxy, 0, chart.SMProxy)
+check(shown_in is not None and shown_in.GetXMLName() == "RenderView",
+      "Spectrogram from a line chart shown in %s" % (shown_in.GetXMLName() if shown_in else None))
 
 if failures:
     sys.exit("%d failure(s)" % len(failures))

@@ -225,6 +225,63 @@ void WriteMatchRecords(const PatternScanResults& results, std::size_t patternLen
   segments->GetCellData()->AddArray(segmentRays);
 }
 
+void WriteMatchedVoxels(const PatternScanResults& results, const double pad[3],
+  const double bounds[6], vtkPolyData* boxes)
+{
+  const vtkIdType count = static_cast<vtkIdType>(results.found.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(8 * count);
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(6 * count + 1);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(24 * count);
+  vtkNew<vtkIntArray> ids;
+  ids->SetName("MatchId");
+  ids->SetNumberOfTuples(6 * count);
+  double* xyz = static_cast<vtkDoubleArray*>(points->GetData())->GetPointer(0);
+  vtkIdType* off = offsets->GetPointer(0);
+  vtkIdType* conn = connectivity->GetPointer(0);
+  // The corners of a box, bit c of corner k choosing the high end of axis c, and its six faces
+  // (outward: counter-clockwise seen from outside).
+  static const int faces[6][4] = { { 0, 4, 6, 2 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 },
+    { 2, 6, 7, 3 }, { 0, 2, 3, 1 }, { 4, 5, 7, 6 } };
+  off[6 * count] = 24 * count;
+  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType n = begin; n < end; ++n)
+    {
+      const FoundMatch& f = results.found[static_cast<std::size_t>(n)];
+      double lo[3], hi[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::max(std::min(f.start[c], f.end[c]) - pad[c], bounds[2 * c]);
+        hi[c] = std::min(std::max(f.start[c], f.end[c]) + pad[c], bounds[2 * c + 1]);
+      }
+      for (int k = 0; k < 8; ++k)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          xyz[3 * (8 * n + k) + c] = (k >> c) & 1 ? hi[c] : lo[c];
+        }
+      }
+      for (int q = 0; q < 6; ++q)
+      {
+        off[6 * n + q] = 24 * n + 4 * q;
+        for (int v = 0; v < 4; ++v)
+        {
+          conn[24 * n + 4 * q + v] = 8 * n + faces[q][v];
+        }
+        ids->SetValue(6 * n + q, static_cast<int>(n) + 1);
+      }
+    }
+  });
+  vtkNew<vtkCellArray> quads;
+  quads->SetData(offsets, connectivity);
+  boxes->SetPoints(points);
+  boxes->SetPolys(quads);
+  boxes->GetCellData()->AddArray(ids);
+}
+
 void WritePatternRecord(const std::vector<int>& pattern, vtkIdType matches, vtkFieldData* fieldData)
 {
   vtkNew<vtkIntArray> patternArray;

@@ -47,6 +47,14 @@ vtkSmartPointer<vtkDataArray> WritePatternMatch(const PatternScanResults& result
 void WriteMatchRecords(const PatternScanResults& results, std::size_t patternLength,
   bool runLengths, vtkTable* table, vtkPolyData* segments);
 
+/// The matched voxels for showing the matches: per match one box (six quads, cell data MatchId)
+/// from its Start - pad to its End + pad on each axis, clipped to `bounds`. With pad the grid
+/// spacing, for a scan along X, Y or Z of image data, the box is the union of the cells that
+/// touch the match's samples (what a threshold of PatternMatch > 0 keeps), made in time linear
+/// in the matches instead of the cells of the whole field.
+void WriteMatchedVoxels(const PatternScanResults& results, const double pad[3],
+  const double bounds[6], vtkPolyData* boxes);
+
 /// NotePattern_Keys and NotePattern_NumberOfMatches.
 void WritePatternRecord(const std::vector<int>& pattern, vtkIdType matches, vtkFieldData* fieldData);
 

@@ -17,6 +17,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIDIMapping.h"
@@ -235,12 +236,25 @@ sonicvolume::adapter::QueryScanSettings ScanSettingsOf(vtkNotePatternQuery* self
   return scan;
 }
 
+// How far the matched voxels (output 3) reach past a match's segment: on image data the cells
+// touching a matched point reach one spacing past it (a matched cell, half a spacing past its
+// centre); elsewhere one Step Size. Clipped to the data's bounds.
+void MatchedVoxelExtent(vtkDataSet* input, bool cells, double stepSize, double pad[3], double bounds[6])
+{
+  input->GetBounds(bounds);
+  auto* image = vtkImageData::SafeDownCast(input);
+  for (int c = 0; c < 3; ++c)
+  {
+    pad[c] = image ? (cells ? 0.5 : 1.0) * std::fabs(image->GetSpacing()[c]) : stepSize;
+  }
+}
+
 } // namespace
 
 vtkNotePatternQuery::vtkNotePatternQuery()
   : Mapping(new sonicvolume::adapter::MappingHolder)
 {
-  this->SetNumberOfOutputPorts(3);
+  this->SetNumberOfOutputPorts(4);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
@@ -291,7 +305,7 @@ int vtkNotePatternQuery::FillOutputPortInformation(int port, vtkInformation* inf
 int vtkNotePatternQuery::RequestDataObject(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // Output 0 has the input's type; outputs 1 and 2 (table, polydata) are made by the
+  // Output 0 has the input's type; outputs 1 to 3 (table, polydata) are made by the
   // executive from their port information.
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   if (!input)
@@ -325,12 +339,13 @@ int vtkNotePatternQuery::RequestData(
   vtkDataSet* output = vtkDataSet::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   vtkPolyData* segments = vtkPolyData::GetData(outputVector, 2);
+  vtkPolyData* voxels = vtkPolyData::GetData(outputVector, 3);
   this->NumberOfMatches = 0;
   this->NumberOfRays = 0;
   this->MaximumRunsPerRay = 0;
   this->PatternKeys.clear();
   this->PatternNotes.clear();
-  if (!input || !output || !table || !segments)
+  if (!input || !output || !table || !segments || !voxels)
   {
     vtkErrorMacro("Note Pattern Query needs a vtkDataSet input.");
     return 0;
@@ -461,6 +476,10 @@ int vtkNotePatternQuery::RequestData(
   sonicvolume::adapter::WriteMatchRecords(
     writesRecords ? results : sonicvolume::PatternScanResults(), pattern.keys.size(),
     pattern.recordRunLengths, table, segments);
+  double pad[3], bounds[6];
+  MatchedVoxelExtent(input, cells, this->StepSize, pad, bounds);
+  sonicvolume::adapter::WriteMatchedVoxels(
+    writesRecords ? results : sonicvolume::PatternScanResults(), pad, bounds, voxels);
   this->NumberOfMatches = static_cast<vtkIdType>(results.found.size());
   vtkDataSetAttributes* attributes = cells
     ? static_cast<vtkDataSetAttributes*>(output->GetCellData())

@@ -70,6 +70,11 @@
  *     RunLengths (the matched runs' lengths in samples, "3 12 3").
  *  2  the matched segments, vtkPolyData: one line from Start to End per match, cell data
  *     MatchId and RayIndex.
+ *  3  the matched voxels, vtkPolyData: one box per match from Start to End grown by one grid
+ *     spacing (half a spacing for cell data; one Step Size on other datasets), clipped to the
+ *     data's bounds, cell data MatchId. For an X, Y or Z scan of image data that is the union
+ *     of the cells touching the match's samples (what a threshold of PatternMatch keeps), made
+ *     from the matches alone (the Sonification dock shows it: a threshold reads every cell).
  * Match ids follow the rays in order (ray index: the first of the two other axes runs
  * fastest), then the position along the ray.
  *
@@ -84,7 +89,7 @@
  * matches; every rank gets the matches back (SonicQueryParallel.h
  * says why runs are exchanged rather than pieces requested along the scan). So a pattern that
  * straddles piece borders is found, and the matches, ids, counts and PatternMatch are those of
- * a serial run, for any piece layout and scan direction; outputs 1 and 2 are made on rank 0
+ * a serial run, for any piece layout and scan direction; outputs 1 to 3 are made on rank 0
  * (the other ranks' are empty), each rank marks its own piece. Caveats: on other datasets the
  * automatic step counts points a piece shares with another once only when vtkGhostType marks
  * them as duplicates, and a sample on a border may highlight another copy of a shared point

@@ -47,6 +47,7 @@
 #include <QSpinBox>
 
 #include <algorithm>
+#include <string>
 
 #if SONICVOLUME_HAVE_RTMIDI
 #include <RtMidi.h>
@@ -62,6 +63,9 @@ struct pqNoteQueryPanel::MidiIn
 
 namespace
 {
+// The query's output of matched voxels (vtkNotePatternQuery: one box per match).
+constexpr int MatchedVoxelsPort = 3;
+
 bool IsQuery(pqPipelineSource* s)
 {
   return s && QString(s->getProxy()->GetXMLName()) == "NotePatternQuery";
@@ -187,7 +191,7 @@ pqNoteQueryPanel::pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* 
     }
   });
   QObject::connect(model, &pqServerManagerModel::sourceRemoved, this, [this](pqPipelineSource* s) {
-    if (s && (s == this->Query || s == this->Highlight))
+    if (s && s == this->Query)
     {
       this->forgetMatches();
     }
@@ -287,7 +291,7 @@ pqPipelineSource* pqNoteQueryPanel::fieldSource() const
   pqPipelineSource* source = pqActiveObjects::instance().activeSource();
   // A ray, a query or the query's highlight is not a field: use what it reads.
   while (source &&
-    (IsQuery(source) || source == this->Highlight ||
+    (IsQuery(source) ||
       QString(source->getProxy()->GetXMLName()) == "RaySonification"))
   {
     auto* filter = qobject_cast<pqPipelineFilter*>(source);
@@ -379,7 +383,6 @@ void pqNoteQueryPanel::run()
     if (!existing || existing->getInput(0) != field)
     {
       this->Query = builder->createFilter("filters", "NotePatternQuery", field);
-      this->Highlight = nullptr;
       if (!this->Query)
       {
         Q_EMIT this->status(tr("Could not create a Note Pattern Query (is the plugin loaded?)."));
@@ -411,72 +414,64 @@ void pqNoteQueryPanel::showMatches(pqPipelineSource* field)
   {
     return;
   }
-  vtkSMProxy* proxy = this->Query->getProxy();
-  if (!this->Highlight)
-  {
-    // The matched voxels: cells touching a point with PatternMatch >= 1 (a match along a
-    // grid line marks a line of points, which no cell has all eight of).
-    this->Highlight = pqApplicationCore::instance()->getObjectBuilder()->createFilter(
-      "filters", "Threshold", this->Query, 0);
-    if (!this->Highlight)
-    {
-      return;
-    }
-    this->Highlight->rename(tr("Pattern Matches"));
-    vtkSMProxy* threshold = this->Highlight->getProxy();
-    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", threshold);
-    vtkSMPropertyHelper(threshold, "SelectInputScalars").Set(4, "PatternMatch");
-    vtkSMPropertyHelper(threshold, "SelectInputScalars").Set(3, "POINTS");
-    vtkSMPropertyHelper(threshold, "ThresholdMethod").Set(2); // Above Upper Threshold
-    vtkSMPropertyHelper(threshold, "UpperThreshold").Set(0.5);
-    vtkSMPropertyHelper(threshold, "AllScalars").Set(0);
-    threshold->UpdateVTKObjects();
-  }
-  this->Highlight->updatePipeline();
-  this->Highlight->setModifiedState(pqProxy::UNMODIFIED);
-
+  auto* query = vtkSMSourceProxy::SafeDownCast(this->Query->getProxy());
   vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
   vtkSMViewProxy* viewProxy = view->getViewProxy();
   controller->Hide(vtkSMSourceProxy::SafeDownCast(field->getProxy()), 0, viewProxy);
-  // The field as a translucent slice coloured by the searched array, for context.
-  if (vtkSMProxy* slice = controller->Show(vtkSMSourceProxy::SafeDownCast(proxy), 0, viewProxy))
+  // The field as a translucent slice coloured by the searched array, for context; by MIDIKey
+  // with the note legend (the field's own, hidden with it, was that legend).
+  if (vtkSMProxy* slice = controller->Show(query, 0, viewProxy))
   {
     vtkSMPropertyHelper(slice, "Representation").Set("Slice");
     vtkSMPropertyHelper(slice, "Opacity").Set(0.35);
-    const int association = vtkSMPropertyHelper(proxy, "SelectInputScalars").GetAsInt(3);
-    pqSonicParaViewCompat::SetScalarColoring(
-      slice, vtkSMPropertyHelper(proxy, "SelectInputScalars").GetAsString(4), association);
+    const int association = vtkSMPropertyHelper(query, "SelectInputScalars").GetAsInt(3);
+    const char* searched = vtkSMPropertyHelper(query, "SelectInputScalars").GetAsString(4);
+    pqSonicParaViewCompat::SetScalarColoring(slice, searched, association);
     slice->UpdateVTKObjects();
+    if (searched && std::string(searched) == "MIDIKey")
+    {
+      pqSonicParaViewCompat::SetScalarBarVisibility(slice, viewProxy, true);
+    }
   }
-  // The matches, solid magenta as in the paper's Fig. 5.
-  if (vtkSMProxy* matches =
-        controller->Show(vtkSMSourceProxy::SafeDownCast(this->Highlight->getProxy()), 0, viewProxy))
+  // The matched voxels (the query's output 3, a box per match: a threshold of PatternMatch
+  // gives the same cells but reads every cell of the field, 11 s on 256^3), solid magenta as
+  // in the paper's Fig. 5.
+  if (vtkSMProxy* matches = controller->Show(query, MatchedVoxelsPort, viewProxy))
   {
     vtkSMPropertyHelper(matches, "Representation").Set("Surface");
     pqSonicParaViewCompat::SetScalarColoring(matches, nullptr, vtkDataObject::POINT);
     const double magenta[3] = { 1.0, 0.0, 1.0 };
     vtkSMPropertyHelper(matches, "DiffuseColor").Set(magenta, 3);
     vtkSMPropertyHelper(matches, "AmbientColor").Set(magenta, 3);
+    vtkSMPropertyHelper(matches, "Opacity").Set(1.0);
     matches->UpdateVTKObjects();
   }
   view->resetDisplay();
   view->render();
 }
 
+vtkSMProxy* pqNoteQueryPanel::matchesRepresentation(pqView* view) const
+{
+  return view && this->Query
+    ? view->getViewProxy()->FindRepresentation(
+        vtkSMSourceProxy::SafeDownCast(this->Query->getProxy()), MatchedVoxelsPort)
+    : nullptr;
+}
+
 void pqNoteQueryPanel::hideMatches()
 {
-  if (!this->Highlight)
+  if (!this->Query)
   {
     return;
   }
   vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
-  auto* highlight = vtkSMSourceProxy::SafeDownCast(this->Highlight->getProxy());
   for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
   {
-    if (view->getViewProxy()->FindRepresentation(highlight, 0))
+    if (this->matchesRepresentation(view))
     {
       const pqScopedUndoExclude noUndo; // the result of a failed run, not a user's edit
-      controller->Hide(highlight, 0, view->getViewProxy());
+      controller->Hide(vtkSMSourceProxy::SafeDownCast(this->Query->getProxy()), MatchedVoxelsPort,
+        view->getViewProxy());
       view->render();
     }
   }
@@ -485,9 +480,7 @@ void pqNoteQueryPanel::hideMatches()
 void pqNoteQueryPanel::setMatchesOpacity(double opacity)
 {
   pqView* view = pqActiveObjects::instance().activeView();
-  vtkSMProxy* repr = view && this->Highlight
-    ? view->getViewProxy()->FindRepresentation(vtkSMSourceProxy::SafeDownCast(this->Highlight->getProxy()), 0)
-    : nullptr;
+  vtkSMProxy* repr = this->matchesRepresentation(view);
   if (repr && vtkSMPropertyHelper(repr, "Opacity").GetAsDouble() != opacity)
   {
     const pqScopedUndoExclude noUndo; // the dock's own highlight, following the selection
@@ -514,10 +507,7 @@ int pqNoteQueryPanel::markedMatch() const
 
 bool pqNoteQueryPanel::matchesInView() const
 {
-  pqView* view = pqActiveObjects::instance().activeView();
-  vtkSMProxy* repr = view && this->Highlight
-    ? view->getViewProxy()->FindRepresentation(vtkSMSourceProxy::SafeDownCast(this->Highlight->getProxy()), 0)
-    : nullptr;
+  vtkSMProxy* repr = this->matchesRepresentation(pqActiveObjects::instance().activeView());
   return repr && vtkSMPropertyHelper(repr, "Visibility").GetAsInt() != 0;
 }
 
@@ -586,7 +576,6 @@ void pqNoteQueryPanel::clear()
 {
   this->forgetMatches();
   this->Query = nullptr;
-  this->Highlight = nullptr;
   this->PatternFile.clear();
   this->Ui->PatternText->clear();
   this->ValidateTimer.stop();

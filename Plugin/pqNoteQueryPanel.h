@@ -25,7 +25,7 @@ class pqNoteQueryPanel;
 class pqNoteQueryPanel : public QGroupBox
 {
   Q_OBJECT
-  /// Whether the query's matched voxels (Pattern Matches) are visible in the active view, read
+  /// Whether the query's matched voxels (its output 3) are visible in the active view, read
   /// from the view's representation. For the GUI tests (QtTesting checks).
   Q_PROPERTY(bool matchesInView READ matchesInView)
   /// The row of the match outlined in the view (-1: none), read from the view's renderer.
@@ -78,9 +78,11 @@ private:
   /// Note Pattern Query proxy that is not part of the pipeline.
   QString patternError();
   void setPatternProperties(class vtkSMProxy* proxy);
-  /// Shows the matched voxels (a threshold of PatternMatch) over the field as a translucent
-  /// slice, in place of the field.
+  /// Shows the matched voxels (the query's output 3) over the field as a translucent slice,
+  /// in place of the field.
   void showMatches(pqPipelineSource* field);
+  /// The matched voxels' representation in `view` (nullptr: none).
+  class vtkSMProxy* matchesRepresentation(class pqView* view) const;
   /// Hides the matched voxels in the views (a failed run: they are of another pattern).
   void hideMatches();
   /// The matched voxels' opacity in the active view (translucent while one match is marked).
@@ -97,7 +99,6 @@ private:
   QTimer ValidateTimer;
   QString PatternFile;
   QPointer<pqPipelineSource> Query;
-  QPointer<pqPipelineSource> Highlight;
   /// True while the list holds the matches of Query's output (false after a failed run).
   bool Listed = false;
   bool Running = false;

@@ -11,6 +11,7 @@ target_link_libraries(SonicVolumeFilterTests PRIVATE
   VTK::CommonDataModel
   VTK::CommonExecutionModel
   VTK::CommonMath
+  VTK::FiltersCore
   VTK::FiltersGeneral
   VTK::ImagingCore
   GTest::gtest_main)

@@ -30,6 +30,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkThreshold.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
@@ -161,6 +162,7 @@ struct Query
   vtkDataSet* Output() { return vtkDataSet::SafeDownCast(this->Filter->GetOutputDataObject(0)); }
   vtkTable* Table() { return vtkTable::SafeDownCast(this->Filter->GetOutputDataObject(1)); }
   vtkPolyData* Segments() { return vtkPolyData::SafeDownCast(this->Filter->GetOutputDataObject(2)); }
+  vtkPolyData* Voxels() { return vtkPolyData::SafeDownCast(this->Filter->GetOutputDataObject(3)); }
   std::vector<int> Marks(bool cells = false)
   {
     vtkDataSetAttributes* a = cells ? static_cast<vtkDataSetAttributes*>(this->Output()->GetCellData())
@@ -586,6 +588,61 @@ TEST(NotePatternQuery, ProbeLinesThroughAnUnstructuredGridAgreeWithTheImage)
   automatic.Run(grid, "MIDIKey");
   ASSERT_EQ(automatic.Matches(), 1);
   EXPECT_TRUE(MarksAre(automatic.Marks(), WithId(a, 1)));
+}
+
+// Output 3, the matched voxels the dock shows, against what it replaces: a threshold of
+// PatternMatch > 0 (any point of a cell, for point data). For one match the box must have the
+// threshold's bounds exactly (both are sums of the same grid coordinates), along every axis,
+// for point and cell data, with the plant in the middle and against the data's edge (the box
+// is clipped where the cells end), and be one box: six quads.
+TEST(NotePatternQuery, MatchedVoxelsAreWhatAThresholdOfPatternMatchKeeps)
+{
+  const std::vector<int> seq = { 60, 64, 64, 67 };
+  for (bool cells : { false, true })
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (bool edge : { false, true })
+      {
+        Grid g(9, 8, 7);
+        int at[3] = { 3, 2, 2 };
+        at[axis] = 1;
+        if (edge)
+        {
+          at[(axis + 1) % 3] = 0; // against the low side of another axis
+        }
+        g.PlantAlong(axis, at[0], at[1], at[2], seq);
+        auto image = MakeImage(g, cells, Spacing);
+        Query q;
+        q.Filter->SetScanDirection(axis);
+        q.Run(image, "f", cells);
+        ASSERT_TRUE(q.Log->Errors.empty()) << q.Log->All();
+        ASSERT_EQ(q.Matches(), 1);
+        vtkNew<vtkThreshold> threshold;
+        threshold->SetInputData(q.Output());
+        threshold->SetInputArrayToProcess(0, 0, 0,
+          cells ? vtkDataObject::FIELD_ASSOCIATION_CELLS : vtkDataObject::FIELD_ASSOCIATION_POINTS,
+          "PatternMatch");
+        threshold->SetThresholdFunction(vtkThreshold::THRESHOLD_UPPER);
+        threshold->SetUpperThreshold(0.5);
+        threshold->SetAllScalars(false);
+        threshold->Update();
+        ASSERT_GT(threshold->GetOutput()->GetNumberOfCells(), 0);
+        double want[6], got[6];
+        threshold->GetOutput()->GetBounds(want);
+        vtkPolyData* voxels = q.Voxels();
+        ASSERT_NE(voxels, nullptr);
+        EXPECT_EQ(voxels->GetNumberOfPolys(), 6);
+        EXPECT_EQ(vtkIntArray::SafeDownCast(voxels->GetCellData()->GetArray("MatchId"))->GetValue(5), 1);
+        voxels->GetBounds(got);
+        for (int c = 0; c < 6; ++c)
+        {
+          EXPECT_NEAR(got[c], want[c], 1e-12)
+            << (cells ? "cells" : "points") << " axis " << axis << (edge ? " edge" : "") << " bound " << c;
+        }
+      }
+    }
+  }
 }
 
 TEST(NotePatternQuery, CellDataAlongZ)

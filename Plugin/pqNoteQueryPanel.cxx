@@ -443,7 +443,6 @@ void pqNoteQueryPanel::showMatches(pqPipelineSource* field)
     const double magenta[3] = { 1.0, 0.0, 1.0 };
     vtkSMPropertyHelper(matches, "DiffuseColor").Set(magenta, 3);
     vtkSMPropertyHelper(matches, "AmbientColor").Set(magenta, 3);
-    vtkSMPropertyHelper(matches, "Opacity").Set(1.0);
     matches->UpdateVTKObjects();
   }
   view->resetDisplay();
@@ -477,14 +476,15 @@ void pqNoteQueryPanel::hideMatches()
   }
 }
 
-void pqNoteQueryPanel::setMatchesOpacity(double opacity)
+void pqNoteQueryPanel::setMatchesOutlined(bool outlined)
 {
   pqView* view = pqActiveObjects::instance().activeView();
   vtkSMProxy* repr = this->matchesRepresentation(view);
-  if (repr && vtkSMPropertyHelper(repr, "Opacity").GetAsDouble() != opacity)
+  const char* representation = outlined ? "Wireframe" : "Surface";
+  if (repr && std::string(vtkSMPropertyHelper(repr, "Representation").GetAsString()) != representation)
   {
     const pqScopedUndoExclude noUndo; // the dock's own highlight, following the selection
-    vtkSMPropertyHelper(repr, "Opacity").Set(opacity);
+    vtkSMPropertyHelper(repr, "Representation").Set(representation);
     repr->UpdateVTKObjects();
     view->render();
   }
@@ -495,7 +495,7 @@ void pqNoteQueryPanel::unmarkMatch()
   if (this->Marker->isShown())
   {
     this->Marker->hide();
-    this->setMatchesOpacity(1.0);
+    this->setMatchesOutlined(false);
   }
 }
 
@@ -659,7 +659,9 @@ void pqNoteQueryPanel::onMatchSelected()
     // framed with its surroundings: the view spans at least half of the field, so the
     // neighbouring matches and the field slice stay in sight.
     this->Marker->show(view, a, b, pad);
-    this->setMatchesOpacity(0.15); // the other matches translucent: the box shows inside them
+    // The other matches as outlines (not translucent: depth peeling thousands of boxes costs
+    // seconds a frame in software rendering), so the box shows among them.
+    this->setMatchesOutlined(true);
     double frame[6];
     pqSonificationMatchMarker::contextBounds(a, b, data, frame);
     const pqScopedUndoExclude noUndo; // a camera move: Camera Undo's, not an undo step

@@ -85,9 +85,9 @@ private:
   class vtkSMProxy* matchesRepresentation(class pqView* view) const;
   /// Hides the matched voxels in the views (a failed run: they are of another pattern).
   void hideMatches();
-  /// The matched voxels' opacity in the active view (translucent while one match is marked).
-  void setMatchesOpacity(double opacity);
-  /// Removes the chosen match's mark and makes the matches opaque again.
+  /// The matched voxels in the active view as outlines (while one match is marked) or solid.
+  void setMatchesOutlined(bool outlined);
+  /// Removes the chosen match's mark and shows the matches solid again.
   void unmarkMatch();
   void listMatches();
   /// True when the dock's pattern fields are what the query in the pipeline searched.

@@ -1,6 +1,6 @@
 // The note-pattern match chosen in the dock's list, marked in the render view: its voxels as
 // one opaque yellow box with dark edges, unlike the magenta of the other matches (which the
-// query panel makes translucent meanwhile, so the box shows inside them). A client-side
+// query panel shows as outlines meanwhile, so the box shows among them). A client-side
 // actor, like the playback cursor: it is a selection, not part of the pipeline, so no state
 // file or undo step holds it.
 #ifndef pqSonificationMatchMarker_h

@@ -2,9 +2,9 @@
 <!-- GUI test: choosing a match in the dock's list marks it and frames it with its
      surroundings. Data/planted.vti (C5 E5 G5 planted along y in the columns x = 5 and 6), the
      query "C5 E5 G5", then the second match of the list: it must be marked (markedMatch reads
-     the view's renderer), the other matches made translucent, and the camera must frame at
+     the view's renderer), the other matches drawn as outlines, and the camera must frame at
      least half of the field around it. The baseline shows the yellow box of the chosen
-     column inside the translucent magenta of the other, over the field slice; the old dock
+     column (it covers most of the other, adjacent one) over the field slice; the old dock
      zoomed onto the match until the view was solid magenta. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/MainControlsToolbar/actionOpenData" command="activate" arguments="" />

@@ -451,6 +451,20 @@ vtkSMProxy* pqSonificationDock::keyLookupTable(pqPipelineSource* ray)
 
 void pqSonificationDock::refreshLegend()
 {
+  // Coalesced: a New Ray, an Apply or a selection asks several times in one turn of the event
+  // loop (each asks the server for the ray's thresholds).
+  if (!this->LegendQueued)
+  {
+    this->LegendQueued = true;
+    QMetaObject::invokeMethod(this, [this]() {
+      this->LegendQueued = false;
+      this->refreshLegendNow();
+    }, Qt::QueuedConnection);
+  }
+}
+
+void pqSonificationDock::refreshLegendNow()
+{
   QVector<pqPianoKeyboardWidget::Key> keys;
   pqPipelineSource* ray = this->selectedRay();
   vtkSMProxy* lut = keyLookupTable(ray);
@@ -502,14 +516,7 @@ void pqSonificationDock::refreshLegend()
 
 void pqSonificationDock::onLookupTableModified()
 {
-  if (!this->LegendQueued)
-  {
-    this->LegendQueued = true; // coalesced: a new legend sets several properties
-    QMetaObject::invokeMethod(this, [this]() {
-      this->LegendQueued = false;
-      this->refreshLegend();
-    }, Qt::QueuedConnection);
-  }
+  this->refreshLegend(); // coalesced: a new legend sets several properties
 }
 
 void pqSonificationDock::onPianoKey(int midi)

@@ -67,6 +67,7 @@ protected Q_SLOTS:
   void onRaySelectionChanged();
   void onRayItemChanged(QListWidgetItem* item);
   void onParallelSettingsChanged();
+  /// Refreshes the piano legend once the current event is done (coalesced).
   void refreshLegend();
   void onPianoKey(int midi);
   /// The MIDIKey lookup table changed (the legend set, a user's edit): recolour the piano.
@@ -91,6 +92,7 @@ private:
   void showRayStatus(const QString& text);
   /// The session's MIDIKey lookup table (nullptr without a ray).
   static vtkSMProxy* keyLookupTable(pqPipelineSource* ray);
+  void refreshLegendNow();
 
   std::unique_ptr<Ui::pqSonificationDock> Ui;
   pqSonificationRayActions* Actions = nullptr;

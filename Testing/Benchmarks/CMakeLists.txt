@@ -7,3 +7,7 @@ include(VortexBenchmarks.cmake)
 include(ChordBenchmarks.cmake)
 include(VoiceBenchmarks.cmake)
 include(TimbreBenchmarks.cmake)
+if (SONICVOLUME_BUILD_GUI)
+  # What a user waits for in the GUI (bench_gui_latency.py): the probe it preloads.
+  add_subdirectory(GUILatency)
+endif ()

@@ -324,10 +324,21 @@ std::vector<ModePairing> CompareModes(const std::vector<Mode>& a, const std::vec
 
 std::string SummaryText(const ProbeSummary& s)
 {
-  char buffer[256];
+  char buffer[320];
   const char* format = s.maxAbsCents < 10.0 ? "%.3f" : "%.1f";
   char cents[32];
   std::snprintf(cents, sizeof(cents), format, s.maxAbsCents);
+  if (s.maxAbsCents >= AsymmetricCents)
+  {
+    // Past a quarter tone the two rays are heard as different notes, not a mistuned unison:
+    // "symmetric within 1196 cents" would say the opposite of what is heard.
+    std::snprintf(buffer, sizeof(buffer),
+      "not symmetric: the rays differ by up to %s cents (%.1f semitones; rms %.3g cents, beats "
+      "up to %.3g Hz, onsets within %.3g ms, %d paired notes%s)",
+      cents, s.maxAbsCents / 100.0, s.rmsCents, s.maxBeat, 1e3 * s.maxAbsOnsetShift, s.paired,
+      s.sameKeys ? ", same keys" : ", the note sequences differ");
+    return buffer;
+  }
   if (s.sameKeys)
   {
     std::snprintf(buffer, sizeof(buffer),

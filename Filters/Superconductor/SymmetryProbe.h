@@ -74,8 +74,13 @@ struct ProbeSummary
 std::vector<ModePairing> CompareModes(const std::vector<Mode>& a, const std::vector<Mode>& b,
   ProbeSummary& summary, bool byIndex = false);
 
+/// From how many cents apart two sounding notes are no mistuned unison: half a semitone (a
+/// quarter tone), where the nearest note of the equal-tempered scale changes.
+constexpr double AsymmetricCents = 50.0;
+
 /// The summary sentence, e.g. "symmetric within 0.42 cents (rms 0.2 cents, beats up to
-/// 0.11 Hz, onsets within 0.3 ms, same 9 notes)".
+/// 0.11 Hz, onsets within 0.3 ms, same 9 notes)"; from AsymmetricCents on "not symmetric: the
+/// rays differ by up to 1196.0 cents (12.0 semitones; ...)".
 std::string SummaryText(const ProbeSummary& summary);
 
 } // namespace sonicvolume

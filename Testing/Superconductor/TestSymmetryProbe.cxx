@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace sonicvolume;
 
@@ -91,6 +92,22 @@ TEST(CompareModes, PairsBySequenceOrByKeyAndOnset)
   EXPECT_NEAR(s.maxAbsOnsetShift, 0.004, 1e-12);
   EXPECT_NEAR(s.rmsCents, std::sqrt(9.0 / 3.0), 1e-9);
   EXPECT_NE(s.text.find("symmetric within 3.000 cents"), std::string::npos) << s.text;
+  // Up to a quarter tone a mistuned unison; from 50 cents on the rays are heard as different
+  // notes and the summary says so (an octave apart read "symmetric within 1200.0 cents").
+  for (const double apart : { 49.9, 50.0, 1196.0 })
+  {
+    std::vector<Mode> far = a;
+    far[2].frequency *= std::exp2(apart / 1200.0);
+    CompareModes(a, far, s);
+    const bool symmetric = s.text.rfind("symmetric within", 0) == 0;
+    EXPECT_EQ(symmetric, apart < AsymmetricCents) << apart << " cents: " << s.text;
+    if (!symmetric)
+    {
+      char want[64];
+      std::snprintf(want, sizeof(want), "not symmetric: the rays differ by up to %.1f cents", apart);
+      EXPECT_EQ(s.text.rfind(want, 0), 0u) << s.text;
+    }
+  }
   // B misses the middle note: pairing by key and onset leaves it unpaired.
   std::vector<Mode> c = { a[0], a[2] };
   p = CompareModes(a, c, s);

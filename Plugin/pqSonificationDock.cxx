@@ -39,6 +39,8 @@
 #include <QScrollBar>
 #include <QSlider>
 #include <QToolButton>
+#include <QPointer>
+#include <QTimer>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -226,14 +228,34 @@ void pqSonificationDock::hostPanels()
     }
     static_cast<QVBoxLayout*>(host.second->layout())->insertWidget(0, host.first);
   }
+  // The transport's messages (no audio device, the mode stepped to) right under the Play and
+  // stepping rows, where the user acted: at the section's foot they were below the visible
+  // part of the dock at the default window size.
+  static_cast<QVBoxLayout*>(this->TransportPanel->layout())->insertWidget(2, this->Ui->TransportStatus);
   QObject::connect(this->TransportPanel, &pqTransportPanel::status, this,
-    [this](const QString& text) { SetStatus(this->Ui->TransportStatus, text); });
+    [this](const QString& text) { this->showStatusInView(this->Ui->TransportStatus, text); });
   QObject::connect(this->TimeAlarms, &pqTimeAlarmPanel::status, this,
     [this](const QString& text) { SetStatus(this->Ui->TimeStatus, text); });
   QObject::connect(this->Query, &pqNoteQueryPanel::status, this,
-    [this](const QString& text) { SetStatus(this->Ui->QueryStatus, text); });
+    [this](const QString& text) { this->showStatusInView(this->Ui->QueryStatus, text); });
   QObject::connect(this->Symmetry, &pqSymmetryPanel::status, this,
-    [this](const QString& text) { SetStatus(this->Ui->SymmetryStatus, text); });
+    [this](const QString& text) { this->showStatusInView(this->Ui->SymmetryStatus, text); });
+}
+
+void pqSonificationDock::showStatusInView(QLabel* label, const QString& text)
+{
+  SetStatus(label, text);
+  if (!text.isEmpty())
+  {
+    // Scrolled into view once laid out: a message the user cannot see does not tell anything.
+    QPointer<QLabel> guarded(label);
+    QTimer::singleShot(0, this, [this, guarded]() {
+      if (guarded && guarded->isVisible())
+      {
+        this->Ui->Scroll->ensureWidgetVisible(guarded, 0, 4);
+      }
+    });
+  }
 }
 
 void pqSonificationDock::connectActions()

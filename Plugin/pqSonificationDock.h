@@ -45,6 +45,11 @@ class pqSonificationDock : public QDockWidget
   /// "agree" when every key of the piano legend has the colour the view's MIDIKey lookup
   /// table gives that key, else the keys that differ. For the GUI tests.
   Q_PROPERTY(QString pianoMatchesLegend READ pianoMatchesLegend)
+  /// "all in view", or the status lines with a message that lie outside the visible part of
+  /// the dock (scrolled away). For the GUI tests.
+  Q_PROPERTY(QString messagesInView READ messagesInView)
+  /// True when Play, Pause and Stop lie in the visible part of the dock. For the GUI tests.
+  Q_PROPERTY(bool transportButtonsInView READ transportButtonsInView)
 
 public:
   explicit pqSonificationDock(QWidget* parent = nullptr)
@@ -60,6 +65,8 @@ public:
 
   QString unreachableControls() const;
   QString pianoMatchesLegend() const;
+  QString messagesInView() const;
+  bool transportButtonsInView() const;
 
 protected Q_SLOTS:
   void refreshRayList();
@@ -90,6 +97,8 @@ private:
   void selectInList(pqPipelineSource* ray);
   /// The Rays section's status: `text` (an action's result) and the selected ray's errors.
   void showRayStatus(const QString& text);
+  /// A panel's status line: `text`, scrolled into the visible part of the dock when not empty.
+  void showStatusInView(QLabel* label, const QString& text);
   /// The session's MIDIKey lookup table (nullptr without a ray).
   static vtkSMProxy* keyLookupTable(pqPipelineSource* ray);
   void refreshLegendNow();

@@ -4,6 +4,7 @@
 #include "ui_pqSonificationDock.h"
 
 #include "pqPianoKeyboardWidget.h"
+#include "pqTransportPanel.h"
 
 #include "vtkSMProxy.h"
 #include "vtkScalarsToColors.h"
@@ -128,4 +129,42 @@ QString pqSonificationDock::unreachableControls() const
     }
   }
   return clipped.isEmpty() ? QString("all reachable") : clipped.join(", ");
+}
+
+QString pqSonificationDock::messagesInView() const
+{
+  // The visible part of the scroll area's content.
+  QWidget* body = this->Ui->Body;
+  const QRect shown(-body->pos(), this->Ui->Scroll->viewport()->size());
+  QStringList hidden;
+  for (QLabel* label : { this->Ui->RayStatus, this->Ui->LegendStatus, this->Ui->TransportStatus,
+         this->Ui->TimeStatus, this->Ui->QueryStatus, this->Ui->SymmetryStatus })
+  {
+    if (!label->isVisibleTo(body) || label->text().isEmpty())
+    {
+      continue;
+    }
+    const QRect where(label->mapTo(body, QPoint(0, 0)), label->size());
+    if (!shown.contains(where))
+    {
+      hidden.push_back(label->objectName());
+    }
+  }
+  return hidden.isEmpty() ? QString("all in view") : hidden.join(", ");
+}
+
+bool pqSonificationDock::transportButtonsInView() const
+{
+  QWidget* body = this->Ui->Body;
+  const QRect shown(-body->pos(), this->Ui->Scroll->viewport()->size());
+  for (const char* name : { "Play", "Pause", "Stop" })
+  {
+    auto* button = this->TransportPanel->findChild<QWidget*>(name);
+    if (!button || !button->isVisibleTo(body) ||
+      !shown.contains(QRect(button->mapTo(body, QPoint(0, 0)), button->size())))
+    {
+      return false;
+    }
+  }
+  return true;
 }

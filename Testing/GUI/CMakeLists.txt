@@ -328,3 +328,7 @@ sonicvolume_add_gui_check_test(DockPianoUnlitAfterPlay
 # MIDIKey, the colour menu without the MIDI_* record arrays (pqchecks), the note legend in the
 # baseline. Same threshold reasoning as above.
 sonicvolume_add_gui_test(MIDIFieldOpensColoured 10)
+
+# The no-audio-device message shows where Play was clicked (issue 27): under the Transport
+# buttons, inside the visible part of the dock at the default window size (messagesInView).
+sonicvolume_add_gui_check_test(DockNoDeviceMessageInView)

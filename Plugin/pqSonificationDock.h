@@ -50,6 +50,8 @@ class pqSonificationDock : public QDockWidget
   Q_PROPERTY(QString messagesInView READ messagesInView)
   /// True when Play, Pause and Stop lie in the visible part of the dock. For the GUI tests.
   Q_PROPERTY(bool transportButtonsInView READ transportButtonsInView)
+  /// Whether the active ray's line widget (the Properties panel's Show Line) is shown.
+  Q_PROPERTY(bool rayLineShown READ rayLineShown)
 
 public:
   explicit pqSonificationDock(QWidget* parent = nullptr)
@@ -67,6 +69,7 @@ public:
   QString pianoMatchesLegend() const;
   QString messagesInView() const;
   bool transportButtonsInView() const;
+  bool rayLineShown() const;
 
 protected Q_SLOTS:
   void refreshRayList();

@@ -4,6 +4,7 @@
 #include "ui_pqSonificationDock.h"
 
 #include "pqPianoKeyboardWidget.h"
+#include "pqSonificationLiveLine.h"
 #include "pqTransportPanel.h"
 
 #include "vtkSMProxy.h"
@@ -167,4 +168,9 @@ bool pqSonificationDock::transportButtonsInView() const
     }
   }
   return true;
+}
+
+bool pqSonificationDock::rayLineShown() const
+{
+  return pqSonificationLiveLine::activeRayLineShown();
 }

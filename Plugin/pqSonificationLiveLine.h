@@ -17,9 +17,10 @@ public:
   explicit pqSonificationLiveLine(QObject* parent);
 
 public Q_SLOTS:
-  /// Finds the Properties panel's line widgets of rays not hooked yet and hooks them. The
-  /// panel makes a source's widgets when the source first becomes active, so this runs after
-  /// each change of the active source.
+  /// Finds the Properties panel's line widgets of rays not hooked yet and hooks them, and
+  /// shows the active ray's line again when the user had it shown. The panel makes a source's
+  /// widgets when the source first becomes active, so this runs after each change of the
+  /// active source.
   void hookWidgets();
 
 Q_SIGNALS:
@@ -28,6 +29,10 @@ Q_SIGNALS:
 
 private:
   void applyDrag(pqLinePropertyWidget* widget, bool wasUnmodified);
+
+public:
+  /// Whether the active ray's line widget is shown (for the GUI tests); false without one.
+  static bool activeRayLineShown();
 };
 
 #endif

@@ -332,3 +332,7 @@ sonicvolume_add_gui_test(MIDIFieldOpensColoured 10)
 # The no-audio-device message shows where Play was clicked (issue 27): under the Transport
 # buttons, inside the visible part of the dock at the default window size (messagesInView).
 sonicvolume_add_gui_check_test(DockNoDeviceMessageInView)
+
+# A ray's Show Line survives selecting another source (issue 27): rayLineShown reads the
+# Properties panel's line widget after the ray is selected again.
+sonicvolume_add_gui_check_test(DockRayLineStaysShown)

@@ -52,6 +52,8 @@ class pqSonificationDock : public QDockWidget
   Q_PROPERTY(bool transportButtonsInView READ transportButtonsInView)
   /// Whether the active ray's line widget (the Properties panel's Show Line) is shown.
   Q_PROPERTY(bool rayLineShown READ rayLineShown)
+  /// The array the selected ray sonifies (its Scalars), "" without a ray. For the GUI tests.
+  Q_PROPERTY(QString selectedRayScalars READ selectedRayScalars)
 
 public:
   explicit pqSonificationDock(QWidget* parent = nullptr)
@@ -70,6 +72,7 @@ public:
   QString messagesInView() const;
   bool transportButtonsInView() const;
   bool rayLineShown() const;
+  QString selectedRayScalars() const;
 
 protected Q_SLOTS:
   void refreshRayList();

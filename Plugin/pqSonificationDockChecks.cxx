@@ -7,6 +7,9 @@
 #include "pqSonificationLiveLine.h"
 #include "pqTransportPanel.h"
 
+#include "pqPipelineSource.h"
+
+#include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkScalarsToColors.h"
 
@@ -173,4 +176,11 @@ bool pqSonificationDock::transportButtonsInView() const
 bool pqSonificationDock::rayLineShown() const
 {
   return pqSonificationLiveLine::activeRayLineShown();
+}
+
+QString pqSonificationDock::selectedRayScalars() const
+{
+  pqPipelineSource* ray = this->selectedRay();
+  return ray ? QString(vtkSMPropertyHelper(ray->getProxy(), "SelectInputScalars").GetAsString(4))
+             : QString();
 }

@@ -156,6 +156,7 @@ void pqSonificationRayActions::createRay()
       return;
     }
     ray->rename(QString("Ray %1").arg(allRays().size()));
+    preferMappedField(ray, input);
     // One click: apply at once and show the ray's modal segments in the active view.
     applyRay(ray);
     if (pqView* view = pqActiveObjects::instance().activeView())
@@ -168,6 +169,30 @@ void pqSonificationRayActions::createRay()
   pqActiveObjects::instance().setActiveSource(ray);
   Q_EMIT this->raysChanged();
   Q_EMIT this->status(tr("%1 created on %2.").arg(ray->getSMName(), input->getSMName()));
+}
+
+void pqSonificationRayActions::preferMappedField(pqPipelineSource* ray, pqPipelineSource* input)
+{
+  // On a MIDI Field the ray's default array is MIDIKey (the active scalars); the ray maps
+  // values itself, so it would hear keys mapped again, and the piano's value ranges would be
+  // in key units. It takes the field that MIDI Field mapped, when that is in its output.
+  vtkSMProxy* field = input->getProxy();
+  if (QString(field->GetXMLName()) != "MIDIField")
+  {
+    return;
+  }
+  vtkSMPropertyHelper mapped(field, "SelectInputScalars");
+  const char* name = mapped.GetAsString(4);
+  const int association = mapped.GetAsInt(3);
+  vtkPVDataInformation* info = input->getOutputPort(0)->getDataInformation();
+  if (!name || !*name || !info || !info->GetArrayInformation(name, association))
+  {
+    return;
+  }
+  vtkSMPropertyHelper scalars(ray->getProxy(), "SelectInputScalars");
+  scalars.Set(3, vtkSMPropertyHelper(field, "SelectInputScalars").GetAsString(3));
+  scalars.Set(4, name);
+  ray->getProxy()->UpdateVTKObjects();
 }
 
 void pqSonificationRayActions::removeSelectedRay()

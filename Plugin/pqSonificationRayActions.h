@@ -41,7 +41,8 @@ public Q_SLOTS:
   /// view for snapping) and checks Solo for a solo ray.
   void updateEnabledState();
   /// Creates a Ray Sonification on the active source (or on the active ray's input), applied
-  /// and shown at once, and makes it the active source.
+  /// and shown at once, and makes it the active source. On a MIDI Field it sonifies the field
+  /// MIDI Field mapped.
   void createRay();
   void removeSelectedRay();
   void setSolo(bool solo);
@@ -56,6 +57,9 @@ Q_SIGNALS:
   void raysChanged();
 
 private:
+  /// On a MIDI Field output the new ray sonifies the field MIDI Field mapped, not MIDIKey.
+  static void preferMappedField(pqPipelineSource* ray, pqPipelineSource* input);
+
   std::function<pqPipelineSource*()> Selected;
   QAction* NewRay = nullptr;
   QAction* RemoveRay = nullptr;

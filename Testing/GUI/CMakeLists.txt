@@ -336,3 +336,6 @@ sonicvolume_add_gui_check_test(DockNoDeviceMessageInView)
 # A ray's Show Line survives selecting another source (issue 27): rayLineShown reads the
 # Properties panel's line widget after the ray is selected again.
 sonicvolume_add_gui_check_test(DockRayLineStaysShown)
+
+# New Ray on a MIDI Field sonifies the mapped field (issue 27): selectedRayScalars is RTData.
+sonicvolume_add_gui_check_test(DockRayOnMIDIFieldUsesField)

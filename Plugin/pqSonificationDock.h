@@ -54,6 +54,9 @@ class pqSonificationDock : public QDockWidget
   Q_PROPERTY(bool rayLineShown READ rayLineShown)
   /// The array the selected ray sonifies (its Scalars), "" without a ray. For the GUI tests.
   Q_PROPERTY(QString selectedRayScalars READ selectedRayScalars)
+  /// The opacity of the selected ray's input in the active view (-1: not shown there). For
+  /// the GUI tests.
+  Q_PROPERTY(double selectedRayInputOpacity READ selectedRayInputOpacity)
 
 public:
   explicit pqSonificationDock(QWidget* parent = nullptr)
@@ -73,6 +76,7 @@ public:
   bool transportButtonsInView() const;
   bool rayLineShown() const;
   QString selectedRayScalars() const;
+  double selectedRayInputOpacity() const;
 
 protected Q_SLOTS:
   void refreshRayList();

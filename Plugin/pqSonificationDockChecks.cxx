@@ -7,10 +7,16 @@
 #include "pqSonificationLiveLine.h"
 #include "pqTransportPanel.h"
 
+#include "pqActiveObjects.h"
+#include "pqPipelineFilter.h"
 #include "pqPipelineSource.h"
+#include "pqView.h"
 
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSMRepresentationProxy.h"
+#include "vtkSMSourceProxy.h"
+#include "vtkSMViewProxy.h"
 #include "vtkScalarsToColors.h"
 
 #include <QAbstractItemView>
@@ -183,4 +189,15 @@ QString pqSonificationDock::selectedRayScalars() const
   pqPipelineSource* ray = this->selectedRay();
   return ray ? QString(vtkSMPropertyHelper(ray->getProxy(), "SelectInputScalars").GetAsString(4))
              : QString();
+}
+
+double pqSonificationDock::selectedRayInputOpacity() const
+{
+  auto* ray = qobject_cast<pqPipelineFilter*>(this->selectedRay());
+  pqPipelineSource* input = ray ? ray->getInput(0) : nullptr;
+  pqView* view = pqActiveObjects::instance().activeView();
+  vtkSMProxy* repr = input && view
+    ? view->getViewProxy()->FindRepresentation(vtkSMSourceProxy::SafeDownCast(input->getProxy()), 0)
+    : nullptr;
+  return repr && repr->GetProperty("Opacity") ? vtkSMPropertyHelper(repr, "Opacity").GetAsDouble() : -1.0;
 }

@@ -10,6 +10,7 @@
 #include "pqPipelineFilter.h"
 #include "pqPipelineSource.h"
 #include "pqRenderView.h"
+#include "pqView.h"
 #include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
 
@@ -19,6 +20,7 @@
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSMRenderViewProxy.h"
+#include "vtkSMRepresentationProxy.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMTrace.h"
 
@@ -146,6 +148,7 @@ void pqSonificationRayActions::createRay()
     return;
   }
   pqPipelineSource* ray = nullptr;
+  bool seeThrough = false;
   {
     SCOPED_UNDO_SET(tr("Create Ray"));
     pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
@@ -163,12 +166,40 @@ void pqSonificationRayActions::createRay()
     {
       vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
       controller->Show(vtkSMSourceProxy::SafeDownCast(ray->getProxy()), 1, view->getViewProxy());
+      seeThrough = revealRayIn(input, view);
       view->render();
     }
   }
   pqActiveObjects::instance().setActiveSource(ray);
   Q_EMIT this->raysChanged();
-  Q_EMIT this->status(tr("%1 created on %2.").arg(ray->getSMName(), input->getSMName()));
+  Q_EMIT this->status(seeThrough
+      ? tr("%1 created on %2 (made translucent, so that the ray inside it shows).")
+          .arg(ray->getSMName(), input->getSMName())
+      : tr("%1 created on %2.").arg(ray->getSMName(), input->getSMName()));
+}
+
+bool pqSonificationRayActions::revealRayIn(pqPipelineSource* input, pqView* view)
+{
+  // The default ray runs along the data's diagonal, inside it: an opaque surface of the
+  // field hides it completely. Such a surface becomes translucent (the query's context slice
+  // uses the same opacity), in the same undo step as the ray.
+  vtkSMProxy* repr = view->getViewProxy()->FindRepresentation(
+    vtkSMSourceProxy::SafeDownCast(input->getProxy()), 0);
+  if (!repr || !repr->GetProperty("Opacity") || !repr->GetProperty("Representation") ||
+    vtkSMPropertyHelper(repr, "Visibility").GetAsInt() == 0 ||
+    vtkSMPropertyHelper(repr, "Opacity").GetAsDouble() < 1.0)
+  {
+    return false;
+  }
+  const QString type = vtkSMPropertyHelper(repr, "Representation").GetAsString();
+  if (type != "Surface" && type != "Surface With Edges")
+  {
+    return false;
+  }
+  SM_SCOPED_TRACE(PropertiesModified).arg("proxy", repr);
+  vtkSMPropertyHelper(repr, "Opacity").Set(0.35);
+  repr->UpdateVTKObjects();
+  return true;
 }
 
 void pqSonificationRayActions::preferMappedField(pqPipelineSource* ray, pqPipelineSource* input)

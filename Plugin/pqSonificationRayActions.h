@@ -42,7 +42,7 @@ public Q_SLOTS:
   void updateEnabledState();
   /// Creates a Ray Sonification on the active source (or on the active ray's input), applied
   /// and shown at once, and makes it the active source. On a MIDI Field it sonifies the field
-  /// MIDI Field mapped.
+  /// MIDI Field mapped; an opaque surface of the input is made translucent (the ray is inside).
   void createRay();
   void removeSelectedRay();
   void setSolo(bool solo);
@@ -59,6 +59,9 @@ Q_SIGNALS:
 private:
   /// On a MIDI Field output the new ray sonifies the field MIDI Field mapped, not MIDIKey.
   static void preferMappedField(pqPipelineSource* ray, pqPipelineSource* input);
+  /// Makes `input`'s opaque surface in `view` translucent, so that the new ray inside it shows;
+  /// true when it did.
+  static bool revealRayIn(pqPipelineSource* input, class pqView* view);
 
   std::function<pqPipelineSource*()> Selected;
   QAction* NewRay = nullptr;

@@ -339,3 +339,7 @@ sonicvolume_add_gui_check_test(DockRayLineStaysShown)
 
 # New Ray on a MIDI Field sonifies the mapped field (issue 27): selectedRayScalars is RTData.
 sonicvolume_add_gui_check_test(DockRayOnMIDIFieldUsesField)
+
+# The default ray is not hidden inside an opaque surface (issue 27): New Ray on a Wavelet
+# shown as Surface makes the surface translucent (the representation's opacity, pqcheck).
+sonicvolume_add_gui_check_test(DockRayVisibleInSurface)

@@ -15,8 +15,9 @@ as the sound device, and plays two QtTesting scripts:
           match.
   slice:  the yardstick, on the same freshly opened field: Filters > Alphabetical > Slice,
           and Apply.
-  alarms: open alarm_series.pvd; Temporal Sonification; select the alarm in the dock's Time
-          section (the animation jumps to t = 30, the views update).
+  alarms: open alarm_series.pvd; Temporal Sonification; the built-in yardstick of a time
+          change, Next Frame (t = 10 -> 20: ParaView reads the step and its data information);
+          select the alarm in the dock's Time section (t = 20 -> 30, the same work).
 Every timed action is followed by a wait in which the client runs freely (process_events);
 the probe reports, per action, the end of its last render (view_ms) and the first position
 report of the player (sound_ms, 33 ms resolution), from the moment the script plays the action.
@@ -138,6 +139,8 @@ alarm_script = ("<?xml version=\"1.0\" ?>\n<pqevents>\n" + open_file(series) +
                 event("pqClientMainWindow/menubar/menuFilters/Sonification", "activate",
                       "TemporalSonification") +
                 event(ACCEPT, "activate") + event("pqClientMainWindow", "process_events", "2000") +
+                timed("Next Frame", "pqClientMainWindow/VCRToolbar/actionVCRNextFrame", "activate",
+                      wait=3000) +
                 timed("Jump to alarm", DOCK + "/TimeSection/TimeAlarm/AlarmList", "setCurrent", "0.0",
                       wait=3000) +
                 "</pqevents>\n")
@@ -170,8 +173,8 @@ def run_client(script_text, name, work):
         return [json.loads(line) for line in f]
 
 
-labels = ["New Ray", "Play", "Run query", "Select match", "Jump to alarm", "Slice (menu)",
-          "Slice (Apply)"]
+labels = ["New Ray", "Play", "Run query", "Select match", "Jump to alarm", "Next Frame",
+          "Slice (menu)", "Slice (Apply)"]
 SLICE = "Slice (menu + Apply)"
 wall = {label: [] for label in labels + [SLICE]}
 cpu = {label: [] for label in labels + [SLICE]}
@@ -214,6 +217,9 @@ for label in wall:
     print("| %s | %.0f (%.0f..%.0f) | %.2f | %.0f | %.2f | %s | %s |" % (
         label, m, lo, hi, m / slice_wall, c, c / slice_cpu, "yes" if m <= 300 else "no",
         "yes" if m <= 1.5 * slice_wall else "no"))
+jump, frame = statistics.median(wall["Jump to alarm"]), statistics.median(wall["Next Frame"])
+print("\nJump to alarm ÷ Next Frame (the built-in time change): %.2f (CPU %.2f)" % (
+    jump / frame, statistics.median(cpu["Jump to alarm"]) / statistics.median(cpu["Next Frame"])))
 if args.json:
     with open(args.json, "w") as f:
         json.dump({"size": n, "rounds": args.rounds, "load": loads, "wall_ms": wall, "cpu_ms": cpu},

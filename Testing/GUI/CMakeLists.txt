@@ -300,7 +300,7 @@ sonicvolume_add_gui_check_test(DockQueryStaleMatches)
 
 # Edit > Reset Session clears what the dock showed of the old session: the symmetry summary,
 # the pattern and its error, the match count, the rays.
-sonicvolume_add_gui_check_test(DockResetSessionClears)
+sonicvolume_add_gui_check_test(DockResetSessionClears ENVIRONMENT "DASHBOARD_TEST_FROM_CTEST=1")
 
 # Choosing a match in the list (issue 27): marked (markedMatch, from the view's renderer), the
 # other matches translucent, framed with half of the field around it (baseline). Same

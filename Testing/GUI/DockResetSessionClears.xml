@@ -1,7 +1,9 @@
 <?xml version="1.0" ?>
 <!-- GUI test: Edit > Reset Session leaves no result of the old session in the dock. Wavelet,
      New Ray, Symmetry "Its mirror image", Play pair (a summary), then the bad pattern "H9 x"
-     run (its parser error under the field). After Reset Session (and Yes in its prompt): no symmetry summary ("—"),
+     run (its parser error under the field). After Reset Session (its "Delete All?" prompt is
+     skipped: ctest sets DASHBOARD_TEST_FROM_CTEST for this test, as ParaView's own tests run;
+     the prompt's buttons have other object names under Qt 6): no symmetry summary ("—"),
      no pattern, no pattern error, no count, no ray. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuSources" />
@@ -17,7 +19,6 @@
   <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/QuerySection/NoteQuery/MatchCount" property="text" arguments="no search" />
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
   <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionDelete_All" />
-  <pqevent object="pqClientMainWindow/CoreUtilitiesPromptUser/qt_msgbox_buttonbox/1QPushButton0" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/SymmetrySection/Symmetry/SymmetryResult" property="text" arguments="—" />
   <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/QuerySection/NoteQuery/PatternText" property="text" arguments="" />
   <pqcheck object="pqClientMainWindow/pqSonificationDock/Contents/Scroll/qt_scrollarea_viewport/Body/QuerySection/NoteQuery/PatternError" property="visible" arguments="false" />

@@ -81,8 +81,12 @@ if (SONICVOLUME_BUILD_GUI)
     pqSonificationDock.cxx
     pqSonificationDock.h
     pqSonificationDock.ui
+    pqSonificationDockChecks.cxx
+    pqSonificationDockLayout.cxx
     pqSonificationLiveLine.cxx
     pqSonificationLiveLine.h
+    pqSonificationMatchMarker.cxx
+    pqSonificationMatchMarker.h
     pqSonificationMenu.cxx
     pqSonificationMenu.h
     pqSonificationPanelWidgets.cxx

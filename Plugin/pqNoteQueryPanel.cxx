@@ -2,6 +2,7 @@
 #include "ui_pqNoteQueryPanel.h"
 
 #include "pqSonicParaViewCompat.h"
+#include "pqSonificationMatchMarker.h"
 #include "pqSonificationMenu.h"
 #include "pqSonificationPanelWidgets.h"
 
@@ -11,13 +12,16 @@
 #include "pqApplicationCore.h"
 #include "pqObjectBuilder.h"
 #include "pqPipelineFilter.h"
+#include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqRenderView.h"
 #include "pqServer.h"
+#include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
 #include "pqView.h"
 
 #include "vtkDataArray.h"
+#include "vtkPVDataInformation.h"
 #include "vtkNew.h"
 #include "vtkSMEnumerationDomain.h"
 #include "vtkSMProperty.h"
@@ -26,6 +30,7 @@
 #include "vtkSMParaViewPipelineControllerWithRendering.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMRenderViewProxy.h"
+#include "vtkSMRepresentationProxy.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMViewProxy.h"
 #include "vtkSmartPointer.h"
@@ -39,8 +44,10 @@
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QSpinBox>
 
 #include <algorithm>
+#include <string>
 
 #if SONICVOLUME_HAVE_RTMIDI
 #include <RtMidi.h>
@@ -56,6 +63,9 @@ struct pqNoteQueryPanel::MidiIn
 
 namespace
 {
+// The query's output of matched voxels (vtkNotePatternQuery: one box per match).
+constexpr int MatchedVoxelsPort = 3;
+
 bool IsQuery(pqPipelineSource* s)
 {
   return s && QString(s->getProxy()->GetXMLName()) == "NotePatternQuery";
@@ -106,6 +116,11 @@ pqNoteQueryPanel::pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* 
   , Midi(new MidiIn)
 {
   this->Ui->setupUi(this);
+  this->Marker = new pqSonificationMatchMarker(this);
+  // A match's text wraps to the dock's width instead of running off its right edge.
+  this->Ui->Matches->setWordWrap(true);
+  this->Ui->Matches->setResizeMode(QListView::Adjust);
+  this->Ui->Matches->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   pqSonificationPanelWidgets::compactButtons(this);
   this->Ui->PatternError->hide();
   for (QWidget* w : { static_cast<QWidget*>(this->Ui->Matches), static_cast<QWidget*>(this->Ui->MatchMode),
@@ -139,6 +154,7 @@ pqNoteQueryPanel::pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* 
   QObject::connect(this->Ui->ClearPattern, &QPushButton::clicked, this, [this]() {
     this->Ui->PatternText->clear();
     this->PatternFile.clear();
+    this->onFieldsEdited();
   });
   QObject::connect(this->Ui->PatternText, &QLineEdit::returnPressed, this, &pqNoteQueryPanel::run);
   // Typing checks the pattern with the filter's parser after a short pause.
@@ -146,8 +162,39 @@ pqNoteQueryPanel::pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* 
   this->ValidateTimer.setInterval(400);
   QObject::connect(&this->ValidateTimer, &QTimer::timeout, this, &pqNoteQueryPanel::validatePattern);
   QObject::connect(this->Ui->PatternText, &QLineEdit::textChanged, this, [this]() {
-    this->Ui->MatchCount->clear(); // the count was for another pattern
+    this->onFieldsEdited();
     this->ValidateTimer.start();
+  });
+  // Any other search setting changed: the listed matches are of other settings.
+  QObject::connect(this->Ui->MatchMode, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    &pqNoteQueryPanel::onFieldsEdited);
+  QObject::connect(this->Ui->ScanDirection, QOverload<int>::of(&QComboBox::currentIndexChanged),
+    this, &pqNoteQueryPanel::onFieldsEdited);
+  QObject::connect(this->Ui->Tolerance, QOverload<int>::of(&QSpinBox::valueChanged), this,
+    &pqNoteQueryPanel::onFieldsEdited);
+  QObject::connect(this->Ui->MinimumRunLength, QOverload<int>::of(&QSpinBox::valueChanged), this,
+    &pqNoteQueryPanel::onFieldsEdited);
+  // The list is the query's output: re-read after each of its updates (an upstream change,
+  // undo, the Properties panel), and forgotten with the query.
+  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
+  QObject::connect(model, &pqServerManagerModel::dataUpdated, this, [this](pqPipelineSource* s) {
+    if (s && s == this->Query && this->Listed && !this->Running && !this->RelistQueued)
+    {
+      this->RelistQueued = true; // queued: fetching updates the pipeline, which announces this
+      QMetaObject::invokeMethod(this, [this]() {
+        this->RelistQueued = false;
+        if (this->Query && this->Listed)
+        {
+          this->listMatches();
+        }
+      }, Qt::QueuedConnection);
+    }
+  });
+  QObject::connect(model, &pqServerManagerModel::sourceRemoved, this, [this](pqPipelineSource* s) {
+    if (s && s == this->Query)
+    {
+      this->forgetMatches();
+    }
   });
   QObject::connect(this->Ui->Matches, &QListWidget::itemSelectionChanged, this,
     &pqNoteQueryPanel::onMatchSelected);
@@ -244,7 +291,7 @@ pqPipelineSource* pqNoteQueryPanel::fieldSource() const
   pqPipelineSource* source = pqActiveObjects::instance().activeSource();
   // A ray, a query or the query's highlight is not a field: use what it reads.
   while (source &&
-    (IsQuery(source) || source == this->Highlight ||
+    (IsQuery(source) ||
       QString(source->getProxy()->GetXMLName()) == "RaySonification"))
   {
     auto* filter = qobject_cast<pqPipelineFilter*>(source);
@@ -318,9 +365,13 @@ void pqNoteQueryPanel::run()
   }
   if (!this->validatePattern())
   {
-    // Shown under the pattern; the pipeline is left as it was.
-    this->Ui->MatchCount->setText(tr("no search"));
+    // Shown under the pattern. The matches of the last run are of another pattern: they go
+    // from the list and from the view (the query keeps its last good settings).
+    this->hideMatches();
+    this->Listed = false;
+    this->unmarkMatch();
     this->Ui->Matches->clear();
+    this->Ui->MatchCount->setText(tr("no search"));
     Q_EMIT this->status(QString());
     return;
   }
@@ -332,7 +383,6 @@ void pqNoteQueryPanel::run()
     if (!existing || existing->getInput(0) != field)
     {
       this->Query = builder->createFilter("filters", "NotePatternQuery", field);
-      this->Highlight = nullptr;
       if (!this->Query)
       {
         Q_EMIT this->status(tr("Could not create a Note Pattern Query (is the plugin loaded?)."));
@@ -346,9 +396,11 @@ void pqNoteQueryPanel::run()
       vtkSMPropertyHelper(proxy, "ScanDirection").Set(this->Ui->ScanDirection->currentIndex());
       proxy->UpdateVTKObjects();
     }
+    this->Running = true;
     this->Query->updatePipeline();
     this->Query->setModifiedState(pqProxy::UNMODIFIED);
     this->showMatches(field);
+    this->Running = false;
   }
   this->listMatches();
   pqActiveObjects::instance().setActiveSource(this->Query);
@@ -362,46 +414,29 @@ void pqNoteQueryPanel::showMatches(pqPipelineSource* field)
   {
     return;
   }
-  vtkSMProxy* proxy = this->Query->getProxy();
-  if (!this->Highlight)
-  {
-    // The matched voxels: cells touching a point with PatternMatch >= 1 (a match along a
-    // grid line marks a line of points, which no cell has all eight of).
-    this->Highlight = pqApplicationCore::instance()->getObjectBuilder()->createFilter(
-      "filters", "Threshold", this->Query, 0);
-    if (!this->Highlight)
-    {
-      return;
-    }
-    this->Highlight->rename(tr("Pattern Matches"));
-    vtkSMProxy* threshold = this->Highlight->getProxy();
-    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", threshold);
-    vtkSMPropertyHelper(threshold, "SelectInputScalars").Set(4, "PatternMatch");
-    vtkSMPropertyHelper(threshold, "SelectInputScalars").Set(3, "POINTS");
-    vtkSMPropertyHelper(threshold, "ThresholdMethod").Set(2); // Above Upper Threshold
-    vtkSMPropertyHelper(threshold, "UpperThreshold").Set(0.5);
-    vtkSMPropertyHelper(threshold, "AllScalars").Set(0);
-    threshold->UpdateVTKObjects();
-  }
-  this->Highlight->updatePipeline();
-  this->Highlight->setModifiedState(pqProxy::UNMODIFIED);
-
+  auto* query = vtkSMSourceProxy::SafeDownCast(this->Query->getProxy());
   vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
   vtkSMViewProxy* viewProxy = view->getViewProxy();
   controller->Hide(vtkSMSourceProxy::SafeDownCast(field->getProxy()), 0, viewProxy);
-  // The field as a translucent slice coloured by the searched array, for context.
-  if (vtkSMProxy* slice = controller->Show(vtkSMSourceProxy::SafeDownCast(proxy), 0, viewProxy))
+  // The field as a translucent slice coloured by the searched array, for context; by MIDIKey
+  // with the note legend (the field's own, hidden with it, was that legend).
+  if (vtkSMProxy* slice = controller->Show(query, 0, viewProxy))
   {
     vtkSMPropertyHelper(slice, "Representation").Set("Slice");
     vtkSMPropertyHelper(slice, "Opacity").Set(0.35);
-    const int association = vtkSMPropertyHelper(proxy, "SelectInputScalars").GetAsInt(3);
-    pqSonicParaViewCompat::SetScalarColoring(
-      slice, vtkSMPropertyHelper(proxy, "SelectInputScalars").GetAsString(4), association);
+    const int association = vtkSMPropertyHelper(query, "SelectInputScalars").GetAsInt(3);
+    const char* searched = vtkSMPropertyHelper(query, "SelectInputScalars").GetAsString(4);
+    pqSonicParaViewCompat::SetScalarColoring(slice, searched, association);
     slice->UpdateVTKObjects();
+    if (searched && std::string(searched) == "MIDIKey")
+    {
+      pqSonicParaViewCompat::SetScalarBarVisibility(slice, viewProxy, true);
+    }
   }
-  // The matches, solid magenta as in the paper's Fig. 5.
-  if (vtkSMProxy* matches =
-        controller->Show(vtkSMSourceProxy::SafeDownCast(this->Highlight->getProxy()), 0, viewProxy))
+  // The matched voxels (the query's output 3, a box per match: a threshold of PatternMatch
+  // gives the same cells but reads every cell of the field, 11 s on 256^3), solid magenta as
+  // in the paper's Fig. 5.
+  if (vtkSMProxy* matches = controller->Show(query, MatchedVoxelsPort, viewProxy))
   {
     vtkSMPropertyHelper(matches, "Representation").Set("Surface");
     pqSonicParaViewCompat::SetScalarColoring(matches, nullptr, vtkDataObject::POINT);
@@ -414,8 +449,145 @@ void pqNoteQueryPanel::showMatches(pqPipelineSource* field)
   view->render();
 }
 
+vtkSMProxy* pqNoteQueryPanel::matchesRepresentation(pqView* view) const
+{
+  return view && this->Query
+    ? view->getViewProxy()->FindRepresentation(
+        vtkSMSourceProxy::SafeDownCast(this->Query->getProxy()), MatchedVoxelsPort)
+    : nullptr;
+}
+
+void pqNoteQueryPanel::hideMatches()
+{
+  if (!this->Query)
+  {
+    return;
+  }
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
+  {
+    if (this->matchesRepresentation(view))
+    {
+      const pqScopedUndoExclude noUndo; // the result of a failed run, not a user's edit
+      controller->Hide(vtkSMSourceProxy::SafeDownCast(this->Query->getProxy()), MatchedVoxelsPort,
+        view->getViewProxy());
+      view->render();
+    }
+  }
+}
+
+void pqNoteQueryPanel::setMatchesOutlined(bool outlined)
+{
+  pqView* view = pqActiveObjects::instance().activeView();
+  vtkSMProxy* repr = this->matchesRepresentation(view);
+  const char* representation = outlined ? "Wireframe" : "Surface";
+  if (repr && std::string(vtkSMPropertyHelper(repr, "Representation").GetAsString()) != representation)
+  {
+    const pqScopedUndoExclude noUndo; // the dock's own highlight, following the selection
+    vtkSMPropertyHelper(repr, "Representation").Set(representation);
+    repr->UpdateVTKObjects();
+    view->render();
+  }
+}
+
+void pqNoteQueryPanel::unmarkMatch()
+{
+  if (this->Marker->isShown())
+  {
+    this->Marker->hide();
+    this->setMatchesOutlined(false);
+  }
+}
+
+int pqNoteQueryPanel::markedMatch() const
+{
+  const QList<QListWidgetItem*> items = this->Ui->Matches->selectedItems();
+  return this->Marker->isShown() && !items.isEmpty() ? this->Ui->Matches->row(items[0]) : -1;
+}
+
+bool pqNoteQueryPanel::matchesInView() const
+{
+  vtkSMProxy* repr = this->matchesRepresentation(pqActiveObjects::instance().activeView());
+  return repr && vtkSMPropertyHelper(repr, "Visibility").GetAsInt() != 0;
+}
+
+bool pqNoteQueryPanel::fieldsMatchQuery() const
+{
+  if (!this->Query)
+  {
+    return false;
+  }
+  vtkSMProxy* query = this->Query->getProxy();
+  const bool fromFile = !this->PatternFile.isEmpty();
+  if (vtkSMPropertyHelper(query, "PatternSource").GetAsInt() != (fromFile ? 1 : 0))
+  {
+    return false;
+  }
+  const QString pattern = QString::fromUtf8(vtkSMPropertyHelper(query, fromFile ? "PatternFile" : "Pattern").GetAsString());
+  return pattern == (fromFile ? this->PatternFile : this->Ui->PatternText->text()) &&
+    vtkSMPropertyHelper(query, "MatchMode").GetAsInt() == this->Ui->MatchMode->currentData().toInt() &&
+    vtkSMPropertyHelper(query, "Tolerance").GetAsInt() == this->Ui->Tolerance->value() &&
+    vtkSMPropertyHelper(query, "MinimumRunLength").GetAsInt() == this->Ui->MinimumRunLength->value() &&
+    vtkSMPropertyHelper(query, "ScanDirection").GetAsInt() == this->Ui->ScanDirection->currentIndex();
+}
+
+void pqNoteQueryPanel::showResultState()
+{
+  if (!this->Listed)
+  {
+    return;
+  }
+  const int count = this->Ui->Matches->count();
+  const bool current = this->fieldsMatchQuery();
+  // Stale: the list and the view still show what the query in the pipeline found, for the
+  // settings it ran with, not the ones now in the fields.
+  this->Ui->MatchCount->setText(current
+      ? tr("%n match(es)", "", count)
+      : tr("stale: %n match(es) of the last run; Run query for this pattern", "", count));
+  this->Ui->Matches->setEnabled(current);
+  this->Ui->Matches->setToolTip(current
+      ? tr("Select a match to frame it in the view and hear its notes")
+      : tr("These matches are of the pattern last run (%1); Run query to search the pattern above.")
+          .arg(QString::fromUtf8(vtkSMPropertyHelper(this->Query->getProxy(), "Pattern").GetAsString())));
+}
+
+void pqNoteQueryPanel::onFieldsEdited()
+{
+  if (this->Listed)
+  {
+    this->showResultState();
+  }
+  else
+  {
+    this->Ui->MatchCount->clear(); // "no search" was for another pattern
+  }
+}
+
+void pqNoteQueryPanel::forgetMatches()
+{
+  this->Listed = false;
+  this->unmarkMatch();
+  this->Ui->Matches->clear();
+  this->Ui->Matches->setEnabled(true);
+  this->Ui->MatchCount->clear();
+}
+
+void pqNoteQueryPanel::clear()
+{
+  this->forgetMatches();
+  this->Query = nullptr;
+  this->PatternFile.clear();
+  this->Ui->PatternText->clear();
+  this->ValidateTimer.stop();
+  this->Ui->PatternError->clear();
+  this->Ui->PatternError->hide();
+  this->Ui->MatchCount->clear();
+  Q_EMIT this->status(QString());
+}
+
 void pqNoteQueryPanel::listMatches()
 {
+  this->unmarkMatch();
   this->Ui->Matches->clear();
   vtkSmartPointer<vtkTable> table;
   table.TakeReference(pqSonificationTransport::fetchTable(this->Query, 1));
@@ -432,45 +604,68 @@ void pqNoteQueryPanel::listMatches()
       start->GetTuple(r, a);
       end->GetTuple(r, b);
     }
-    auto* item = new QListWidgetItem(tr("%1: %2  (%3, %4, %5) → (%6, %7, %8)")
-                                       .arg(r + 1)
-                                       .arg(notes ? QString::fromStdString(notes->GetValue(r)) : QString())
-                                       .arg(a[0], 0, 'g', 4).arg(a[1], 0, 'g', 4).arg(a[2], 0, 'g', 4)
-                                       .arg(b[0], 0, 'g', 4).arg(b[1], 0, 'g', 4).arg(b[2], 0, 'g', 4),
-      this->Ui->Matches);
+    // Wrapped at the spaces to the list's width (see the constructor): no horizontal scrolling.
+    const QString text = tr("%1: %2 from (%3, %4, %5) to (%6, %7, %8)")
+                           .arg(r + 1)
+                           .arg(notes ? QString::fromStdString(notes->GetValue(r)) : QString())
+                           .arg(a[0], 0, 'g', 4).arg(a[1], 0, 'g', 4).arg(a[2], 0, 'g', 4)
+                           .arg(b[0], 0, 'g', 4).arg(b[1], 0, 'g', 4).arg(b[2], 0, 'g', 4);
+    auto* item = new QListWidgetItem(text, this->Ui->Matches);
+    item->setToolTip(text);
     item->setData(Qt::UserRole, QVariantList{ a[0], a[1], a[2], b[0], b[1], b[2] });
     item->setData(Qt::UserRole + 1, keys ? QString::fromStdString(keys->GetValue(r)) : QString());
   }
-  this->Ui->MatchCount->setText(tr("%n match(es)", "", static_cast<int>(rows)));
+  this->Listed = true;
+  this->showResultState();
 }
 
 void pqNoteQueryPanel::onMatchSelected()
 {
   const QList<QListWidgetItem*> items = this->Ui->Matches->selectedItems();
-  if (items.isEmpty())
+  if (items.isEmpty() || !this->Ui->Matches->isEnabled())
   {
+    this->unmarkMatch();
     return;
   }
   const QVariantList p = items[0]->data(Qt::UserRole).toList();
+  double a[3], b[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    a[c] = p[c].toDouble();
+    b[c] = p[c + 3].toDouble();
+  }
   if (auto* view = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView()))
   {
-    // Frame the match: its segment's box, padded so that a segment along an axis has volume
-    // and the highlighted voxels around it are in view.
-    double bounds[6];
+    auto* filter = qobject_cast<pqPipelineFilter*>(this->Query.data());
+    pqPipelineSource* field = filter ? filter->getInput(0) : nullptr;
+    double data[6] = { 0, 0, 0, 0, 0, 0 };
     double pad = 0.0;
-    for (int a = 0; a < 3; ++a)
+    if (vtkPVDataInformation* info = field ? field->getOutputPort(0)->getDataInformation() : nullptr)
     {
-      bounds[2 * a] = std::min(p[a].toDouble(), p[a + 3].toDouble());
-      bounds[2 * a + 1] = std::max(p[a].toDouble(), p[a + 3].toDouble());
-      pad = std::max(pad, bounds[2 * a + 1] - bounds[2 * a]);
+      info->GetBounds(data);
+      // About one voxel: the data's side over its points along that side, for image data.
+      const int* extent = info->GetExtent();
+      for (int c = 0; c < 3; ++c)
+      {
+        const int cells = extent[2 * c + 1] - extent[2 * c];
+        pad = std::max(pad, cells > 0 ? (data[2 * c + 1] - data[2 * c]) / cells : 0.0);
+      }
+      if (pad <= 0.0) // no grid: a hundredth of the data's largest side
+      {
+        pad = 0.01 * std::max({ data[1] - data[0], data[3] - data[2], data[5] - data[4] });
+      }
     }
-    for (int a = 0; a < 3; ++a)
-    {
-      bounds[2 * a] -= 0.5 * pad;
-      bounds[2 * a + 1] += 0.5 * pad;
-    }
+    // Outlined (a box one voxel around the matched segment, unlike the other matches) and
+    // framed with its surroundings: the view spans at least half of the field, so the
+    // neighbouring matches and the field slice stay in sight.
+    this->Marker->show(view, a, b, pad);
+    // The other matches as outlines (not translucent: depth peeling thousands of boxes costs
+    // seconds a frame in software rendering), so the box shows among them.
+    this->setMatchesOutlined(true);
+    double frame[6];
+    pqSonificationMatchMarker::contextBounds(a, b, data, frame);
     const pqScopedUndoExclude noUndo; // a camera move: Camera Undo's, not an undo step
-    view->getRenderViewProxy()->ResetCamera(bounds);
+    view->getRenderViewProxy()->ResetCamera(frame);
     view->render();
   }
   // Hear it: its notes, one after the other.

@@ -25,6 +25,11 @@ class pqNoteQueryPanel;
 class pqNoteQueryPanel : public QGroupBox
 {
   Q_OBJECT
+  /// Whether the query's matched voxels (its output 3) are visible in the active view, read
+  /// from the view's representation. For the GUI tests (QtTesting checks).
+  Q_PROPERTY(bool matchesInView READ matchesInView)
+  /// The row of the match outlined in the view (-1: none), read from the view's renderer.
+  Q_PROPERTY(int markedMatch READ markedMatch)
 public:
   pqNoteQueryPanel(pqSonificationTransport* transport, QWidget* parent = nullptr);
   ~pqNoteQueryPanel() override;
@@ -33,8 +38,12 @@ public:
   bool pianoInputEnabled() const;
   /// The "Run Note-Pattern Query" action (Sonification menu, section "Query").
   QAction* runAction() const { return this->RunAction; }
+  bool matchesInView() const;
+  int markedMatch() const;
 
 public Q_SLOTS:
+  /// Forgets the pattern, its error and the matches: the session was reset.
+  void clear();
   /// Appends a key (from the on-screen piano or the MIDI keyboard) to the pattern text.
   void appendKey(int midi);
   /// Creates or updates the query on the active field and lists the matches.
@@ -52,6 +61,13 @@ private Q_SLOTS:
   /// Parses the pattern with the filter and shows its error (or hides the error line).
   bool validatePattern();
   void fillMatchModes();
+  /// The count and the list say what the query in the pipeline found, and whether the
+  /// pattern fields still describe it (else the list is greyed and the count says "stale").
+  void showResultState();
+  /// A search field changed: the listed matches are marked stale (or a "no search" cleared).
+  void onFieldsEdited();
+  /// The query or its highlight was deleted: its matches go from the dock.
+  void forgetMatches();
 
 protected:
   void showEvent(QShowEvent* event) override;
@@ -62,10 +78,20 @@ private:
   /// Note Pattern Query proxy that is not part of the pipeline.
   QString patternError();
   void setPatternProperties(class vtkSMProxy* proxy);
-  /// Shows the matched voxels (a threshold of PatternMatch) over the field as a translucent
-  /// slice, in place of the field.
+  /// Shows the matched voxels (the query's output 3) over the field as a translucent slice,
+  /// in place of the field.
   void showMatches(pqPipelineSource* field);
+  /// The matched voxels' representation in `view` (nullptr: none).
+  class vtkSMProxy* matchesRepresentation(class pqView* view) const;
+  /// Hides the matched voxels in the views (a failed run: they are of another pattern).
+  void hideMatches();
+  /// The matched voxels in the active view as outlines (while one match is marked) or solid.
+  void setMatchesOutlined(bool outlined);
+  /// Removes the chosen match's mark and shows the matches solid again.
+  void unmarkMatch();
   void listMatches();
+  /// True when the dock's pattern fields are what the query in the pipeline searched.
+  bool fieldsMatchQuery() const;
 
   pqSonificationTransport* Transport;
   std::unique_ptr<Ui::pqNoteQueryPanel> Ui;
@@ -73,7 +99,12 @@ private:
   QTimer ValidateTimer;
   QString PatternFile;
   QPointer<pqPipelineSource> Query;
-  QPointer<pqPipelineSource> Highlight;
+  /// True while the list holds the matches of Query's output (false after a failed run).
+  bool Listed = false;
+  bool Running = false;
+  bool RelistQueued = false;
+  /// The chosen match, outlined in the view (pqSonificationMatchMarker).
+  class pqSonificationMatchMarker* Marker = nullptr;
   struct MidiIn;
   std::unique_ptr<MidiIn> Midi;
 };

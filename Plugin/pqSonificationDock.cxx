@@ -3,6 +3,7 @@
 
 #include "pqNoteQueryPanel.h"
 #include "pqPianoKeyboardWidget.h"
+#include "pqSonicKeyLegendBehavior.h"
 #include "pqSonificationLiveLine.h"
 #include "pqSonificationRayActions.h"
 #include "pqSonificationRayMessages.h"
@@ -38,7 +39,13 @@
 #include <QScrollBar>
 #include <QSlider>
 #include <QToolButton>
+#include <QPointer>
+#include <QTimer>
 #include <QWheelEvent>
+
+#include <algorithm>
+#include <cstdlib>
+#include <vector>
 
 namespace
 {
@@ -83,51 +90,6 @@ private:
   QAbstractScrollArea* Area;
 };
 
-bool IsControl(QWidget* w)
-{
-  return qobject_cast<QAbstractButton*>(w) || qobject_cast<QLineEdit*>(w) ||
-    qobject_cast<QComboBox*>(w) || qobject_cast<QAbstractSpinBox*>(w) ||
-    qobject_cast<QSlider*>(w) || qobject_cast<QAbstractItemView*>(w) ||
-    qobject_cast<QLabel*>(w) || qobject_cast<pqPianoKeyboardWidget*>(w) ||
-    w->inherits("pqExpanderButton");
-}
-
-// True when `w` shows less than its text: a button or check box narrower than its label, or
-// a one-line label narrower than its text.
-bool TextIsCut(QWidget* w)
-{
-  const QFontMetrics metrics(w->font());
-  if (auto* box = qobject_cast<QCheckBox*>(w))
-  {
-    return box->width() < box->sizeHint().width();
-  }
-  if (auto* radio = qobject_cast<QRadioButton*>(w))
-  {
-    return radio->width() < radio->sizeHint().width();
-  }
-  if (auto* button = qobject_cast<QAbstractButton*>(w))
-  {
-    // 4 px of frame each side: the least the styles here draw around a button's text.
-    const QString text = button->text().remove('&');
-    return !text.isEmpty() && metrics.horizontalAdvance(text) + 8 > button->width();
-  }
-  if (auto* label = qobject_cast<QLabel*>(w))
-  {
-    return !label->wordWrap() && !label->text().isEmpty() &&
-      label->width() < label->minimumSizeHint().width();
-  }
-  return false;
-}
-
-QString NameOf(QWidget* w)
-{
-  if (!w->objectName().isEmpty())
-  {
-    return w->objectName();
-  }
-  auto* button = qobject_cast<QAbstractButton*>(w);
-  return QString("%1 \"%2\"").arg(w->metaObject()->className(), button ? button->text() : QString());
-}
 } // namespace
 
 pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt::WindowFlags flags)
@@ -213,6 +175,8 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
       this->showRayStatus(this->RayActionText);
     }
   });
+  // Edit > Reset Session (or a disconnect): nothing the dock showed holds any more.
+  QObject::connect(model, &pqServerManagerModel::serverRemoved, this, &pqSonificationDock::resetForNewSession);
   QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::sourceChanged, this,
     &pqSonificationDock::onActiveSourceChanged);
   QObject::connect(liveLine, &pqSonificationLiveLine::rayMoved, this, [this]() {
@@ -221,49 +185,23 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   });
   this->refreshRayList();
   this->yieldToDocks();
+  this->keepWidthBesideBottomDocks();
 }
 
 pqSonificationDock::~pqSonificationDock() = default;
 
-void pqSonificationDock::yieldToDocks()
+void pqSonificationDock::resetForNewSession()
 {
-  auto* window = qobject_cast<QMainWindow*>(this->parentWidget());
-  if (!window)
+  this->Query->clear();
+  this->Symmetry->clear();
+  this->RayActionText.clear();
+  for (auto* label : { this->Ui->RayStatus, this->Ui->LegendStatus, this->Ui->TransportStatus,
+         this->Ui->TimeStatus, this->Ui->QueryStatus, this->Ui->SymmetryStatus })
   {
-    return;
+    SetStatus(label, QString());
   }
-  for (QDockWidget* other : window->findChildren<QDockWidget*>())
-  {
-    if (other == this)
-    {
-      continue;
-    }
-    QObject::connect(other, &QDockWidget::visibilityChanged, this, [this, window, other](bool visible) {
-      // Only a dock stacked with this one on the same side (not tabbed with it, not floating).
-      if (!visible || other->isFloating() || this->isFloating() || !this->isVisible() ||
-        window->dockWidgetArea(other) != window->dockWidgetArea(this) ||
-        window->tabifiedDockWidgets(this).contains(other))
-      {
-        return;
-      }
-      // Queued: Qt places the newly shown dock first.
-      QMetaObject::invokeMethod(this, [this, window, other]() {
-        const bool vertical = qAbs(other->y() - this->y()) > qAbs(other->x() - this->x());
-        if (!vertical)
-        {
-          return;
-        }
-        const int total = other->height() + this->height();
-        // At least half; up to two thirds when it asks for more (the Sonification dock
-        // scrolls, most other docks do not).
-        const int wanted = qMax(total / 2, qMin(other->sizeHint().height(), 2 * total / 3));
-        if (other->height() < wanted)
-        {
-          window->resizeDocks({ other, this }, { wanted, total - wanted }, Qt::Vertical);
-        }
-      }, Qt::QueuedConnection);
-    });
-  }
+  this->Ui->PianoKeyboard->setHighlightedKey(-1);
+  this->refreshRayList();
 }
 
 void pqSonificationDock::hostPanels()
@@ -290,14 +228,34 @@ void pqSonificationDock::hostPanels()
     }
     static_cast<QVBoxLayout*>(host.second->layout())->insertWidget(0, host.first);
   }
+  // The transport's messages (no audio device, the mode stepped to) right under the Play and
+  // stepping rows, where the user acted: at the section's foot they were below the visible
+  // part of the dock at the default window size.
+  static_cast<QVBoxLayout*>(this->TransportPanel->layout())->insertWidget(2, this->Ui->TransportStatus);
   QObject::connect(this->TransportPanel, &pqTransportPanel::status, this,
-    [this](const QString& text) { SetStatus(this->Ui->TransportStatus, text); });
+    [this](const QString& text) { this->showStatusInView(this->Ui->TransportStatus, text); });
   QObject::connect(this->TimeAlarms, &pqTimeAlarmPanel::status, this,
     [this](const QString& text) { SetStatus(this->Ui->TimeStatus, text); });
   QObject::connect(this->Query, &pqNoteQueryPanel::status, this,
-    [this](const QString& text) { SetStatus(this->Ui->QueryStatus, text); });
+    [this](const QString& text) { this->showStatusInView(this->Ui->QueryStatus, text); });
   QObject::connect(this->Symmetry, &pqSymmetryPanel::status, this,
-    [this](const QString& text) { SetStatus(this->Ui->SymmetryStatus, text); });
+    [this](const QString& text) { this->showStatusInView(this->Ui->SymmetryStatus, text); });
+}
+
+void pqSonificationDock::showStatusInView(QLabel* label, const QString& text)
+{
+  SetStatus(label, text);
+  if (!text.isEmpty())
+  {
+    // Scrolled into view once laid out: a message the user cannot see does not tell anything.
+    QPointer<QLabel> guarded(label);
+    QTimer::singleShot(0, this, [this, guarded]() {
+      if (guarded && guarded->isVisible())
+      {
+        this->Ui->Scroll->ensureWidgetVisible(guarded, 0, 4);
+      }
+    });
+  }
 }
 
 void pqSonificationDock::connectActions()
@@ -506,36 +464,81 @@ void pqSonificationDock::onParallelSettingsChanged()
   RayActions::applyRay(ray);
 }
 
+vtkSMProxy* pqSonificationDock::keyLookupTable(pqPipelineSource* ray)
+{
+  vtkNew<vtkSMTransferFunctionManager> manager;
+  return ray ? manager->GetColorTransferFunction("MIDIKey", ray->getProxy()->GetSessionProxyManager())
+             : nullptr;
+}
+
 void pqSonificationDock::refreshLegend()
+{
+  // Coalesced: a New Ray, an Apply or a selection asks several times in one turn of the event
+  // loop (each asks the server for the ray's thresholds).
+  if (!this->LegendQueued)
+  {
+    this->LegendQueued = true;
+    QMetaObject::invokeMethod(this, [this]() {
+      this->LegendQueued = false;
+      this->refreshLegendNow();
+    }, Qt::QueuedConnection);
+  }
+}
+
+void pqSonificationDock::refreshLegendNow()
 {
   QVector<pqPianoKeyboardWidget::Key> keys;
   pqPipelineSource* ray = this->selectedRay();
+  vtkSMProxy* lut = keyLookupTable(ray);
   if (ray)
   {
     vtkSMProxy* proxy = ray->getProxy();
     proxy->UpdatePropertyInformation();
     const QStringList items =
       QString(vtkSMPropertyHelper(proxy, "LegendAnnotations").GetAsString()).split(';');
-    vtkNew<vtkSMTransferFunctionManager> manager;
-    vtkSMProxy* lut = manager->GetColorTransferFunction("MIDIKey", proxy->GetSessionProxyManager());
-    auto* colors = lut ? vtkScalarsToColors::SafeDownCast(lut->GetClientSideObject()) : nullptr;
+    std::vector<int> midi;
+    for (int i = 0; i + 1 < items.size(); i += 2)
+    {
+      midi.push_back(items[i].toInt());
+    }
+    // The view's note legend: the lookup table's colours once it names these notes (the user
+    // may have edited them), else the colours the legend is about to get, so the piano never
+    // shows another colour map (ParaView's default blue-white-red) in between.
+    const bool legend = pqSonicKeyLegendBehavior::namesNotes(lut, midi);
+    auto* colors = legend ? vtkScalarsToColors::SafeDownCast(lut->GetClientSideObject()) : nullptr;
     for (int i = 0; i + 1 < items.size(); i += 2)
     {
       pqPianoKeyboardWidget::Key key;
       key.midi = items[i].toInt();
       key.name = items[i + 1];
-      double rgb[3] = { 0.8, 0.8, 0.8 };
       if (colors)
       {
+        double rgb[3];
         colors->GetColor(key.midi, rgb);
+        key.color = QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
       }
-      key.color = QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
+      else
+      {
+        key.color = pqSonicKeyLegendBehavior::noteColor(i / 2, midi.size(), key.name.toStdString());
+      }
       keys.push_back(key);
     }
+  }
+  // Follow the lookup table: the legend set after this, or a user's colour edits.
+  this->LookupTableObserver->Disconnect();
+  if (lut)
+  {
+    this->LookupTableObserver->Connect(lut, vtkCommand::PropertyModifiedEvent, this,
+      SLOT(onLookupTableModified()));
   }
   this->Ui->PianoKeyboard->setKeys(keys);
   this->Ui->PianoKeyboard->setValueRanges(
     ray ? pqSonificationTransport::fetchThresholds(ray) : QVector<double>());
+}
+
+void pqSonificationDock::onLookupTableModified()
+{
+  this->refreshLegend(); // coalesced: a new legend sets several properties
 }
 
 void pqSonificationDock::onPianoKey(int midi)
@@ -547,38 +550,4 @@ void pqSonificationDock::onPianoKey(int midi)
   }
   SetStatus(this->Ui->LegendStatus,
     this->Transport->playNote(midi) ? QString() : this->Transport->errorString());
-}
-
-QString pqSonificationDock::unreachableControls() const
-{
-  QWidget* body = this->Ui->Body;
-  QStringList clipped;
-  if (this->Ui->Scroll->horizontalScrollBar()->maximum() > 0)
-  {
-    clipped.push_back(tr("the sections (wider than the dock)"));
-  }
-  for (QWidget* w : body->findChildren<QWidget*>())
-  {
-    QWidget* parent = w->parentWidget();
-    // Controls the user sees; the editors inside spin boxes, combo boxes and lists are theirs.
-    if (!IsControl(w) || !w->isVisibleTo(body) || qobject_cast<QAbstractSpinBox*>(parent) ||
-      qobject_cast<QComboBox*>(parent) || (parent && qobject_cast<QAbstractItemView*>(parent->parentWidget())))
-    {
-      continue;
-    }
-    bool inside = true;
-    QRect rect(QPoint(0, 0), w->size());
-    for (QWidget* p = w; p != body && inside; p = p->parentWidget())
-    {
-      rect.translate(p->pos());
-      inside = QRect(QPoint(0, 0), p->parentWidget()->size()).contains(rect);
-    }
-    // Reachable without horizontal scrolling: within the visible width of the dock.
-    inside = inside && rect.right() < this->Ui->Scroll->viewport()->width();
-    if (!inside || w->width() <= 0 || w->height() <= 0 || TextIsCut(w))
-    {
-      clipped.push_back(NameOf(w));
-    }
-  }
-  return clipped.isEmpty() ? QString("all reachable") : clipped.join(", ");
 }

@@ -339,3 +339,53 @@ add_test(NAME GUI.SaveAnimationWithSound.Check
     "${SONICVOLUME_PLUGIN_FILE}" "${_sonicvolume_saved_video}")
 set_tests_properties(GUI.SaveAnimationWithSound.Check PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_video_saved)
+# Stale results (issue 27): a query's matches are marked stale as soon as the pattern fields
+# change, and leave the list and the view when a bad pattern is run (matchesInView reads the
+# view's Pattern Matches representation); a good pattern shows them again.
+sonicvolume_add_gui_check_test(DockQueryStaleMatches)
+
+# Edit > Reset Session clears what the dock showed of the old session: the symmetry summary,
+# the pattern and its error, the match count, the rays.
+sonicvolume_add_gui_check_test(DockResetSessionClears ENVIRONMENT "DASHBOARD_TEST_FROM_CTEST=1")
+
+# Choosing a match in the list (issue 27): marked (markedMatch, from the view's renderer), the
+# other matches translucent, framed with half of the field around it (baseline). Same
+# threshold reasoning as above; the old dock's close-up of solid magenta differs by far more.
+sonicvolume_add_gui_test(DockQuerySelectsMatch 10)
+
+# Other docks never squeeze the dock (issue 27): View > Output Messages at the default window
+# size keeps the window at 1152 px and the dock at 320 px with every control reachable, and
+# closing it leaves them so (pqcheck of the widths and unreachableControls).
+sonicvolume_add_gui_check_test(DockKeepsWidthBesideOutputMessages)
+
+# The piano legend shows the view's note colours from the start (issue 27): right after New Ray,
+# before any Play, pianoMatchesLegend compares every key's colour with the view's MIDIKey
+# lookup table.
+sonicvolume_add_gui_check_test(DockPianoMatchesLegend)
+
+# No key stays lit once nothing sounds (issue 27): a stepped mode heard to its end, and Play
+# then Stop, leave the piano's soundingKey at -1. Needs a device: OpenAL's wave-file backend.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/alsoft-unlit.conf"
+  "[general]\ndrivers=wave\n[wave]\nfile=${_sonicvolume_gui_test_dir}/DockPianoUnlitAfterPlay.wav\n")
+sonicvolume_add_gui_check_test(DockPianoUnlitAfterPlay
+  ENVIRONMENT "ALSOFT_CONF=${CMAKE_CURRENT_BINARY_DIR}/alsoft-unlit.conf")
+
+# MIDI Field opens showing its notes (issue 27): a Slice of the 3-D Wavelet coloured by
+# MIDIKey, the colour menu without the MIDI_* record arrays (pqchecks), the note legend in the
+# baseline. Same threshold reasoning as above.
+sonicvolume_add_gui_test(MIDIFieldOpensColoured 10)
+
+# The no-audio-device message shows where Play was clicked (issue 27): under the Transport
+# buttons, inside the visible part of the dock at the default window size (messagesInView).
+sonicvolume_add_gui_check_test(DockNoDeviceMessageInView)
+
+# A ray's Show Line survives selecting another source (issue 27): rayLineShown reads the
+# Properties panel's line widget after the ray is selected again.
+sonicvolume_add_gui_check_test(DockRayLineStaysShown)
+
+# New Ray on a MIDI Field sonifies the mapped field (issue 27): selectedRayScalars is RTData.
+sonicvolume_add_gui_check_test(DockRayOnMIDIFieldUsesField)
+
+# The default ray is not hidden inside an opaque surface (issue 27): New Ray on a Wavelet
+# shown as Surface makes the surface translucent (the representation's opacity, pqcheck).
+sonicvolume_add_gui_check_test(DockRayVisibleInSurface)

@@ -1,26 +1,14 @@
-#include "AudioPlayer.h"
-
-#include <AL/al.h>
-#include <AL/alc.h>
-#include <AL/alext.h>
+#include "AudioPlayerDetail.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
-#include <thread>
 #include <utility>
 
 namespace sonicvolume
 {
+using namespace detail;
 namespace
 {
-constexpr int Chunk = 2048;  // frames per queued buffer (43 ms at 48 kHz)
-constexpr int QueueLength = 4;
-constexpr auto PumpInterval = std::chrono::milliseconds(5);
-
 std::string AlcErrorText(ALCenum e)
 {
   switch (e)
@@ -41,239 +29,212 @@ std::string AlcErrorText(ALCenum e)
 }
 } // namespace
 
-struct AudioPlayer::Impl
+void AudioPlayer::Impl::MakeCurrent()
 {
-  mutable std::mutex M;
-  ALCdevice* Device = nullptr;
-  ALCcontext* Context = nullptr;
-  bool IsLoopback = false;
-  std::string Name;
-  ALuint Source = 0;
-  ALuint Buffers[QueueLength] = { 0, 0, 0, 0 };
-  std::deque<ALuint> Free;
-  struct Queued
+  if (this->SetThreadContext)
   {
-    ALuint buffer;
-    size_t start; // frame of the buffer where this chunk starts
-    size_t count;
-  };
-  std::deque<Queued> Queue;
-  std::vector<float> Data; // interleaved stereo
-  size_t Frames = 0;
-  double Rate = 48000.0;
-  size_t ReadFrame = 0; // next frame to queue
-  bool EndReached = false;
-  State St = Stopped;
-  bool Loop = false;
-  double Gain = 1.0;
-  std::vector<float> Scratch;
-
-  ALCboolean(ALC_APIENTRY* SetThreadContext)(ALCcontext*) = nullptr;
-  void(ALC_APIENTRY* RenderSamples)(ALCdevice*, ALCvoid*, ALCsizei) = nullptr;
-
-  std::thread Worker;
-  std::condition_variable Wake;
-  bool Quit = false;
-
-  void MakeCurrent()
-  {
-    if (this->SetThreadContext)
-    {
-      this->SetThreadContext(this->Context);
-    }
-    else
-    {
-      alcMakeContextCurrent(this->Context);
-    }
+    this->SetThreadContext(this->Context);
   }
-
-  // Stops the source and detaches every queued buffer. Rewinding leaves it AL_INITIAL: on a
-  // stopped source OpenAL counts every newly queued buffer as processed already.
-  void ClearQueue()
+  else
   {
-    alSourceStop(this->Source);
-    alSourcei(this->Source, AL_BUFFER, 0);
-    alSourceRewind(this->Source);
-    this->Queue.clear();
-    this->Free.assign(this->Buffers, this->Buffers + QueueLength);
+    alcMakeContextCurrent(this->Context);
   }
+}
 
-  // Unqueues played chunks, queues new ones, restarts after an underrun, and notices the end.
-  void Pump()
+// Stops the source and detaches every queued buffer. Rewinding leaves it AL_INITIAL: on a
+// stopped source OpenAL counts every newly queued buffer as processed already.
+void AudioPlayer::Impl::ClearQueue()
+{
+  alSourceStop(this->Source);
+  alSourcei(this->Source, AL_BUFFER, 0);
+  alSourceRewind(this->Source);
+  this->Queue.clear();
+  this->Free.assign(this->Buffers, this->Buffers + QueueLength);
+}
+
+// Unqueues played chunks, queues new ones, restarts after an underrun, and notices the end.
+void AudioPlayer::Impl::Pump()
+{
+  this->MakeCurrent();
+  ALint state = AL_INITIAL, processed = 0;
+  alGetSourcei(this->Source, AL_SOURCE_STATE, &state);
+  if (state == AL_STOPPED)
   {
-    this->MakeCurrent();
-    ALint state = AL_INITIAL, processed = 0;
-    alGetSourcei(this->Source, AL_SOURCE_STATE, &state);
-    if (state == AL_STOPPED)
-    {
-      // It ran dry (the end, or an underrun): everything queued was heard.
-      this->ClearQueue();
-    }
-    else
-    {
-      alGetSourcei(this->Source, AL_BUFFERS_PROCESSED, &processed);
-      while (processed-- > 0 && !this->Queue.empty())
-      {
-        ALuint b = 0;
-        alSourceUnqueueBuffers(this->Source, 1, &b);
-        this->Queue.pop_front();
-        this->Free.push_back(b);
-      }
-    }
-    while (!this->Free.empty() && this->Frames > 0 && (this->ReadFrame < this->Frames || this->Loop))
-    {
-      if (this->ReadFrame >= this->Frames)
-      {
-        this->ReadFrame = 0; // looping
-      }
-      const size_t start = this->ReadFrame;
-      size_t count = std::min<size_t>(Chunk, this->Frames - start);
-      const float* data = this->Data.data() + 2 * start;
-      if (this->Loop && count < static_cast<size_t>(Chunk))
-      {
-        // Wrap inside the chunk: the end of the buffer, then its start again.
-        this->Scratch.clear();
-        size_t f = start;
-        while (this->Scratch.size() < 2 * static_cast<size_t>(Chunk))
-        {
-          this->Scratch.push_back(this->Data[2 * f]);
-          this->Scratch.push_back(this->Data[2 * f + 1]);
-          f = (f + 1) % this->Frames;
-        }
-        count = Chunk;
-        data = this->Scratch.data();
-        this->ReadFrame = f == 0 ? this->Frames : f;
-      }
-      else
-      {
-        this->ReadFrame = start + count;
-      }
-      const ALuint b = this->Free.front();
-      this->Free.pop_front();
-      alBufferData(b, AL_FORMAT_STEREO_FLOAT32, data,
-        static_cast<ALsizei>(count * 2 * sizeof(float)), static_cast<ALsizei>(this->Rate));
-      alSourceQueueBuffers(this->Source, 1, &b);
-      this->Queue.push_back({ b, start, count });
-    }
-    alGetSourcei(this->Source, AL_SOURCE_STATE, &state);
-    if (this->St == Playing && state != AL_PLAYING)
-    {
-      if (!this->Queue.empty())
-      {
-        alSourcePlay(this->Source); // the start, a resume, or a restart after an underrun
-      }
-      else
-      {
-        this->St = Stopped; // everything has been heard
-        this->EndReached = true;
-      }
-    }
+    // It ran dry (the end, or an underrun): everything queued was heard.
+    this->ClearQueue();
   }
-
-  size_t PositionFrame()
+  else
   {
-    if (this->EndReached)
-    {
-      return this->Frames;
-    }
-    if (this->Queue.empty() || this->Frames == 0)
-    {
-      return std::min(this->ReadFrame, this->Frames);
-    }
-    this->MakeCurrent();
-    ALint state = AL_STOPPED, queued = 0, processed = 0;
-    alGetSourcei(this->Source, AL_SOURCE_STATE, &state);
-    alGetSourcei(this->Source, AL_BUFFERS_QUEUED, &queued);
     alGetSourcei(this->Source, AL_BUFFERS_PROCESSED, &processed);
-    if (state == AL_STOPPED && processed >= queued)
+    while (processed-- > 0 && !this->Queue.empty())
     {
-      return std::min(this->ReadFrame, this->Frames); // all heard; Pump has not noticed yet
-    }
-    ALint offset = 0;
-    alGetSourcei(this->Source, AL_SAMPLE_OFFSET, &offset);
-    size_t off = static_cast<size_t>(std::max(0, offset));
-    for (const Queued& q : this->Queue)
-    {
-      if (off < q.count)
-      {
-        return (q.start + off) % this->Frames;
-      }
-      off -= q.count;
-    }
-    return this->ReadFrame % this->Frames;
-  }
-
-  void StopWorker(std::unique_lock<std::mutex>& lock)
-  {
-    if (this->Worker.joinable())
-    {
-      this->Quit = true;
-      this->Wake.notify_all();
-      lock.unlock();
-      this->Worker.join();
-      lock.lock();
-      this->Quit = false;
+      ALuint b = 0;
+      alSourceUnqueueBuffers(this->Source, 1, &b);
+      this->Queue.pop_front();
+      this->Free.push_back(b);
     }
   }
-
-  void CloseLocked(std::unique_lock<std::mutex>& lock)
+  while (!this->Free.empty() && this->Frames > 0 && (this->ReadFrame < this->Frames || this->Loop))
   {
-    this->StopWorker(lock);
-    if (this->Context)
+    if (this->ReadFrame >= this->Frames)
     {
-      this->MakeCurrent();
-      if (this->Source)
-      {
-        alSourceStop(this->Source);
-        alSourcei(this->Source, AL_BUFFER, 0);
-        alDeleteSources(1, &this->Source);
-      }
-      if (this->Buffers[0])
-      {
-        alDeleteBuffers(QueueLength, this->Buffers);
-      }
-      if (this->SetThreadContext)
-      {
-        this->SetThreadContext(nullptr);
-      }
-      if (alcGetCurrentContext() == this->Context)
-      {
-        alcMakeContextCurrent(nullptr);
-      }
-      alcDestroyContext(this->Context);
+      this->ReadFrame = 0; // looping
     }
-    if (this->Device)
+    const size_t start = this->ReadFrame;
+    size_t count = std::min<size_t>(Chunk, this->Frames - start);
+    const float* data = this->Data.data() + 2 * start;
+    if (this->Loop && count < static_cast<size_t>(Chunk))
     {
-      alcCloseDevice(this->Device);
+      // Wrap inside the chunk: the end of the buffer, then its start again.
+      this->Scratch.clear();
+      size_t f = start;
+      while (this->Scratch.size() < 2 * static_cast<size_t>(Chunk))
+      {
+        this->Scratch.push_back(this->Data[2 * f]);
+        this->Scratch.push_back(this->Data[2 * f + 1]);
+        f = (f + 1) % this->Frames;
+      }
+      count = Chunk;
+      data = this->Scratch.data();
+      this->ReadFrame = f == 0 ? this->Frames : f;
     }
-    this->Device = nullptr;
-    this->Context = nullptr;
-    this->Source = 0;
-    std::fill(this->Buffers, this->Buffers + QueueLength, 0u);
-    this->Queue.clear();
-    this->Free.clear();
-    this->Name.clear();
-    this->St = Stopped;
-    this->IsLoopback = false;
+    else
+    {
+      this->ReadFrame = start + count;
+    }
+    const ALuint b = this->Free.front();
+    this->Free.pop_front();
+    alBufferData(b, AL_FORMAT_STEREO_FLOAT32, data,
+      static_cast<ALsizei>(count * 2 * sizeof(float)), static_cast<ALsizei>(this->Rate));
+    alSourceQueueBuffers(this->Source, 1, &b);
+    this->Queue.push_back({ b, start, count });
   }
-
-  void Run()
+  alGetSourcei(this->Source, AL_SOURCE_STATE, &state);
+  if (this->St == Playing && state != AL_PLAYING)
   {
-    std::unique_lock<std::mutex> lock(this->M);
-    while (!this->Quit)
+    if (!this->Queue.empty())
     {
-      this->Wake.wait_for(lock, PumpInterval, [this] { return this->Quit; });
-      if (!this->Quit && this->St == Playing)
-      {
-        this->Pump();
-      }
+      alSourcePlay(this->Source); // the start, a resume, or a restart after an underrun
+    }
+    else
+    {
+      this->St = Stopped; // everything has been heard
+      this->EndReached = true;
+    }
+  }
+}
+
+size_t AudioPlayer::Impl::PositionFrame()
+{
+  if (this->EndReached)
+  {
+    return this->Frames;
+  }
+  if (this->Queue.empty() || this->Frames == 0)
+  {
+    return std::min(this->ReadFrame, this->Frames);
+  }
+  this->MakeCurrent();
+  ALint state = AL_STOPPED, queued = 0, processed = 0;
+  alGetSourcei(this->Source, AL_SOURCE_STATE, &state);
+  alGetSourcei(this->Source, AL_BUFFERS_QUEUED, &queued);
+  alGetSourcei(this->Source, AL_BUFFERS_PROCESSED, &processed);
+  if (state == AL_STOPPED && processed >= queued)
+  {
+    return std::min(this->ReadFrame, this->Frames); // all heard; Pump has not noticed yet
+  }
+  ALint offset = 0;
+  alGetSourcei(this->Source, AL_SAMPLE_OFFSET, &offset);
+  size_t off = static_cast<size_t>(std::max(0, offset));
+  for (const Queued& q : this->Queue)
+  {
+    if (off < q.count)
+    {
+      return (q.start + off) % this->Frames;
+    }
+    off -= q.count;
+  }
+  return this->ReadFrame % this->Frames;
+}
+
+void AudioPlayer::Impl::StopWorker(std::unique_lock<std::mutex>& lock)
+{
+  if (this->Worker.joinable())
+  {
+    this->Quit = true;
+    this->Wake.notify_all();
+    lock.unlock();
+    this->Worker.join();
+    lock.lock();
+    this->Quit = false;
+  }
+}
+
+void AudioPlayer::Impl::CloseLocked(std::unique_lock<std::mutex>& lock)
+{
+  this->StopWorker(lock);
+  this->StopClock(lock);
+  if (this->Context)
+  {
+    this->MakeCurrent();
+    this->StopStreamLocked();
+    if (this->Source)
+    {
+      alSourceStop(this->Source);
+      alSourcei(this->Source, AL_BUFFER, 0);
+      alDeleteSources(1, &this->Source);
+    }
+    if (this->Buffers[0])
+    {
+      alDeleteBuffers(QueueLength, this->Buffers);
     }
     if (this->SetThreadContext)
     {
       this->SetThreadContext(nullptr);
     }
+    if (alcGetCurrentContext() == this->Context)
+    {
+      alcMakeContextCurrent(nullptr);
+    }
+    alcDestroyContext(this->Context);
   }
-};
+  if (this->Device)
+  {
+    alcCloseDevice(this->Device);
+  }
+  this->Device = nullptr;
+  this->Context = nullptr;
+  this->Source = 0;
+  std::fill(this->Buffers, this->Buffers + QueueLength, 0u);
+  this->Queue.clear();
+  this->Free.clear();
+  this->Name.clear();
+  this->St = Stopped;
+  this->IsLoopback = false;
+  this->DeviceFrames = 0;
+}
+
+void AudioPlayer::Impl::Run()
+{
+  std::unique_lock<std::mutex> lock(this->M);
+  while (!this->Quit)
+  {
+    this->Wake.wait_for(lock, this->Streaming ? StreamPumpInterval : PumpInterval,
+      [this] { return this->Quit; });
+    if (!this->Quit && this->St == Playing)
+    {
+      this->Pump();
+    }
+    if (!this->Quit && this->Streaming)
+    {
+      this->PumpStream();
+    }
+  }
+  if (this->SetThreadContext)
+  {
+    this->SetThreadContext(nullptr);
+  }
+}
 
 AudioPlayer::AudioPlayer()
   : P(new Impl)
@@ -296,7 +257,9 @@ bool AudioPlayer::Open(const PlaybackDevice& device, std::string& error)
       alcGetProcAddress(nullptr, "alcSetThreadContext"));
   }
   std::vector<ALCint> attributes;
-  if (device.kind == PlaybackDevice::Loopback)
+  const bool loopback =
+    device.kind == PlaybackDevice::Loopback || device.kind == PlaybackDevice::ClockedLoopback;
+  if (loopback)
   {
     if (!alcIsExtensionPresent(nullptr, "ALC_SOFT_loopback"))
     {
@@ -331,6 +294,7 @@ bool AudioPlayer::Open(const PlaybackDevice& device, std::string& error)
     attributes = { ALC_FORMAT_CHANNELS_SOFT, ALC_STEREO_SOFT, ALC_FORMAT_TYPE_SOFT, ALC_FLOAT_SOFT,
       ALC_FREQUENCY, device.loopbackRate };
     p.IsLoopback = true;
+    p.DeviceRate = device.loopbackRate;
   }
   else
   {
@@ -387,9 +351,24 @@ bool AudioPlayer::Open(const PlaybackDevice& device, std::string& error)
     actual = alcGetString(p.Device, ALC_DEVICE_SPECIFIER);
   }
   p.Name = actual ? actual : "";
+  p.DeviceFrames = 0;
   if (!p.IsLoopback)
   {
+    ALCint frequency = 0;
+    alcGetIntegerv(p.Device, ALC_FREQUENCY, 1, &frequency);
+    p.DeviceRate = frequency > 0 ? frequency : 48000.0;
     p.Worker = std::thread([&p] { p.Run(); });
+  }
+  else if (device.kind == PlaybackDevice::ClockedLoopback)
+  {
+    // A sound card's clock without a sound card: a thread renders the loopback device in
+    // real time into the capture buffer.
+    p.Clocked = true;
+    p.Capture.clear();
+    p.CaptureLimit = static_cast<std::size_t>(
+      std::max(0.0, device.captureSeconds) * device.loopbackRate);
+    p.ClockStart = std::chrono::steady_clock::now();
+    p.ClockThread = std::thread([&p] { p.RunClock(); });
   }
   return true;
 }
@@ -575,6 +554,10 @@ void AudioPlayer::SetGain(double gain)
   {
     p.MakeCurrent();
     alSourcef(p.Source, AL_GAIN, static_cast<float>(p.Gain));
+    if (p.StreamSource)
+    {
+      alSourcef(p.StreamSource, AL_GAIN, static_cast<float>(p.Gain));
+    }
   }
 }
 
@@ -593,22 +576,13 @@ bool AudioPlayer::RenderLoopback(float* out, int frames, std::string& error)
     error = "RenderLoopback needs an open loopback device";
     return false;
   }
+  if (p.Clocked)
+  {
+    error = "the clocked loopback device renders itself in real time (read its capture instead)";
+    return false;
+  }
   p.MakeCurrent();
-  while (frames > 0)
-  {
-    const int n = std::min(frames, Chunk);
-    if (p.St == Playing)
-    {
-      p.Pump();
-    }
-    p.RenderSamples(p.Device, out, n);
-    out += 2 * n;
-    frames -= n;
-  }
-  if (p.St == Playing)
-  {
-    p.Pump();
-  }
+  p.RenderBlock(out, frames);
   return true;
 }
 

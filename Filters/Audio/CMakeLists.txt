@@ -28,13 +28,19 @@ target_link_libraries(SonicVolumeAudio PUBLIC SonicVolume::Core PRIVATE PkgConfi
 
 # SonicVolume::Playback: the OpenAL Soft player (AudioPlayer), its own library so that only
 # what plays sound links OpenAL (the VTK module SonicVolume::Player, on the client). Not built
-# without SONICVOLUME_BUILD_PLAYBACK: a server-only build needs no OpenAL.
+# without SONICVOLUME_BUILD_PLAYBACK: a server-only build needs no OpenAL. The table player is
+# AudioPlayer.cxx, its low-latency stream AudioPlayerStream.cxx (their shared state in the
+# private AudioPlayerDetail.h), the stream's crossfading mixer StreamMixer (no OpenAL).
 if (SONICVOLUME_BUILD_PLAYBACK)
   find_package(Threads REQUIRED)
   pkg_check_modules(SONIC_OPENAL REQUIRED IMPORTED_TARGET GLOBAL openal)
   add_library(SonicVolumePlayback STATIC
     AudioPlayer.cxx
-    AudioPlayer.h)
+    AudioPlayer.h
+    AudioPlayerDetail.h
+    AudioPlayerStream.cxx
+    StreamMixer.cxx
+    StreamMixer.h)
   add_library(SonicVolume::Playback ALIAS SonicVolumePlayback)
   target_include_directories(SonicVolumePlayback PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_features(SonicVolumePlayback PUBLIC cxx_std_17)

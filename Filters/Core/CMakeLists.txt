@@ -44,6 +44,8 @@ add_library(SonicVolumeCore STATIC
   Timbre.h)
 # The sound matrix as chords (issue 16).
 target_sources(SonicVolumeCore PRIVATE SoundMatrixChords.cxx SoundMatrixChords.h)
+# The chord of a ray, a preview while it is dragged (issue 26).
+target_sources(SonicVolumeCore PRIVATE RayChord.cxx RayChord.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)
 target_include_directories(SonicVolumeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(SonicVolumeCore PUBLIC cxx_std_17)

@@ -43,6 +43,14 @@ if (SONICVOLUME_BUILD_PLAYBACK)
   target_link_libraries(SonicVolumeAudioTestAudioPlayer PRIVATE SonicVolume::Playback GTest::gtest_main)
   gtest_discover_tests(SonicVolumeAudioTestAudioPlayer TEST_PREFIX "Audio." DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "ALSOFT_CONF=/dev/null")
+  # The live stream (issue 26): its mixer sample by sample, and the streaming mode on the
+  # loopback device's sample clock.
+  foreach (name IN ITEMS StreamMixer AudioStream)
+    add_executable(SonicVolumeAudioTest${name} Test${name}.cxx)
+    target_link_libraries(SonicVolumeAudioTest${name} PRIVATE SonicVolume::Playback GTest::gtest_main)
+    gtest_discover_tests(SonicVolumeAudioTest${name} TEST_PREFIX "Audio." DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "ALSOFT_CONF=/dev/null")
+  endforeach ()
   add_executable(SonicVolumeAudioPlayerEnvCheck AudioPlayerEnvCheck.cxx)
   target_link_libraries(SonicVolumeAudioPlayerEnvCheck PRIVATE SonicVolume::Playback)
   add_test(NAME Audio.PlayerNoDevice COMMAND SonicVolumeAudioPlayerEnvCheck nodevice)

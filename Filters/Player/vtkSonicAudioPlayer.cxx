@@ -1,4 +1,5 @@
 #include "vtkSonicAudioPlayer.h"
+#include "vtkSonicAudioPlayerInternals.h"
 
 #include "AudioPlayer.h"
 #include "ModalSynth.h"
@@ -14,6 +15,7 @@
 #include "vtkTable.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 vtkStandardNewMacro(vtkSonicAudioPlayer);
@@ -32,14 +34,6 @@ bool RenderModes(const std::vector<sonicvolume::Mode>& modes, double seconds,
 }
 } // namespace
 
-struct vtkSonicAudioPlayer::Internals
-{
-  sonicvolume::AudioPlayer Player;
-  vtkSmartPointer<vtkTable> Table; // what is loaded into the player
-  vtkMTimeType TableTime = 0;
-  double Rate = 0.0;
-};
-
 vtkSonicAudioPlayer::vtkSonicAudioPlayer()
   : Internal(new Internals)
 {
@@ -47,7 +41,10 @@ vtkSonicAudioPlayer::vtkSonicAudioPlayer()
   this->SetNumberOfOutputPorts(0);
 }
 
-vtkSonicAudioPlayer::~vtkSonicAudioPlayer() = default; // the player stops and closes
+vtkSonicAudioPlayer::~vtkSonicAudioPlayer()
+{
+  this->WriteCaptureFiles(); // the player then stops and closes
+}
 
 int vtkSonicAudioPlayer::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -86,7 +83,7 @@ bool vtkSonicAudioPlayer::Fail(const std::string& message)
   return false;
 }
 
-bool vtkSonicAudioPlayer::LoadTable()
+vtkTable* vtkSonicAudioPlayer::InputTable()
 {
   if (this->GetNumberOfInputConnections(0) > 0)
   {
@@ -96,24 +93,19 @@ bool vtkSonicAudioPlayer::LoadTable()
       producer->Update(port);
     }
   }
-  vtkTable* table = vtkTable::SafeDownCast(this->GetInputDataObject(0, 0));
-  if (!table)
-  {
-    return this->Fail("no audio table to play: give it the Audio output (port 0) of Ray "
-                      "Sonification, e.g. sonicvolume.play(ray) in pvpython.");
-  }
-  Internals& internal = *this->Internal;
-  if (table == internal.Table && table->GetMTime() == internal.TableTime)
-  {
-    return true; // already loaded
-  }
+  return vtkTable::SafeDownCast(this->GetInputDataObject(0, 0));
+}
+
+bool SonicAudioColumns(vtkTable* table, std::vector<float>& l, std::vector<float>& r,
+  double& rate, std::string& channels, bool& hasRate, std::string& error)
+{
   auto column = [table](const char* name) {
     vtkDataArray* a = vtkDataArray::SafeDownCast(table->GetColumnByName(name));
     return a && a->GetNumberOfComponents() == 1 ? a : nullptr;
   };
   vtkDataArray* left = column("Left");
   vtkDataArray* right = column("Right");
-  std::string channels = "Left,Right";
+  channels = "Left,Right";
   if (!left || !right)
   {
     right = nullptr;
@@ -132,23 +124,21 @@ bool vtkSonicAudioPlayer::LoadTable()
   }
   if (!left)
   {
-    return this->Fail("the table has no audio column (Left and Right, Mono, or any numeric "
-                      "column besides Time).");
+    error = "the table has no audio column (Left and Right, Mono, or any numeric column "
+            "besides Time).";
+    return false;
   }
-  double rate = 48000.0;
+  rate = 48000.0;
   vtkDataArray* rateArray = table->GetFieldData()
     ? vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("SampleRate"))
     : nullptr;
-  if (rateArray && rateArray->GetNumberOfTuples() > 0)
+  hasRate = rateArray && rateArray->GetNumberOfTuples() > 0;
+  if (hasRate)
   {
     rate = rateArray->GetTuple1(0);
   }
-  else
-  {
-    vtkWarningMacro("Audio Player: the table has no SampleRate field data; playing at 48000 Hz.");
-  }
-  std::vector<float> l(static_cast<size_t>(left->GetNumberOfTuples()));
-  std::vector<float> r(right ? l.size() : 0);
+  l.resize(static_cast<size_t>(left->GetNumberOfTuples()));
+  r.assign(right ? l.size() : 0, 0.0f);
   for (vtkIdType n = 0; n < left->GetNumberOfTuples(); ++n)
   {
     l[n] = static_cast<float>(left->GetTuple1(n));
@@ -157,11 +147,38 @@ bool vtkSonicAudioPlayer::LoadTable()
       r[n] = static_cast<float>(right->GetTuple1(n));
     }
   }
+  return true;
+}
+
+bool vtkSonicAudioPlayer::LoadTable()
+{
+  vtkTable* table = this->InputTable();
+  if (!table)
+  {
+    return this->Fail("no audio table to play: give it the Audio output (port 0) of Ray "
+                      "Sonification, e.g. sonicvolume.play(ray) in pvpython.");
+  }
+  Internals& internal = *this->Internal;
+  if (table == internal.Table && table->GetMTime() == internal.TableTime)
+  {
+    return true; // already loaded
+  }
+  std::vector<float> l, r;
+  double rate = 48000.0;
+  std::string channels, error;
+  bool hasRate = false;
+  if (!SonicAudioColumns(table, l, r, rate, channels, hasRate, error))
+  {
+    return this->Fail(error);
+  }
+  if (!hasRate)
+  {
+    vtkWarningMacro("Audio Player: the table has no SampleRate field data; playing at 48000 Hz.");
+  }
   if (!this->EnsureDevice(rate))
   {
     return false;
   }
-  std::string error;
   if (!internal.Player.SetAudio(l, r, rate, error))
   {
     return this->Fail(error + ".");
@@ -173,23 +190,38 @@ bool vtkSonicAudioPlayer::LoadTable()
   return true;
 }
 
+std::string vtkSonicAudioPlayer::DeviceToOpen() const
+{
+  if (!this->Device.empty())
+  {
+    return this->Device;
+  }
+  const char* fromEnvironment = std::getenv("SONICVOLUME_AUDIO_DEVICE");
+  return fromEnvironment ? fromEnvironment : "";
+}
+
 bool vtkSonicAudioPlayer::EnsureDevice(double rate)
 {
   Internals& internal = *this->Internal;
-  if (internal.Player.IsOpen() && !(this->Device == "loopback" && rate != internal.Rate && internal.Rate > 0))
+  const std::string name = this->DeviceToOpen();
+  // The loopback device renders at one rate: reopen it for another one (the tests compare
+  // sample for sample). The real-time loopback keeps its capture and lets OpenAL resample.
+  if (internal.Player.IsOpen() && !(name == "loopback" && rate != internal.Rate && internal.Rate > 0))
   {
     return true;
   }
+  this->WriteCaptureFiles();
   sonicvolume::PlaybackDevice device;
-  if (this->Device == "loopback")
+  if (name == "loopback" || name == "loopback-realtime")
   {
-    device.kind = sonicvolume::PlaybackDevice::Loopback;
+    device.kind = name == "loopback" ? sonicvolume::PlaybackDevice::Loopback
+                                     : sonicvolume::PlaybackDevice::ClockedLoopback;
     device.loopbackRate = static_cast<int>(std::lround(rate));
   }
-  else if (!this->Device.empty())
+  else if (!name.empty())
   {
     device.kind = sonicvolume::PlaybackDevice::Named;
-    device.name = this->Device;
+    device.name = name;
   }
   std::string error;
   if (!internal.Player.Open(device, error))
@@ -200,6 +232,8 @@ bool vtkSonicAudioPlayer::EnsureDevice(double rate)
   internal.Player.SetLoop(this->Loop != 0);
   internal.Player.SetGain(this->Gain);
   internal.Table = nullptr;
+  internal.Rate = rate;
+  this->StruckKey = -1;
   return true;
 }
 
@@ -235,6 +269,7 @@ void vtkSonicAudioPlayer::Seek(double seconds)
 
 void vtkSonicAudioPlayer::Close()
 {
+  this->WriteCaptureFiles();
   this->Internal->Player.Close();
   this->Internal->Table = nullptr;
   this->Internal->Rate = 0.0;

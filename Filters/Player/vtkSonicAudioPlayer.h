@@ -22,6 +22,26 @@
  * Streaming happens on a worker thread (SonicVolume::Playback), so no call blocks. The device
  * is opened at the first Play: with no sound card, Play fails, reports a clear error
  * (vtkErrorMacro and LastError) and nothing else happens; WAV export is unaffected.
+ *
+ * Live sound (vtkSonicAudioPlayerStream.cxx): a low-latency stream beside the table player,
+ * for sound that follows the user. StreamAudio plays the input table (or the part StreamStart,
+ * StreamLength of it: one mode of a ray) and StreamChord the chord of an input Modes table
+ * (Ray Sonification's output 2) for PreviewDuration seconds; each replaces what the stream
+ * plays with a crossfade of CrossfadeTime, and a render that could not start before the next
+ * one arrived is dropped, never queued (the Sonification dock's scrubbing while a ray is
+ * dragged, and its mode stepping). StreamNote strikes StreamNoteKey only when the key differs
+ * from the last one struck, at most once every StrikeInterval seconds (the dock's "listen at
+ * the pointer"); a held note decays over StreamNoteDuration. The stream's buffers are
+ * StreamPeriod frames, at most StreamQueuedPeriods queued. MarkEvent stamps the next render
+ * with the sample clock now; GetRenderLog reports when each render was asked for, started and
+ * came out, on that clock (the loopback device's frames; see AudioPlayer::ClockFrame).
+ *
+ * Devices for tests and benchmarks: "loopback" (rendered only by RenderLoopback) and
+ * "loopback-realtime" (the loopback device rendered in real time by the player itself into a
+ * capture, GetCapture: a sound card's clock without a sound card). When Device is empty, the
+ * environment variable SONICVOLUME_AUDIO_DEVICE names the device instead, and with
+ * SONICVOLUME_AUDIO_CAPTURE=path the capture is written to path (a float WAV) and the render
+ * log to path.renders.csv when the device closes: how the GUI tests listen.
  */
 #ifndef vtkSonicAudioPlayer_h
 #define vtkSonicAudioPlayer_h
@@ -29,10 +49,12 @@
 #include "SonicVolumePlayerModule.h" // for export macro
 #include "vtkAlgorithm.h"
 
+#include <cstdint> // for std::uint64_t
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
 #include <vector> // for std::vector
 
+class vtkFloatArray;
 class vtkTable;
 
 class SONICVOLUMEPLAYER_EXPORT vtkSonicAudioPlayer : public vtkAlgorithm
@@ -116,6 +138,74 @@ public:
   /// Loopback device only: renders `frames` frames of interleaved stereo float (tests).
   bool RenderLoopback(float* out, int frames);
 
+  ///@{
+  /// The stream (live sound). StartStream starts it at the rate of the device (48 kHz unless
+  /// a table or render asked for another one), StopStream stops it, FadeOutStream fades it to
+  /// silence over one crossfade. The Stream* commands start it when needed. False, with
+  /// LastError, without a device or for settings out of range.
+  bool StartStream();
+  void StopStream();
+  void FadeOutStream();
+  /// Streams the input audio table (a column chosen as Play does), from StreamStart for
+  /// StreamLength seconds (negative: to its end).
+  bool StreamAudio();
+  /// Streams the chord of the input Modes table's ray 0 (sonicvolume::RayChordModes): every
+  /// key its modes sound, struck together for PreviewDuration seconds (mono, the table's
+  /// Frequency and Amplitude columns).
+  bool StreamChord();
+  /// Strikes StreamNoteKey (a decaying sine of StreamNoteDuration, equal temperament from
+  /// NoteA4Frequency) unless it is the key struck last and that note still sounds; not sooner
+  /// than StrikeInterval after the last strike began (it then waits, and a newer key replaces
+  /// it). -1 releases (fades out).
+  bool StreamNote();
+  /// The sample clock now becomes the event time of the next render (for latency).
+  void MarkEvent();
+
+  vtkSetClampMacro(StreamPeriod, int, 64, 8192);
+  vtkGetMacro(StreamPeriod, int);
+  vtkSetClampMacro(StreamQueuedPeriods, int, 2, 16);
+  vtkGetMacro(StreamQueuedPeriods, int);
+  vtkSetClampMacro(CrossfadeTime, double, 0.0, 1.0);
+  vtkGetMacro(CrossfadeTime, double);
+  vtkSetMacro(StreamStart, double);
+  vtkGetMacro(StreamStart, double);
+  vtkSetMacro(StreamLength, double);
+  vtkGetMacro(StreamLength, double);
+  vtkSetClampMacro(PreviewDuration, double, 0.01, 60.0);
+  vtkGetMacro(PreviewDuration, double);
+  vtkSetMacro(StreamNoteKey, int);
+  vtkGetMacro(StreamNoteKey, int);
+  vtkSetClampMacro(StreamNoteDuration, double, 0.01, 60.0);
+  vtkGetMacro(StreamNoteDuration, double);
+  vtkSetClampMacro(StrikeInterval, double, 0.0, 10.0);
+  vtkGetMacro(StrikeInterval, double);
+  /// A label for the next render's record (e.g. the ray's end points).
+  void SetStreamLabel(const char* label) { this->StreamLabel = label ? label : ""; }
+  const char* GetStreamLabel() const { return this->StreamLabel.c_str(); }
+
+  /// 1 while the stream runs.
+  int GetStreaming();
+  /// The sample clock now, seconds (see AudioPlayer::ClockFrame).
+  double GetStreamClock();
+  int GetRendersSubmitted();
+  int GetRendersStarted();
+  int GetRendersDropped();
+  int GetStreamUnderruns();
+  /// Seconds mixed but not yet heard: at most StreamQueuedPeriods periods.
+  double GetStreamQueuedTime();
+  /// The id of the last render handed to the stream (0: none).
+  int GetLastRenderId() const { return static_cast<int>(this->LastRenderId); }
+  /// The key struck last by StreamNote (-1: none).
+  int GetStruckKey() const { return this->StruckKey; }
+  /// Fills `log` with the records of the latest renders: Id, EventFrame, SubmitFrame,
+  /// StartFrame, OutputFrame, Frames, Dropped, Label; field data ClockRate (frames per second
+  /// of EventFrame and OutputFrame) and StreamRate (of SubmitFrame, StartFrame, Frames).
+  void GetRenderLog(vtkTable* log);
+  /// "loopback-realtime" only: what it rendered so far, 2 components (left, right).
+  void GetCapture(vtkFloatArray* samples);
+  void ClearCapture();
+  ///@}
+
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 protected:
@@ -130,9 +220,20 @@ private:
   bool Fail(const std::string& message);
   bool EnsureDevice(double rate);
   bool LoadTable();
+  /// The input table, its producer updated first (nullptr: none).
+  vtkTable* InputTable();
   /// Plays synthesised mono `samples` at `rate` in place of the table (the next Play loads the
   /// table again); `channels` names them in GetChannels().
   bool PlaySamples(const std::vector<float>& samples, double rate, const std::string& channels);
+  /// The device name to open: Device, else $SONICVOLUME_AUDIO_DEVICE.
+  std::string DeviceToOpen() const;
+  /// Starts the stream at `rate` if it is not running at that rate.
+  bool EnsureStream(double rate);
+  /// Hands samples to the stream (mono when `right` is empty), with the event and label.
+  bool SubmitToStream(const std::vector<float>& left, const std::vector<float>& right,
+    double rate, std::int64_t notBefore = 0);
+  /// $SONICVOLUME_AUDIO_CAPTURE: writes the capture and the render log when the device closes.
+  void WriteCaptureFiles();
 
   std::string Device;
   std::vector<int> NoteKeys;
@@ -143,6 +244,20 @@ private:
   std::string Channels;
   std::string LastError;
   std::string DeviceNameCache;
+  int StreamPeriod = 256;
+  int StreamQueuedPeriods = 3;
+  double CrossfadeTime = 0.01;
+  double StreamStart = 0.0;
+  double StreamLength = -1.0;
+  double PreviewDuration = 0.5;
+  int StreamNoteKey = -1;
+  double StreamNoteDuration = 1.0;
+  double StrikeInterval = 0.05;
+  std::string StreamLabel;
+  double EventFrame = -1.0;
+  std::uint64_t LastRenderId = 0;
+  int StruckKey = -1;
+  std::uint64_t StruckId = 0;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

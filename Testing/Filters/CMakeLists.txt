@@ -4,6 +4,7 @@ add_executable(SonicVolumeFilterTests
   TestNotePatternQuery.cxx
   TestRunLengthQueryFilter.cxx
   TestRaySonification.cxx
+  TestSonicRecordedMapping.cxx
   TestTemporalSonification.cxx)
 target_link_libraries(SonicVolumeFilterTests PRIVATE
   SonicVolume::Filters
@@ -20,7 +21,7 @@ gtest_discover_tests(SonicVolumeFilterTests TEST_PREFIX "Filters." DISCOVERY_TIM
 # player is the module SonicVolume::Player, built with SONICVOLUME_BUILD_PLAYBACK).
 target_sources(SonicVolumeFilterTests PRIVATE TestRaySpatialization.cxx)
 if (SONICVOLUME_BUILD_PLAYBACK)
-  target_sources(SonicVolumeFilterTests PRIVATE TestSonicAudioPlayer.cxx)
+  target_sources(SonicVolumeFilterTests PRIVATE TestSonicAudioPlayer.cxx TestSonicAudioPlayerStream.cxx)
   target_link_libraries(SonicVolumeFilterTests PRIVATE SonicVolume::Player)
 endif ()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/spatialization-tmp")

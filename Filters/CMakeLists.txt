@@ -20,6 +20,9 @@ list(APPEND classes vtkSymmetryProbe vtkVortexDetection vtkVortexLatticeSource)
 # The sound matrix played as chords (issue 16).
 list(APPEND classes vtkSoundMatrixChords)
 
+# A recorded mapping read back from field data, for the dock's note under the pointer (issue 26).
+list(APPEND classes vtkSonicRecordedMapping)
+
 vtk_module_add_module(SonicVolume::Filters
   CLASSES ${classes}
   SOURCES SonicAllCoresScope.cxx SonicLargeArrays.cxx SonicFieldAccess.cxx SonicFieldSampler.cxx

@@ -132,6 +132,20 @@
         <Documentation>Forgets what the "loopback-realtime" device captured so far.</Documentation>
       </Property>
 
+      <IntVectorProperty name="LoopbackFrames" command="SetLoopbackFrames" number_of_elements="1" default_values="4800">
+        <IntRangeDomain name="range" min="0" max="28800000"/>
+        <Documentation>Frames Render Loopback To Output renders (the "loopback" device only).</Documentation>
+      </IntVectorProperty>
+      <Property name="RenderLoopbackToOutput" command="RenderLoopbackToOutput">
+        <Documentation>For scripts and tests: renders Loopback Frames frames of the "loopback" device into the player object's output 0, a table with Left and Right columns (pvpython: player.GetClientSideObject().GetOutputDataObject(0); sonicvolume.Scrubber does this).</Documentation>
+      </Property>
+      <Property name="CaptureToOutput" command="CaptureToOutput">
+        <Documentation>For scripts and tests: puts what the "loopback-realtime" device rendered so far into output 0 (Left, Right).</Documentation>
+      </Property>
+      <Property name="UpdateRenderLog" command="UpdateRenderLog">
+        <Documentation>For scripts and tests: puts the render log of the live stream into output 1, a table with one row per render (Id, EventFrame, SubmitFrame, StartFrame, OutputFrame, Frames, Dropped, Label; field data ClockRate and StreamRate): when each preview was asked for, started and came out.</Documentation>
+      </Property>
+
       <IntVectorProperty name="Streaming" command="GetStreaming" information_only="1" number_of_elements="1" default_values="0">
         <SimpleIntInformationHelper/>
         <Documentation>1 while the live stream runs.</Documentation>

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <set>
 #include <utility>
 
 namespace sonicvolume
@@ -26,6 +28,45 @@ std::string AlcErrorText(ALCenum e)
     default:
       return "error " + std::to_string(e);
   }
+}
+// Players with an open device. OpenAL Soft tears its devices down in an exit handler of its own
+// (registered when the library loads); a player still open then (a script that calls exit(),
+// a static object) would close its device afterwards and trip OpenAL's lock assertion. Ours,
+// registered at the first Open and so run before OpenAL's, closes them first. Leaked on
+// purpose: it must outlive every static player.
+std::mutex& RegistryLock()
+{
+  static auto* lock = new std::mutex;
+  return *lock;
+}
+std::set<AudioPlayer*>& OpenPlayers()
+{
+  static auto* players = new std::set<AudioPlayer*>;
+  return *players;
+}
+void CloseOpenPlayersAtExit()
+{
+  std::set<AudioPlayer*> players;
+  {
+    std::lock_guard<std::mutex> lock(RegistryLock());
+    players = OpenPlayers();
+  }
+  for (AudioPlayer* player : players)
+  {
+    player->Close();
+  }
+}
+void Register(AudioPlayer* player)
+{
+  static std::once_flag once;
+  std::call_once(once, [] { std::atexit(CloseOpenPlayersAtExit); });
+  std::lock_guard<std::mutex> lock(RegistryLock());
+  OpenPlayers().insert(player);
+}
+void Unregister(AudioPlayer* player)
+{
+  std::lock_guard<std::mutex> lock(RegistryLock());
+  OpenPlayers().erase(player);
 }
 } // namespace
 
@@ -370,11 +411,13 @@ bool AudioPlayer::Open(const PlaybackDevice& device, std::string& error)
     p.ClockStart = std::chrono::steady_clock::now();
     p.ClockThread = std::thread([&p] { p.RunClock(); });
   }
+  Register(this);
   return true;
 }
 
 void AudioPlayer::Close()
 {
+  Unregister(this);
   std::unique_lock<std::mutex> lock(this->P->M);
   this->P->CloseLocked(lock);
 }

@@ -38,12 +38,18 @@ vtkSonicAudioPlayer::vtkSonicAudioPlayer()
   : Internal(new Internals)
 {
   this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(0);
+  this->SetNumberOfOutputPorts(2); // for scripts: streamed audio, render log
 }
 
 vtkSonicAudioPlayer::~vtkSonicAudioPlayer()
 {
   this->WriteCaptureFiles(); // the player then stops and closes
+}
+
+int vtkSonicAudioPlayer::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+  return 1;
 }
 
 int vtkSonicAudioPlayer::FillInputPortInformation(int, vtkInformation* info)

@@ -139,6 +139,19 @@ public:
   bool RenderLoopback(float* out, int frames);
 
   ///@{
+  /// For scripts (the class is not wrapped for Python; its outputs, two vtkTables, are reached
+  /// through vtkAlgorithm::GetOutputDataObject): RenderLoopbackToOutput renders LoopbackFrames
+  /// frames of the loopback device into output 0 (float columns Left, Right; field data
+  /// SampleRate); CaptureToOutput puts what "loopback-realtime" captured there instead;
+  /// UpdateRenderLog puts GetRenderLog's table into output 1.
+  vtkSetClampMacro(LoopbackFrames, int, 0, 48000 * 600);
+  vtkGetMacro(LoopbackFrames, int);
+  bool RenderLoopbackToOutput();
+  void CaptureToOutput();
+  void UpdateRenderLog();
+  ///@}
+
+  ///@{
   /// The stream (live sound). StartStream starts it at the rate of the device (48 kHz unless
   /// a table or render asked for another one), StopStream stops it, FadeOutStream fades it to
   /// silence over one crossfade. The Stream* commands start it when needed. False, with
@@ -212,6 +225,7 @@ protected:
   vtkSonicAudioPlayer();
   ~vtkSonicAudioPlayer() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
 
 private:
   vtkSonicAudioPlayer(const vtkSonicAudioPlayer&) = delete;
@@ -234,6 +248,8 @@ private:
     double rate, std::int64_t notBefore = 0);
   /// $SONICVOLUME_AUDIO_CAPTURE: writes the capture and the render log when the device closes.
   void WriteCaptureFiles();
+  /// Output 0 holds `frames` interleaved stereo frames as columns Left, Right.
+  void SetAudioOutput(const float* frames, vtkIdType count, double rate);
 
   std::string Device;
   std::vector<int> NoteKeys;
@@ -244,6 +260,7 @@ private:
   std::string Channels;
   std::string LastError;
   std::string DeviceNameCache;
+  int LoopbackFrames = 4800;
   int StreamPeriod = 256;
   int StreamQueuedPeriods = 3;
   double CrossfadeTime = 0.01;

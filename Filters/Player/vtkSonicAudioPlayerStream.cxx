@@ -11,6 +11,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
@@ -354,6 +355,54 @@ void vtkSonicAudioPlayer::GetCapture(vtkFloatArray* samples)
   samples->SetNumberOfComponents(2);
   samples->SetNumberOfTuples(static_cast<vtkIdType>(capture.size() / 2));
   std::copy(capture.begin(), capture.end(), samples->GetPointer(0));
+}
+
+void vtkSonicAudioPlayer::SetAudioOutput(const float* frames, vtkIdType count, double rate)
+{
+  vtkNew<vtkTable> table;
+  vtkNew<vtkFloatArray> left, right;
+  left->SetName("Left");
+  right->SetName("Right");
+  left->SetNumberOfTuples(count);
+  right->SetNumberOfTuples(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    left->SetValue(i, frames[2 * i]);
+    right->SetValue(i, frames[2 * i + 1]);
+  }
+  table->AddColumn(left);
+  table->AddColumn(right);
+  vtkNew<vtkDoubleArray> sampleRate;
+  sampleRate->SetName("SampleRate");
+  sampleRate->InsertNextValue(rate);
+  table->GetFieldData()->AddArray(sampleRate);
+  this->GetExecutive()->SetOutputData(0, table);
+}
+
+bool vtkSonicAudioPlayer::RenderLoopbackToOutput()
+{
+  this->LastError.clear();
+  std::vector<float> out(2 * static_cast<std::size_t>(this->LoopbackFrames));
+  if (this->LoopbackFrames > 0 && !this->RenderLoopback(out.data(), this->LoopbackFrames))
+  {
+    return false;
+  }
+  this->SetAudioOutput(out.data(), this->LoopbackFrames, this->Internal->Player.ClockRate());
+  return true;
+}
+
+void vtkSonicAudioPlayer::CaptureToOutput()
+{
+  const std::vector<float> capture = this->Internal->Player.Capture();
+  this->SetAudioOutput(capture.data(), static_cast<vtkIdType>(capture.size() / 2),
+    this->Internal->Player.ClockRate());
+}
+
+void vtkSonicAudioPlayer::UpdateRenderLog()
+{
+  vtkNew<vtkTable> log;
+  this->GetRenderLog(log);
+  this->GetExecutive()->SetOutputData(1, log);
 }
 
 void vtkSonicAudioPlayer::ClearCapture()

@@ -81,6 +81,14 @@ add_test(NAME Python.PlayNotes
 set_tests_properties(Python.PlayNotes PROPERTIES TIMEOUT 120
   ENVIRONMENT "ALSOFT_CONF=${_sonic_play_dir}/alsoft-notes.conf")
 
+# Issue 26: headless scrubbing (sonicvolume.scrub) through OpenAL's loopback device: the
+# streamed previews equal the offline renders of the same rays, crossfades aside; the chord
+# preview sounds the ray's keys.
+add_test(NAME Python.Scrub
+  COMMAND "${PVPYTHON_EXECUTABLE}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/test_scrub.py"
+          "${SONICVOLUME_PLUGIN_FILE}")
+set_tests_properties(Python.Scrub PROPERTIES TIMEOUT 180 ENVIRONMENT "ALSOFT_CONF=/dev/null")
+
 # Superconductor case study (issue 6): Vortex Lattice, Vortex Detection and Symmetry Probe from
 # pvpython, the pair as WAV, and the demo state Data/vortex_demo.pvsm.
 add_test(NAME Python.Vortex

@@ -179,6 +179,10 @@ from .audio import (close, listen_from_camera, pause, play, play_notes, player, 
 __all__ += ["play", "play_notes", "stop", "pause", "resume", "seek", "position", "playing", "player", "close",
             "listen_from_camera"]
 
+# Live sound: scrubbing a ray and striking the note of a value (sonicvolume/scrub.py).
+from .scrub import Scrubber, scrub, strike_note  # noqa: E402
+__all__ += ["Scrubber", "scrub", "strike_note"]
+
 # The paper's choices in one step (sonicvolume/paper_preset.py).
 from .paper_preset import PAPER_SETTINGS, apply_paper_preset, is_paper_preset  # noqa: E402
 __all__ += ["PAPER_SETTINGS", "apply_paper_preset", "is_paper_preset"]

@@ -10,17 +10,54 @@
 #include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
 
+#include "vtkSMNewWidgetRepresentationProxy.h"
+#include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSMTrace.h"
+#include "vtkSMUncheckedPropertyHelper.h"
 
 #include <QPointer>
 
+#include <algorithm>
 #include <memory>
 
 namespace
 {
 // Marks a widget already hooked (the panel keeps each source's widgets until it is deleted).
 const char* const HookedProperty = "sonicvolumeLiveLine";
+
+pqPipelineSource* RayOf(pqLinePropertyWidget* widget)
+{
+  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
+  return widget ? model->findItem<pqPipelineSource*>(widget->proxy()) : nullptr;
+}
+} // namespace
+
+// What a drag began from.
+struct pqSonificationLiveLine::Drag
+{
+  // Whether the ray had no pending edit when the drag began: only then is it unmodified again
+  // after the drag is applied (other pending edits of the panel stay pending).
+  bool wasUnmodified = true;
+  double point1[3] = { 0, 0, 0 };
+  double point2[3] = { 0, 0, 0 };
+};
+
+void pqSonificationLiveLine::draggedPoints(
+  pqPipelineSource* ray, double point1[3], double point2[3]) const
+{
+  pqLinePropertyWidget* widget = this->Widgets.value(ray);
+  vtkSMProxy* representation = widget ? widget->widgetProxy() : nullptr;
+  if (representation && representation->GetProperty("Point1WorldPositionInfo") &&
+    representation->GetProperty("Point2WorldPositionInfo"))
+  {
+    representation->UpdatePropertyInformation();
+    vtkSMPropertyHelper(representation, "Point1WorldPositionInfo").Get(point1, 3);
+    vtkSMPropertyHelper(representation, "Point2WorldPositionInfo").Get(point2, 3);
+    return;
+  }
+  vtkSMUncheckedPropertyHelper(ray->getProxy(), "Point1").Get(point1, 3);
+  vtkSMUncheckedPropertyHelper(ray->getProxy(), "Point2").Get(point2, 3);
 }
 
 pqSonificationLiveLine::pqSonificationLiveLine(QObject* parent)
@@ -48,45 +85,73 @@ void pqSonificationLiveLine::hookWidgets()
       continue;
     }
     widget->setProperty(HookedProperty, true);
-    // Whether the ray had no pending edit when the drag began: only then is it unmodified
-    // again after the drag is applied (other pending edits of the panel stay pending).
-    auto wasUnmodified = std::make_shared<bool>(true);
+    this->Widgets.insert(model->findItem<pqPipelineSource*>(widget->proxy()), widget);
+    auto drag = std::make_shared<Drag>();
     QPointer<pqLinePropertyWidget> guarded(widget);
     QObject::connect(widget, &pqInteractivePropertyWidgetAbstract::startInteraction, this,
-      [guarded, wasUnmodified]() {
-        pqServerManagerModel* smm = pqApplicationCore::instance()->getServerManagerModel();
-        auto* ray = guarded ? smm->findItem<pqPipelineSource*>(guarded->proxy()) : nullptr;
-        *wasUnmodified = ray && ray->modifiedState() == pqProxy::UNMODIFIED;
+      [this, guarded, drag]() {
+        pqPipelineSource* ray = RayOf(guarded);
+        drag->wasUnmodified = ray && ray->modifiedState() == pqProxy::UNMODIFIED;
+        if (ray)
+        {
+          vtkSMPropertyHelper(ray->getProxy(), "Point1").Get(drag->point1, 3);
+          vtkSMPropertyHelper(ray->getProxy(), "Point2").Get(drag->point2, 3);
+          Q_EMIT this->dragStarted(ray);
+        }
+      });
+    QObject::connect(widget, &pqInteractivePropertyWidgetAbstract::interaction, this,
+      [this, guarded]() {
+        if (pqPipelineSource* ray = RayOf(guarded))
+        {
+          Q_EMIT this->dragMoved(ray);
+        }
       });
     // Queued: after the panel has marked the ray modified for the same end of interaction.
     QObject::connect(widget, &pqInteractivePropertyWidgetAbstract::endInteraction, this,
-      [this, guarded, wasUnmodified]() {
+      [this, guarded, drag]() {
         if (guarded)
         {
-          this->applyDrag(guarded, *wasUnmodified);
+          this->applyDrag(guarded, *drag);
         }
       },
       Qt::QueuedConnection);
   }
 }
 
-void pqSonificationLiveLine::applyDrag(pqLinePropertyWidget* widget, bool wasUnmodified)
+void pqSonificationLiveLine::applyDrag(pqLinePropertyWidget* widget, const Drag& drag)
 {
-  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
-  auto* ray = model->findItem<pqPipelineSource*>(widget->proxy());
+  pqPipelineSource* ray = RayOf(widget);
   if (!ray)
   {
     return;
   }
+  Q_EMIT this->dragEnded(ray);
+  vtkSMProxy* proxy = ray->getProxy();
+  double point1[3], point2[3], now1[3], now2[3];
+  draggedPoints(ray, point1, point2);
+  vtkSMPropertyHelper(proxy, "Point1").Get(now1, 3);
+  vtkSMPropertyHelper(proxy, "Point2").Get(now2, 3);
+  if (!std::equal(now1, now1 + 3, drag.point1) || !std::equal(now2, now2 + 3, drag.point2))
+  {
+    // Scrubbing moved the ray in place during the drag (no undo steps): put it back where the
+    // drag began, so that the undo step below goes from there to the release point.
+    const pqScopedUndoExclude noUndo;
+    vtkSMPropertyHelper(proxy, "Point1").Set(drag.point1, 3);
+    vtkSMPropertyHelper(proxy, "Point2").Set(drag.point2, 3);
+    proxy->UpdateVTKObjects();
+  }
   {
     SCOPED_UNDO_SET(tr("Move %1").arg(ray->getSMName()));
-    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", ray->getProxy());
-    // The widget holds the dragged end points as unchecked values: push only those.
+    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", proxy);
+    // The dragged end points (the widget's unchecked values); the widget's own apply then
+    // finds nothing left to push.
+    vtkSMPropertyHelper(proxy, "Point1").Set(point1, 3);
+    vtkSMPropertyHelper(proxy, "Point2").Set(point2, 3);
     widget->apply();
-    ray->getProxy()->UpdateVTKObjects();
+    proxy->UpdateVTKObjects();
   }
   pqSonificationRayActions::applyRay(ray);
-  if (wasUnmodified)
+  if (drag.wasUnmodified)
   {
     ray->setModifiedState(pqProxy::UNMODIFIED);
   }

@@ -38,6 +38,9 @@ if (SONICVOLUME_BUILD_GUI)
     ${dock_sources}
     ${legend_sources}
     ${file_chooser_sources}
+    pqLiveSoundPanel.cxx
+    pqLiveSoundPanel.h
+    pqLiveSoundPanel.ui
     pqNoteQueryPanel.cxx
     pqNoteQueryPanel.h
     pqNoteQueryPanel.ui
@@ -55,6 +58,8 @@ if (SONICVOLUME_BUILD_GUI)
     pqSonificationLiveLine.cxx
     pqSonificationLiveLine.h
     pqSonificationMenu.cxx
+    pqSonificationPointer.cxx
+    pqSonificationPointer.h
     pqSonificationMenu.h
     pqSonificationPanelWidgets.cxx
     pqSonificationPanelWidgets.h
@@ -63,6 +68,8 @@ if (SONICVOLUME_BUILD_GUI)
     pqSonificationRayMessages.cxx
     pqSonificationRayMessages.h
     pqSonificationScrollArea.h
+    pqSonificationScrub.cxx
+    pqSonificationScrub.h
     pqSonificationTransport.cxx
     pqSonificationTransport.h
     pqSymmetryPanel.cxx

@@ -1,11 +1,14 @@
 #include "pqSonificationDock.h"
 #include "ui_pqSonificationDock.h"
 
+#include "pqLiveSoundPanel.h"
 #include "pqNoteQueryPanel.h"
 #include "pqPianoKeyboardWidget.h"
 #include "pqSonificationLiveLine.h"
+#include "pqSonificationPointer.h"
 #include "pqSonificationRayActions.h"
 #include "pqSonificationRayMessages.h"
+#include "pqSonificationScrub.h"
 #include "pqSonificationTransport.h"
 #include "pqSymmetryPanel.h"
 #include "pqTimeAlarmPanel.h"
@@ -139,7 +142,7 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   this->Ui->setupUi(contents);
   this->setWidget(contents);
   for (auto* label : { this->Ui->RayStatus, this->Ui->LegendStatus, this->Ui->TransportStatus,
-         this->Ui->TimeStatus, this->Ui->QueryStatus, this->Ui->SymmetryStatus })
+         this->Ui->LiveStatus, this->Ui->TimeStatus, this->Ui->QueryStatus, this->Ui->SymmetryStatus })
   {
     SetStatus(label, QString());
   }
@@ -147,6 +150,7 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   const std::pair<pqExpanderButton*, QWidget*> sections[] = { { this->Ui->RaysHeader, this->Ui->RaysSection },
     { this->Ui->LegendHeader, this->Ui->LegendSection },
     { this->Ui->TransportHeader, this->Ui->TransportSection },
+    { this->Ui->LiveHeader, this->Ui->LiveSection },
     { this->Ui->TimeHeader, this->Ui->TimeSection },
     { this->Ui->QueryHeader, this->Ui->QuerySection },
     { this->Ui->SymmetryHeader, this->Ui->SymmetrySection } };
@@ -159,6 +163,9 @@ pqSonificationDock::pqSonificationDock(const QString& title, QWidget* parent, Qt
   this->Actions = new pqSonificationRayActions([this]() { return this->selectedRay(); }, this);
   this->Messages = new pqSonificationRayMessages(this);
   auto* liveLine = new pqSonificationLiveLine(this);
+  this->Scrub = new pqSonificationScrub(this->Transport, this);
+  this->Scrub->follow(liveLine);
+  this->Pointer = new pqSonificationPointer(this->Transport, [this]() { return this->selectedRay(); }, this);
   this->hostPanels();
   this->connectActions();
 
@@ -277,8 +284,20 @@ void pqSonificationDock::hostPanels()
   this->TransportPanel->installShortcuts(this->parentWidget() ? this->parentWidget() : this);
   this->TimeAlarms = new pqTimeAlarmPanel(this->Transport, this->TransportPanel, this->Ui->TimeSection);
   this->Query = new pqNoteQueryPanel(this->Transport, this->Ui->QuerySection);
+  this->LivePanel = new pqLiveSoundPanel(this->Scrub, this->Pointer, this->Ui->LiveSection);
+  QObject::connect(this->Pointer, &pqSonificationPointer::keyChanged, this->Ui->PianoKeyboard,
+    &pqPianoKeyboardWidget::setSoundingKey);
+  for (QAction* action : { this->Scrub->toggleAction(), this->Pointer->toggleAction() })
+  {
+    // Application-wide, also while the dock floats (they are in the Sonification menu too).
+    if (this->parentWidget())
+    {
+      this->parentWidget()->addAction(action);
+    }
+  }
   this->Symmetry = new pqSymmetryPanel(this->Transport, rays, selected, this->Ui->SymmetrySection);
   const std::pair<QWidget*, QWidget*> hosted[] = { { this->TransportPanel, this->Ui->TransportSection },
+    { this->LivePanel, this->Ui->LiveSection },
     { this->TimeAlarms, this->Ui->TimeSection }, { this->Query, this->Ui->QuerySection }, { this->Symmetry, this->Ui->SymmetrySection } };
   for (const auto& host : hosted)
   {
@@ -292,6 +311,8 @@ void pqSonificationDock::hostPanels()
   }
   QObject::connect(this->TransportPanel, &pqTransportPanel::status, this,
     [this](const QString& text) { SetStatus(this->Ui->TransportStatus, text); });
+  QObject::connect(this->LivePanel, &pqLiveSoundPanel::status, this,
+    [this](const QString& text) { SetStatus(this->Ui->LiveStatus, text); });
   QObject::connect(this->TimeAlarms, &pqTimeAlarmPanel::status, this,
     [this](const QString& text) { SetStatus(this->Ui->TimeStatus, text); });
   QObject::connect(this->Query, &pqNoteQueryPanel::status, this,

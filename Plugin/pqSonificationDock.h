@@ -1,6 +1,7 @@
-// The "Sonification" dock: six collapsible sections in a vertical scroll area
+// The "Sonification" dock: seven collapsible sections in a vertical scroll area
 // (pqSonificationDock.ui): Rays (the scan rays, their actions and the parallel-ray settings),
-// the piano Legend, Transport (pqTransportPanel), Time (pqTimeAlarmPanel: a Temporal
+// the piano Legend, Transport (pqTransportPanel), Live sound (pqLiveSoundPanel: sound while a
+// ray is dragged, pqSonificationScrub, and at the pointer, pqSonificationPointer), Time (pqTimeAlarmPanel: a Temporal
 // Sonification's alarms, sound while animating), note-pattern Query (pqNoteQueryPanel) and
 // Symmetry (pqSymmetryPanel). It only drives proxies (so state files, undo and Python trace
 // record what it does) and calls client-side playback.
@@ -17,10 +18,13 @@
 
 #include <memory>
 
+class pqLiveSoundPanel;
 class pqNoteQueryPanel;
 class pqPipelineSource;
 class pqSonificationRayActions;
+class pqSonificationPointer;
 class pqSonificationRayMessages;
+class pqSonificationScrub;
 class pqSonificationTransport;
 class pqSymmetryPanel;
 class pqTimeAlarmPanel;
@@ -83,6 +87,9 @@ private:
   pqSonificationRayMessages* Messages = nullptr;
   pqSonificationTransport* Transport = nullptr;
   pqTransportPanel* TransportPanel = nullptr;
+  pqSonificationScrub* Scrub = nullptr;
+  pqSonificationPointer* Pointer = nullptr;
+  pqLiveSoundPanel* LivePanel = nullptr;
   pqTimeAlarmPanel* TimeAlarms = nullptr;
   pqNoteQueryPanel* Query = nullptr;
   pqSymmetryPanel* Symmetry = nullptr;

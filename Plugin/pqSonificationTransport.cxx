@@ -101,6 +101,7 @@ vtkSMProxy* pqSonificationTransport::player()
     this->Error = tr("The AudioPlayer proxy is missing (is the SonicVolume plugin loaded?).");
     return nullptr;
   }
+  vtkSMPropertyHelper(this->Player, "Gain").Set(this->Gain); // the dock's gain, also for live sound
   this->Player->UpdateVTKObjects();
   if (auto* object = vtkObject::SafeDownCast(this->Player->GetClientSideObject()))
   {
@@ -324,7 +325,6 @@ bool pqSonificationTransport::play(const QList<pqPipelineSource*>& rays, bool lo
     return false;
   }
   algorithm->SetInputDataObject(0, audio);
-  this->StopAt = -1.0;
   if (!this->command("Play"))
   {
     return false;
@@ -464,6 +464,7 @@ void pqSonificationTransport::setLoop(bool loop)
 void pqSonificationTransport::setGain(double gain)
 {
   const pqScopedUndoExclude noUndo; // the dock's own proxy: no undo step
+  this->Gain = gain;
   if (this->Player)
   {
     vtkSMPropertyHelper(this->Player, "Gain").Set(gain);
@@ -483,7 +484,6 @@ bool pqSonificationTransport::playNotes(const QVector<int>& keys, double seconds
   vtkSMPropertyHelper(p, "NoteDuration").Set(seconds);
   vtkSMPropertyHelper(p, "NoteA4Frequency").Set(a4);
   p->UpdateVTKObjects();
-  this->StopAt = -1.0;
   return this->command("PlayNotes");
 }
 
@@ -509,14 +509,31 @@ QString pqSonificationTransport::playMode(pqPipelineSource* ray, int index)
   };
   const double onset = value("Onset"), duration = value("Duration");
   const int key = static_cast<int>(value("MIDIKey"));
-  // Hear it: the ray's audio from the mode's onset for its duration. play() reads where the
-  // sound source is from the audio's field data, even when there is no device.
-  double gain = 1.0;
-  if (vtkSMProxy* p = this->player())
+  // Hear it: the part of the ray's audio from the mode's onset for its duration, on the
+  // player's live stream, so successive steps crossfade into each other without a click and
+  // a step pressed before the last one ended replaces it. The audio's field data place the
+  // cursor even when there is no device.
+  vtkSmartPointer<vtkTable> audio;
+  audio.TakeReference(fetchTable(ray, 0));
+  this->readScan(audio);
+  vtkSMProxy* p = this->player();
+  bool heard = false;
+  if (p && audio)
   {
-    gain = vtkSMPropertyHelper(p, "Gain").GetAsDouble();
+    if (this->isPlaying() || this->Paused)
+    {
+      this->stop(); // the whole scan would sound over the step
+    }
+    if (auto* algorithm = vtkAlgorithm::SafeDownCast(p->GetClientSideObject()))
+    {
+      algorithm->SetInputDataObject(0, audio);
+      vtkSMPropertyHelper(p, "StreamStart").Set(onset);
+      vtkSMPropertyHelper(p, "StreamLength").Set(duration);
+      vtkSMPropertyHelper(p, "StreamLabel").Set(QString("mode %1").arg(index).toUtf8().data());
+      p->UpdateVTKObjects();
+      heard = this->command("StreamAudio");
+    }
   }
-  const bool heard = this->play({ ray }, false, gain);
   QString where;
   if (this->HasScan)
   {
@@ -533,13 +550,7 @@ QString pqSonificationTransport::playMode(pqPipelineSource* ray, int index)
                    .arg(QString::fromStdString(vtkMIDIMapping::KeyName(key)))
                    .arg(where)
                    .arg(onset, 0, 'f', 2);
-  if (heard)
-  {
-    vtkSMPropertyHelper(this->Player, "Seek").Set(onset);
-    this->Player->UpdateProperty("Seek", 1); // forced: seeking twice to the same time works
-    this->StopAt = onset + duration;
-  }
-  else
+  if (!heard)
   {
     text += tr(" (no audio device)");
   }
@@ -547,6 +558,14 @@ QString pqSonificationTransport::playMode(pqPipelineSource* ray, int index)
   this->showCursor(this->HasScan);
   this->placeCursor(onset);
   this->setSoundingKey(key);
+  // The key stays lit while the mode sounds (a newer step takes over).
+  const int step = ++this->Step;
+  QTimer::singleShot(static_cast<int>(std::ceil(duration * 1000.0)), this, [this, step]() {
+    if (step == this->Step && !this->isPlaying())
+    {
+      this->setSoundingKey(-1);
+    }
+  });
   return text;
 }
 
@@ -558,19 +577,10 @@ void pqSonificationTransport::tick()
     return;
   }
   const double t = this->position();
-  if (this->StopAt >= 0.0 && t >= this->StopAt)
-  {
-    // A single mode has been heard: done, nothing left to resume.
-    this->command("Stop");
-    this->StopAt = -1.0;
-  }
   this->placeCursor(t);
-  if (this->StopAt < 0.0 || t < this->StopAt)
-  {
-    this->updateSoundingKey(t);
-  }
+  this->updateSoundingKey(t);
   Q_EMIT this->positionChanged(t);
-  if (!this->isPlaying() && this->StopAt < 0.0)
+  if (!this->isPlaying())
   {
     this->Timer.stop();
     this->setSoundingKey(-1);

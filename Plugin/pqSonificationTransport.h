@@ -6,7 +6,8 @@
 // Gain, NoteKeys), reading Position/Playing/LastError back. A cursor moves along the ray in
 // the render view in step with what is heard: from the audio's field data ScanEntry (t = 0)
 // to ScanExit (t = ScanDuration), at the player's Position. Also plays notes (the piano, a
-// matched pattern) through the player's PlayNotes, and single modes (keyboard stepping).
+// matched pattern) through the player's PlayNotes, and single modes (keyboard stepping) on the
+// player's live stream.
 #ifndef pqSonificationTransport_h
 #define pqSonificationTransport_h
 
@@ -69,8 +70,9 @@ public:
   /// Notes one after the other, `seconds` each (e.g. a matched pattern): the player's
   /// PlayNotes.
   bool playNotes(const QVector<int>& keys, double seconds, double a4 = 440.0);
-  /// Mode `index` of `ray`: seeks to its onset, plays its duration, puts the cursor there.
-  /// Returns a description "E4 at (x, y, z), 1.20 s" for the dock, or "" on failure.
+  /// Mode `index` of `ray`: streams its part of the ray's audio (its onset for its duration,
+  /// crossfaded from the step before) and puts the cursor there. Returns a description
+  /// "E4 at (x, y, z), 1.20 s" for the dock, or "" on failure.
   QString playMode(pqPipelineSource* ray, int index);
   int numberOfModes(pqPipelineSource* ray) const;
 
@@ -112,7 +114,8 @@ private:
   vtkSmartPointer<vtkSMProxy> Player;
   QString Error;
   QTimer Timer;
-  double StopAt = -1.0; // stop when a single mode has been heard
+  double Gain = 1.0;    // given to the player when it is created
+  int Step = 0;         // counts mode steps (a newer one takes the sounding key over)
   bool Paused = false;
   int SoundingKey = -1;
   QVector<double> ModeOnsets, ModeEnds;

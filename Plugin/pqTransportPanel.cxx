@@ -81,6 +81,8 @@ pqTransportPanel::pqTransportPanel(pqSonificationTransport* transport,
     this->Ui->GainValue->setText(tr("%1 %").arg(v));
     this->Transport->setGain(v / 100.0);
   });
+  // The slider's gain from the start, also for live sound before any Play.
+  this->Transport->setGain(this->Ui->Gain->value() / 100.0);
   QObject::connect(this->Ui->ScanDuration, &pqLineEdit::textChangedAndEditingFinished, this,
     &pqTransportPanel::onDurationChanged);
   QObject::connect(this->Transport, &pqSonificationTransport::stateChanged, this,

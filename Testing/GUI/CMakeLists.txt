@@ -292,3 +292,49 @@ add_test(NAME GUI.DockSoundsWhileAnimating.Check
     "${CMAKE_CURRENT_BINARY_DIR}/animated_check")
 set_tests_properties(GUI.DockSoundsWhileAnimating.Check PROPERTIES
   LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_animated)
+
+# Sound while dragging (issue 26): a recorded drag of a ray's handle with "Sound while dragging"
+# on, the player on the real-time loopback device (a sound card's clock without one), which
+# writes what it played and its render log when the client exits; the states after the drag
+# and after one and two Undos. check_scrubbed_drag.py: the previews follow the drag, each sounds
+# as the offline render of its ray times the gain, no crossfade clicks (the jump bound), and
+# the drag is one undo step.
+set(_sonicvolume_scrub_capture "${_sonicvolume_gui_test_dir}/DockScrubsWhileDragging.wav")
+set(_sonicvolume_scrub_states "${_sonicvolume_gui_test_dir}/DockScrubsWhileDragging")
+add_test(NAME GUI.DockScrubsWhileDragging.Clean
+  COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_scrub_capture}"
+    "${_sonicvolume_scrub_capture}.renders.csv" "${_sonicvolume_scrub_states}.pvsm"
+    "${_sonicvolume_scrub_states}.undo1.pvsm" "${_sonicvolume_scrub_states}.undo2.pvsm")
+set_tests_properties(GUI.DockScrubsWhileDragging.Clean PROPERTIES FIXTURES_SETUP sonicvolume_scrub_clean)
+sonicvolume_add_gui_check_test(DockScrubsWhileDragging
+  FIXTURES_REQUIRED sonicvolume_scrub_clean
+  FIXTURES_SETUP sonicvolume_scrubbed)
+# Set apart: a list value cannot pass through the function's arguments.
+set_tests_properties(GUI.DockScrubsWhileDragging PROPERTIES ENVIRONMENT
+  "ALSOFT_CONF=/dev/null;SONICVOLUME_AUDIO_DEVICE=loopback-realtime;SONICVOLUME_AUDIO_CAPTURE=${_sonicvolume_scrub_capture}")
+add_test(NAME GUI.DockScrubsWhileDragging.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_scrubbed_drag.py"
+    "${SONICVOLUME_PLUGIN_FILE}" "${_sonicvolume_scrub_states}" "${_sonicvolume_scrub_capture}")
+set_tests_properties(GUI.DockScrubsWhileDragging.Check PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_scrubbed)
+
+# Listening at the pointer (issue 26): hovers over a slice (and the surface) of Data/ramp.vti,
+# f = x, with "Listen at the pointer" on, the player on the real-time loopback device;
+# check_pointer_notes.py checks each struck note against the field and the closed-form mapping,
+# that a key is not struck again while the pointer stays in it, the strike-rate bound, and the
+# pitch of what was played.
+set(_sonicvolume_pointer_capture "${_sonicvolume_gui_test_dir}/DockListensAtPointer.wav")
+add_test(NAME GUI.DockListensAtPointer.Clean
+  COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_pointer_capture}"
+    "${_sonicvolume_pointer_capture}.renders.csv")
+set_tests_properties(GUI.DockListensAtPointer.Clean PROPERTIES FIXTURES_SETUP sonicvolume_pointer_clean)
+sonicvolume_add_gui_check_test(DockListensAtPointer
+  FIXTURES_REQUIRED sonicvolume_pointer_clean
+  FIXTURES_SETUP sonicvolume_pointed)
+set_tests_properties(GUI.DockListensAtPointer PROPERTIES ENVIRONMENT
+  "ALSOFT_CONF=/dev/null;SONICVOLUME_AUDIO_DEVICE=loopback-realtime;SONICVOLUME_AUDIO_CAPTURE=${_sonicvolume_pointer_capture}")
+add_test(NAME GUI.DockListensAtPointer.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_pointer_notes.py"
+    "${_sonicvolume_pointer_capture}")
+set_tests_properties(GUI.DockListensAtPointer.Check PROPERTIES
+  LABELS "GUI" TIMEOUT 120 FIXTURES_REQUIRED sonicvolume_pointed)

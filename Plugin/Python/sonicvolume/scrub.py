@@ -125,7 +125,7 @@ class Scrubber(object):
         if data is None:
             raise RuntimeError("the preview of the ray did not reach this client")
         self._object.SetInputDataObject(0, data)
-        label = " ".join("%.9g" % v for v in list(point1) + list(point2))
+        label = " ".join("%.17g" % v for v in list(point1) + list(point2))
         sm.GetProperty("StreamLabel").SetElement(0, label)
         sm.UpdateVTKObjects()
         self._command("StreamChord" if self.preview == "chord" else "StreamAudio")

@@ -28,3 +28,13 @@ add_test(NAME ClientServer.ClientOnlyFails
           "${SONICVOLUME_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/client_only" 1 clientonly)
 set_tests_properties(ClientServer.ClientOnlyFails PROPERTIES
   LABELS "ClientServer" TIMEOUT 300 ENVIRONMENT "PV_PLUGIN_PATH=;SONICVOLUME_PLUGIN=")
+
+# Scrubbing against a pvserver (issue 26): Testing/Python/test_scrub.py as the client of a
+# pvserver on a free local port (run_scrub_server.py): the previews are marched on the server
+# and streamed on the client; the stream equals the offline renders outside the crossfades.
+add_test(NAME ClientServer.Scrub
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/run_scrub_server.py"
+          "${PVSERVER_EXECUTABLE}" "${PVPYTHON_EXECUTABLE}" "${SONICVOLUME_PLUGIN_FILE}"
+          "${CMAKE_CURRENT_BINARY_DIR}/scrub")
+set_tests_properties(ClientServer.Scrub PROPERTIES
+  LABELS "ClientServer" TIMEOUT 400 ENVIRONMENT "PV_PLUGIN_PATH=;SONICVOLUME_PLUGIN=")

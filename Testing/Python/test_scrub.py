@@ -13,7 +13,7 @@ Then a chord scrub: each streamed chord sounds exactly the keys of its ray's mod
 Also: the ray itself ends at the last position (moved in place), no render was dropped (every
 move waited 0.1 s), every render came out within the queue bound on the sample clock, and the
 stream's clock never ran dry.
-Usage: pvpython --dr test_scrub.py PLUGIN.so"""
+Usage: pvpython --dr test_scrub.py PLUGIN.so [--server HOST:PORT]"""
 import math
 import sys
 
@@ -21,8 +21,14 @@ import numpy as np
 from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403
 
+if len(sys.argv) > 3 and sys.argv[2] == "--server":
+    # Client-server (Testing/ClientServer/run_scrub_server.py): the filters, the hidden copy
+    # and the offline renders run on the pvserver; the player on this client.
+    host, port = sys.argv[3].rsplit(":", 1)
+    Connect(host, int(port))
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
 import sonicvolume  # noqa: E402
+sonicvolume.load_plugin(sys.argv[1], ns=globals())
 
 failures = []
 

@@ -20,6 +20,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
 
 namespace
 {
@@ -150,6 +153,8 @@ void pqSonificationScrub::dragStarted(pqPipelineSource* ray)
   if (this->preparePreview(ray))
   {
     this->Ray = ray;
+    this->DragCpu = std::clock();
+    this->DragWall.start();
   }
 }
 
@@ -194,6 +199,16 @@ void pqSonificationScrub::dragEnded(pqPipelineSource* ray)
   Q_EMIT this->status(tr("%1 previews while dragging (%2 motions folded into newer ones).")
                         .arg(this->Updates)
                         .arg(this->Folded));
+  if (std::getenv("SONICVOLUME_SCRUB_STATS"))
+  {
+    // For the benchmarks (Testing/Benchmarks/bench_live_gui.py): the process's CPU over the drag
+    // (all its threads: the filters', OpenAL's, the player's), in cores.
+    const double cpu = static_cast<double>(std::clock() - this->DragCpu) / CLOCKS_PER_SEC;
+    const double wall = this->DragWall.elapsed() / 1000.0;
+    std::printf("sonicvolume scrub: %d previews, %d motions folded, %.3f s CPU over %.3f s: %.2f cores\n",
+      this->Updates, this->Folded, cpu, wall, wall > 0 ? cpu / wall : 0.0);
+    std::fflush(stdout);
+  }
   this->releasePreview();
   this->Ray = nullptr;
 }

@@ -28,6 +28,8 @@
 
 #include "vtkSmartPointer.h"
 
+#include <ctime>
+
 class pqPipelineSource;
 class pqSonificationLiveLine;
 class pqSonificationTransport;
@@ -109,6 +111,8 @@ private:
   qint64 MoveCostMs = 0;
   int Updates = 0;
   int Folded = 0;
+  std::clock_t DragCpu = 0; // the process's CPU clock when the drag began
+  QElapsedTimer DragWall;
 };
 
 #endif

@@ -128,6 +128,12 @@
       <Property name="MarkEvent" command="MarkEvent">
         <Documentation>The sample clock now becomes the event time of the next render, for measuring the latency from a user's action to its sound (the render log).</Documentation>
       </Property>
+      <DoubleVectorProperty name="EventClock" command="SetEventClock" number_of_elements="1" default_values="0">
+        <Documentation>Seconds on the sample clock (Stream Clock) that Mark Event At makes the event time of the next render.</Documentation>
+      </DoubleVectorProperty>
+      <Property name="MarkEventAt" command="MarkEventAt">
+        <Documentation>Like Mark Event, with Event Clock as the event's time: for a benchmark whose motion events were due before it could handle them (the wait counts in the latency).</Documentation>
+      </Property>
       <Property name="ClearCapture" command="ClearCapture">
         <Documentation>Forgets what the "loopback-realtime" device captured so far.</Documentation>
       </Property>

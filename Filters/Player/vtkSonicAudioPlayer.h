@@ -173,6 +173,11 @@ public:
   bool StreamNote();
   /// The sample clock now becomes the event time of the next render (for latency).
   void MarkEvent();
+  /// EventClock (seconds on the sample clock, see GetStreamClock) becomes the event time of the
+  /// next render: for a benchmark whose events were due earlier than it could handle them.
+  void MarkEventAt();
+  vtkSetMacro(EventClock, double);
+  vtkGetMacro(EventClock, double);
 
   vtkSetClampMacro(StreamPeriod, int, 64, 8192);
   vtkGetMacro(StreamPeriod, int);
@@ -272,6 +277,7 @@ private:
   double StrikeInterval = 0.05;
   std::string StreamLabel;
   double EventFrame = -1.0;
+  double EventClock = 0.0;
   std::uint64_t LastRenderId = 0;
   int StruckKey = -1;
   std::uint64_t StruckId = 0;

@@ -96,6 +96,15 @@ void vtkSonicAudioPlayer::MarkEvent()
   this->EventFrame = this->Internal->Player.ClockFrame();
 }
 
+void vtkSonicAudioPlayer::MarkEventAt()
+{
+  if (!this->Internal->Player.IsOpen() && !this->EnsureDevice(48000.0))
+  {
+    return;
+  }
+  this->EventFrame = std::max(0.0, this->EventClock) * this->Internal->Player.ClockRate();
+}
+
 bool vtkSonicAudioPlayer::SubmitToStream(const std::vector<float>& left,
   const std::vector<float>& right, double rate, std::int64_t notBefore)
 {

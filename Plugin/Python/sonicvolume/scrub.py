@@ -108,10 +108,23 @@ class Scrubber(object):
         if error:
             raise RuntimeError("AudioPlayer %s: %s" % (name, error))
 
-    def move(self, point1, point2):
-        """Moves the scan to point1 -> point2 and streams its preview; returns the render id."""
+    def clock(self):
+        """The player's sample clock now, seconds (the loopback device's frames / rate)."""
         sm = self.player.SMProxy
-        self._command("MarkEvent")  # the latency of this move's sound starts now
+        sm.UpdatePropertyInformation(sm.GetProperty("StreamClock"))
+        return sm.GetProperty("StreamClock").GetElement(0)
+
+    def move(self, point1, point2, event_clock=None):
+        """Moves the scan to point1 -> point2 and streams its preview; returns the render id.
+        The latency of its sound counts from now, or from `event_clock` (seconds on clock()):
+        when the motion it answers happened earlier."""
+        sm = self.player.SMProxy
+        if event_clock is None:
+            self._command("MarkEvent")  # the latency of this move's sound starts now
+        else:
+            sm.GetProperty("EventClock").SetElement(0, float(event_clock))
+            sm.UpdateVTKObjects()
+            self._command("MarkEventAt")
         self._copy.GetProperty("Point1").SetElements3(*map(float, point1))
         self._copy.GetProperty("Point2").SetElements3(*map(float, point2))
         self._copy.UpdateVTKObjects()

@@ -245,8 +245,8 @@ bool pqSonificationPointer::readMapping(QString& why)
 bool pqSonificationPointer::findInImageSlice(
   int x, int y, vtkSMSourceProxy*& input, int& port, double point[3], double& depth)
 {
-  // The Slice representation of image data draws a texture, which ParaView's hardware
-  // picking does not see: intersect the view ray with the shown slice's plane instead.
+  // Image data shown as Slice (a texture ParaView's hardware picking does not see) or as Surface
+  // (its box): the view ray meets the slice's plane or the box, computed here.
   vtkRenderer* renderer = this->View->getRenderViewProxy()->GetRenderer();
   double nearPoint[3], farPoint[3];
   DisplayToWorld(renderer, x, y, 0.0, nearPoint);
@@ -257,9 +257,12 @@ bool pqSonificationPointer::findInImageSlice(
     vtkSMProxy* rep = r->getProxy();
     vtkSMInputProperty* in = vtkSMInputProperty::SafeDownCast(rep->GetProperty("Input"));
     auto* source = in ? vtkSMSourceProxy::SafeDownCast(in->GetProxy(0)) : nullptr;
-    if (!r->isVisible() || !source || !rep->GetProperty("Representation") ||
-      !rep->GetProperty("SliceMode") ||
-      QString(vtkSMPropertyHelper(rep, "Representation").GetAsString()) != "Slice")
+    const QString type = rep->GetProperty("Representation")
+      ? QString(vtkSMPropertyHelper(rep, "Representation").GetAsString())
+      : QString();
+    const bool asSlice = type == "Slice" && rep->GetProperty("SliceMode");
+    const bool surface = type == "Surface" || type == "Surface With Edges";
+    if (!r->isVisible() || !source || (!asSlice && !surface))
     {
       continue;
     }
@@ -273,6 +276,25 @@ bool pqSonificationPointer::findInImageSlice(
     int extent[6];
     info->GetBounds(bounds);
     info->GetExtent(extent);
+    if (surface)
+    {
+      // The surface of image data is its box: where the view ray enters it (exact, and free of
+      // the hardware picking's passes, which take seconds on a software renderer for a 256^3
+      // block's 393 216 faces).
+      double t0 = 0.0, t1 = 1.0;
+      if (ClipToBox(nearPoint, farPoint, bounds, t0, t1) && (!found || t0 < depth))
+      {
+        found = true;
+        depth = t0;
+        input = source;
+        port = sourcePort;
+        for (int i = 0; i < 3; ++i)
+        {
+          point[i] = nearPoint[i] + t0 * (farPoint[i] - nearPoint[i]);
+        }
+      }
+      continue;
+    }
     // Slice Direction: XY Plane (5), YZ Plane (6), XZ Plane (7): the normal's axis.
     const int mode = vtkSMPropertyHelper(rep, "SliceMode").GetAsInt();
     const int axis = mode == 6 ? 0 : mode == 7 ? 1 : 2;

@@ -6,7 +6,9 @@
 // render view's SelectSurfaceCells, then its PickingHelper for the exact point on the picked
 // cell). What that picking does not see: in a volume, the first point along the view ray where
 // the volume's opacity function makes it visible (the representation's data probed along that
-// ray); on image data shown as Slice (a texture), the view ray's point on that slice's plane.
+// ray); on image data shown as Slice (a texture), the view ray's point on that slice's plane;
+// on image data shown as Surface, where the view ray enters its box (exact, and without the
+// picking's render passes, which take seconds on a software renderer for a large block).
 // The nearest of these wins; with a volume shown, surfaces are not picked (ParaView's picking
 // would render the volume again at every motion). The
 // value there is probed from the picked data (ParaView's Probe Location filter, interpolated),

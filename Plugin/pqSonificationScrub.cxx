@@ -267,12 +267,14 @@ void pqSonificationScrub::scheduleMove()
   {
     return;
   }
-  // The ray's own update costs its whole scan and a redraw: at most every 50 ms, or as long
-  // as it took, so it never takes more than half of the time.
+  // The ray's own update costs its whole scan (a Total Duration of audio synthesised again)
+  // and a redraw, 40-100 ms here: at most every 100 ms, and never more than a third of the
+  // time, so the previews (what is heard) keep the GUI thread. The line widget itself follows
+  // the pointer at every motion.
   qint64 wait = 0;
   if (this->LastMove.isValid())
   {
-    wait = std::max<qint64>(50, this->MoveCostMs) - this->LastMove.elapsed();
+    wait = std::max<qint64>(100, 2 * this->MoveCostMs) - this->LastMove.elapsed();
   }
   this->MoveTimer.start(static_cast<int>(std::max<qint64>(0, wait)));
 }

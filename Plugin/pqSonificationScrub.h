@@ -11,7 +11,7 @@
 // redraws) unless the previous preview is younger than a crossfade or half its own cost; then
 // the motion only marks a preview as wanted, which a timer plays with the newest position. The
 // ray's own update, costlier (its whole scan and the view), follows on its own timer at most
-// every 50 ms or its cost, whichever is longer, with the newest position too. So the GUI stays
+// every 100 ms or twice its cost, whichever is longer, with the newest position too. So the GUI stays
 // responsive and no stale position is ever sounded or drawn. In client-server sessions the copy
 // runs on the server like the ray and only its short preview (or its few modes, for a chord)
 // comes to the client.

@@ -6,8 +6,9 @@ For each size n (a Wavelet of n^3 points saved as .vti here, then opened in the 
   motion's own event) to the first sample of its preview on the real-time loopback device's
   sample clock. CPU: the client's CPU seconds over the drag's wall seconds (all its threads),
   printed by the client at the drag's end (SONICVOLUME_SCRUB_STATS).
-- pointer: the field shown as its middle Slice (image data) and then as Surface (ParaView's
-  hardware picking), Listen at the pointer on, 40 hovers each. Latency per note: from the
+- pointer: Listen at the pointer on, 40 hovers over the field shown as its middle Slice, as
+  Surface (image data both: the dock intersects the view ray with the plane or the box), and
+  over Extract Surface of it (polydata: ParaView's hardware picking). Latency per note: from the
   motion to the first sample of its note.
 QtTesting plays an event only once the client is idle, so a motion never waits behind the
 previous one here: these are the latencies of one motion, not of a queue (bench_scrub.py
@@ -58,20 +59,23 @@ def drag_script(path):
     return xml
 
 
-def pointer_script(path):
+def pointer_script(path, shown):
+    """40 hovers over the field shown as `shown`: "Slice" or "Surface" (image data: the dock
+    intersects the view ray with the slice's plane or the block's box), or "Extract Surface"
+    (polydata: ParaView's hardware picking)."""
     xml = OPEN % path
     combo = "pqClientMainWindow/representationToolbar/displayRepresentation/comboBox"
-    xml += event(combo, "activated", "Slice") + event(BODY + "/RaysSection/NewRay", "activate")
+    if shown == "Extract Surface":
+        xml += event("pqClientMainWindow/menubar", "activate", "menuFilters")
+        xml += event("pqClientMainWindow/menubar/menuFilters/Alphabetical", "activate", "DataSetSurfaceFilter")
+        xml += event("pqClientMainWindow/propertiesDock/propertiesPanel/Accept", "activate")
+    else:
+        xml += event(combo, "activated", shown)
+    xml += event(BODY + "/RaysSection/NewRay", "activate")
     xml += event(BODY + "/LiveSection/LiveSound/Pointer", "set_boolean", "true")
-    browser = "pqClientMainWindow/pipelineBrowserDock/pipelineBrowser"
-    for part in range(2):
-        for k in range(40):
-            xml += event(VIEW, "mouseMove", "(%.4f,0.30,0,0,0)" % (0.25 + 0.012 * k))
-            xml += event("pqClientMainWindow", "pause", "120")
-        if part == 0:
-            xml += event(browser, "mousePress", "1,1,0,60,8,/0:0/0:0")
-            xml += event(browser, "mouseRelease", "1,0,0,60,8,/0:0/0:0")
-            xml += event(combo, "activated", "Surface") + event("pqClientMainWindow", "pause", "500")
+    for k in range(40):
+        xml += event(VIEW, "mouseMove", "(%.4f,0.30,0,0,0)" % (0.25 + 0.012 * k))
+        xml += event("pqClientMainWindow", "pause", "120")
     xml += event("pqClientMainWindow", "pause", "500")
     return xml
 
@@ -115,16 +119,14 @@ with tempfile.TemporaryDirectory() as work:
         if stats:
             drag.update(previews=int(stats.group(1)), folded=int(stats.group(2)), cores=float(stats.group(3)))
         print(json.dumps(drag))
-        rows, _ = run(pointer_script(data), work, "pointer%d" % n)
-        # The surface's hits are on its front face, z = half - 1; the slice's are inside.
-        on_slice = [r for r in rows if float(r["Label"].split()[2]) < half - 1.5]
-        on_surface = [r for r in rows if r not in on_slice]
-        for kind, part in (("pointer on the Slice representation", on_slice),
-                           ("pointer on a surface (hardware picking)", on_surface)):
-            if part:
-                row = dict(latencies(part), kind=kind, points="%d^3" % n)
-                print(json.dumps(row))
-                results.append(row)
+        for shown, kind in (("Slice", "pointer on image data shown as Slice (its plane)"),
+                            ("Surface", "pointer on image data shown as Surface (its box)"),
+                            ("Extract Surface", "pointer on Extract Surface (ParaView's hardware picking)")):
+            rows, _ = run(pointer_script(data, shown), work, "pointer%d" % n)
+            row = dict(latencies(rows), kind=kind, points="%d^3" % n)
+            print(json.dumps(row))
+            sys.stdout.flush()
+            results.append(row)
         results.append(drag)
         sys.stdout.flush()
 if args.json:

@@ -5,7 +5,7 @@ A drag is simulated as the dock's scrubbing does it: motion events due every 1/-
 a mouse), the ray's Point1 sliding across the field; whenever the client is free it answers the
 newest due motion (older ones are folded, as the dock folds them) with a preview (a hidden copy
 of the ray with a 0.5 s Total Duration, marched and streamed: sonicvolume.Scrubber), and moves
-the ray itself in place at most every 50 ms (the dock's rule). The player runs on the real-time
+the ray itself in place at most every 100 ms and a third of the time (the dock's rule). The player runs on the real-time
 loopback device, a sound card's clock without a sound card: latency is from the motion's due
 time to the first sample of its preview in the device's output, on that clock. Reported: the
 median, 95th percentile and maximum, motions folded, previews dropped by the player, stream
@@ -90,7 +90,7 @@ for n in args.sizes:
     folded = 0
     moves = int(args.seconds * args.rate)
     start_clock = scrub.clock() + 0.05
-    last_ray = -1.0
+    last_ray, ray_cost = -1.0, 0.0
     wall0, cpu0 = time.time(), time.process_time()
     server_cpu0 = cpu_seconds(server.pid) if server else 0.0
     k = 0
@@ -104,10 +104,12 @@ for n in args.sizes:
         folded += newest - k
         k = newest
         scrub.move(point1(k), ray.Point2, event_clock=start_clock + k / args.rate)
-        if now - last_ray >= 0.05:  # the ray itself, at most every 50 ms
+        if now - last_ray >= max(0.1, 2 * ray_cost):  # the ray itself, as the dock does
+            t = time.perf_counter()
             ray.Point1 = point1(k)
             ray.UpdatePipeline()
-            last_ray = now
+            ray_cost = time.perf_counter() - t
+            last_ray = scrub.clock()
         k += 1
     wall = time.time() - wall0
     cpu = time.process_time() - cpu0

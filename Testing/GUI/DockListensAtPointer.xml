@@ -5,11 +5,12 @@
      the range 0..14, names the notes: degree floor(f)), "Listen at the pointer" on. Eleven hovers
      at the centres of degrees 0..7 along a row, three of them twice within a degree (0.01 of the
      view's width, a quarter unit of x): eight keys, eight strikes. Then ramp.vti selected in the
-     Pipeline Browser and shown as Surface (ParaView's own hardware picking: the face at z = 14)
-     and four more hovers at x = 2.7, 3.8, 5.3 and 6.4 (the face is nearer: its x
-     spreads wider), four keys, four strikes; then a burst back over three keys
-     without a pause (the strike-rate bound: a key passed over within 50 ms may be dropped, the
-     last one must sound). The
+     Pipeline Browser and shown as Surface (image data: where the view ray enters its box), two
+     hovers; then Extract Surface of it (polydata, shown instead: ParaView's own hardware
+     picking of the face at z = 14) and four hovers at x = 2.7, 3.8, 5.3 and 6.4 (the face is
+     nearer than the slice: its x spreads wider); then a burst back over three keys without a
+     pause (the strike-rate bound: a key passed over within 50 ms may be dropped, the last one
+     must sound). The
      player is the real-time loopback device: check_pointer_notes.py checks every strike's value
      against f = x at its point, its key against the closed-form mapping, no strike of a key just
      struck, at most one strike every 50 ms, and each note's pitch in what was played. -->
@@ -45,6 +46,14 @@
   <pqevent object="pqClientMainWindow/pipelineBrowserDock/pipelineBrowser" command="mousePress" arguments="1,1,0,60,8,/0:0/0:0" />
   <pqevent object="pqClientMainWindow/pipelineBrowserDock/pipelineBrowser" command="mouseRelease" arguments="1,0,0,60,8,/0:0/0:0" />
   <pqevent object="pqClientMainWindow/representationToolbar/displayRepresentation/comboBox" command="activated" arguments="Surface" />
+  <pqevent object="pqClientMainWindow" command="pause" arguments="300" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport" command="mouseMove" arguments="(0.300,0.350,0,0,0)" />
+  <pqevent object="pqClientMainWindow" command="pause" arguments="200" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport" command="mouseMove" arguments="(0.420,0.350,0,0,0)" />
+  <pqevent object="pqClientMainWindow" command="pause" arguments="200" />
+  <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuFilters" />
+  <pqevent object="pqClientMainWindow/menubar/menuFilters/Alphabetical" command="activate" arguments="DataSetSurfaceFilter" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow" command="pause" arguments="300" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport" command="mouseMove" arguments="(0.300,0.350,0,0,0)" />
   <pqevent object="pqClientMainWindow" command="pause" arguments="200" />

@@ -8,8 +8,9 @@ device played (CAPTURE):
 - every strike's value is f at its point (f = x, within 1e-5: float data, interpolated),
 - its key is the closed form's for that value,
 - the eleven hovers over the slice (z = 7) struck eight notes (three hovers stayed in a degree:
-  not struck again), the four over the surface (z = 14, ParaView's hardware picking) four, the
-  keys rising with the pointer,
+  not struck again), the two over the block shown as Surface (z = 14: its box) two, the four
+  over Extract Surface (z = 14, ParaView's hardware picking) four, the keys rising with the
+  pointer,
 - a burst of three hovers without pauses ends on its last key; no note heard repeats the key
   heard before it, and notes start at least the player's 50 ms apart,
 - each note sounds at its key's pitch: the DFT peak of 100 ms after its fade-in within 2 Hz of
@@ -44,12 +45,13 @@ for x, y, z, value, key, _ in strikes:
     expected = MAJOR[min(int(math.floor(value)), 13)]
     check(abs(value - x) <= 1e-5 and key == expected,
           "at (%.3f, %.3f, %.0f): f = %.5f, key %d (closed form %d)" % (x, y, z, value, key, expected))
-paced, burst = strikes[:12], strikes[12:]
+paced, burst = strikes[:14], strikes[14:]
 on_slice = [s for s in paced if abs(s[2] - 7.0) < 1e-6]
-on_surface = [s for s in paced if abs(s[2] - 14.0) < 1e-6]
-check(len(on_slice) == 8 and len(on_surface) == 4,
-      "8 strikes for 11 hovers over the slice, 4 for 4 over the surface (%d, %d)"
-      % (len(on_slice), len(on_surface)))
+on_box = [s for s in paced[8:10] if abs(s[2] - 14.0) < 1e-6]
+on_surface = [s for s in paced[10:] if abs(s[2] - 14.0) < 1e-6]
+check(len(on_slice) == 8 and len(on_box) == 2 and len(on_surface) == 4,
+      "8 strikes for 11 hovers over the slice, 2 for 2 over the block's Surface, 4 for 4 over "
+      "Extract Surface (%d, %d, %d)" % (len(on_slice), len(on_box), len(on_surface)))
 keys = [s[4] for s in strikes]
 check(keys[:8] == MAJOR[:8], "the slice's keys rise with the pointer: %s" % keys[:8])
 check(not any(int(s[5]["Dropped"]) for s in paced), "no paced strike dropped (hovers 150 ms apart)")

@@ -100,6 +100,8 @@ def run(script, work, name):
 def latencies(rows):
     values = sorted((float(r["OutputFrame"]) - float(r["EventFrame"])) / float(r["ClockRate"]) * 1000
                     for r in rows if float(r["OutputFrame"]) >= 0)
+    if not values:
+        return {"n": 0}
     p95 = values[min(len(values) - 1, int(round(0.95 * (len(values) - 1))))]
     return {"n": len(values), "median_ms": round(statistics.median(values), 1),
             "p95_ms": round(p95, 1), "max_ms": round(values[-1], 1)}

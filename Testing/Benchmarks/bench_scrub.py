@@ -91,6 +91,7 @@ for n in args.sizes:
     moves = int(args.seconds * args.rate)
     start_clock = scrub.clock() + 0.05
     last_ray, ray_cost = -1.0, 0.0
+    move_costs, ray_costs = [], []
     wall0, cpu0 = time.time(), time.process_time()
     server_cpu0 = cpu_seconds(server.pid) if server else 0.0
     k = 0
@@ -103,12 +104,15 @@ for n in args.sizes:
         newest = min(moves - 1, int((now - start_clock) * args.rate))
         folded += newest - k
         k = newest
+        t = time.perf_counter()
         scrub.move(point1(k), ray.Point2, event_clock=start_clock + k / args.rate)
+        move_costs.append(time.perf_counter() - t)
         if now - last_ray >= max(0.1, 2 * ray_cost):  # the ray itself, as the dock does
             t = time.perf_counter()
             ray.Point1 = point1(k)
             ray.UpdatePipeline()
             ray_cost = time.perf_counter() - t
+            ray_costs.append(ray_cost)
             last_ray = scrub.clock()
         k += 1
     wall = time.time() - wall0
@@ -129,6 +133,10 @@ for n in args.sizes:
         "p95_ms": round(float(np.percentile(latencies, 95)), 1),
         "max_ms": round(float(np.max(latencies)), 1),
         "client_cores": round(cpu / wall, 2), "server_cores": round(server_cpu / wall, 2),
+        # What a latency is made of: a preview's own cost (march the copy, fetch, stream), the
+        # queue ahead of it (at most 3 x 256 frames, 16 ms), and waiting for the ray's update.
+        "preview_cost_ms": round(1000 * float(np.median(move_costs)), 1),
+        "ray_update_ms": round(1000 * float(np.median(ray_costs)), 1) if ray_costs else None,
     }
     print(json.dumps(row))
     sys.stdout.flush()

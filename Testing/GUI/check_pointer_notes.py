@@ -11,6 +11,7 @@ device played (CAPTURE):
   not struck again), the two over the block shown as Surface (z = 14: its box) two, the four
   over Extract Surface (z = 14, ParaView's hardware picking) four, the keys rising with the
   pointer,
+- two hovers over the block shown as Volume strike where the view ray enters it (z = 14);
 - a burst of three hovers without pauses ends on its last key; no note heard repeats the key
   heard before it, and notes start at least the player's 50 ms apart,
 - each note sounds at its key's pitch: the DFT peak of 100 ms after its fade-in within 2 Hz of
@@ -55,6 +56,13 @@ check(len(on_slice) == 8 and len(on_box) == 2 and len(on_surface) == 4,
 keys = [s[4] for s in strikes]
 check(keys[:8] == MAJOR[:8], "the slice's keys rise with the pointer: %s" % keys[:8])
 check(not any(int(s[5]["Dropped"]) for s in paced), "no paced strike dropped (hovers 150 ms apart)")
+# The last two strikes: over the volume, where the view ray enters the block (the first
+# sample whose opacity is not 0; the probe may mark the exact boundary point outside and take
+# the next sample, a 511th of the way in).
+volume, burst = burst[-2:], burst[:-2]
+check(len(volume) == 2 and all(13.9 <= s[2] <= 14.0 for s in volume) and
+      [s[4] for s in volume] == [65, 71], "2 strikes over the volume at its front face, keys 65 "
+      "and 71 (%s)" % [(round(s[2], 3), s[4]) for s in volume])
 # The burst back over 69, 65, 64 without pauses: the last key sounds; one passed over within the
 # strike interval may have been replaced unheard, but every note that sounded started at least
 # 50 ms after the one before it.

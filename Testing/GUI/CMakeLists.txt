@@ -338,3 +338,40 @@ add_test(NAME GUI.DockListensAtPointer.Check
     "${_sonicvolume_pointer_capture}")
 set_tests_properties(GUI.DockListensAtPointer.Check PROPERTIES
   LABELS "GUI" TIMEOUT 120 FIXTURES_REQUIRED sonicvolume_pointed)
+
+# The two live-sound scripts again with the client connected to a pvserver on this machine
+# (run_gui_against_pvserver.py): the hidden copy of the ray, the picking and the probes run on
+# the server, the player on the client; the same checks.
+find_program(PVSERVER_FOR_GUI pvserver REQUIRED)
+# Their own test folder: the scripts save their states there ($PARAVIEW_TEST_ROOT).
+set(_sonicvolume_server_test_dir "${_sonicvolume_gui_test_dir}/server")
+file(MAKE_DIRECTORY "${_sonicvolume_server_test_dir}")
+foreach (name IN ITEMS DockScrubsWhileDragging DockListensAtPointer)
+  set(_capture "${_sonicvolume_server_test_dir}/${name}.wav")
+  add_test(NAME GUI.${name}.Server.Clean
+    COMMAND "${CMAKE_COMMAND}" -E rm -f "${_capture}" "${_capture}.renders.csv"
+      "${_sonicvolume_server_test_dir}/${name}.pvsm" "${_sonicvolume_server_test_dir}/${name}.undo1.pvsm"
+      "${_sonicvolume_server_test_dir}/${name}.undo2.pvsm")
+  add_test(NAME GUI.${name}.Server
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_against_pvserver.py"
+      "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}" "${PVSERVER_FOR_GUI}"
+      "$<TARGET_FILE:ParaView::paraview>" "${_sonicvolume_plugin_dir}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/${name}.xml" "${CMAKE_CURRENT_SOURCE_DIR}/Data"
+      "${_sonicvolume_server_test_dir}")
+  set_tests_properties(GUI.${name}.Server.Clean PROPERTIES FIXTURES_SETUP sonicvolume_${name}_server_clean)
+  set_tests_properties(GUI.${name}.Server PROPERTIES
+    LABELS "GUI;ClientServer" TIMEOUT 300 TIMEOUT_AFTER_MATCH "5;Couldn't find object"
+    ENVIRONMENT "ALSOFT_CONF=/dev/null;SONICVOLUME_AUDIO_DEVICE=loopback-realtime;SONICVOLUME_AUDIO_CAPTURE=${_capture}"
+    FIXTURES_REQUIRED sonicvolume_${name}_server_clean FIXTURES_SETUP sonicvolume_${name}_server)
+endforeach ()
+add_test(NAME GUI.DockScrubsWhileDragging.Server.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_scrubbed_drag.py"
+    "${SONICVOLUME_PLUGIN_FILE}" "${_sonicvolume_server_test_dir}/DockScrubsWhileDragging"
+    "${_sonicvolume_server_test_dir}/DockScrubsWhileDragging.wav")
+add_test(NAME GUI.DockListensAtPointer.Server.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_pointer_notes.py"
+    "${_sonicvolume_server_test_dir}/DockListensAtPointer.wav")
+foreach (name IN ITEMS DockScrubsWhileDragging DockListensAtPointer)
+  set_tests_properties(GUI.${name}.Server.Check PROPERTIES LABELS "GUI;ClientServer" TIMEOUT 180
+    FIXTURES_REQUIRED sonicvolume_${name}_server)
+endforeach ()

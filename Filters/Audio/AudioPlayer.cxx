@@ -143,10 +143,22 @@ void AudioPlayer::Impl::Pump()
     {
       this->ReadFrame = start + count;
     }
+    size_t queued = count;
+    if (!this->Loop && this->ReadFrame >= this->Frames)
+    {
+      // The last chunk ends on a few frames of silence: OpenAL Soft 1.24 keeps outputting the
+      // last sample of a source that ran dry until the voice stops at its next update (266
+      // frames were measured on the loopback device), a step that would click for audio
+      // that does not end on zero. 1.19 outputs silence there; both then hold a zero.
+      this->Scratch.assign(data, data + 2 * count);
+      this->Scratch.resize(2 * (count + EndSilence), 0.0f);
+      data = this->Scratch.data();
+      queued = count + EndSilence;
+    }
     const ALuint b = this->Free.front();
     this->Free.pop_front();
     alBufferData(b, AL_FORMAT_STEREO_FLOAT32, data,
-      static_cast<ALsizei>(count * 2 * sizeof(float)), static_cast<ALsizei>(this->Rate));
+      static_cast<ALsizei>(queued * 2 * sizeof(float)), static_cast<ALsizei>(this->Rate));
     alSourceQueueBuffers(this->Source, 1, &b);
     this->Queue.push_back({ b, start, count });
   }
@@ -195,7 +207,8 @@ size_t AudioPlayer::Impl::PositionFrame()
     }
     off -= q.count;
   }
-  return this->ReadFrame % this->Frames;
+  // In the silence after the last chunk (or between queued chunks while looping).
+  return !this->Loop && this->ReadFrame >= this->Frames ? this->Frames : this->ReadFrame % this->Frames;
 }
 
 void AudioPlayer::Impl::StopWorker(std::unique_lock<std::mutex>& lock)

@@ -26,6 +26,7 @@ namespace detail
 {
 constexpr int Chunk = 2048; // frames per queued buffer of the table player (43 ms at 48 kHz)
 constexpr int QueueLength = 4;
+constexpr size_t EndSilence = 64; // frames of silence after the table's end (see Pump)
 constexpr auto PumpInterval = std::chrono::milliseconds(5);
 // While streaming the worker refills more often: a period is 5.3 ms at 256 frames.
 constexpr auto StreamPumpInterval = std::chrono::milliseconds(2);

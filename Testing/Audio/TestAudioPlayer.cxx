@@ -120,6 +120,12 @@ TEST(PlayerLoopback, MonoGoesToBothChannelsAtItsOwnLevel)
   EXPECT_TRUE(SameFrames(out, 0, mono, mono, 0, 5000));
 }
 
+// OpenAL Soft 1.22 and later fade a source out when it is paused or stopped, and in when it
+// resumes, over 64 frames (measured with 1.24 on the loopback device; 1.19 switches at once):
+// its own click suppression. The checks around pause, resume and seek allow that many frames of
+// transition (with a margin: 256, 5.3 ms) and are bit-exact after it.
+constexpr int Transition = 256;
+
 TEST(PlayerLoopback, PositionPauseSeekAndLoop)
 {
   Loopback lb;
@@ -133,17 +139,19 @@ TEST(PlayerLoopback, PositionPauseSeekAndLoop)
   lb.player.Pause();
   EXPECT_EQ(lb.player.GetState(), AudioPlayer::Paused);
   out = lb.Render(1500);
-  EXPECT_TRUE(Silent(out, 0, 1500));
+  EXPECT_TRUE(Silent(out, Transition, 1500));
   EXPECT_NEAR(lb.player.Position(), 3000.0 / Rate, 1e-12);
   ASSERT_TRUE(lb.player.Play(lb.error));
   out = lb.Render(2000);
-  EXPECT_TRUE(SameFrames(out, 0, left, right, 3000, 2000)) << "resumes where it paused";
+  EXPECT_TRUE(SameFrames(out, Transition, left, right, 3000 + Transition, 2000 - Transition))
+    << "resumes where it paused";
 
   lb.player.Seek(8000.0 / Rate);
   EXPECT_TRUE(lb.player.IsPlaying());
   EXPECT_NEAR(lb.player.Position(), 8000.0 / Rate, 1e-12);
   out = lb.Render(2000);
-  EXPECT_TRUE(SameFrames(out, 0, left, right, 8000, 2000)) << "plays from the seek position";
+  EXPECT_TRUE(SameFrames(out, Transition, left, right, 8000 + Transition, 2000 - Transition))
+    << "plays from the seek position";
 
   // Loop: the buffer repeats without a gap, across chunk boundaries and the wrap.
   lb.player.Stop();

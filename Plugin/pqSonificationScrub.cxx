@@ -39,6 +39,19 @@ QString PointsLabel(const double p[6])
   }
   return values.join(' ');
 }
+
+// Equal end points but for rounding (1e-9 of the coordinates' size).
+bool SamePoints(const double a[6], const double b[6])
+{
+  for (int i = 0; i < 6; ++i)
+  {
+    if (std::abs(a[i] - b[i]) > 1e-9 * (1.0 + std::abs(a[i]) + std::abs(b[i])))
+    {
+      return false;
+    }
+  }
+  return true;
+}
 } // namespace
 
 pqSonificationScrub::pqSonificationScrub(pqSonificationTransport* transport, QObject* parent)
@@ -189,7 +202,7 @@ void pqSonificationScrub::dragEnded(pqPipelineSource* ray)
   double points[6];
   this->Line->draggedPoints(ray, points, points + 3);
   // The release point sounds if the last preview did not (the live line applies the ray).
-  if (!this->Busy && (!this->HasSounded || !std::equal(points, points + 6, this->Sounded)))
+  if (!this->Busy && (!this->HasSounded || !SamePoints(points, this->Sounded)))
   {
     this->soundPreview(points);
     ++this->Updates;
@@ -248,6 +261,13 @@ void pqSonificationScrub::runPreview()
   cost.start();
   double points[6];
   this->Line->draggedPoints(this->Ray, points, points + 3);
+  if (this->HasSounded && SamePoints(points, this->Sounded))
+  {
+    // The line has not moved since the last preview (ParaView 5.13 announces every motion
+    // twice, the second within rounding of the first): nothing new to hear.
+    this->Busy = false;
+    return;
+  }
   this->soundPreview(points);
   ++this->Updates;
   this->PreviewCostMs = cost.elapsed();

@@ -295,16 +295,14 @@ set_tests_properties(GUI.DockSoundsWhileAnimating.Check PROPERTIES
 
 # Sound while dragging (issue 26): a recorded drag of a ray's handle with "Sound while dragging"
 # on, the player on the real-time loopback device (a sound card's clock without one), which
-# writes what it played and its render log when the client exits; the states after the drag
-# and after one and two Undos. check_scrubbed_drag.py: the previews follow the drag, each sounds
+# writes what it played and its render log when the client exits; the state after one Undo. check_scrubbed_drag.py: the previews follow the drag, each sounds
 # as the offline render of its ray times the gain, no crossfade clicks (the jump bound), and
 # the drag is one undo step.
 set(_sonicvolume_scrub_capture "${_sonicvolume_gui_test_dir}/DockScrubsWhileDragging.wav")
 set(_sonicvolume_scrub_states "${_sonicvolume_gui_test_dir}/DockScrubsWhileDragging")
 add_test(NAME GUI.DockScrubsWhileDragging.Clean
   COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_scrub_capture}"
-    "${_sonicvolume_scrub_capture}.renders.csv" "${_sonicvolume_scrub_states}.pvsm"
-    "${_sonicvolume_scrub_states}.undo1.pvsm" "${_sonicvolume_scrub_states}.undo2.pvsm")
+    "${_sonicvolume_scrub_capture}.renders.csv" "${_sonicvolume_scrub_states}.undo1.pvsm")
 set_tests_properties(GUI.DockScrubsWhileDragging.Clean PROPERTIES FIXTURES_SETUP sonicvolume_scrub_clean)
 sonicvolume_add_gui_check_test(DockScrubsWhileDragging
   FIXTURES_REQUIRED sonicvolume_scrub_clean
@@ -331,8 +329,10 @@ set_tests_properties(GUI.DockListensAtPointer.Clean PROPERTIES FIXTURES_SETUP so
 sonicvolume_add_gui_check_test(DockListensAtPointer
   FIXTURES_REQUIRED sonicvolume_pointer_clean
   FIXTURES_SETUP sonicvolume_pointed)
+# DASHBOARD_TEST_FROM_CTEST: ParaView skips its "are you sure?" prompt before volume rendering
+# (which newer CTest versions set themselves, older ones not).
 set_tests_properties(GUI.DockListensAtPointer PROPERTIES ENVIRONMENT
-  "ALSOFT_CONF=/dev/null;SONICVOLUME_AUDIO_DEVICE=loopback-realtime;SONICVOLUME_AUDIO_CAPTURE=${_sonicvolume_pointer_capture}")
+  "ALSOFT_CONF=/dev/null;DASHBOARD_TEST_FROM_CTEST=1;SONICVOLUME_AUDIO_DEVICE=loopback-realtime;SONICVOLUME_AUDIO_CAPTURE=${_sonicvolume_pointer_capture}")
 add_test(NAME GUI.DockListensAtPointer.Check
   COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_pointer_notes.py"
     "${_sonicvolume_pointer_capture}")
@@ -350,8 +350,7 @@ foreach (name IN ITEMS DockScrubsWhileDragging DockListensAtPointer)
   set(_capture "${_sonicvolume_server_test_dir}/${name}.wav")
   add_test(NAME GUI.${name}.Server.Clean
     COMMAND "${CMAKE_COMMAND}" -E rm -f "${_capture}" "${_capture}.renders.csv"
-      "${_sonicvolume_server_test_dir}/${name}.pvsm" "${_sonicvolume_server_test_dir}/${name}.undo1.pvsm"
-      "${_sonicvolume_server_test_dir}/${name}.undo2.pvsm")
+      "${_sonicvolume_server_test_dir}/${name}.undo1.pvsm")
   add_test(NAME GUI.${name}.Server
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_against_pvserver.py"
       "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}" "${PVSERVER_FOR_GUI}"
@@ -361,7 +360,7 @@ foreach (name IN ITEMS DockScrubsWhileDragging DockListensAtPointer)
   set_tests_properties(GUI.${name}.Server.Clean PROPERTIES FIXTURES_SETUP sonicvolume_${name}_server_clean)
   set_tests_properties(GUI.${name}.Server PROPERTIES
     LABELS "GUI;ClientServer" TIMEOUT 300 TIMEOUT_AFTER_MATCH "5;Couldn't find object"
-    ENVIRONMENT "ALSOFT_CONF=/dev/null;SONICVOLUME_AUDIO_DEVICE=loopback-realtime;SONICVOLUME_AUDIO_CAPTURE=${_capture}"
+    ENVIRONMENT "ALSOFT_CONF=/dev/null;DASHBOARD_TEST_FROM_CTEST=1;SONICVOLUME_AUDIO_DEVICE=loopback-realtime;SONICVOLUME_AUDIO_CAPTURE=${_capture}"
     FIXTURES_REQUIRED sonicvolume_${name}_server_clean FIXTURES_SETUP sonicvolume_${name}_server)
 endforeach ()
 add_test(NAME GUI.DockScrubsWhileDragging.Server.Check

@@ -10,7 +10,8 @@
      picking of the face at z = 14) and four hovers at x = 2.7, 3.8, 5.3 and 6.4 (the face is
      nearer than the slice: its x spreads wider); then a burst back over three keys without a
      pause (the strike-rate bound: a key passed over within 50 ms may be dropped, the last one
-     must sound); then ramp.vti shown as Volume (the default opacity ramp: 0 at f = 0) and two
+     must sound); then ramp.vti shown as Volume (the default opacity ramp: 0 at f = 0; ParaView's "are you
+     sure?" prompt is skipped, DASHBOARD_TEST_FROM_CTEST being set) and two
      hovers: the first visible point along the view ray is where it enters the block, z = 14. The
      player is the real-time loopback device: check_pointer_notes.py checks every strike's value
      against f = x at its point, its key against the closed-form mapping, no strike of a key just
@@ -71,7 +72,6 @@
   <pqevent object="pqClientMainWindow/pipelineBrowserDock/pipelineBrowser" command="mousePress" arguments="1,1,0,60,8,/0:0/0:0" />
   <pqevent object="pqClientMainWindow/pipelineBrowserDock/pipelineBrowser" command="mouseRelease" arguments="1,0,0,60,8,/0:0/0:0" />
   <pqevent object="pqClientMainWindow/representationToolbar/displayRepresentation/comboBox" command="activated" arguments="Volume" />
-  <pqevent object="pqClientMainWindow/CoreUtilitiesPromptUser/qt_msgbox_buttonbox/1QPushButton0" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow" command="pause" arguments="500" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport" command="mouseMove" arguments="(0.350,0.350,0,0,0)" />
   <pqevent object="pqClientMainWindow" command="pause" arguments="200" />

@@ -4,11 +4,12 @@
      (at 22 % of the view's width, half its height) is dragged up in 20 steps, 60 ms apart, to
      26 % of the height, then released. The player is the real-time loopback device
      (SONICVOLUME_AUDIO_DEVICE), which writes what it played and its render log
-     (SONICVOLUME_AUDIO_CAPTURE) when the client exits. The state is saved after the drag, after
-     one Edit > Undo and after a second one: check_scrubbed_drag.py finds the previews' rays
-     following the drag, every crossfade within its click bound, the ray re-marched in place
-     (its segments in the view, the Apply button never lit), and the drag one undo step (one
-     Undo is back at the snapped ray, the second at the ray before the snap). -->
+     (SONICVOLUME_AUDIO_CAPTURE) when the client exits. After the drag one Edit > Undo,
+     and the state saved (only then: ParaView 5.13 empties the undo stack when a state is
+     saved): check_scrubbed_drag.py finds the previews' rays following the drag, every
+     crossfade within its click bound, and the drag one undo step (the one Undo is back at the
+     snapped ray: a drag of several steps would stop on the way, no step would undo the snap);
+     the Apply button never lit. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuSources" />
   <pqevent object="pqClientMainWindow/menubar/menuSources/Alphabetical" command="activate" arguments="RTAnalyticSource" />
@@ -61,15 +62,9 @@
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport" command="mouseRelease" arguments="(0.22,0.257,1,0,0)" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" property="enabled" arguments="false" />
   <pqevent object="pqClientMainWindow" command="pause" arguments="700" />
-  <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_File" />
-  <pqevent object="pqClientMainWindow/menubar/menu_File" command="activate" arguments="actionFileSaveServerState" />
-  <pqevent object="pqClientMainWindow/FileSaveServerStateDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/DockScrubsWhileDragging.pvsm" />
+  <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
   <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionEditUndo" />
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_File" />
   <pqevent object="pqClientMainWindow/menubar/menu_File" command="activate" arguments="actionFileSaveServerState" />
   <pqevent object="pqClientMainWindow/FileSaveServerStateDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/DockScrubsWhileDragging.undo1.pvsm" />
-  <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionEditUndo" />
-  <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_File" />
-  <pqevent object="pqClientMainWindow/menubar/menu_File" command="activate" arguments="actionFileSaveServerState" />
-  <pqevent object="pqClientMainWindow/FileSaveServerStateDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/DockScrubsWhileDragging.undo2.pvsm" />
 </pqevents>

@@ -67,6 +67,9 @@ if (SONICVOLUME_BUILD_GUI)
     ${dock_sources}
     ${legend_sources}
     ${file_chooser_sources}
+    pqLiveSoundPanel.cxx
+    pqLiveSoundPanel.h
+    pqLiveSoundPanel.ui
     pqNoteQueryPanel.cxx
     pqNoteQueryPanel.h
     pqNoteQueryPanel.ui
@@ -88,6 +91,8 @@ if (SONICVOLUME_BUILD_GUI)
     pqSonificationMatchMarker.cxx
     pqSonificationMatchMarker.h
     pqSonificationMenu.cxx
+    pqSonificationPointer.cxx
+    pqSonificationPointer.h
     pqSonificationMenu.h
     pqSonificationPanelWidgets.cxx
     pqSonificationPanelWidgets.h
@@ -96,6 +101,8 @@ if (SONICVOLUME_BUILD_GUI)
     pqSonificationRayMessages.cxx
     pqSonificationRayMessages.h
     pqSonificationScrollArea.h
+    pqSonificationScrub.cxx
+    pqSonificationScrub.h
     pqSonificationTransport.cxx
     pqSonificationTransport.h
     pqSymmetryPanel.cxx

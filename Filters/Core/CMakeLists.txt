@@ -48,6 +48,8 @@ target_sources(SonicVolumeCore PRIVATE SoundMatrixChords.cxx SoundMatrixChords.h
 # Exact crossings through the cells of any linear type (issue 25).
 target_sources(SonicVolumeCore PRIVATE CellTrace.cxx CellTrace.h CellTraceDetail.h
   CellTraceIso.cxx MultilinearRoots.cxx MultilinearRoots.h TraceMarch.cxx TraceMarch.h)
+# The chord of a ray, a preview while it is dragged (issue 26).
+target_sources(SonicVolumeCore PRIVATE RayChord.cxx RayChord.h)
 add_library(SonicVolume::Core ALIAS SonicVolumeCore)
 target_include_directories(SonicVolumeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(SonicVolumeCore PUBLIC cxx_std_17)

@@ -389,3 +389,85 @@ sonicvolume_add_gui_check_test(DockRayOnMIDIFieldUsesField)
 # The default ray is not hidden inside an opaque surface (issue 27): New Ray on a Wavelet
 # shown as Surface makes the surface translucent (the representation's opacity, pqcheck).
 sonicvolume_add_gui_check_test(DockRayVisibleInSurface)
+
+# Sound while dragging (issue 26): a recorded drag of a ray's handle with "Sound while dragging"
+# on, the player on the real-time loopback device (a sound card's clock without one), which
+# writes what it played and its render log when the client exits; the state after one Undo. check_scrubbed_drag.py: the previews follow the drag, each sounds
+# as the offline render of its ray times the gain, no crossfade clicks (the jump bound), and
+# the drag is one undo step.
+set(_sonicvolume_scrub_capture "${_sonicvolume_gui_test_dir}/DockScrubsWhileDragging.wav")
+set(_sonicvolume_scrub_states "${_sonicvolume_gui_test_dir}/DockScrubsWhileDragging")
+add_test(NAME GUI.DockScrubsWhileDragging.Clean
+  COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_scrub_capture}"
+    "${_sonicvolume_scrub_capture}.renders.csv" "${_sonicvolume_scrub_states}.undo1.pvsm")
+set_tests_properties(GUI.DockScrubsWhileDragging.Clean PROPERTIES FIXTURES_SETUP sonicvolume_scrub_clean)
+sonicvolume_add_gui_check_test(DockScrubsWhileDragging
+  FIXTURES_REQUIRED sonicvolume_scrub_clean
+  FIXTURES_SETUP sonicvolume_scrubbed)
+# Set apart: a list value cannot pass through the function's arguments.
+set_tests_properties(GUI.DockScrubsWhileDragging PROPERTIES ENVIRONMENT
+  "ALSOFT_CONF=/dev/null;SONICVOLUME_AUDIO_DEVICE=loopback-realtime;SONICVOLUME_AUDIO_CAPTURE=${_sonicvolume_scrub_capture}")
+add_test(NAME GUI.DockScrubsWhileDragging.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_scrubbed_drag.py"
+    "${SONICVOLUME_PLUGIN_FILE}" "${_sonicvolume_scrub_states}" "${_sonicvolume_scrub_capture}")
+set_tests_properties(GUI.DockScrubsWhileDragging.Check PROPERTIES
+  LABELS "GUI" TIMEOUT ${_sonicvolume_gui_timeout} FIXTURES_REQUIRED sonicvolume_scrubbed)
+
+# Listening at the pointer (issue 26): hovers over a slice (and the surface) of Data/ramp.vti,
+# f = x, with "Listen at the pointer" on, the player on the real-time loopback device;
+# check_pointer_notes.py checks each struck note against the field and the closed-form mapping,
+# that a key is not struck again while the pointer stays in it, the strike-rate bound, and the
+# pitch of what was played.
+set(_sonicvolume_pointer_capture "${_sonicvolume_gui_test_dir}/DockListensAtPointer.wav")
+add_test(NAME GUI.DockListensAtPointer.Clean
+  COMMAND "${CMAKE_COMMAND}" -E rm -f "${_sonicvolume_pointer_capture}"
+    "${_sonicvolume_pointer_capture}.renders.csv")
+set_tests_properties(GUI.DockListensAtPointer.Clean PROPERTIES FIXTURES_SETUP sonicvolume_pointer_clean)
+sonicvolume_add_gui_check_test(DockListensAtPointer
+  FIXTURES_REQUIRED sonicvolume_pointer_clean
+  FIXTURES_SETUP sonicvolume_pointed)
+# DASHBOARD_TEST_FROM_CTEST: ParaView skips its "are you sure?" prompt before volume rendering
+# (which newer CTest versions set themselves, older ones not).
+set_tests_properties(GUI.DockListensAtPointer PROPERTIES ENVIRONMENT
+  "ALSOFT_CONF=/dev/null;DASHBOARD_TEST_FROM_CTEST=1;SONICVOLUME_AUDIO_DEVICE=loopback-realtime;SONICVOLUME_AUDIO_CAPTURE=${_sonicvolume_pointer_capture}")
+add_test(NAME GUI.DockListensAtPointer.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_pointer_notes.py"
+    "${_sonicvolume_pointer_capture}")
+set_tests_properties(GUI.DockListensAtPointer.Check PROPERTIES
+  LABELS "GUI" TIMEOUT 120 FIXTURES_REQUIRED sonicvolume_pointed)
+
+# The two live-sound scripts again with the client connected to a pvserver on this machine
+# (run_gui_against_pvserver.py): the hidden copy of the ray, the picking and the probes run on
+# the server, the player on the client; the same checks.
+find_program(PVSERVER_FOR_GUI pvserver REQUIRED)
+# Their own test folder: the scripts save their states there ($PARAVIEW_TEST_ROOT).
+set(_sonicvolume_server_test_dir "${_sonicvolume_gui_test_dir}/server")
+file(MAKE_DIRECTORY "${_sonicvolume_server_test_dir}")
+foreach (name IN ITEMS DockScrubsWhileDragging DockListensAtPointer)
+  set(_capture "${_sonicvolume_server_test_dir}/${name}.wav")
+  add_test(NAME GUI.${name}.Server.Clean
+    COMMAND "${CMAKE_COMMAND}" -E rm -f "${_capture}" "${_capture}.renders.csv"
+      "${_sonicvolume_server_test_dir}/${name}.undo1.pvsm")
+  add_test(NAME GUI.${name}.Server
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_against_pvserver.py"
+      "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh" "${SONICVOLUME_XVFB}" "${PVSERVER_FOR_GUI}"
+      "$<TARGET_FILE:ParaView::paraview>" "${_sonicvolume_plugin_dir}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/${name}.xml" "${CMAKE_CURRENT_SOURCE_DIR}/Data"
+      "${_sonicvolume_server_test_dir}")
+  set_tests_properties(GUI.${name}.Server.Clean PROPERTIES FIXTURES_SETUP sonicvolume_${name}_server_clean)
+  set_tests_properties(GUI.${name}.Server PROPERTIES
+    LABELS "GUI;ClientServer" TIMEOUT 300 TIMEOUT_AFTER_MATCH "5;Couldn't find object"
+    ENVIRONMENT "ALSOFT_CONF=/dev/null;DASHBOARD_TEST_FROM_CTEST=1;SONICVOLUME_AUDIO_DEVICE=loopback-realtime;SONICVOLUME_AUDIO_CAPTURE=${_capture}"
+    FIXTURES_REQUIRED sonicvolume_${name}_server_clean FIXTURES_SETUP sonicvolume_${name}_server)
+endforeach ()
+add_test(NAME GUI.DockScrubsWhileDragging.Server.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_scrubbed_drag.py"
+    "${SONICVOLUME_PLUGIN_FILE}" "${_sonicvolume_server_test_dir}/DockScrubsWhileDragging"
+    "${_sonicvolume_server_test_dir}/DockScrubsWhileDragging.wav")
+add_test(NAME GUI.DockListensAtPointer.Server.Check
+  COMMAND "${PVPYTHON_FOR_GUI_CHECK}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/check_pointer_notes.py"
+    "${_sonicvolume_server_test_dir}/DockListensAtPointer.wav")
+foreach (name IN ITEMS DockScrubsWhileDragging DockListensAtPointer)
+  set_tests_properties(GUI.${name}.Server.Check PROPERTIES LABELS "GUI;ClientServer" TIMEOUT 180
+    FIXTURES_REQUIRED sonicvolume_${name}_server)
+endforeach ()

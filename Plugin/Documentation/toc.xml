@@ -14,6 +14,7 @@
       <section title="Note Pattern Query" ref="reference-queries.md" />
       <section title="Time series" ref="reference-time.md" />
       <section title="Spatialisation and playback" ref="reference-playback.md" />
+      <section title="Live sound: hear while you move" ref="reference-live-sound.md" />
       <section title="The Sonification dock" ref="reference-dock.md" />
       <section title="Superconductor case study" ref="reference-superconductor.md" />
       <section title="Install, client-server, version" ref="reference-install.md" />

@@ -22,7 +22,6 @@ The pvserver is always killed at exit (its whole process group), pass or fail.
 """
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
@@ -36,32 +35,10 @@ here = os.path.dirname(os.path.abspath(__file__))
 client = os.path.join(here, "cs_client.py")
 sys.path.insert(0, os.path.join(here, "..", "Python"))
 from float_wav import read_float_wav  # noqa: E402
+from pvserver_port import free_port, listening  # noqa: E402
 os.makedirs(work, exist_ok=True)
 
 TOLERANCE = 0.0 if ranks == 1 else 1e-6
-
-
-def free_port():
-    """A port nothing listens on now (the kernel's pick); pvserver binds it just after."""
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def listening(port):
-    """True when a socket listens on `port` (read from /proc/net/tcp*, without connecting:
-    pvserver takes the first connection as its client)."""
-    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
-        try:
-            with open(table) as f:
-                next(f)
-                for line in f:
-                    fields = line.split()
-                    if int(fields[1].rsplit(":", 1)[1], 16) == port and fields[3] == "0A":
-                        return True
-        except FileNotFoundError:
-            continue
-    return False
 
 
 def start_server(log):

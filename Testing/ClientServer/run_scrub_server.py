@@ -9,37 +9,15 @@ The pvserver is always killed at exit (its whole process group), pass or fail.
 Usage: python3 run_scrub_server.py PVSERVER PVPYTHON PLUGIN.so WORKDIR"""
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
+from pvserver_port import free_port, listening  # noqa: E402
 
 pvserver, pvpython, plugin, work = sys.argv[1:5]
 here = os.path.dirname(os.path.abspath(__file__))
 client = os.path.join(here, "..", "Python", "test_scrub.py")
 os.makedirs(work, exist_ok=True)
-
-
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def listening(port):
-    """True when a socket listens on `port` (from /proc/net/tcp*, without connecting: pvserver
-    takes the first connection as its client)."""
-    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
-        try:
-            with open(table) as f:
-                next(f)
-                for line in f:
-                    fields = line.split()
-                    if int(fields[1].rsplit(":", 1)[1], 16) == port and fields[3] == "0A":
-                        return True
-        except FileNotFoundError:
-            continue
-    return False
 
 
 log = open(os.path.join(work, "pvserver.log"), "w")

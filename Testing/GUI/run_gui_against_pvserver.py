@@ -7,34 +7,13 @@ Usage: python3 run_gui_against_pvserver.py RUN_WITH_XVFB XVFB PVSERVER PARAVIEW 
        SCRIPT.xml DATA_DIR TEST_DIR"""
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "ClientServer"))
+from pvserver_port import free_port, listening  # noqa: E402
 
 with_xvfb, xvfb, pvserver, paraview, plugins, script, data, tests = sys.argv[1:9]
-
-
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def listening(port):
-    """True when a socket listens on `port` (from /proc/net/tcp*, without connecting: pvserver
-    takes the first connection as its client)."""
-    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
-        try:
-            with open(table) as f:
-                next(f)
-                for line in f:
-                    fields = line.split()
-                    if int(fields[1].rsplit(":", 1)[1], 16) == port and fields[3] == "0A":
-                        return True
-        except FileNotFoundError:
-            continue
-    return False
 
 
 plugin_args = ["--plugin-search-paths=" + plugins, "--plugins=SonicVolume"]

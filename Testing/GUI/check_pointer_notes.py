@@ -14,7 +14,8 @@ device played (CAPTURE):
 - two hovers over the block shown as Volume strike where the view ray enters it (z = 14);
 - a burst of three hovers without pauses ends on its last key; no note heard repeats the key
   heard before it, and notes start at least the player's 50 ms apart,
-- each note sounds at its key's pitch: the DFT peak of 100 ms after its fade-in within 2 Hz of
+- each note sounds at its key's pitch: the DFT peak of 100 ms after its fade-in (or up to the
+  next note) within 2 Hz of
   440 * 2^((key - 69) / 12) (a semitone here is 15 Hz or more).
 Usage: pvpython --dr check_pointer_notes.py CAPTURE.wav (numpy is pvpython's)"""
 import csv
@@ -89,10 +90,14 @@ def peak(x, lo, hi):
     return grid[int(np.argmax(power))]
 
 
-for x, y, z, value, key, r in started:
-    start = int(round(float(r["OutputFrame"]))) + 480
+# The window ends where the next note's crossfade begins: in the burst the notes are 48-58 ms
+# apart, and 100 ms would hear the next key too (a peak pulled 6 Hz off, seen on OpenAL 1.24).
+outputs = [int(round(float(s[5]["OutputFrame"]))) for s in started]
+for k, (x, y, z, value, key, r) in enumerate(started):
+    start = outputs[k] + 480
+    stop = min(start + rate // 10, outputs[k + 1] if k + 1 < len(outputs) else len(heard))
     hz = 440.0 * 2 ** ((key - 69) / 12.0)
-    found = peak(heard[start:start + rate // 10], hz - 30, hz + 30)
+    found = peak(heard[start:stop], hz - 30, hz + 30)
     check(abs(found - hz) <= 2.0, "key %d sounds at %.1f Hz (expected %.1f Hz)" % (key, found, hz))
 latencies = [(float(r["OutputFrame"]) - float(r["EventFrame"])) / rate * 1000 for r in rows
              if float(r["OutputFrame"]) >= 0]

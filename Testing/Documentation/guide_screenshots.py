@@ -73,7 +73,7 @@ def start_xvfb(tmp):
     read_end = os.open(fifo, os.O_RDONLY | os.O_NONBLOCK)
     write_end = os.open(fifo, os.O_WRONLY)
     xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0",
-                             "%dx%dx24" % SCREEN, "-nolisten", "tcp"], pass_fds=(write_end,),
+                             "%dx%dx24" % SCREEN, "-nolisten", "tcp", "-noreset"], pass_fds=(write_end,),
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.close(write_end)
     display, deadline = b"", time.time() + 30
@@ -102,7 +102,24 @@ def fresh_home(tmp, version):
     return home
 
 
-def take(name, extra, args, version, tmp):
+# What a client prints when its X server went away right after reporting its display: a server
+# of another test that was shutting down can remove the new server's socket (same display
+# number, just released). Nothing of the shot ran then, so it is taken again on a new server.
+NO_DISPLAY = "could not connect to display"
+
+
+def take(name, extra, args, version, tmp, attempts=3):
+    for attempt in range(1, attempts + 1):
+        try:
+            return take_once(name, extra, args, version, tmp)
+        except AssertionError as error:
+            if NO_DISPLAY not in str(error) or attempt == attempts:
+                raise
+            print("%s: the X server was gone before the client started (attempt %d of %d): "
+                  "taking it again on a new server" % (name, attempt, attempts))
+
+
+def take_once(name, extra, args, version, tmp):
     source_script = os.path.join(args.source, "Testing", "Documentation", "Shots", name + ".xml")
     with open(source_script) as f:
         text = f.read().replace("@SONICVOLUME_HELP_ROW@", str(args.help_row))
